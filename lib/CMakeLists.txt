@@ -1,0 +1,11 @@
+# One static library per concern; stages and tests link the ones they need.
+# Include paths are relative to lib/ ("core/error.hpp", "artifact/writer.hpp").
+add_subdirectory(core)
+add_subdirectory(artifact)
+add_subdirectory(stage)
+add_subdirectory(pipeline)
+foreach(concern ${GSR_CONCERNS_IN_PROGRESS})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${concern}/CMakeLists.txt)
+    add_subdirectory(${concern})
+  endif()
+endforeach()

@@ -1,0 +1,41 @@
+#include "artifact/hdf5_handle.hpp"
+
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace gsr::artifact {
+
+void silence_hdf5_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+
+std::string hdf5_error_text() {
+  std::vector<std::string> messages;
+  H5Ewalk2(
+      H5E_DEFAULT, H5E_WALK_DOWNWARD,
+      [](unsigned, const H5E_error2_t* entry, void* data) -> herr_t {
+        auto* out = static_cast<std::vector<std::string>*>(data);
+        if (entry->desc != nullptr && *entry->desc != '\0') out->emplace_back(entry->desc);
+        return 0;
+      },
+      &messages);
+  H5Eclear2(H5E_DEFAULT);
+  std::string text;
+  for (const auto& m : messages) {
+    if (text.find(m) != std::string::npos) continue;
+    if (!text.empty()) text += "; ";
+    text += m;
+  }
+  return text.empty() ? "no HDF5 detail" : text;
+}
+
+hid_t checked(hid_t id, const char* what) {
+  if (id < 0) throw Error::internal(std::string(what) + " failed: " + hdf5_error_text());
+  return id;
+}
+
+herr_t checked_status(herr_t status, const char* what) {
+  if (status < 0) throw Error::internal(std::string(what) + " failed: " + hdf5_error_text());
+  return status;
+}
+
+}  // namespace gsr::artifact

@@ -1,0 +1,66 @@
+#include "core/workflow.hpp"
+
+#include <algorithm>
+
+#include "core/error.hpp"
+
+namespace gsr {
+
+Workflow load_workflow(const std::filesystem::path& file) {
+  Workflow w = params::from_yaml_file<Workflow>(file);
+  const std::string name = file.string();
+  if (w.elastic_fit.nu_min >= w.elastic_fit.nu_max)
+    throw Error::input("empty fit interval", {.file = name, .key = "elastic_fit.nu_min",
+                                              .value = params::format_number(w.elastic_fit.nu_min),
+                                              .expected = "less than elastic_fit.nu_max = " +
+                                                          params::format_number(w.elastic_fit.nu_max)});
+  for (std::size_t i = 0; i < w.load_directions_deg.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (direction_tag(w.load_directions_deg[i]) == direction_tag(w.load_directions_deg[j]))
+        throw Error::input("duplicate load direction",
+                           {.file = name, .key = "load_directions_deg[" + std::to_string(i) + "]",
+                            .value = params::format_number(w.load_directions_deg[i]),
+                            .expected = "distinct directions"});
+  return w;
+}
+
+std::vector<StageParamFile> stage_param_files(const Workflow& w) {
+  std::vector<StageParamFile> files;
+  for (const std::string& prep : w.preparations) {
+    PrepareParams p{.seed = w.seed, .preparation = prep, .grains = w.grains, .box = w.box,
+                    .contact = w.contact, .integrator = w.integrator};
+    if (prep == "rain-like") p.rain_like = w.rain_like;
+    if (prep == "grain-by-grain") p.grain_by_grain = w.grain_by_grain;
+    files.push_back({"prepare-" + prep, params::canonical_text(p)});
+  }
+  files.push_back({"equilibrate", params::canonical_text(EquilibrateParams{
+                                      .integrator = w.integrator, .equilibrium = w.equilibrium})});
+  for (double direction : w.load_directions_deg)
+    files.push_back({"overload-" + direction_tag(direction),
+                     params::canonical_text(OverloadStageParams{.seed = w.seed,
+                                                                .direction_deg = direction,
+                                                                .equilibrium = w.equilibrium,
+                                                                .overload = w.overload})});
+  files.push_back({"coarse-grain",
+                   params::canonical_text(CoarseGrainStageParams{.coarse_grain = w.coarse_grain})});
+  files.push_back({"elastic-fit", params::canonical_text(ElasticFitStageParams{
+                                      .seed = w.seed, .elastic_fit = w.elastic_fit})});
+  files.push_back({"report", params::canonical_text(ReportStageParams{
+                                 .workflow = w.name, .preparations = w.preparations,
+                                 .load_directions_deg = w.load_directions_deg, .report = w.report})});
+  return files;
+}
+
+std::string sample_tag(std::int64_t sample) {
+  std::string digits = std::to_string(sample);
+  if (digits.size() < 2) digits.insert(0, 2 - digits.size(), '0');
+  return "s" + digits;
+}
+
+std::string direction_tag(double degrees) {
+  std::string text = params::format_number(degrees);
+  std::replace(text.begin(), text.end(), '-', 'm');  // "-45" -> "m45deg": safe in file names
+  return text + "deg";
+}
+
+}  // namespace gsr

@@ -1,0 +1,298 @@
+// The workflow file (workflows/<name>.yaml) as typed structs, and the parameter set of
+// each stage. Units: lengths in units of the smallest radius's length scale as given
+// (r_min), masses from density * pi R^2 (2D discs), time from sqrt(r_min / g) implicitly;
+// see docs/parameters.md for every key. Defaults are the paper's values (DESIGN section 1).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/params.hpp"
+
+namespace gsr {
+
+inline const std::vector<std::string> kPreparations = {"rain-like", "grain-by-grain"};
+
+struct GrainsParams {
+  std::int64_t count = 3600;
+  double r_min = 0.5;
+  double r_max_over_r_min = 2.0;  // radii uniform in [r_min, r_max_over_r_min * r_min]
+  double density = 1.0;           // mass per area: m = density * pi R^2
+  double gravity = 1.0;
+  template <class V>
+  void visit(V& v) {
+    v("count", count, params::between(1, 10'000'000));
+    v("r_min", r_min, params::positive());
+    v("r_max_over_r_min", r_max_over_r_min, params::between(1.0, 10.0));
+    v("density", density, params::positive());
+    v("gravity", gravity, params::positive());
+  }
+};
+
+struct BoxParams {
+  // Width / thickness of the final layer (the paper: 4). The periodic width is chosen
+  // before deposition from the expected solid fraction (docs/parameters.md).
+  double layer_aspect_ratio = 4.0;
+  double expected_solid_fraction = 0.82;
+  template <class V>
+  void visit(V& v) {
+    v("layer_aspect_ratio", layer_aspect_ratio, params::positive());
+    v("expected_solid_fraction", expected_solid_fraction, params::open_between(0.0, 1.0));
+  }
+};
+
+struct ContactParams {
+  double kappa = 1000.0;      // k_n / P, P = total weight / width
+  double kt_over_kn = 0.5;    // the paper: 0.5 (0.7 as an option)
+  double mu = 0.5;            // static = dynamic Coulomb coefficient
+  std::string damping = "critical-per-pair";  // or "lammps-single" (cross-check only)
+  double damping_ratio = 1.0;                 // 1 = critical
+  template <class V>
+  void visit(V& v) {
+    v("kappa", kappa, params::positive());
+    v("kt_over_kn", kt_over_kn, params::between(0.0, 10.0));
+    v("mu", mu, params::at_least(0.0));
+    v("damping", damping, params::Choices{{"critical-per-pair", "lammps-single"}});
+    v("damping_ratio", damping_ratio, params::at_least(0.0));
+  }
+};
+
+struct IntegratorParams {
+  std::string scheme = "gear4";  // Allen & Tildesley 4-value Gear, or "velocity-verlet"
+  std::int64_t steps_per_contact_time = 50;  // dt = t_c / this, t_c of the smallest pair
+  double verlet_skin_over_r_min = 0.4;
+  template <class V>
+  void visit(V& v) {
+    v("scheme", scheme, params::Choices{{"gear4", "velocity-verlet"}});
+    v("steps_per_contact_time", steps_per_contact_time, params::between(1, 1'000'000));
+    v("verlet_skin_over_r_min", verlet_skin_over_r_min, params::positive());
+  }
+};
+
+struct RainLikeParams {
+  double grid_spacing_over_r_max = 1.5;  // grid node spacing (>= 1 so grains do not overlap)
+  double initial_speed = 0.1;            // random velocity components in [-v, v], units sqrt(g r_min)
+  template <class V>
+  void visit(V& v) {
+    v("grid_spacing_over_r_max", grid_spacing_over_r_max, params::at_least(1.0));
+    v("initial_speed", initial_speed, params::at_least(0.0));
+  }
+};
+
+struct GrainByGrainParams {
+  std::int64_t steps_between_grains = 100;
+  template <class V>
+  void visit(V& v) {
+    v("steps_between_grains", steps_between_grains, params::between(1, 1'000'000'000));
+  }
+};
+
+struct EquilibriumParams {
+  std::int64_t check_every_steps = 100;
+  double weight_tolerance = 1e-4;           // |F_bottom - W| / W
+  double kinetic_energy_per_grain = 1e-8;   // in units of <m> g <d>
+  std::int64_t min_contacts_per_grain = 2;
+  std::int64_t max_steps = 20'000'000;
+  template <class V>
+  void visit(V& v) {
+    v("check_every_steps", check_every_steps, params::between(1, 1e9));
+    v("weight_tolerance", weight_tolerance, params::positive());
+    v("kinetic_energy_per_grain", kinetic_energy_per_grain, params::positive());
+    v("min_contacts_per_grain", min_contacts_per_grain, params::between(0, 6));
+    v("max_steps", max_steps, params::between(1, 1e12));
+  }
+};
+
+struct OverloadParams {
+  double force_over_mean_weight = 2.0;  // F0 in units of the mean grain weight
+  std::int64_t ramp_steps = 10'000;
+  std::int64_t load_points_per_sample = 8;
+  std::string method = "dynamic";       // or "static" (linear-response solve)
+  double linearity_tolerance = 0.02;    // response(F0) vs 2 response(F0/2), relative
+  template <class V>
+  void visit(V& v) {
+    v("force_over_mean_weight", force_over_mean_weight, params::positive());
+    v("ramp_steps", ramp_steps, params::between(1, 1e9));
+    v("load_points_per_sample", load_points_per_sample, params::between(1, 100'000));
+    v("method", method, params::Choices{{"dynamic", "static"}});
+    v("linearity_tolerance", linearity_tolerance, params::positive());
+  }
+};
+
+struct CoarseGrainParams {
+  double window_over_mean_diameter = 7.5;  // l / <d>
+  double x_over_h_max = 3.0;               // profiles on x/h in [-max, max]
+  double x_over_h_step = 0.05;
+  template <class V>
+  void visit(V& v) {
+    v("window_over_mean_diameter", window_over_mean_diameter, params::positive());
+    v("x_over_h_max", x_over_h_max, params::positive());
+    v("x_over_h_step", x_over_h_step, params::positive());
+  }
+};
+
+struct ElasticFitParams {
+  double nu_min = 0.0;
+  double nu_max = 0.49;
+  std::int64_t bootstrap_resamples = 200;
+  template <class V>
+  void visit(V& v) {
+    v("nu_min", nu_min, params::between(-1.0, 0.5));
+    v("nu_max", nu_max, params::between(-1.0, 0.5));
+    v("bootstrap_resamples", bootstrap_resamples, params::between(0, 1'000'000));
+  }
+};
+
+struct ReportParams {
+  std::int64_t png_width = 1200;
+  std::int64_t png_height = 500;
+  template <class V>
+  void visit(V& v) {
+    v("png_width", png_width, params::between(100, 10000));
+    v("png_height", png_height, params::between(100, 10000));
+  }
+};
+
+// The whole workflow file.
+struct Workflow {
+  std::string name = "paper";
+  std::int64_t seed = 2005;  // master seed: every stream derives from it (core/rng.hpp)
+  std::int64_t samples = 8;
+  std::vector<std::string> preparations = kPreparations;
+  std::vector<double> load_directions_deg = {0.0, 45.0};  // from the vertical
+  GrainsParams grains;
+  BoxParams box;
+  ContactParams contact;
+  IntegratorParams integrator;
+  RainLikeParams rain_like;
+  GrainByGrainParams grain_by_grain;
+  EquilibriumParams equilibrium;
+  OverloadParams overload;
+  CoarseGrainParams coarse_grain;
+  ElasticFitParams elastic_fit;
+  ReportParams report;
+
+  template <class V>
+  void visit(V& v) {
+    v("name", name, params::safe_name());
+    v("seed", seed, params::between(0, 0x1p62));
+    v("samples", samples, params::between(1, 10'000));
+    v("preparations", preparations, params::Choices{kPreparations});
+    v("load_directions_deg", load_directions_deg, params::open_between(-90.0, 90.0));
+    v.section("grains", grains);
+    v.section("box", box);
+    v.section("contact", contact);
+    v.section("integrator", integrator);
+    v.section("rain_like", rain_like);
+    v.section("grain_by_grain", grain_by_grain);
+    v.section("equilibrium", equilibrium);
+    v.section("overload", overload);
+    v.section("coarse_grain", coarse_grain);
+    v.section("elastic_fit", elastic_fit);
+    v.section("report", report);
+  }
+};
+
+// Loads and validates a workflow file, including the checks across keys.
+Workflow load_workflow(const std::filesystem::path& file);
+
+// ---- The parameter set of each stage: exactly what the stage reads, so that a change
+// ---- elsewhere in the workflow does not rerun it. The plan writes each as canonical
+// ---- text to runs/<workflow>/params/<file>.yaml.
+
+struct PrepareParams {
+  std::int64_t seed = 0;
+  std::string preparation;
+  GrainsParams grains;
+  BoxParams box;
+  ContactParams contact;
+  IntegratorParams integrator;
+  std::optional<RainLikeParams> rain_like;          // present for preparation rain-like
+  std::optional<GrainByGrainParams> grain_by_grain;  // present for grain-by-grain
+  template <class V>
+  void visit(V& v) {
+    v("seed", seed, params::between(0, 0x1p62));
+    v("preparation", preparation, params::Choices{kPreparations});
+    v.section("grains", grains);
+    v.section("box", box);
+    v.section("contact", contact);
+    v.section("integrator", integrator);
+    v.section("rain_like", rain_like);
+    v.section("grain_by_grain", grain_by_grain);
+  }
+};
+
+struct EquilibrateParams {
+  IntegratorParams integrator;
+  EquilibriumParams equilibrium;
+  template <class V>
+  void visit(V& v) {
+    v.section("integrator", integrator);
+    v.section("equilibrium", equilibrium);
+  }
+};
+
+struct OverloadStageParams {
+  std::int64_t seed = 0;
+  double direction_deg = 0.0;
+  EquilibriumParams equilibrium;
+  OverloadParams overload;
+  template <class V>
+  void visit(V& v) {
+    v("seed", seed, params::between(0, 0x1p62));
+    v("direction_deg", direction_deg, params::open_between(-90.0, 90.0));
+    v.section("equilibrium", equilibrium);
+    v.section("overload", overload);
+  }
+};
+
+struct CoarseGrainStageParams {
+  CoarseGrainParams coarse_grain;
+  template <class V>
+  void visit(V& v) {
+    v.section("coarse_grain", coarse_grain);
+  }
+};
+
+struct ElasticFitStageParams {
+  std::int64_t seed = 0;  // bootstrap resampling
+  ElasticFitParams elastic_fit;
+  template <class V>
+  void visit(V& v) {
+    v("seed", seed, params::between(0, 0x1p62));
+    v.section("elastic_fit", elastic_fit);
+  }
+};
+
+struct ReportStageParams {
+  std::string workflow;
+  std::vector<std::string> preparations;
+  std::vector<double> load_directions_deg;
+  ReportParams report;
+  template <class V>
+  void visit(V& v) {
+    v("workflow", workflow, params::safe_name());
+    v("preparations", preparations, params::Choices{kPreparations});
+    v("load_directions_deg", load_directions_deg, params::open_between(-90.0, 90.0));
+    v.section("report", report);
+  }
+};
+
+// One parameter file of the plan: its file stem ("prepare-rain-like") and canonical text.
+struct StageParamFile {
+  std::string stem;
+  std::string text;
+};
+// Every stage parameter file the workflow implies, in a fixed order.
+std::vector<StageParamFile> stage_param_files(const Workflow& workflow);
+
+// Sample folder name: 1 -> "s01", 12 -> "s12", 123 -> "s123".
+std::string sample_tag(std::int64_t sample);
+
+// Short name of a load direction for file names: 0 -> "0deg", 45 -> "45deg", 22.5 -> "22.5deg".
+std::string direction_tag(double degrees);
+
+}  // namespace gsr

@@ -1,0 +1,79 @@
+#include "stage/scaffold.hpp"
+
+#include <iostream>
+
+#include "core/error.hpp"
+#include "gsr/program_version.hpp"
+
+namespace gsr::stage {
+namespace {
+
+constexpr int kExitBadInput = 2;
+constexpr int kExitInternal = 1;
+
+int fail(const Spec& spec, const std::string& message, int code) {
+  std::cerr << spec.name << ": " << (code == kExitBadInput ? "error: " : "internal error: ") << message
+            << '\n';
+  return code;
+}
+
+}  // namespace
+
+int run(int argc, char** argv, const Spec& spec, const std::function<void(Context&)>& body) {
+  po::options_description options("Options");
+  // clang-format off
+  options.add_options()
+      ("help,h", "print this help and exit")
+      ("version", "print the program version and exit")
+      ("params,p", po::value<std::string>(), "stage parameter file (YAML, written by the plan)")
+      ("in,i", po::value<std::vector<std::string>>()->multitoken(), spec.inputs_help.c_str())
+      ("out,o", po::value<std::string>(), "output artifact (written to OUT.tmp, then renamed)")
+      ("log-level", po::value<std::string>()->default_value("info"), "error, warn, info or debug");
+  // clang-format on
+  if (spec.add_options) spec.add_options(options);
+
+  Context context{.spec = spec};
+  try {
+    po::store(po::command_line_parser(argc, argv).options(options).run(), context.options);
+    po::notify(context.options);
+  } catch (const po::error& e) {
+    return fail(spec, std::string(e.what()) + " (see --help)", kExitBadInput);
+  }
+  const auto& vm = context.options;
+  if (vm.count("help")) {
+    std::cout << spec.name << ": " << spec.summary << "\n\nusage: " << spec.name
+              << (spec.needs_params ? " --params FILE" : "") << (spec.max_inputs > 0 ? " --in FILE..." : "")
+              << (spec.needs_output ? " --out FILE" : "") << " [options]\n\n"
+              << options << "\nExit codes: 0 success, 2 bad input, 1 internal failure.\n";
+    return 0;
+  }
+  if (vm.count("version")) {
+    std::cout << spec.name << " " << GSR_PROGRAM_VERSION << '\n';
+    return 0;
+  }
+
+  try {
+    context.log = Logger(spec.name, parse_log_level(vm["log-level"].as<std::string>()));
+    if (vm.count("params")) context.params_file = vm["params"].as<std::string>();
+    else if (spec.needs_params) throw Error::input("missing option", {.key = "--params", .expected = "a parameter file"});
+    if (vm.count("in"))
+      for (const auto& in : vm["in"].as<std::vector<std::string>>()) context.inputs.emplace_back(in);
+    if (context.inputs.size() < spec.min_inputs || context.inputs.size() > spec.max_inputs)
+      throw Error::input("wrong number of inputs",
+                         {.key = "--in", .value = std::to_string(context.inputs.size()),
+                          .expected = spec.max_inputs == spec.min_inputs
+                                          ? std::to_string(spec.min_inputs)
+                                          : "at least " + std::to_string(spec.min_inputs)});
+    if (vm.count("out")) context.output = vm["out"].as<std::string>();
+    else if (spec.needs_output) throw Error::input("missing option", {.key = "--out", .expected = "an output file"});
+
+    body(context);
+    return 0;
+  } catch (const Error& e) {
+    return fail(spec, e.what(), e.exit_code());
+  } catch (const std::exception& e) {
+    return fail(spec, e.what(), kExitInternal);
+  }
+}
+
+}  // namespace gsr::stage

@@ -1,0 +1,59 @@
+// What every stage executable shares: the command line (--help, --version, --params,
+// --in, --out, --log-level, plus the stage's own options), loading its parameters, and
+// turning errors into exit codes (0 success, 2 bad input, 1 internal failure). A
+// stage's main is then a few lines:
+//
+//   int main(int argc, char** argv) {
+//     return gsr::stage::run(argc, argv, {.name = "prepare", .summary = "...",
+//                                         .min_inputs = 0, .max_inputs = 0},
+//                            [](gsr::stage::Context& ctx) { gsr::prep::run(ctx); });
+//   }
+#pragma once
+
+#include <boost/program_options.hpp>
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "core/params.hpp"
+#include "stage/log.hpp"
+
+namespace gsr::stage {
+
+namespace po = boost::program_options;
+
+struct Spec {
+  std::string name;         // executable and artifact stage name
+  std::string summary;      // one line for --help
+  std::string inputs_help = "input artifact";
+  std::size_t min_inputs = 0;
+  std::size_t max_inputs = std::numeric_limits<std::size_t>::max();
+  bool needs_params = true;
+  bool needs_output = true;
+  // Stage-specific options, added to the standard ones.
+  std::function<void(po::options_description&)> add_options;
+};
+
+struct Context {
+  const Spec& spec;
+  std::filesystem::path params_file;
+  std::vector<std::filesystem::path> inputs;
+  std::filesystem::path output;
+  Logger log;
+  po::variables_map options;
+
+  // The stage's parameter struct from --params (validated).
+  template <class Params>
+  Params load_params() const {
+    return params::from_yaml_file<Params>(params_file);
+  }
+};
+
+// Parses the command line, runs `body`, returns the process exit code.
+int run(int argc, char** argv, const Spec& spec, const std::function<void(Context&)>& body);
+
+}  // namespace gsr::stage

@@ -1,0 +1,20 @@
+// plan: validates a workflow file and writes the per-stage parameter files and plan.mk
+// into the run folder, each only when its content changed.
+#include <iostream>
+
+#include "core/workflow.hpp"
+#include "pipeline/plan.hpp"
+#include "stage/scaffold.hpp"
+
+int main(int argc, char** argv) {
+  const gsr::stage::Spec spec{
+      .name = "plan",
+      .summary = "turn workflows/W.yaml (--params) into runs/W/params/*.yaml and runs/W/plan.mk (--out = runs/W)",
+      .max_inputs = 0};
+  return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {
+    const gsr::Workflow workflow = gsr::load_workflow(ctx.params_file);
+    const auto result = gsr::pipeline::write_plan(workflow, ctx.output);
+    for (const auto& path : result.written) ctx.log.info("wrote " + path.string());
+    ctx.log.debug(std::to_string(result.unchanged.size()) + " files unchanged");
+  });
+}
