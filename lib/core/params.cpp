@@ -115,10 +115,16 @@ std::string YamlLoader::where(const YAML::Node& node) const {
   return mark.is_null() ? file_ : file_ + ":" + std::to_string(mark.line + 1);
 }
 
+YAML::Node YamlLoader::lookup(std::string_view key) const {
+  // Through a const node: yaml-cpp's non-const operator[] would insert the key.
+  const YAML::Node& node = node_;
+  if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  return node[std::string(key)];
+}
+
 YAML::Node YamlLoader::scalar(std::string_view key, std::string_view what) {
   seen_.emplace(key);
-  if (!node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
-  YAML::Node child = node_[std::string(key)];
+  YAML::Node child = lookup(key);
   if (child && !child.IsScalar())
     throw Error::input("wrong type", {.file = where(child), .key = join(key),
                                       .value = child.IsMap() ? "a mapping" : "a list",
@@ -128,11 +134,12 @@ YAML::Node YamlLoader::scalar(std::string_view key, std::string_view what) {
 
 YAML::Node YamlLoader::child_mapping(std::string_view key, bool required) {
   seen_.emplace(key);
-  YAML::Node child = node_.IsMap() ? node_[std::string(key)] : YAML::Node();
-  if (!child.IsDefined() || child.IsNull()) {
+  YAML::Node child = lookup(key);
+  if (!child.IsDefined()) {
     if (required) throw Error::input("missing section", {.file = file_, .key = join(key)});
-    return child.IsNull() ? YAML::Node(YAML::NodeType::Map) : YAML::Node();
+    return child;
   }
+  if (child.IsNull()) return YAML::Node(YAML::NodeType::Map);  // "key:" with nothing below
   if (!child.IsMap())
     throw Error::input("wrong type", {.file = where(child), .key = join(key),
                                       .value = child.IsSequence() ? "a list" : child.Scalar(),
@@ -192,7 +199,7 @@ void YamlLoader::operator()(std::string_view key, std::string& value, const Choi
 
 void YamlLoader::operator()(std::string_view key, std::vector<double>& value, Range range) {
   seen_.emplace(key);
-  YAML::Node n = node_.IsMap() ? node_[std::string(key)] : YAML::Node();
+  YAML::Node n = lookup(key);
   if (!n) return;
   const std::string expected = "a non-empty list of numbers, each " + range.describe();
   if (!n.IsSequence() || n.size() == 0)
@@ -215,7 +222,7 @@ void YamlLoader::operator()(std::string_view key, std::vector<double>& value, Ra
 void YamlLoader::operator()(std::string_view key, std::vector<std::string>& value,
                             const Choices& choices) {
   seen_.emplace(key);
-  YAML::Node n = node_.IsMap() ? node_[std::string(key)] : YAML::Node();
+  YAML::Node n = lookup(key);
   if (!n) return;
   const std::string expected = "a non-empty list, each " + choices.describe();
   if (!n.IsSequence() || n.size() == 0)

@@ -95,6 +95,7 @@ class YamlLoader {
   void finish() const;
 
  private:
+  YAML::Node lookup(std::string_view key) const;
   YAML::Node scalar(std::string_view key, std::string_view what);
   YAML::Node child_mapping(std::string_view key, bool required);
   std::string join(std::string_view key) const;

@@ -1,0 +1,183 @@
+// Typed parameters: validation messages, and the canonical text whose SHA-256 is a
+// stage's parameter hash.
+#include <doctest/doctest.h>
+
+#include <string>
+
+#include "core/error.hpp"
+#include "core/sha256.hpp"
+#include "core/workflow.hpp"
+
+namespace {
+
+gsr::Workflow parse(const std::string& yaml) {
+  return gsr::params::from_yaml<gsr::Workflow>(gsr::params::load_yaml_text(yaml, "test.yaml"), "test.yaml");
+}
+
+std::string hash_of(const std::string& yaml) {
+  return gsr::sha256_hex(gsr::params::canonical_text(parse(yaml)));
+}
+
+// The message of the bad-input error that parsing `yaml` throws.
+std::string input_error(const std::string& yaml) {
+  try {
+    parse(yaml);
+  } catch (const gsr::Error& e) {
+    CHECK(e.exit_code() == 2);
+    return e.what();
+  }
+  FAIL("no error for: " << yaml);
+  return "";
+}
+
+const std::string base = R"(
+name: t
+seed: 5
+contact:
+  kappa: 1000
+  mu: 0.5
+  damping: critical-per-pair
+grains:
+  count: 3600
+equilibrium:
+  weight_tolerance: 0.0001
+  max_steps: 20000000
+)";
+
+}  // namespace
+
+TEST_CASE("reordering keys and respelling numbers leaves the parameter hash unchanged") {
+  const std::string reordered = R"(
+grains: {count: 3.6e3}
+equilibrium:
+  max_steps: 2e7
+  weight_tolerance: 1.0e-4
+contact:
+  damping: "critical-per-pair"
+  mu: 0.50
+  kappa: 1.0e+3
+seed: 5
+name: t
+)";
+  CHECK(hash_of(base) == hash_of(reordered));
+  // Spelling out a default is the same as leaving it out.
+  CHECK(hash_of(base) == hash_of(base + "box:\n  layer_aspect_ratio: 4\n"));
+}
+
+TEST_CASE("changing any value changes the hash, also to 0 or false") {
+  const std::string h = hash_of(base);
+  CHECK(hash_of(base + "box:\n  layer_aspect_ratio: 3.999\n") != h);
+  CHECK(hash_of(base + "rain_like:\n  initial_speed: 0\n") != h);
+  CHECK(hash_of(base + "integrator:\n  scheme: velocity-verlet\n") != h);
+  std::string zero_seed = base;
+  zero_seed.replace(zero_seed.find("seed: 5"), 7, "seed: 0");
+  CHECK(hash_of(zero_seed) != h);
+}
+
+TEST_CASE("the canonical text lists every field, reads back to itself, and keeps 0 and false") {
+  gsr::Workflow w = parse(base + "rain_like:\n  initial_speed: 0\n");
+  const std::string text = gsr::params::canonical_text(w);
+  CHECK(text.find("  initial_speed: 0\n") != std::string::npos);
+  CHECK(text.find("  kappa: 1000\n") != std::string::npos);
+  CHECK(text.find("  weight_tolerance: 1e-04\n") != std::string::npos);  // shortest round-trip form
+  CHECK(gsr::params::canonical_text(parse(text)) == text);
+}
+
+namespace {
+struct Flags {
+  bool clip = true;
+  template <class V>
+  void visit(V& v) {
+    v("clip", clip);
+  }
+};
+}  // namespace
+
+TEST_CASE("boolean fields: false is written and distinguished from true") {
+  const auto load = [](const std::string& yaml) {
+    return gsr::params::from_yaml<Flags>(gsr::params::load_yaml_text(yaml, "f.yaml"), "f.yaml");
+  };
+  CHECK(gsr::params::canonical_text(load("clip: false\n")) == "clip: false\n");
+  CHECK(gsr::params::canonical_text(load("{}\n")) == "clip: true\n");
+  CHECK_THROWS_WITH(load("clip: 0\n"), doctest::Contains("not a boolean"));
+}
+
+TEST_CASE("validation errors name the file, line, key path, value and what was expected") {
+  const std::string unknown = input_error("contact:\n  mu_typo: 0.5\n");
+  CHECK(unknown.find("test.yaml:2") != std::string::npos);
+  CHECK(unknown.find("contact.mu_typo") != std::string::npos);
+  CHECK(unknown.find("unknown key") != std::string::npos);
+  CHECK(unknown.find("did you mean 'mu'") != std::string::npos);
+
+  const std::string negative = input_error("grains:\n  count: -3600\n");
+  CHECK(negative.find("grains.count") != std::string::npos);
+  CHECK(negative.find("got -3600") != std::string::npos);
+
+  CHECK(input_error("contact:\n  mu: -0.5\n").find("contact.mu") != std::string::npos);
+  CHECK(input_error("contact:\n  mu: abc\n").find("not a number") != std::string::npos);
+  CHECK(input_error("contact:\n  mu: \"0.5\"\n").find("got \"0.5\"") != std::string::npos);
+  CHECK(input_error("grains:\n  count: 12.5\n").find("not an integer") != std::string::npos);
+  CHECK(input_error("contact: 3\n").find("expected a mapping") != std::string::npos);
+  CHECK(input_error("contact:\n  damping: viscous\n").find("one of critical-per-pair, lammps-single") !=
+        std::string::npos);
+  CHECK(input_error("preparations: [rain-like, rain-like]\n").find("duplicate") != std::string::npos);
+  CHECK(input_error("load_directions_deg: [0, 90]\n").find("load_directions_deg[1]") != std::string::npos);
+  // A name that would be unsafe on a command line or in a make target is refused.
+  CHECK(input_error("name: \"a b; rm -rf x\"\n").find("value not allowed") != std::string::npos);
+}
+
+TEST_CASE("malformed YAML reports the line") {
+  try {
+    gsr::params::load_yaml_text("grains:\n  count: [1, 2\nbox: {\n", "bad.yaml");
+    FAIL("no error");
+  } catch (const gsr::Error& e) {
+    CHECK(e.exit_code() == 2);
+    CHECK(std::string(e.what()).find("bad.yaml:") != std::string::npos);
+    CHECK(std::string(e.what()).find("malformed YAML") != std::string::npos);
+  }
+}
+
+TEST_CASE("stage parameter files carry only what the stage reads") {
+  const gsr::Workflow w = parse(base);
+  const auto files = gsr::stage_param_files(w);
+  const auto find = [&](const std::string& stem) {
+    for (const auto& f : files)
+      if (f.stem == stem) return f.text;
+    FAIL("no parameter file " << stem);
+    return std::string();
+  };
+  CHECK(find("prepare-rain-like").find("rain_like:") != std::string::npos);
+  CHECK(find("prepare-rain-like").find("grain_by_grain:") == std::string::npos);
+  CHECK(find("coarse-grain").find("contact") == std::string::npos);
+
+  // A coarse-graining change touches only the coarse-grain file.
+  gsr::Workflow changed = w;
+  changed.coarse_grain.window_over_mean_diameter = 5.0;
+  const auto changed_files = gsr::stage_param_files(changed);
+  REQUIRE(changed_files.size() == files.size());
+  for (std::size_t i = 0; i < files.size(); ++i)
+    CHECK((files[i].text != changed_files[i].text) == (files[i].stem == "coarse-grain"));
+  // Each stage's file reads back (as its own parameter struct) to the same text.
+  const std::string prep = find("prepare-rain-like");
+  const auto reread = gsr::params::from_yaml<gsr::PrepareParams>(gsr::params::load_yaml_text(prep, "p"), "p");
+  CHECK(gsr::params::canonical_text(reread) == prep);
+}
+
+TEST_CASE("shipped workflows load and have the paper's parameters") {
+  const gsr::Workflow paper = gsr::load_workflow(GSR_SOURCE_DIR "/workflows/paper.yaml");
+  CHECK(paper.grains.count == 3600);
+  CHECK(paper.samples == 8);
+  CHECK(paper.contact.kappa == 1000.0);
+  CHECK(paper.contact.mu == 0.5);
+  CHECK(paper.contact.kt_over_kn == 0.5);
+  CHECK(paper.grains.r_max_over_r_min == 2.0);
+  CHECK(paper.equilibrium.check_every_steps == 100);
+  CHECK(paper.overload.ramp_steps == 10000);
+  CHECK(paper.coarse_grain.window_over_mean_diameter == 7.5);
+  CHECK(paper.integrator.scheme == "gear4");
+  for (const char* name : {"ci", "quick"}) {
+    const gsr::Workflow w = gsr::load_workflow(std::string(GSR_SOURCE_DIR "/workflows/") + name + ".yaml");
+    CHECK(w.name == name);
+    CHECK(w.contact.kappa == paper.contact.kappa);  // same physics, smaller size
+  }
+}

@@ -1,0 +1,20 @@
+#include <doctest/doctest.h>
+
+#include "stage/log.hpp"
+#include "stage/progress.hpp"
+
+using gsr::stage::Progress;
+
+TEST_CASE("progress text: count, percentage, rate, ETA and status") {
+  const std::string line = Progress::format("equilibrate", 250, 1000, 10.0, "failing: (1) (5)", false);
+  CHECK(line == "equilibrate 250/1000 (25.0%) 25/s ETA 30s failing: (1) (5)");
+  const std::string bar = Progress::format("x", 500, 1000, 1.0, "", true);
+  CHECK(bar.find("[############............]") != std::string::npos);
+  CHECK(Progress::format("x", 100, 0, 125.0, "", false) == "x 100 0.8/s elapsed 2m05s");
+  CHECK(Progress::format("x", 0, 10, 0.0, "", false).find("ETA ?") != std::string::npos);
+}
+
+TEST_CASE("log levels parse, and an unknown one is bad input") {
+  CHECK(gsr::stage::parse_log_level("debug") == gsr::stage::LogLevel::debug);
+  CHECK_THROWS_WITH(gsr::stage::parse_log_level("loud"), doctest::Contains("--log-level"));
+}
