@@ -1,1 +1,42 @@
+# Command-line behaviour of the executables: exit codes (0 / 2 bad input / 1 internal)
+# and messages that name the file, key and value.
+set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/expect.sh)
+set(BAD ${CMAKE_SOURCE_DIR}/tests/data/workflows)
 
+function(gsr_cli_test name code pattern)
+  add_test(NAME cli.${name} COMMAND ${EXPECT} ${code} ${pattern} -- ${ARGN})
+endfunction()
+
+gsr_cli_test(plan.unknown-key 2 "unknown-key.yaml:4: contact.mu_typo: unknown key.*did you mean 'mu'"
+             $<TARGET_FILE:plan> --params ${BAD}/unknown-key.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run)
+gsr_cli_test(plan.negative-count 2 "negative-count.yaml:3: grains.count: value out of range \\(got -3600"
+             $<TARGET_FILE:plan> --params ${BAD}/negative-count.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run)
+gsr_cli_test(plan.negative-tolerance 2 "equilibrium.weight_tolerance: value out of range"
+             $<TARGET_FILE:plan> --params ${BAD}/negative-tolerance.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run)
+gsr_cli_test(plan.malformed-yaml 2 "malformed.yaml:[0-9]+:[0-9]+: malformed YAML"
+             $<TARGET_FILE:plan> --params ${BAD}/malformed.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run)
+gsr_cli_test(plan.missing-file 2 "no-such-file.yaml: cannot open file"
+             $<TARGET_FILE:plan> --params ${BAD}/no-such-file.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run)
+gsr_cli_test(plan.unsafe-name 2 "name: value not allowed"
+             $<TARGET_FILE:plan> --params ${BAD}/unsafe-name.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run)
+gsr_cli_test(plan.missing-params 2 "--params: missing option"
+             $<TARGET_FILE:plan> --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run)
+gsr_cli_test(plan.unknown-option 2 "unrecognised option '--bogus'" $<TARGET_FILE:plan> --bogus)
+gsr_cli_test(plan.version 0 "^plan [^ ]+$" $<TARGET_FILE:plan> --version)
+gsr_cli_test(plan.help 0 "Exit codes: 0 success, 2 bad input, 1 internal failure" $<TARGET_FILE:plan> --help)
+gsr_cli_test(artifact-check.not-hdf5 2 "unknown-key.yaml: not an HDF5 file"
+             $<TARGET_FILE:artifact-check> --in ${BAD}/unknown-key.yaml)
+foreach(w ci quick paper)
+  gsr_cli_test(plan.workflow-${w} 0 "wrote .*params/prepare-rain-like.yaml"
+               $<TARGET_FILE:plan> --params ${CMAKE_SOURCE_DIR}/workflows/${w}.yaml
+               --out ${CMAKE_CURRENT_BINARY_DIR}/plan-${w})
+endforeach()
+
+add_executable(write_test_artifact write_test_artifact.cpp)
+target_link_libraries(write_test_artifact PRIVATE gsr_artifact)
+add_test(NAME cli.artifact-check.corrupted-dataset
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/corrupt_artifact.sh $<TARGET_FILE:write_test_artifact>
+                 $<TARGET_FILE:artifact-check>)
+add_test(NAME cli.plan.rewrites-only-changes
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plan_rewrites_only_changes.sh $<TARGET_FILE:plan>
+                 ${CMAKE_SOURCE_DIR}/workflows/ci.yaml)

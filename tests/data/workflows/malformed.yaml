@@ -1,0 +1,4 @@
+name: bad
+grains:
+  count: [1, 2
+box: {

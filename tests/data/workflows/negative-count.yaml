@@ -1,0 +1,3 @@
+name: bad
+grains:
+  count: -3600

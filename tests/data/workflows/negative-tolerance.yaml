@@ -1,0 +1,3 @@
+name: bad
+equilibrium:
+  weight_tolerance: -1e-4
