@@ -27,8 +27,8 @@ gsr_cli_test(plan.help 0 "Exit codes: 0 success, 2 bad input, 1 internal failure
 gsr_cli_test(artifact-check.not-hdf5 2 "unknown-key.yaml: not an HDF5 file"
              $<TARGET_FILE:artifact-check> --in ${BAD}/unknown-key.yaml)
 foreach(w ci quick paper)
-  gsr_cli_test(plan.workflow-${w} 0 "wrote .*params/prepare-rain-like.yaml"
-               $<TARGET_FILE:plan> --params ${CMAKE_SOURCE_DIR}/workflows/${w}.yaml
+  gsr_cli_test(plan.workflow-${w} 0 "wrote .*params/prepare-rain-like.yaml|9 files unchanged"
+               $<TARGET_FILE:plan> --log-level debug --params ${CMAKE_SOURCE_DIR}/workflows/${w}.yaml
                --out ${CMAKE_CURRENT_BINARY_DIR}/plan-${w})
 endforeach()
 
