@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages the project needs -- only those missing, so a machine
+# that has them all does nothing. Needs root for apt-get; otherwise prints the exact
+# command and exits 2. Extra packages (e.g. lammps for the benchmark) may be passed as
+# arguments.
+set -euo pipefail
+packages=(cmake g++ make pkg-config libeigen3-dev libsundials-dev libhdf5-dev hdf5-tools
+          libyaml-cpp-dev libboost-program-options-dev doctest-dev libssl-dev libsleef-dev
+          gnuplot-nox "$@")
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+install=(apt-get install -y --no-install-recommends "${missing[@]}")
+if [ "$(id -u)" != 0 ]; then
+  echo "install-deps: missing Debian packages: ${missing[*]}" >&2
+  echo "install-deps: as root, run:  apt-get update && ${install[*]}" >&2
+  exit 2
+fi
+echo "install-deps: installing ${missing[*]} (libsundials-dev alone pulls in ~700 MB the first time)"
+apt-get update -qq
+DEBIAN_FRONTEND=noninteractive "${install[@]}" -qq
