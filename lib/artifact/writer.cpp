@@ -104,8 +104,13 @@ ArtifactWriter::ArtifactWriter(std::filesystem::path final_path, ArtifactType ty
     throw Error::input("cannot create the output file: " + hdf5_error_text(),
                        {.file = temp_path_.string()});
   file_ = Handle(file, H5Fclose);
-  object_plist_ = Handle(checked(H5Pcreate(H5P_DATASET_CREATE), "H5Pcreate"), H5Pclose);
-  checked_status(H5Pset_obj_track_times(object_plist_.get(), false), "H5Pset_obj_track_times");
+  try {
+    object_plist_ = Handle(checked(H5Pcreate(H5P_DATASET_CREATE), "H5Pcreate"), H5Pclose);
+    checked_status(H5Pset_obj_track_times(object_plist_.get(), false), "H5Pset_obj_track_times");
+  } catch (...) {
+    discard();  // the destructor does not run when the constructor throws
+    throw;
+  }
 }
 
 ArtifactWriter::~ArtifactWriter() {
