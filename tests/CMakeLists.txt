@@ -20,6 +20,7 @@ endfunction()
 
 add_subdirectory(unit)
 add_subdirectory(cli)
+add_subdirectory(analysis)
 foreach(concern ${GSR_CONCERNS_IN_PROGRESS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${concern}/CMakeLists.txt)
     add_subdirectory(${concern})
