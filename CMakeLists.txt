@@ -11,7 +11,6 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(GSR_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
-set(GSR_CONCERNS_IN_PROGRESS "dem" CACHE STRING "lib/ folders built when present")
 
 # Reproducibility rules (docs/reproducibility.md): no FMA contraction, no fast-math,
 # no -march=native. -fno-math-errno changes no bits and lets sqrt inline.

@@ -1,0 +1,119 @@
+// The contact law between two discs (Kelvin-Voigt normal force, incremental tangential
+// spring with a Coulomb cap). The physics is written out, step by step, in contact_law.cpp;
+// this header holds its parameters, the per-contact record and the two entry points.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace gsr::dem {
+
+// How the viscous normal coefficient c (F_damp = -c v_n) of a pair is chosen.
+enum class DampingModel {
+  pair_ratio,     // c = 2 zeta sqrt(k_n m_eff): every pair has damping ratio zeta (zeta = 1: critical)
+  lammps_single,  // c = m_eff gamma_n (LAMMPS gran/hooke): one rate gamma_n for all pairs
+};
+
+// Which normal force enters the Coulomb cap |f_t| <= mu f_n.
+enum class CoulombNormal {
+  total,    // |spring + dashpot| (after clipping if clipping is on); what LAMMPS does
+  elastic,  // k_n delta only
+};
+
+// Lever arm from a disc centre to the contact point.
+enum class LeverArm {
+  overlap_midpoint,  // R - delta/2 for both discs: arms sum to the centre distance, so
+                     // angular momentum is conserved to round-off by every contact
+  radius,            // R (LAMMPS); leaves a torque imbalance of order delta * f_t per contact
+};
+
+struct ContactParams {
+  double k_n = 0.0;  // normal stiffness
+  double k_t = 0.0;  // tangential stiffness
+  double mu = 0.5;   // Coulomb friction coefficient (static = dynamic)
+  DampingModel damping = DampingModel::pair_ratio;
+  double zeta = 1.0;     // damping ratio (pair_ratio)
+  double gamma_n = 0.0;  // damping rate (lammps_single), F_damp = m_eff gamma_n v_n
+  bool clip_normal = true;  // total normal force clipped at 0: no attraction
+  CoulombNormal coulomb = CoulombNormal::total;
+  LeverArm lever = LeverArm::overlap_midpoint;
+
+  // Throws gsr::Error::input naming the offending key (prefix "contact.").
+  void validate() const;
+
+  // The law of the LAMMPS reference deck (pair gran/hooke/history, bench/lammps/in.rl):
+  // gamma_n = 2 sqrt(k_n / m_eff_min), dashpot not clipped, Coulomb on |total|, arm R.
+  static ContactParams lammps_hooke_history(double k_n, double k_t, double mu,
+                                            double m_eff_min);
+};
+
+// Reduced mass of a pair. A fixed grain is infinitely heavy, so a contact with a fixed
+// grain has the mobile grain's mass (fixed-fixed pairs never interact).
+double effective_mass(double m_i, bool fixed_i, double m_j, bool fixed_j);
+// Normal viscous coefficient c of a pair of reduced mass m_eff.
+double damping_coefficient(const ContactParams& p, double m_eff);
+// Damping ratio c / (2 sqrt(k_n m_eff)) of that pair.
+double damping_ratio(const ContactParams& p, double m_eff);
+
+// One candidate pair of the neighbour list with its contact history. Ordered by (i, j),
+// i < j. The history (tangential spring, sliding flag) lives as long as the discs touch.
+struct ContactRecord {
+  std::uint32_t i = 0, j = 0;
+  double shift = 0.0;    // periodic image: separation is x_j - x_i + shift
+  double damping = 0.0;  // normal viscous coefficient c of the pair
+  // Tangential spring: the relative tangential displacement of the contact points, stored
+  // as its signed length along the current tangent t = (-n_y, n_x). In 2D this IS the
+  // spring vector s = xi t rotated into the current tangent line with its length kept
+  // (contact_law.cpp); spring_vector() gives the vector.
+  double xi = 0.0;
+  std::uint8_t touching = 0;
+  std::uint8_t sliding = 0;
+};
+
+// The tangential spring as a vector, for a pair with unit normal n (from i to j).
+inline void spring_vector(const ContactRecord& c, double nx, double ny, double& sx, double& sy) {
+  sx = -ny * c.xi;
+  sy = nx * c.xi;
+}
+
+// Outcome of one contact, for tests and diagnostics. f is the force on j (i gets -f).
+struct ContactForce {
+  double fx = 0.0, fy = 0.0;
+  double torque_i = 0.0, torque_j = 0.0;
+  double f_n = 0.0;  // normal force (after clipping)
+  double f_t = 0.0;  // signed tangential force along t = (-n_y, n_x)
+};
+
+// The law for one touching pair. n = unit vector from i to j, delta = overlap >= 0,
+// (dvx, dvy) = v_j - v_i, w = angular velocities, dt_inc = time over which the spring is
+// advanced. Updates rec.xi and rec.sliding.
+ContactForce evaluate_contact(const ContactParams& p, double nx, double ny, double delta,
+                              double r_i, double r_j, double dvx, double dvy, double w_i,
+                              double w_j, double dt_inc, ContactRecord& rec);
+
+// Per-particle arrays the contact loop reads and writes.
+struct ContactArrays {
+  const double* x;
+  const double* y;
+  const double* vx;
+  const double* vy;
+  const double* w;
+  const double* radius;
+  double* fx;  // accumulated (not cleared here)
+  double* fy;
+  double* torque;
+};
+
+struct ContactEvents {
+  std::size_t made = 0, broken = 0;  // touching flag changes
+  std::size_t touching = 0, sliding = 0;
+};
+
+// Applies the law to every candidate pair in ascending (i, j) order, accumulating forces
+// and torques; opens and closes contacts (history reset on opening). Throws
+// gsr::Error::internal if two centres coincide.
+void accumulate_contact_forces(const ContactParams& p, std::vector<ContactRecord>& pairs,
+                               const ContactArrays& a, double dt_inc, ContactEvents& ev);
+
+}  // namespace gsr::dem

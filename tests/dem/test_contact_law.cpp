@@ -1,0 +1,184 @@
+// Contact law: Coulomb stick/slip and spring truncation (a table of loadings), Newton's
+// third law and angular momentum per contact, and the periodic boundary.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+
+#include "dem/contact_law.hpp"
+#include "dem/engine.hpp"
+#include "helpers.hpp"
+
+using namespace gsr::dem;
+
+namespace {
+
+// Dyadic numbers so that sticking loads are exact: each evaluation adds
+// k_t * v_t * dt = 512 * 1 * 2^-10 = 0.5 to |f_t|; f_n = 1024 * 2^-6 = 16, mu f_n = 8.
+ContactParams coulomb_params() {
+  ContactParams p;
+  p.k_n = 1024.0;
+  p.k_t = 512.0;
+  p.mu = 0.5;
+  p.zeta = 0.0;  // no dashpot: f_n = k_n delta exactly
+  return p;
+}
+
+struct LoadCase {
+  const char* name;
+  int forward;        // evaluations with v_t = +1
+  int backward;       // then evaluations with v_t = -1
+  double f_t;         // expected |f_t| after them
+  bool sliding;       // expected flag after the last evaluation
+  double spring;      // expected |s|
+};
+
+}  // namespace
+
+TEST_CASE("Coulomb: sticks below mu f_n, slides at exactly mu f_n, spring truncated") {
+  const double dt = 0x1.0p-10, delta = 0x1.0p-6;
+  // Elastic loading (0.5 per step) reaches the cap 8 at 16 steps; beyond, slip at 8 with
+  // the spring held at mu f_n / k_t = 1/64; reversal unloads elastically from the cap.
+  const LoadCase cases[] = {
+      {"below the cap", 10, 0, 5.0, false, 5.0 / 512.0},
+      {"exactly at the cap sticks", 16, 0, 8.0, false, 8.0 / 512.0},
+      {"one step beyond slides", 17, 0, 8.0, true, 8.0 / 512.0},
+      {"long slip stays at the cap", 40, 0, 8.0, true, 8.0 / 512.0},
+      {"reversal unloads elastically", 40, 1, 7.5, false, 7.5 / 512.0},
+      {"reversal to the opposite cap", 40, 33, 8.0, true, 8.0 / 512.0},
+  };
+  const ContactParams p = coulomb_params();
+  for (const LoadCase& c : cases) {
+    CAPTURE(c.name);
+    ContactRecord rec;
+    ContactForce f;
+    // j above i (n = +y), tangent t = (-1, 0); move j's contact point along +x.
+    for (int k = 0; k < c.forward + c.backward; ++k) {
+      const double v = k < c.forward ? 1.0 : -1.0;
+      f = evaluate_contact(p, 0.0, 1.0, delta, 0.5, 0.5, v, 0.0, 0.0, 0.0, dt, rec);
+    }
+    CHECK(f.f_n == 16.0);
+    CHECK(std::fabs(f.fx) == doctest::Approx(c.f_t).epsilon(1e-14));
+    CHECK(f.fy == 16.0);
+    CHECK(bool(rec.sliding) == c.sliding);
+    CHECK(std::fabs(rec.xi) == doctest::Approx(c.spring).epsilon(1e-14));
+    // The friction opposes the relative displacement stored in the spring.
+    double sx = 0.0, sy = 0.0;
+    spring_vector(rec, 0.0, 1.0, sx, sy);
+    CHECK(sy == 0.0);
+    CHECK(f.fx * sx < 0.0);
+  }
+}
+
+TEST_CASE("Coulomb cap uses the total normal force by default, k_n delta on request") {
+  ContactParams p = coulomb_params();
+  p.zeta = 0.5;  // dashpot on
+  const double delta = 0x1.0p-6, vn = -0.1;  // closing: dashpot adds to the repulsion
+  ContactRecord a, b;
+  a.damping = b.damping = damping_coefficient(p, 1.0);
+  a.xi = b.xi = 1.0;  // a spring far above any cap: both slide
+  const ContactForce ft = evaluate_contact(p, 0.0, 1.0, delta, 0.5, 0.5, 0.0, vn, 0.0, 0.0, 0.0, a);
+  p.coulomb = CoulombNormal::elastic;
+  const ContactForce fe = evaluate_contact(p, 0.0, 1.0, delta, 0.5, 0.5, 0.0, vn, 0.0, 0.0, 0.0, b);
+  const double fn_total = 16.0 + a.damping * 0.1;
+  CHECK(ft.f_n == doctest::Approx(fn_total).epsilon(1e-15));
+  CHECK(std::fabs(ft.f_t) == doctest::Approx(0.5 * fn_total).epsilon(1e-14));
+  CHECK(std::fabs(fe.f_t) == doctest::Approx(0.5 * 16.0).epsilon(1e-14));
+}
+
+TEST_CASE("Normal force: clipped at zero by default, attractive dashpot when unclipped") {
+  ContactParams p = coulomb_params();
+  p.zeta = 1.0;
+  ContactRecord r;
+  r.damping = damping_coefficient(p, 1.0);  // 2 sqrt(1024) = 64
+  CHECK(r.damping == 64.0);
+  // Opening fast at a small overlap: k delta - c v_n = 16 - 64 < 0.
+  ContactForce f = evaluate_contact(p, 0.0, 1.0, 0x1.0p-6, 0.5, 0.5, 0.0, 1.0, 0.0, 0.0, 0.0, r);
+  CHECK(f.f_n == 0.0);
+  p.clip_normal = false;
+  f = evaluate_contact(p, 0.0, 1.0, 0x1.0p-6, 0.5, 0.5, 0.0, 1.0, 0.0, 0.0, 0.0, r);
+  CHECK(f.f_n == -48.0);
+}
+
+TEST_CASE("Effective mass and damping coefficients") {
+  CHECK(effective_mass(2.0, false, 2.0, false) == 1.0);
+  CHECK(effective_mass(2.0, true, 3.0, false) == 3.0);  // fixed grain: the mobile one's mass
+  CHECK(effective_mass(2.0, false, 3.0, true) == 2.0);
+  ContactParams p;
+  p.k_n = 100.0;
+  p.zeta = 0.5;
+  CHECK(damping_coefficient(p, 4.0) == doctest::Approx(2.0 * 0.5 * 20.0));
+  CHECK(damping_ratio(p, 4.0) == doctest::Approx(0.5));
+  const ContactParams l = ContactParams::lammps_hooke_history(100.0, 50.0, 0.5, 1.0);
+  CHECK(l.gamma_n == doctest::Approx(20.0));
+  CHECK(damping_ratio(l, 1.0) == doctest::Approx(1.0));  // critical for the smallest pair
+  CHECK(damping_ratio(l, 4.0) == doctest::Approx(2.0));  // overdamped for heavier pairs
+}
+
+TEST_CASE("Newton's third law and angular momentum balance per contact") {
+  std::mt19937_64 g(42);
+  auto u = [&] { return test::uniform(g); };
+  ContactParams p;
+  p.k_n = 1000.0;
+  p.k_t = 700.0;
+  p.mu = 0.5;
+  p.zeta = 0.7;
+  for (LeverArm lever : {LeverArm::overlap_midpoint, LeverArm::radius}) {
+    p.lever = lever;
+    double worst = 0.0, scale = 0.0;
+    for (int k = 0; k < 200; ++k) {
+      const double ri = 0.5 + 0.5 * u(), rj = 0.5 + 0.5 * u();
+      const double delta = 0.05 * u() * std::min(ri, rj);
+      const double ang = 6.283185307179586 * u();
+      const double nx = std::cos(ang), ny = std::sin(ang);
+      const double xi = 10.0 * u(), yi = 10.0 * u();
+      const double d = ri + rj - delta;
+      const double xj = xi + d * nx, yj = yi + d * ny;
+      ContactRecord rec;
+      rec.damping = damping_coefficient(p, 0.3);
+      rec.xi = 0.01 * (u() - 0.5);
+      const ContactForce f =
+          evaluate_contact(p, nx, ny, delta, ri, rj, u() - 0.5, u() - 0.5, u() - 0.5, u() - 0.5,
+                           1e-3, rec);
+      // Force on j is f, on i exactly -f (the loop applies the same numbers with both signs).
+      // Total torque about the origin: x_i x (-f) + x_j x f + tau_i + tau_j.
+      const double l = (xj - xi) * f.fy - (yj - yi) * f.fx + f.torque_i + f.torque_j;
+      worst = std::max(worst, std::fabs(l));
+      scale = std::max(scale, std::fabs(f.f_t) * (ri + rj));
+    }
+    CAPTURE(int(lever));
+    if (lever == LeverArm::overlap_midpoint)
+      CHECK(worst < 1e-13 * scale);
+    else
+      CHECK(worst > 1e-4 * scale);  // R arms leave delta * f_t: the check can tell them apart
+  }
+}
+
+TEST_CASE("A contact across the periodic boundary gives the unwrapped force") {
+  // Two discs touching across x = 0 / x = W, and the same pair shifted into the middle.
+  auto run = [](double shift) {
+    Packing p;
+    p.width = 20.0;
+    p.add(0.5, std::fmod(0.2 + shift, 20.0), 1.0, false, 0.3, -0.1, 0.5);
+    p.add(0.7, std::fmod(20.0 - 0.9 + shift, 20.0), 1.1, false, -0.2, 0.05, -0.3);
+    EngineParams e;
+    e.gravity = 0.0;
+    e.contact.k_n = 1000.0;
+    e.contact.k_t = 500.0;
+    e.contact.zeta = 0.5;
+    e.dt = 1e-3;
+    Engine eng(p, e);
+    eng.run(20);
+    REQUIRE(eng.touching_contacts() == 1);
+    return eng;
+  };
+  const Engine a = run(0.0), b = run(10.0);
+  for (std::size_t i = 0; i < 2; ++i) {
+    CHECK(a.force_x()[i] == doctest::Approx(b.force_x()[i]).epsilon(1e-9));
+    CHECK(a.force_y()[i] == doctest::Approx(b.force_y()[i]).epsilon(1e-9));
+    CHECK(a.torque()[i] == doctest::Approx(b.torque()[i]).epsilon(1e-9));
+    CHECK(a.vy(i) == doctest::Approx(b.vy(i)).epsilon(1e-9));
+  }
+  CHECK(std::fabs(a.force_x()[0]) > 1.0);  // there is a real force to compare
+  CHECK(a.force_x()[0] == -a.force_x()[1]);
+}

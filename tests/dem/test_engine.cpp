@@ -1,0 +1,220 @@
+// Engine: a settled packing carries its weight, exact continuation through a snapshot,
+// blow-up detection, and the LAMMPS data reader.
+#include <doctest/doctest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "core/error.hpp"
+#include "dem/engine.hpp"
+#include "dem/lammps_data.hpp"
+#include "helpers.hpp"
+
+using namespace gsr::dem;
+
+TEST_CASE("A settled packing carries its weight on the fixed bottom") {
+  const Packing p = test::grid_packing(150, 20.0, 2.05, 2.2, 0.1, 7);
+  const EngineParams e = test::paper_params(p);
+  Engine eng(p, e);
+  const double weight = eng.total_weight();
+  const double ke_tol = 1e-12 * weight * 1.5;  // KE per total weight x mean diameter
+  bool settled = false;
+  double rel = 1.0;
+  std::size_t blocks = 0;
+  for (; blocks < 400 && !settled; ++blocks) {
+    eng.run(1000);
+    // The bottom is pushed down by the weight: F_y(fixed) = -W.
+    rel = std::fabs(-eng.total_force_on_fixed().y - weight) / weight;
+    settled = eng.kinetic_energy() < ke_tol;
+  }
+  std::printf("settled packing: %zu discs, %zu steps, KE %.3e, |F_bottom - W|/W = %.3e, "
+              "F_bottom,x/W = %.3e, contacts %zu, sliding %zu\n",
+              eng.size(), std::size_t(eng.step_count()), eng.kinetic_energy(), rel,
+              eng.total_force_on_fixed().x / weight,
+              eng.touching_contacts(), eng.sliding_contacts());
+  REQUIRE(settled);
+  CHECK(rel < 1e-6);
+  // Horizontal balance is looser: the shear modes of the packing on its base are damped
+  // only through the normal dashpots (no tangential dashpot); observed ~3e-5 W here.
+  CHECK(std::fabs(eng.total_force_on_fixed().x) < 1e-4 * weight);
+  // Every mobile disc is supported by at least one contact.
+  const auto z = eng.contacts_per_disc();
+  for (std::size_t i = 0; i < eng.size(); ++i)
+    if (!eng.state().fixed[i]) CHECK(z[i] >= 1);
+}
+
+namespace {
+
+bool same_state(const EngineSnapshot& a, const EngineSnapshot& b) {
+  using test::same_bits;
+  for (int k = 0; k < 4; ++k)
+    if (!same_bits(a.x[k], b.x[k]) || !same_bits(a.y[k], b.y[k]) ||
+        !same_bits(a.theta[k], b.theta[k]))
+      return false;
+  if (!same_bits(a.fx, b.fx) || !same_bits(a.fy, b.fy) || !same_bits(a.torque, b.torque))
+    return false;
+  if (a.pairs.size() != b.pairs.size() || a.step != b.step) return false;
+  for (std::size_t k = 0; k < a.pairs.size(); ++k) {
+    const ContactRecord &p = a.pairs[k], &q = b.pairs[k];
+    if (p.i != q.i || p.j != q.j || p.touching != q.touching || p.sliding != q.sliding ||
+        !same_bits({p.xi, p.shift, p.damping}, {q.xi, q.shift, q.damping}))
+      return false;
+  }
+  return a.contacts_made == b.contacts_made && a.contacts_broken == b.contacts_broken;
+}
+
+}  // namespace
+
+TEST_CASE("Exact continuation: N steps = N/2 + snapshot + restore + N/2, bit for bit") {
+  // A dense, agitated packing: many contacts, some sliding, neighbour rebuilds in both halves.
+  // Start: 120 discs dropped with random velocities and piled up for 20000 steps.
+  const Packing p = test::grid_packing(120, 16.0, 2.02, 2.1, 1.0, 11);
+  for (Scheme s : {Scheme::gear4, Scheme::velocity_verlet}) {
+    CAPTURE(int(s));
+    EngineParams e = test::paper_params(p);
+    e.scheme = s;
+    Engine base(p, e);
+    base.run(20000);
+    const std::size_t n = 3000;
+    Engine straight = base;
+    straight.run(n);
+
+    Engine first = base;
+    first.run(n / 2);
+    const EngineSnapshot mid = first.snapshot();
+    std::printf("continuation (%s): at the snapshot %zu contacts, %zu sliding, %zu rebuilds\n",
+                s == Scheme::gear4 ? "gear" : "vv", first.touching_contacts(),
+                first.sliding_contacts(), first.neighbor_rebuilds());
+    CHECK(first.touching_contacts() > 100);
+    CHECK(first.sliding_contacts() > 0);
+    Engine second(mid, e);
+    const std::size_t rebuilds_before = second.neighbor_rebuilds();
+    second.run(n - n / 2);
+    CHECK(second.neighbor_rebuilds() > rebuilds_before);
+    CHECK(same_state(straight.snapshot(), second.snapshot()));
+    // The comparison can fail: one more step differs.
+    first.run(n - n / 2 + 1);
+    CHECK_FALSE(same_state(straight.snapshot(), first.snapshot()));
+  }
+}
+
+TEST_CASE("Restoring a snapshot with other parameters is refused") {
+  const Packing p = test::grid_packing(20, 12.0, 2.05, 2.2, 0.1, 3);
+  EngineParams e = test::paper_params(p);
+  const EngineSnapshot s = Engine(p, e).snapshot();
+  EngineParams other = e;
+  other.dt = 0.5 * e.dt;
+  CHECK_THROWS_AS(Engine(s, other), gsr::Error);
+  other = e;
+  other.scheme = Scheme::velocity_verlet;
+  CHECK_THROWS_AS(Engine(s, other), gsr::Error);
+  EngineSnapshot broken = s;
+  broken.x[2].pop_back();
+  CHECK_THROWS_AS(Engine(broken, e), gsr::Error);
+}
+
+TEST_CASE("Blow-up is detected and reported") {
+  // A large initial overlap pumps energy in only through a far too stiff spring; we force
+  // instability by restoring with a stiffness the time step cannot resolve.
+  const Packing p = test::grid_packing(40, 12.0, 2.0, 1.5, 0.5, 5);
+  EngineParams e = test::paper_params(p);
+  EngineSnapshot s = Engine(p, e).snapshot();
+  EngineParams stiff = e;
+  stiff.contact.k_n *= 1e4;  // the snapshot path does not re-check dt: blow-up guard must act
+  stiff.contact.k_t *= 1e4;
+  Engine eng(s, stiff);
+  try {
+    eng.run(200000);
+    FAIL("no blow-up detected");
+  } catch (const gsr::Error& err) {
+    CHECK(err.kind() == gsr::ErrorKind::internal);
+    CHECK(std::string(err.what()).find("blow-up") != std::string::npos);
+  }
+}
+
+TEST_CASE("Bad parameters are refused with the key") {
+  const Packing p = test::grid_packing(5, 12.0, 2.05, 2.2, 0.1, 3);
+  EngineParams e = test::paper_params(p);
+  e.contact.mu = -1.0;
+  try {
+    Engine eng(p, e);
+    FAIL("accepted mu < 0");
+  } catch (const gsr::Error& err) {
+    CHECK(err.context().key == "contact.mu");
+    CHECK(err.exit_code() == 2);
+  }
+  e = test::paper_params(p);
+  Packing narrow = p;
+  narrow.width = 3.0;
+  CHECK_THROWS_AS(Engine(narrow, e), gsr::Error);
+}
+
+namespace {
+std::string data_file(const char* name) {
+  return std::string(GSR_SOURCE_DIR) + "/../shared/bench/lammps/data/" + name;
+}
+}  // namespace
+
+TEST_CASE("Reading the LAMMPS data file of the N=900 rain-like start") {
+  const std::string path = data_file("rl_N900_s1.data");
+  if (!std::filesystem::exists(path)) {
+    MESSAGE("skipped: " << path << " is absent");
+    return;
+  }
+  const LammpsData d = read_lammps_data(path);
+  CHECK(d.count_type(1) == 900);
+  CHECK(d.count_type(2) == 60);
+  CHECK(d.xhi - d.xlo == doctest::Approx(89.0007225693).epsilon(1e-12));
+  CHECK(d.id.front() == 1);
+  CHECK(d.id.back() == 960);
+  CHECK(d.vx[0] == 0.040608152);  // first Velocities line
+  const Packing p = d.packing();
+  CHECK(p.size() == 960);
+  CHECK(p.radius[0] == 0.5 * 1.54879876139);
+  const DeckParams deck = lammps_deck_params(p);
+  // bench/lammps/README.md: N=900: kn = 18575.3, dt = 2.889e-4.
+  CHECK(deck.k_n == doctest::Approx(18575.3).epsilon(1e-5));
+  CHECK(deck.dt == doctest::Approx(2.889e-4).epsilon(1e-3));
+  // The file runs: a short free fall under the deck's law.
+  EngineParams e;
+  e.contact = deck.contact;
+  e.dt = deck.dt;
+  Engine eng(p, e);
+  eng.run(200);
+  CHECK(eng.vy(0) < d.vy[0]);  // gravity acts on mobile discs
+  CHECK(eng.vy(959) == 0.0);   // fixed discs do not move
+}
+
+TEST_CASE("LAMMPS data reader errors name the file and the line") {
+  const auto dir = std::filesystem::temp_directory_path() / "gsr_dem_test";
+  std::filesystem::create_directories(dir);
+  const auto path = (dir / "bad.data").string();
+  {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    std::fputs("title\n\n2 atoms\n0 10 xlo xhi\n0 10 ylo yhi\n\nAtoms # sphere\n\n"
+               "1 1 1.0 1.0 1.0 2.0 0.0\n2 1 1.0 1.0 abc 2.0 0.0\n", f);
+    std::fclose(f);
+  }
+  try {
+    read_lammps_data(path);
+    FAIL("bad number accepted");
+  } catch (const gsr::Error& err) {
+    CHECK(err.context().file == path);
+    CHECK(err.context().key == "line 10");
+    CHECK(err.context().value == "abc");
+  }
+  CHECK_THROWS_AS(read_lammps_data((dir / "absent.data").string()), gsr::Error);
+}
+
+TEST_CASE("The settled N=900 LAMMPS packing is read with image flags") {
+  const std::string path = data_file("settled_N900.data");
+  if (!std::filesystem::exists(path)) {
+    MESSAGE("skipped: " << path << " is absent");
+    return;
+  }
+  const LammpsData d = read_lammps_data(path);
+  CHECK(d.count_type(1) == 900);
+  CHECK(d.count_type(2) == 60);
+}
