@@ -50,3 +50,8 @@ enable_testing()
 add_subdirectory(lib)
 add_subdirectory(stages)
 add_subdirectory(tests)
+
+# Benchmarks (programs, not tests): bench/README.md
+if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
