@@ -52,6 +52,7 @@ add_subdirectory(stages)
 add_subdirectory(tests)
 
 # Benchmarks (programs, not tests): bench/README.md
-if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
+option(GSR_BENCH "Build the benchmark programs in bench/" ON)
+if(GSR_BENCH AND EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()

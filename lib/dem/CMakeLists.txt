@@ -7,6 +7,7 @@ add_library(gsr_dem STATIC
   integrator.cpp
   timestep.cpp
   engine.cpp
-  lammps_data.cpp)
+  lammps_data.cpp
+  checkpoint.cpp)
 target_include_directories(gsr_dem PUBLIC ${CMAKE_SOURCE_DIR}/lib)
-target_link_libraries(gsr_dem PUBLIC gsr_core Eigen3::Eigen)
+target_link_libraries(gsr_dem PUBLIC gsr_core gsr_artifact Eigen3::Eigen)

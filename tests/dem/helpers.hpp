@@ -68,4 +68,23 @@ inline bool same_bits(const std::vector<double>& a, const std::vector<double>& b
          (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
 }
 
+// Bit-for-bit equality of two engine states (derivatives, forces, contact history).
+inline bool same_state(const EngineSnapshot& a, const EngineSnapshot& b) {
+  for (int k = 0; k < 4; ++k)
+    if (!same_bits(a.x[k], b.x[k]) || !same_bits(a.y[k], b.y[k]) ||
+        !same_bits(a.theta[k], b.theta[k]))
+      return false;
+  if (!same_bits(a.fx, b.fx) || !same_bits(a.fy, b.fy) || !same_bits(a.torque, b.torque))
+    return false;
+  if (a.pairs.size() != b.pairs.size() || a.step != b.step) return false;
+  for (std::size_t k = 0; k < a.pairs.size(); ++k) {
+    const ContactRecord &p = a.pairs[k], &q = b.pairs[k];
+    if (p.i != q.i || p.j != q.j || p.touching != q.touching || p.sliding != q.sliding ||
+        !same_bits({p.xi, p.shift, p.damping}, {q.xi, q.shift, q.damping}))
+      return false;
+  }
+  return a.contacts_made == b.contacts_made && a.contacts_broken == b.contacts_broken;
+}
+
+
 }  // namespace gsr::dem::test

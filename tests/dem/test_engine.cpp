@@ -45,27 +45,6 @@ TEST_CASE("A settled packing carries its weight on the fixed bottom") {
     if (!eng.state().fixed[i]) CHECK(z[i] >= 1);
 }
 
-namespace {
-
-bool same_state(const EngineSnapshot& a, const EngineSnapshot& b) {
-  using test::same_bits;
-  for (int k = 0; k < 4; ++k)
-    if (!same_bits(a.x[k], b.x[k]) || !same_bits(a.y[k], b.y[k]) ||
-        !same_bits(a.theta[k], b.theta[k]))
-      return false;
-  if (!same_bits(a.fx, b.fx) || !same_bits(a.fy, b.fy) || !same_bits(a.torque, b.torque))
-    return false;
-  if (a.pairs.size() != b.pairs.size() || a.step != b.step) return false;
-  for (std::size_t k = 0; k < a.pairs.size(); ++k) {
-    const ContactRecord &p = a.pairs[k], &q = b.pairs[k];
-    if (p.i != q.i || p.j != q.j || p.touching != q.touching || p.sliding != q.sliding ||
-        !same_bits({p.xi, p.shift, p.damping}, {q.xi, q.shift, q.damping}))
-      return false;
-  }
-  return a.contacts_made == b.contacts_made && a.contacts_broken == b.contacts_broken;
-}
-
-}  // namespace
 
 TEST_CASE("Exact continuation: N steps = N/2 + snapshot + restore + N/2, bit for bit") {
   // A dense, agitated packing: many contacts, some sliding, neighbour rebuilds in both halves.
@@ -93,10 +72,10 @@ TEST_CASE("Exact continuation: N steps = N/2 + snapshot + restore + N/2, bit for
     const std::size_t rebuilds_before = second.neighbor_rebuilds();
     second.run(n - n / 2);
     CHECK(second.neighbor_rebuilds() > rebuilds_before);
-    CHECK(same_state(straight.snapshot(), second.snapshot()));
+    CHECK(test::same_state(straight.snapshot(), second.snapshot()));
     // The comparison can fail: one more step differs.
     first.run(n - n / 2 + 1);
-    CHECK_FALSE(same_state(straight.snapshot(), first.snapshot()));
+    CHECK_FALSE(test::same_state(straight.snapshot(), first.snapshot()));
   }
 }
 

@@ -1,0 +1,158 @@
+#include "dem/checkpoint.hpp"
+
+#include "core/error.hpp"
+
+namespace gsr::dem {
+namespace {
+
+
+// A Derivatives triple (q0..q3) as one [4, n] dataset.
+void write_derivatives(artifact::ArtifactWriter& out, const std::string& name, const Derivatives& d,
+                       const std::string& units, const std::string& what) {
+  const std::size_t n = d[0].size();
+  std::vector<double> flat;
+  flat.reserve(4 * n);
+  for (const auto& order : d) flat.insert(flat.end(), order.begin(), order.end());
+  out.write<double>(name, std::span<const double>(flat), {4, n}, units,
+                    what + ": scaled derivatives q_k = dt^k/k! d^k/dt^k, k = 0..3 (rows)");
+}
+
+Derivatives read_derivatives(const artifact::ArtifactReader& in, const std::string& name, std::size_t n) {
+  const std::vector<double> flat = in.doubles(name);
+  if (flat.size() != 4 * n)
+    throw Error::input("wrong size", {.file = in.path().string(), .key = "dataset '" + name + "'",
+                                      .value = std::to_string(flat.size()),
+                                      .expected = std::to_string(4 * n) + " values (4 x discs)"});
+  Derivatives d;
+  for (std::size_t k = 0; k < 4; ++k) d[k].assign(flat.begin() + k * n, flat.begin() + (k + 1) * n);
+  return d;
+}
+
+std::vector<double> read_sized(const artifact::ArtifactReader& in, const std::string& name, std::size_t n) {
+  std::vector<double> v = in.doubles(name);
+  if (v.size() != n)
+    throw Error::input("wrong size", {.file = in.path().string(), .key = "dataset '" + name + "'",
+                                      .value = std::to_string(v.size()), .expected = std::to_string(n)});
+  return v;
+}
+
+}  // namespace
+
+void write_snapshot(artifact::ArtifactWriter& out, const EngineSnapshot& s, const std::string& g) {
+  const std::string p = g + "/";
+  out.write<std::uint64_t>(p + "counters",
+                           std::vector<std::uint64_t>{s.step, s.rebuilds, s.contacts_made, s.contacts_broken,
+                                                      s.touching, s.sliding},
+                           "1", "step, neighbour rebuilds, contacts made, broken (not yet taken), touching, sliding");
+  out.write<double>(p + "scalars", std::vector<double>{s.dt, s.width, s.energy_reference}, "",
+                    "dt [time], periodic width [length], blow-up energy reference [energy]");
+  out.write<std::uint8_t>(p + "scheme", std::vector<std::uint8_t>{static_cast<std::uint8_t>(s.scheme)}, "1",
+                          "integrator: 0 = Gear 4-value, 1 = velocity Verlet");
+  out.write<double>(p + "radius", s.radius, "length", "disc radii");
+  out.write<std::uint8_t>(p + "fixed", s.fixed, "1", "1 = fixed bottom grain");
+  write_derivatives(out, p + "x", s.x, "length", "horizontal position");
+  write_derivatives(out, p + "y", s.y, "length", "vertical position");
+  write_derivatives(out, p + "theta", s.theta, "radian", "orientation");
+  out.write<double>(p + "force_x", s.fx, "force", "x force of the last evaluation");
+  out.write<double>(p + "force_y", s.fy, "force", "y force of the last evaluation");
+  out.write<double>(p + "torque", s.torque, "force*length", "torque of the last evaluation");
+  out.write<double>(p + "external_fx", s.external_fx, "force", "applied external x force");
+  out.write<double>(p + "external_fy", s.external_fy, "force", "applied external y force");
+  out.write<double>(p + "x_ref", s.x_ref, "length", "x at the last neighbour-list build");
+  out.write<double>(p + "y_ref", s.y_ref, "length", "y at the last neighbour-list build");
+
+  const std::size_t m = s.pairs.size();
+  std::vector<std::uint64_t> i(m), j(m);
+  std::vector<double> shift(m), damping(m), xi(m);
+  std::vector<std::uint8_t> touching(m), sliding(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const ContactRecord& c = s.pairs[k];
+    i[k] = c.i;
+    j[k] = c.j;
+    shift[k] = c.shift;
+    damping[k] = c.damping;
+    xi[k] = c.xi;
+    touching[k] = c.touching;
+    sliding[k] = c.sliding;
+  }
+  out.write<std::uint64_t>(p + "pairs/i", i, "1", "first disc of each candidate pair (i < j, sorted)");
+  out.write<std::uint64_t>(p + "pairs/j", j, "1", "second disc of each candidate pair");
+  out.write<double>(p + "pairs/shift", shift, "length", "periodic image: separation = x_j - x_i + shift");
+  out.write<double>(p + "pairs/damping", damping, "force*time/length", "normal viscous coefficient of the pair");
+  out.write<double>(p + "pairs/xi", xi, "length", "tangential spring, signed length along the tangent");
+  out.write<std::uint8_t>(p + "pairs/touching", touching, "1", "1 = in contact");
+  out.write<std::uint8_t>(p + "pairs/sliding", sliding, "1", "1 = sliding (Coulomb cap reached)");
+}
+
+EngineSnapshot read_snapshot(const artifact::ArtifactReader& in, const std::string& g) {
+  const std::string p = g + "/";
+  EngineSnapshot s;
+  const auto counters = in.uint64s(p + "counters");
+  const auto scalars = in.doubles(p + "scalars");
+  const auto scheme = in.uint8s(p + "scheme");
+  if (counters.size() != 6 || scalars.size() != 3 || scheme.size() != 1 || scheme[0] > 1)
+    throw Error::input("malformed engine state", {.file = in.path().string(), .key = "group '" + g + "'"});
+  s.step = counters[0];
+  s.rebuilds = counters[1];
+  s.contacts_made = counters[2];
+  s.contacts_broken = counters[3];
+  s.touching = counters[4];
+  s.sliding = counters[5];
+  s.dt = scalars[0];
+  s.width = scalars[1];
+  s.energy_reference = scalars[2];
+  s.scheme = scheme[0] == 0 ? Scheme::gear4 : Scheme::velocity_verlet;
+  s.radius = in.doubles(p + "radius");
+  const std::size_t n = s.radius.size();
+  s.fixed = in.uint8s(p + "fixed");
+  if (s.fixed.size() != n)
+    throw Error::input("wrong size", {.file = in.path().string(), .key = "dataset '" + p + "fixed'"});
+  s.x = read_derivatives(in, p + "x", n);
+  s.y = read_derivatives(in, p + "y", n);
+  s.theta = read_derivatives(in, p + "theta", n);
+  s.fx = read_sized(in, p + "force_x", n);
+  s.fy = read_sized(in, p + "force_y", n);
+  s.torque = read_sized(in, p + "torque", n);
+  s.external_fx = read_sized(in, p + "external_fx", n);
+  s.external_fy = read_sized(in, p + "external_fy", n);
+  s.x_ref = read_sized(in, p + "x_ref", n);
+  s.y_ref = read_sized(in, p + "y_ref", n);
+
+  const auto i = in.uint64s(p + "pairs/i");
+  const std::size_t m = i.size();
+  const auto j = in.uint64s(p + "pairs/j");
+  const auto shift = read_sized(in, p + "pairs/shift", m);
+  const auto damping = read_sized(in, p + "pairs/damping", m);
+  const auto xi = read_sized(in, p + "pairs/xi", m);
+  const auto touching = in.uint8s(p + "pairs/touching");
+  const auto sliding = in.uint8s(p + "pairs/sliding");
+  if (j.size() != m || touching.size() != m || sliding.size() != m)
+    throw Error::input("pair datasets of different lengths", {.file = in.path().string(), .key = "group '" + p + "pairs'"});
+  s.pairs.resize(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    if (i[k] >= j[k] || j[k] >= n || (k > 0 && (i[k] < i[k - 1] || (i[k] == i[k - 1] && j[k] <= j[k - 1]))))
+      throw Error::input("pair list not sorted (i < j < discs)",
+                         {.file = in.path().string(), .key = "dataset '" + p + "pairs/i'",
+                          .value = "pair " + std::to_string(k)});
+    s.pairs[k] = ContactRecord{.i = static_cast<std::uint32_t>(i[k]), .j = static_cast<std::uint32_t>(j[k]),
+                               .shift = shift[k], .damping = damping[k], .xi = xi[k],
+                               .touching = touching[k], .sliding = sliding[k]};
+  }
+  return s;
+}
+
+void write_random_stream(artifact::ArtifactWriter& out, const std::string& name, const RandomStream& rng) {
+  const auto& st = rng.state();
+  out.write<std::uint64_t>(name, std::vector<std::uint64_t>(st.begin(), st.end()), "1",
+                           "xoshiro256** state words (core/rng.hpp)");
+}
+
+RandomStream read_random_stream(const artifact::ArtifactReader& in, const std::string& name) {
+  const auto words = in.uint64s(name);
+  if (words.size() != 4)
+    throw Error::input("wrong size", {.file = in.path().string(), .key = "dataset '" + name + "'",
+                                      .value = std::to_string(words.size()), .expected = "4 state words"});
+  return RandomStream::from_state({words[0], words[1], words[2], words[3]});
+}
+
+}  // namespace gsr::dem

@@ -1,0 +1,26 @@
+// The engine's full dynamical state in an artifact, so that a restarted run continues
+// bit for bit: all Gear derivatives, forces of the last evaluation, external loads, the
+// candidate pairs with their contact history (tangential spring, touching and sliding
+// flags), the neighbour-list reference positions, the counters and the step number.
+// A random stream's state (e.g. of the grain-by-grain deposition) is saved beside it.
+#pragma once
+
+#include <string>
+
+#include "artifact/reader.hpp"
+#include "artifact/writer.hpp"
+#include "core/rng.hpp"
+#include "dem/engine.hpp"
+
+namespace gsr::dem {
+
+// Datasets under "<group>/" (default "engine/").
+void write_snapshot(artifact::ArtifactWriter& out, const EngineSnapshot& snapshot,
+                    const std::string& group = "engine");
+// Reads them back; inconsistent sizes are a bad-input error naming the dataset.
+EngineSnapshot read_snapshot(const artifact::ArtifactReader& in, const std::string& group = "engine");
+
+void write_random_stream(artifact::ArtifactWriter& out, const std::string& name, const RandomStream& rng);
+RandomStream read_random_stream(const artifact::ArtifactReader& in, const std::string& name);
+
+}  // namespace gsr::dem
