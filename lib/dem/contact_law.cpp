@@ -47,16 +47,17 @@ namespace gsr::dem {
 
 namespace {
 
-// The law for one touching pair; inlined into the loop below.
+// The law for one touching pair; inlined into the loop below. The three switches of
+// ContactParams are template arguments so the hot loop carries no test for them.
+template <bool kMidpointLever, bool kClip, bool kCapOnTotal>
 inline ContactForce contact_law(const ContactParams& p, double nx, double ny, double delta,
                                 double r_i, double r_j, double dvx, double dvy, double w_i,
                                 double w_j, double dt_inc, ContactRecord& c) {
   ContactForce f;
 
   // Lever arms from each centre to the contact point.
-  const bool mid = p.lever == LeverArm::overlap_midpoint;
-  const double a_i = mid ? r_i - 0.5 * delta : r_i;
-  const double a_j = mid ? r_j - 0.5 * delta : r_j;
+  const double a_i = kMidpointLever ? r_i - 0.5 * delta : r_i;
+  const double a_j = kMidpointLever ? r_j - 0.5 * delta : r_j;
 
   // Relative velocity of the contact points (j's point relative to i's point).
   const double tx = -ny, ty = nx;
@@ -68,7 +69,7 @@ inline ContactForce contact_law(const ContactParams& p, double nx, double ny, do
   const double vn = vrx * nx + vry * ny;
   const double fn_elastic = p.k_n * delta;
   double fn = fn_elastic - c.damping * vn;
-  if (p.clip_normal && fn < 0.0) fn = 0.0;
+  if (kClip && fn < 0.0) fn = 0.0;
 
   // The stored spring follows the tangent line of the rotated pair (xi along the new t,
   // length kept), then advances by the tangential relative displacement of this step.
@@ -77,7 +78,7 @@ inline ContactForce contact_law(const ContactParams& p, double nx, double ny, do
 
   // Trial elastic tangential force, then the Coulomb cap (slip truncates the spring).
   double ft = -p.k_t * c.xi;
-  const double fn_cap = p.coulomb == CoulombNormal::total ? std::fabs(fn) : fn_elastic;
+  const double fn_cap = kCapOnTotal ? std::fabs(fn) : fn_elastic;
   const double ft_max = p.mu * fn_cap;
   // (Written as selects rather than a branch: slip is frequent and unpredictable.)
   const bool slip = std::fabs(ft) > ft_max;
@@ -141,14 +142,49 @@ double damping_ratio(const ContactParams& p, double m_eff) {
   return damping_coefficient(p, m_eff) / (2.0 * std::sqrt(p.k_n * m_eff));
 }
 
+namespace {
+
+// Calls f.template operator()<kMid, kClip, kCapOnTotal>() for the switches of p.
+template <class F>
+decltype(auto) with_law_switches(const ContactParams& p, F&& f) {
+  const bool mid = p.lever == LeverArm::overlap_midpoint;
+  const bool total = p.coulomb == CoulombNormal::total;
+  if (mid && p.clip_normal && total) return f.template operator()<true, true, true>();
+  if (mid && p.clip_normal) return f.template operator()<true, true, false>();
+  if (mid && total) return f.template operator()<true, false, true>();
+  if (mid) return f.template operator()<true, false, false>();
+  if (p.clip_normal && total) return f.template operator()<false, true, true>();
+  if (p.clip_normal) return f.template operator()<false, true, false>();
+  if (total) return f.template operator()<false, false, true>();
+  return f.template operator()<false, false, false>();
+}
+
+template <bool kMid, bool kClip, bool kCapOnTotal>
+void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const ContactArrays& a,
+                double dt_inc, ContactEvents& ev);
+
+}  // namespace
+
 ContactForce evaluate_contact(const ContactParams& p, double nx, double ny, double delta,
                               double r_i, double r_j, double dvx, double dvy, double w_i,
                               double w_j, double dt_inc, ContactRecord& rec) {
-  return contact_law(p, nx, ny, delta, r_i, r_j, dvx, dvy, w_i, w_j, dt_inc, rec);
+  return with_law_switches(p, [&]<bool kMid, bool kClip, bool kCap>() {
+    return contact_law<kMid, kClip, kCap>(p, nx, ny, delta, r_i, r_j, dvx, dvy, w_i, w_j, dt_inc, rec);
+  });
 }
 
 void accumulate_contact_forces(const ContactParams& p, std::vector<ContactRecord>& pairs,
                                const ContactArrays& a, double dt_inc, ContactEvents& ev) {
+  with_law_switches(p, [&]<bool kMid, bool kClip, bool kCap>() {
+    accumulate<kMid, kClip, kCap>(p, pairs, a, dt_inc, ev);
+  });
+}
+
+namespace {
+
+template <bool kMid, bool kClip, bool kCapOnTotal>
+void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const ContactArrays& a,
+                double dt_inc, ContactEvents& ev) {
   std::size_t touching = 0, sliding = 0;
   // Pairs come sorted by i: the force on the current i is summed in registers and written
   // once per i, which keeps consecutive pairs independent (no store-to-load chain).
@@ -188,7 +224,7 @@ void accumulate_contact_forces(const ContactParams& p, std::vector<ContactRecord
     const double inv_d = 1.0 / d;
     const double nx = dx * inv_d, ny = dy * inv_d;
     const ContactForce f =
-        contact_law(p, nx, ny, rsum - d, a.radius[i], a.radius[j], a.vx[j] - a.vx[i],
+        contact_law<kMid, kClip, kCapOnTotal>(p, nx, ny, rsum - d, a.radius[i], a.radius[j], a.vx[j] - a.vx[i],
                     a.vy[j] - a.vy[i], a.w[i], a.w[j], dt_inc, c);
     if (i != cur) {
       flush();
@@ -208,5 +244,7 @@ void accumulate_contact_forces(const ContactParams& p, std::vector<ContactRecord
   ev.touching = touching;
   ev.sliding = sliding;
 }
+
+}  // namespace
 
 }  // namespace gsr::dem

@@ -285,9 +285,10 @@ void Engine::step() {
   // 3. Forces at the predicted state; the springs advance by h.
   evaluate_forces(state_.x[0].data(), state_.y[0].data(), params_.dt);
   // 4. Correct.
-  integ_.correct(cx, fx_.data(), state_.inv_mass.data(), 0.0, fixed, n);
-  integ_.correct(cy, fy_.data(), state_.inv_mass.data(), -params_.gravity, fixed, n);
-  integ_.correct(ct, tq_.data(), state_.inv_inertia.data(), 0.0, fixed, n);
+  const double* mobile = state_.mobile.data();
+  integ_.correct(cx, fx_.data(), state_.inv_mass.data(), 0.0, mobile, n);
+  integ_.correct(cy, fy_.data(), state_.inv_mass.data(), -params_.gravity, mobile, n);
+  integ_.correct(ct, tq_.data(), state_.inv_inertia.data(), 0.0, mobile, n);
   ++step_;
   if (step_ % params_.energy_check_interval == 0) check_health();
 }

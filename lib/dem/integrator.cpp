@@ -51,46 +51,61 @@ void Integrator::predict(Coordinate c, double* v, const std::uint8_t* fixed,
   double* __restrict q2 = c.q2;
   const double* __restrict q3 = c.q3;
   double* __restrict vv = v;
+  // Members copied to locals: the stores could alias them, which blocks vectorisation.
+  const double inv_h = inv_h_;
   if (scheme_ == Scheme::gear4) {
     for (std::size_t i = 0; i < n; ++i) {
       const double a = q1[i], b = q2[i], d = q3[i];
       q0[i] += a + b + d;
       q1[i] = a + 2.0 * b + 3.0 * d;
       q2[i] = b + 3.0 * d;
-      vv[i] = q1[i] * inv_h_;
+      vv[i] = q1[i] * inv_h;
     }
     return;
   }
   const double k = vv_ == VerletVelocity::extrapolated ? 2.0 : 1.0;
   for (std::size_t i = 0; i < n; ++i) {
     q0[i] += q1[i] + q2[i];
-    vv[i] = (q1[i] + k * q2[i]) * inv_h_;
+    vv[i] = (q1[i] + k * q2[i]) * inv_h;
   }
 }
 
-void Integrator::correct(Coordinate c, const double* force, const double* inv_m,
-                         double a_const, const std::uint8_t* fixed, std::size_t n) const {
-  double* __restrict q0 = c.q0;
-  double* __restrict q1 = c.q1;
-  double* __restrict q2 = c.q2;
-  double* __restrict q3 = c.q3;
-  // mobile = 1 - fixed as a factor: a fixed disc gets an exact zero correction.
-  auto mobile = [fixed](std::size_t i) { return fixed[i] ? 0.0 : 1.0; };
-  if (scheme_ == Scheme::gear4) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const double d = mobile(i) * (half_h2_ * (force[i] * inv_m[i] + a_const) - q2[i]);
-      q0[i] += c0 * d;
-      q1[i] += c1 * d;
-      q2[i] += d;  // c2 = 1
-      q3[i] += c3 * d;
-    }
-    return;
-  }
+namespace {
+
+// The corrector loops as free functions of plain restrict pointers: GCC vectorises them
+// (element-wise IEEE operations, same bits as scalar code); as member code it did not.
+void correct_gear(double* __restrict q0, double* __restrict q1, double* __restrict q2,
+                  double* __restrict q3, const double* __restrict f, const double* __restrict im,
+                  const double* __restrict mobile, double half_h2, double a_const, std::size_t n) {
+  constexpr double c0 = Integrator::c0, c1 = Integrator::c1, c3 = Integrator::c3;
   for (std::size_t i = 0; i < n; ++i) {
-    const double q2_new = mobile(i) * (half_h2_ * (force[i] * inv_m[i] + a_const));
+    // A fixed disc (mobile = 0) gets an exact zero correction.
+    const double d = mobile[i] * (half_h2 * (f[i] * im[i] + a_const) - q2[i]);
+    q0[i] += c0 * d;
+    q1[i] += c1 * d;
+    q2[i] += d;  // c2 = 1
+    q3[i] += c3 * d;
+  }
+}
+
+void correct_verlet(double* __restrict q1, double* __restrict q2, const double* __restrict f,
+                    const double* __restrict im, const double* __restrict mobile, double half_h2,
+                    double a_const, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double q2_new = mobile[i] * (half_h2 * (f[i] * im[i] + a_const));
     q1[i] += q2[i] + q2_new;
     q2[i] = q2_new;
   }
+}
+
+}  // namespace
+
+void Integrator::correct(Coordinate c, const double* force, const double* inv_m,
+                         double a_const, const double* mobile, std::size_t n) const {
+  if (scheme_ == Scheme::gear4)
+    correct_gear(c.q0, c.q1, c.q2, c.q3, force, inv_m, mobile, half_h2_, a_const, n);
+  else
+    correct_verlet(c.q1, c.q2, force, inv_m, mobile, half_h2_, a_const, n);
 }
 
 void Integrator::start_second(Coordinate c, const double* force, const double* inv_m,

@@ -39,9 +39,10 @@ class Integrator {
   void predict(Coordinate c, double* v, const std::uint8_t* fixed, std::size_t n) const;
 
   // Stage 2: finish the step from the acceleration force*inv_m + a_const evaluated at the
-  // predicted state (a_const: gravity). Fixed discs are skipped.
+  // predicted state (a_const: gravity). mobile[i] = 0 (fixed disc) makes the correction
+  // an exact zero.
   void correct(Coordinate c, const double* force, const double* inv_m, double a_const,
-               const std::uint8_t* fixed, std::size_t n) const;
+               const double* mobile, std::size_t n) const;
 
   // Start-up, from q0 and q1 (= h v) set by the caller:
   // (a) q2 = h^2 a(t0) / 2 from the force at t0;

@@ -11,6 +11,7 @@ void ParticleState::resize(std::size_t n) {
   inv_mass.assign(n, 0.0);
   inv_inertia.assign(n, 0.0);
   fixed.assign(n, 0);
+  mobile.assign(n, 1.0);
   for (auto* d : {&x, &y, &theta})
     for (auto& v : *d) v.assign(n, 0.0);
 }
@@ -20,6 +21,7 @@ void ParticleState::set_disc(std::size_t i, double r, double density, bool is_fi
   mass[i] = density * pi * r * r;
   inertia[i] = 0.5 * mass[i] * r * r;
   fixed[i] = is_fixed ? 1 : 0;
+  mobile[i] = is_fixed ? 0.0 : 1.0;
   // Fixed grains get zero inverse mass: nothing can accelerate them.
   inv_mass[i] = is_fixed ? 0.0 : 1.0 / mass[i];
   inv_inertia[i] = is_fixed ? 0.0 : 1.0 / inertia[i];

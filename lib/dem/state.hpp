@@ -28,6 +28,7 @@ struct ParticleState {
   std::vector<double> inv_mass;     // 1/m, 0 for fixed grains (they never move)
   std::vector<double> inv_inertia;  // 1/I, 0 for fixed grains
   std::vector<std::uint8_t> fixed;  // 1: bottom grain, never moves, forces recorded
+  std::vector<double> mobile;       // 1 - fixed as a factor, for branch-free (vectorised) loops
 
   // Dynamical variables: scaled derivatives (see above).
   Derivatives x, y, theta;

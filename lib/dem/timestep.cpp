@@ -86,7 +86,8 @@ Eigen::Matrix4d amplification_matrix(Scheme scheme, VerletVelocity vv, double om
     double v = 0.0;
     integ.predict(c, &v, &mobile, 1);
     const double force = -omega_h * omega_h * q[0] - 2.0 * zeta * omega_h * v;
-    integ.correct(c, &force, &inv_m, 0.0, &mobile, 1);
+    const double mobile_factor = 1.0;
+    integ.correct(c, &force, &inv_m, 0.0, &mobile_factor, 1);
     for (int row = 0; row < dim; ++row) a(row, col) = q[row];
   }
   return a;

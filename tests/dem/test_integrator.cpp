@@ -251,14 +251,14 @@ TEST_CASE("The stability analysis matches the behaviour of the integrator") {
       auto amplitude = [&](double wh) {
         const Integrator integ(s, VerletVelocity::extrapolated, 1.0);
         double q[4] = {1.0, 0.0, 0.0, 0.0};
-        const std::uint8_t mobile = 0;
+        const std::uint8_t mobile = 0;  // the fixed flag: not fixed
         const double one = 1.0;
         Coordinate c{&q[0], &q[1], &q[2], &q[3]};
         double v = 0.0, peak = 0.0;
         for (int k = 0; k < 20000 && peak < 1e6; ++k) {
           integ.predict(c, &v, &mobile, 1);
           const double f = -wh * wh * q[0] - 2.0 * z * wh * v;
-          integ.correct(c, &f, &one, 0.0, &mobile, 1);
+          integ.correct(c, &f, &one, 0.0, &one, 1);
           if (k > 1000) peak = std::max(peak, std::fabs(q[0]));
         }
         return peak;
