@@ -1,0 +1,65 @@
+// One timed window of the engine, the counterpart of one LAMMPS window of
+// /work/shared/bench/lammps/run_bench.sh (deck in.rl).
+//
+// usage: dem_window DATA_FILE PHASE NRUN [SCHEME]
+//   PHASE fall0 : time steps 0..NRUN after loading an RL start (rl_N*_s1.data)
+//         fall1 : run NRUN steps untimed, then time steps NRUN..2 NRUN
+//         dense : time NRUN steps from a settled packing (settled_N*.data)
+//   SCHEME gear (default, the engine's default integrator) | vv_half (velocity Verlet
+//         with the half-step velocity, what LAMMPS fix nve/sphere does)
+// Law and parameters: lammps_deck_params(packing) (k_n, k_t, gamma_n, dt = t_c/50,
+// ContactParams::lammps_hooke_history), skin 0.2 (run_bench.sh's SKIN default).
+// Prints: gsr_ns_per_particle_step N=<mobile> phase=<phase> value=<ns>
+// with ns = wall time of the timed window / (mobile grains * NRUN).
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "core/error.hpp"
+#include "dem/engine.hpp"
+#include "dem/lammps_data.hpp"
+
+int main(int argc, char** argv) {
+  using namespace gsr::dem;
+  if (argc < 4) {
+    std::fprintf(stderr, "usage: dem_window DATA_FILE fall0|fall1|dense NRUN [gear|vv_half]\n");
+    return 2;
+  }
+  const std::string path = argv[1], phase = argv[2];
+  const std::size_t nrun = std::strtoul(argv[3], nullptr, 10);
+  const std::string scheme = argc > 4 ? argv[4] : "gear";
+  if ((phase != "fall0" && phase != "fall1" && phase != "dense") || nrun == 0 ||
+      (scheme != "gear" && scheme != "vv_half")) {
+    std::fprintf(stderr, "dem_window: bad PHASE, NRUN or SCHEME\n");
+    return 2;
+  }
+  try {
+    const LammpsData d = read_lammps_data(path);
+    const Packing p = d.packing();
+    const DeckParams deck = lammps_deck_params(p);
+    EngineParams e;
+    e.contact = deck.contact;
+    e.dt = deck.dt;
+    e.skin = 0.2;
+    if (scheme == "vv_half") {
+      e.scheme = Scheme::velocity_verlet;
+      e.verlet_velocity = VerletVelocity::half_step;
+    }
+    Engine eng(p, e);
+    if (phase == "fall1") eng.run(nrun);
+    const auto t0 = std::chrono::steady_clock::now();
+    eng.run(nrun);
+    const auto t1 = std::chrono::steady_clock::now();
+    const double ns = std::chrono::duration<double, std::nano>(t1 - t0).count();
+    const std::size_t mobile = d.count_type(1);
+    std::fprintf(stderr, "dem_window: %s phase=%s steps=%zu scheme=%s wall=%.3fs contacts=%zu "
+                 "rebuilds=%zu pairs=%zu\n", path.c_str(), phase.c_str(), nrun, scheme.c_str(),
+                 ns * 1e-9, eng.touching_contacts(), eng.neighbor_rebuilds(), eng.pairs().size());
+    std::printf("gsr_ns_per_particle_step N=%zu phase=%s value=%.2f\n", mobile, phase.c_str(),
+                ns / (double(mobile) * double(nrun)));
+  } catch (const gsr::Error& err) {
+    std::fprintf(stderr, "dem_window: %s\n", err.what());
+    return err.exit_code();
+  }
+}
