@@ -6,3 +6,5 @@ endfunction()
 
 gsr_add_stage(plan plan.cpp gsr_pipeline)
 gsr_add_stage(artifact-check artifact-check.cpp gsr_artifact)
+gsr_add_stage(prepare prepare.cpp gsr_prep gsr_artifact)
+gsr_add_stage(equilibrate equilibrate.cpp gsr_equilibrium)

@@ -31,7 +31,7 @@ integrator:
   verlet_skin_over_r_min: 0.4
 
 rain_like:
-  grid_spacing_over_r_max: 1.5
+  grid_spacing_over_d_max: 1.25
   initial_speed: 0.1
 
 grain_by_grain:

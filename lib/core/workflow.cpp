@@ -33,8 +33,7 @@ std::vector<StageParamFile> stage_param_files(const Workflow& w) {
     if (prep == "grain-by-grain") p.grain_by_grain = w.grain_by_grain;
     files.push_back({"prepare-" + prep, params::canonical_text(p)});
   }
-  files.push_back({"equilibrate", params::canonical_text(EquilibrateParams{
-                                      .integrator = w.integrator, .equilibrium = w.equilibrium})});
+  files.push_back({"equilibrate", params::canonical_text(EquilibrateParams{.equilibrium = w.equilibrium})});
   for (double direction : w.load_directions_deg)
     files.push_back({"overload-" + direction_tag(direction),
                      params::canonical_text(OverloadStageParams{.seed = w.seed,

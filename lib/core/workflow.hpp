@@ -73,20 +73,23 @@ struct IntegratorParams {
 };
 
 struct RainLikeParams {
-  double grid_spacing_over_r_max = 1.5;  // grid node spacing (>= 1 so grains do not overlap)
+  double grid_spacing_over_d_max = 1.25;  // grid pitch / largest diameter (>= 1: no overlaps)
   double initial_speed = 0.1;            // random velocity components in [-v, v], units sqrt(g r_min)
   template <class V>
   void visit(V& v) {
-    v("grid_spacing_over_r_max", grid_spacing_over_r_max, params::at_least(1.0));
+    v("grid_spacing_over_d_max", grid_spacing_over_d_max, params::at_least(1.0));
     v("initial_speed", initial_speed, params::at_least(0.0));
   }
 };
 
 struct GrainByGrainParams {
   std::int64_t steps_between_grains = 100;
+  // A grain that has not settled onto the pile after this many steps stops the run.
+  std::int64_t max_steps_per_grain = 1'000'000;
   template <class V>
   void visit(V& v) {
     v("steps_between_grains", steps_between_grains, params::between(1, 1'000'000'000));
+    v("max_steps_per_grain", max_steps_per_grain, params::between(1, 1e12));
   }
 };
 
@@ -225,12 +228,11 @@ struct PrepareParams {
   }
 };
 
+// The model (contact law, time step, scheme) comes with the deposit artifact.
 struct EquilibrateParams {
-  IntegratorParams integrator;
   EquilibriumParams equilibrium;
   template <class V>
   void visit(V& v) {
-    v.section("integrator", integrator);
     v.section("equilibrium", equilibrium);
   }
 };

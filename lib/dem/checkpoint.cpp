@@ -141,6 +141,79 @@ EngineSnapshot read_snapshot(const artifact::ArtifactReader& in, const std::stri
   return s;
 }
 
+namespace {
+
+struct ParamEntry {
+  const char* name;
+  const char* units;
+  const char* description;
+};
+const ParamEntry kParamEntries[] = {
+    {"k_n", "force/length", "normal stiffness"},
+    {"k_t", "force/length", "tangential stiffness"},
+    {"mu", "1", "Coulomb friction coefficient"},
+    {"damping_ratio", "1", "normal damping ratio of every pair (damping_model 0)"},
+    {"gamma_n", "1/time", "normal damping rate m_eff gamma_n (damping_model 1)"},
+    {"density", "mass/length^2", "2D density: m = density pi R^2"},
+    {"gravity", "length/time^2", "gravitational acceleration along -y"},
+    {"dt", "time", "time step"},
+    {"skin", "length", "Verlet skin of the neighbour list"},
+};
+
+}  // namespace
+
+void write_engine_params(artifact::ArtifactWriter& out, const EngineParams& e, const std::string& g) {
+  const double values[] = {e.contact.k_n, e.contact.k_t, e.contact.mu, e.contact.zeta, e.contact.gamma_n,
+                           e.density,     e.gravity,     e.dt,         e.skin};
+  for (std::size_t k = 0; k < std::size(kParamEntries); ++k)
+    out.write<double>(g + "/" + kParamEntries[k].name, std::vector<double>{values[k]}, kParamEntries[k].units,
+                      kParamEntries[k].description);
+  out.write<std::uint8_t>(
+      g + "/switches",
+      std::vector<std::uint8_t>{static_cast<std::uint8_t>(e.contact.damping), e.contact.clip_normal ? std::uint8_t(1) : std::uint8_t(0),
+                                static_cast<std::uint8_t>(e.contact.coulomb), static_cast<std::uint8_t>(e.contact.lever),
+                                static_cast<std::uint8_t>(e.scheme), static_cast<std::uint8_t>(e.verlet_velocity)},
+      "1",
+      "damping_model (0 per-pair ratio, 1 single rate), clip_normal, coulomb_normal (0 total, 1 elastic), "
+      "lever_arm (0 R - delta/2, 1 R), scheme (0 Gear, 1 velocity Verlet), verlet_velocity");
+}
+
+EngineParams read_engine_params(const artifact::ArtifactReader& in, const std::string& g) {
+  double values[std::size(kParamEntries)];
+  for (std::size_t k = 0; k < std::size(kParamEntries); ++k) {
+    const std::string name = g + "/" + kParamEntries[k].name;
+    const auto v = in.doubles(name);
+    if (v.size() != 1)
+      throw Error::input("expected one value", {.file = in.path().string(), .key = "dataset '" + name + "'"});
+    values[k] = v[0];
+  }
+  const auto sw = in.uint8s(g + "/switches");
+  if (sw.size() != 6 || sw[0] > 1 || sw[1] > 1 || sw[2] > 1 || sw[3] > 1 || sw[4] > 1 || sw[5] > 1)
+    throw Error::input("malformed model switches", {.file = in.path().string(), .key = "dataset '" + g + "/switches'"});
+  EngineParams e;
+  e.contact.k_n = values[0];
+  e.contact.k_t = values[1];
+  e.contact.mu = values[2];
+  e.contact.zeta = values[3];
+  e.contact.gamma_n = values[4];
+  e.density = values[5];
+  e.gravity = values[6];
+  e.dt = values[7];
+  e.skin = values[8];
+  e.contact.damping = static_cast<DampingModel>(sw[0]);
+  e.contact.clip_normal = sw[1] != 0;
+  e.contact.coulomb = static_cast<CoulombNormal>(sw[2]);
+  e.contact.lever = static_cast<LeverArm>(sw[3]);
+  e.scheme = static_cast<Scheme>(sw[4]);
+  e.verlet_velocity = static_cast<VerletVelocity>(sw[5]);
+  try {
+    e.validate();
+  } catch (const Error& err) {
+    throw Error::input("invalid model parameters: " + err.message(), {.file = in.path().string(), .key = err.context().key});
+  }
+  return e;
+}
+
 void write_random_stream(artifact::ArtifactWriter& out, const std::string& name, const RandomStream& rng) {
   const auto& st = rng.state();
   out.write<std::uint64_t>(name, std::vector<std::uint64_t>(st.begin(), st.end()), "1",

@@ -20,6 +20,13 @@ void write_snapshot(artifact::ArtifactWriter& out, const EngineSnapshot& snapsho
 // Reads them back; inconsistent sizes are a bad-input error naming the dataset.
 EngineSnapshot read_snapshot(const artifact::ArtifactReader& in, const std::string& group = "engine");
 
+// The engine parameters (contact law, density, gravity, dt, scheme, skin) under
+// "<group>/" (default "model/"), one dataset each with its units, so a later stage runs
+// exactly the same model.
+void write_engine_params(artifact::ArtifactWriter& out, const EngineParams& params,
+                         const std::string& group = "model");
+EngineParams read_engine_params(const artifact::ArtifactReader& in, const std::string& group = "model");
+
 void write_random_stream(artifact::ArtifactWriter& out, const std::string& name, const RandomStream& rng);
 RandomStream read_random_stream(const artifact::ArtifactReader& in, const std::string& name);
 

@@ -326,6 +326,15 @@ Vec2 Engine::total_force_on_fixed() const {
   return f;
 }
 
+Vec2 Engine::total_external_force() const {
+  Vec2 f;
+  for (std::size_t i = 0; i < ext_fx_.size(); ++i) {
+    f.x += ext_fx_[i];
+    f.y += ext_fy_[i];
+  }
+  return f;
+}
+
 double Engine::total_weight() const {
   double w = 0.0;
   for (std::size_t i = 0; i < state_.size(); ++i)
@@ -365,6 +374,26 @@ std::vector<std::uint32_t> Engine::contacts_per_disc() const {
       ++z[c.j];
     }
   return z;
+}
+
+std::vector<Engine::ContactForceEntry> Engine::contact_forces() const {
+  std::vector<ContactForceEntry> out;
+  const auto& x = state_.x[0];
+  const auto& y = state_.y[0];
+  for (const ContactRecord& c : nlist_.pairs()) {
+    if (!c.touching) continue;
+    const double dx = x[c.j] - x[c.i] + c.shift, dy = y[c.j] - y[c.i];
+    const double d = std::sqrt(dx * dx + dy * dy);
+    const double delta = state_.radius[c.i] + state_.radius[c.j] - d;
+    if (delta < 0.0) continue;  // opened since the last force evaluation
+    ContactRecord copy = c;     // dt_inc = 0: the spring is read, not advanced
+    const ContactForce f = evaluate_contact(
+        params_.contact, dx / d, dy / d, delta, state_.radius[c.i], state_.radius[c.j],
+        (state_.x[1][c.j] - state_.x[1][c.i]) * inv_h_, (state_.y[1][c.j] - state_.y[1][c.i]) * inv_h_,
+        state_.theta[1][c.i] * inv_h_, state_.theta[1][c.j] * inv_h_, 0.0, copy);
+    out.push_back({c.i, c.j, c.shift, f.f_n, f.f_t});
+  }
+  return out;
 }
 
 void Engine::set_external_force(std::size_t i, double fx, double fy) {

@@ -83,6 +83,9 @@ class Engine {
   // Discs and their physical state.
   std::size_t size() const { return state_.size(); }
   const ParticleState& state() const { return state_; }
+  double width() const { return box_.width; }
+  // Sum of the external forces applied with set_external_force.
+  Vec2 total_external_force() const;
   const EngineParams& params() const { return params_; }
   const Box& box() const { return box_; }
   std::uint64_t step_count() const { return step_; }
@@ -114,6 +117,13 @@ class Engine {
   std::size_t sliding_contacts() const { return sliding_; }
   ContactChanges take_contact_changes();  // made/broken since the last call
   std::vector<std::uint32_t> contacts_per_disc() const;
+  // The force of every touching contact at the current (corrected) state, without
+  // advancing the springs: (i, j, periodic shift, f_n, f_t) in pair order. Read-only.
+  struct ContactForceEntry {
+    std::uint32_t i, j;
+    double shift, f_n, f_t;
+  };
+  std::vector<ContactForceEntry> contact_forces() const;
   std::size_t neighbor_rebuilds() const { return nlist_.rebuild_count(); }
 
   // External force on disc i (e.g. the overload), constant until changed. Raises the

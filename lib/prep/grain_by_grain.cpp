@@ -1,0 +1,114 @@
+#include "prep/grain_by_grain.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "prep/bottom_line.hpp"
+#include "prep/model.hpp"
+
+namespace gsr::prep {
+
+double landing_height(const dem::Engine& engine, double r, double x) {
+  const dem::ParticleState& s = engine.state();
+  const double width = engine.width();
+  double best = -1e300;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    double dx = x - s.x[0][k];
+    dx -= width * std::floor(dx / width + 0.5);  // minimum image
+    const double reach = r + s.radius[k];
+    if (std::fabs(dx) >= reach) continue;
+    best = std::max(best, s.y[0][k] + std::sqrt(reach * reach - dx * dx));
+  }
+  return best;
+}
+
+dem::Engine with_disc_added(const dem::Engine& engine, const dem::EngineParams& params, double r,
+                            double x, double y) {
+  dem::EngineSnapshot s = engine.snapshot();
+  const double h = params.dt;
+  s.radius.push_back(r);
+  s.fixed.push_back(0);
+  for (auto* d : {&s.x, &s.y, &s.theta})
+    for (auto& order : *d) order.push_back(0.0);
+  s.x[0].back() = x;
+  s.y[0].back() = y;
+  s.y[2].back() = -0.5 * h * h * params.gravity;  // free fall: a = -g
+  for (auto* v : {&s.fx, &s.fy, &s.torque, &s.external_fx, &s.external_fy}) v->push_back(0.0);
+  // A reference position one skin away forces a neighbour-list rebuild at the next step.
+  s.x_ref.push_back(x + params.skin);
+  s.y_ref.push_back(y);
+  // The blow-up guard's energy scale grows with the potential energy brought in.
+  const double mass = params.density * dem::pi * r * r;
+  s.energy_reference += mass * params.gravity * std::max(y + r, 0.0);
+  return dem::Engine(s, params);
+}
+
+GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t sample,
+                                  const std::function<void(std::int64_t, std::uint64_t)>& progress) {
+  const GrainsParams& g = params.grains;
+  const GrainByGrainParams& gg = params.grain_by_grain.value();
+  const std::string tag = sample_tag(sample);
+  const auto master = static_cast<std::uint64_t>(params.seed);
+  RandomStream bottom_rng(derive_seed(master, {params.preparation, tag, "bottom"}));
+  RandomStream radii_rng(derive_seed(master, {params.preparation, tag, "radii"}));
+  RandomStream position_rng(derive_seed(master, {params.preparation, tag, "positions"}));
+
+  dem::Packing start = bottom_line(target_width(g, params.box), g, bottom_rng);
+  std::vector<double> radii(static_cast<std::size_t>(g.count));
+  for (double& r : radii) r = draw_radius(g, radii_rng);
+  // The stiffness is set by the final pile (P = weight of all N grains / W), from the start.
+  dem::Packing all = start;
+  for (double r : radii) all.add(r, 0.0, 0.0, false);
+  const dem::EngineParams engine_params_ = engine_params(g, params.contact, params.integrator, all);
+
+  // First grain: on the bottom line.
+  const auto place = [&](const dem::Engine* engine, double r, dem::Packing* packing) {
+    const double x = position_rng.uniform(0.0, start.width);
+    if (packing != nullptr) {  // before the engine exists: land on the bottom line
+      double y = -1e300;
+      for (std::size_t k = 0; k < packing->size(); ++k) {
+        double dx = x - packing->x[k];
+        dx -= packing->width * std::floor(dx / packing->width + 0.5);
+        const double reach = r + packing->radius[k];
+        if (std::fabs(dx) < reach) y = std::max(y, packing->y[k] + std::sqrt(reach * reach - dx * dx));
+      }
+      return std::pair{x, y};
+    }
+    return std::pair{x, landing_height(*engine, r, x)};
+  };
+  const auto [x0, y0] = place(nullptr, radii[0], &start);
+  start.add(radii[0], x0, y0, false);
+  dem::Engine engine(start, engine_params_);
+
+  const auto all_touch = [&engine] {
+    const auto z = engine.contacts_per_disc();
+    for (std::size_t i = 0; i < z.size(); ++i)
+      if (!engine.state().fixed[i] && z[i] == 0) return false;
+    return true;
+  };
+  const auto settle_onto_pile = [&](std::int64_t placed) {
+    std::uint64_t waited = 0;
+    do {
+      engine.run(static_cast<std::size_t>(gg.steps_between_grains));
+      waited += static_cast<std::uint64_t>(gg.steps_between_grains);
+      if (waited > static_cast<std::uint64_t>(gg.max_steps_per_grain))
+        throw Error::internal("grain-by-grain: some grain still has no contact " + std::to_string(waited) +
+                                  " steps after grain " + std::to_string(placed) + " was placed",
+                              {.key = "grain_by_grain.max_steps_per_grain",
+                               .value = std::to_string(gg.max_steps_per_grain)});
+    } while (!all_touch());
+  };
+
+  for (std::int64_t k = 1; k < g.count; ++k) {
+    settle_onto_pile(k);
+    if (progress) progress(k, engine.step_count());
+    const auto [x, y] = place(&engine, radii[static_cast<std::size_t>(k)], nullptr);
+    engine = with_disc_added(engine, engine_params_, radii[static_cast<std::size_t>(k)], x, y);
+  }
+  settle_onto_pile(g.count);
+  if (progress) progress(g.count, engine.step_count());
+  return {engine.snapshot(), engine_params_, engine.step_count()};
+}
+
+}  // namespace gsr::prep

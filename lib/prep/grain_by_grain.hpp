@@ -1,0 +1,42 @@
+// Grain-by-grain (GG) deposition (Atman et al. 2005): grains are added one at a time, at
+// rest, at a random horizontal position, in contact with a grain already at the outer
+// surface; the next grain comes after steps_between_grains steps, and only once every
+// grain present has at least one contact.
+//
+// The deposition is dynamics, and it lives here, in prepare: its artifact (deposit.h5)
+// holds the full engine state when the last grain has been placed and touches the pile,
+// exactly as for rain-like it holds the state at release. equilibrate then relaxes either
+// to the five equilibrium tests. (So the artifact contract is the same for both protocols.)
+#pragma once
+
+#include <cstdint>
+#include <functional>
+
+#include "core/rng.hpp"
+#include "core/workflow.hpp"
+#include "dem/engine.hpp"
+
+namespace gsr::prep {
+
+// Height at which a disc of radius r dropped vertically at x first touches one of the
+// discs of `engine` (periodic in x): max over discs k within reach of
+// y_k + sqrt((r + r_k)^2 - dx^2). It then touches that disc and overlaps none.
+double landing_height(const dem::Engine& engine, double r, double x);
+
+// A copy of the engine's state with one more mobile disc at rest at (x, y); the neighbour
+// list is rebuilt at the next step. Its q2 is the free-fall acceleration (it touches
+// without overlap, so no contact force yet).
+dem::Engine with_disc_added(const dem::Engine& engine, const dem::EngineParams& params, double r,
+                            double x, double y);
+
+struct GrainByGrainResult {
+  dem::EngineSnapshot snapshot;  // state after the last grain touched the pile
+  dem::EngineParams params;
+  std::uint64_t steps = 0;
+};
+
+// progress(grains placed, steps so far).
+GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t sample,
+                                  const std::function<void(std::int64_t, std::uint64_t)>& progress = {});
+
+}  // namespace gsr::prep

@@ -1,0 +1,52 @@
+// equilibrate: runs a deposit until the five equilibrium tests hold at a check, then
+// writes the static packing -- its full state and its microstructure -- to packing.h5.
+// Reaching equilibrium.max_steps first is a failure: no artifact, and the message says
+// which tests still fail and by how much.
+#include "equilibrium/microstructure_output.hpp"
+#include "core/error.hpp"
+#include "dem/checkpoint.hpp"
+#include "equilibrium/relax.hpp"
+#include "stage/progress.hpp"
+#include "stage/scaffold.hpp"
+
+int main(int argc, char** argv) {
+  const gsr::stage::Spec spec{.name = "equilibrate",
+                              .summary = "relax deposit.h5 (--in) to static equilibrium -> packing.h5",
+                              .inputs_help = "deposit.h5 written by prepare",
+                              .min_inputs = 1,
+                              .max_inputs = 1};
+  return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {
+    const auto params = ctx.load_params<gsr::EquilibrateParams>().equilibrium;
+    const auto deposit = gsr::artifact::ArtifactReader::open(ctx.inputs[0], {"gsr.deposit", 1});
+    const gsr::dem::EngineParams model = gsr::dem::read_engine_params(deposit);
+    gsr::dem::Engine engine(gsr::dem::read_snapshot(deposit), model);
+    const auto thresholds = gsr::equilibrium::thresholds_for(params, engine);
+
+    gsr::stage::Progress progress("equilibrate " + ctx.inputs[0].parent_path().filename().string(),
+                                  static_cast<std::uint64_t>(params.max_steps));
+    const auto result = gsr::equilibrium::relax(
+        engine, static_cast<std::uint64_t>(params.check_every_steps), static_cast<std::uint64_t>(params.max_steps),
+        thresholds, [&](std::uint64_t steps, const std::string& status) { progress.update(steps, status); });
+    progress.finish(gsr::equilibrium::summary(result.last));
+    if (!result.reached)
+      throw gsr::Error::internal("no equilibrium within equilibrium.max_steps = " + std::to_string(params.max_steps) +
+                                     " steps; " + gsr::equilibrium::summary(result.last),
+                                 {.file = ctx.inputs[0].string()});
+
+    gsr::artifact::ArtifactWriter out(ctx.output, {"gsr.packing", 1},
+                                      {.stage = "equilibrate",
+                                       .parameters = gsr::params::canonical_text(gsr::EquilibrateParams{params}),
+                                       .seed = deposit.unsigned_integer("seed"),
+                                       .inputs = {ctx.inputs[0]}});
+    out.attribute("preparation", deposit.text("preparation"));
+    out.attribute("sample", deposit.integer("sample"));
+    out.attribute("deposition_steps", deposit.unsigned_integer("deposition_steps"));
+    out.attribute("relaxation_steps", result.steps);
+    out.attribute("steps_to_equilibrium", deposit.unsigned_integer("deposition_steps") + result.steps);
+    gsr::dem::write_engine_params(out, model);
+    gsr::dem::write_snapshot(out, engine.snapshot());
+    const std::string summary = gsr::equilibrium::write_microstructure(out, engine);
+    out.commit();
+    ctx.log.info("equilibrium after " + std::to_string(result.steps) + " steps: " + summary);
+  });
+}

@@ -1,0 +1,59 @@
+// prepare: builds one sample's initial state -- rain-like (grains on a grid, released
+// with random velocities) or grain-by-grain (the deposition, grain after grain) -- and
+// writes it, with the model, to deposit.h5.
+#include "core/error.hpp"
+#include "core/rng.hpp"
+#include "dem/checkpoint.hpp"
+#include "prep/grain_by_grain.hpp"
+#include "prep/model.hpp"
+#include "prep/rain_like.hpp"
+#include "stage/progress.hpp"
+#include "stage/scaffold.hpp"
+
+int main(int argc, char** argv) {
+  std::int64_t sample = 0;
+  const gsr::stage::Spec spec{
+      .name = "prepare",
+      .summary = "initial state of one sample (rain-like or grain-by-grain) -> deposit.h5",
+      .max_inputs = 0,
+      .add_options = [&](auto& o) {
+        o.add_options()("sample", gsr::stage::po::value(&sample)->required(), "sample number (1, 2, ...)");
+      }};
+  return gsr::stage::run(argc, argv, spec, [&](gsr::stage::Context& ctx) {
+    const auto params = ctx.load_params<gsr::PrepareParams>();
+    if (sample < 1) throw gsr::Error::input("sample numbers start at 1", {.key = "--sample", .value = std::to_string(sample)});
+    gsr::dem::EngineSnapshot snapshot;
+    gsr::dem::EngineParams model;
+    std::uint64_t steps = 0;
+    if (params.preparation == "rain-like") {
+      if (!params.rain_like) throw gsr::Error::input("missing section", {.file = ctx.params_file.string(), .key = "rain_like"});
+      const gsr::dem::Packing start = gsr::prep::rain_like_start(params, sample);
+      model = gsr::prep::engine_params(params.grains, params.contact, params.integrator, start);
+      snapshot = gsr::dem::Engine(start, model).snapshot();
+    } else {
+      if (!params.grain_by_grain)
+        throw gsr::Error::input("missing section", {.file = ctx.params_file.string(), .key = "grain_by_grain"});
+      gsr::stage::Progress progress("prepare " + gsr::sample_tag(sample) + " grain-by-grain",
+                                    static_cast<std::uint64_t>(params.grains.count));
+      auto result = gsr::prep::grain_by_grain(params, sample, [&](std::int64_t placed, std::uint64_t step) {
+        progress.update(static_cast<std::uint64_t>(placed), "step " + std::to_string(step));
+      });
+      progress.finish();
+      snapshot = std::move(result.snapshot);
+      model = result.params;
+      steps = result.steps;
+    }
+    const std::uint64_t seed = gsr::derive_seed(static_cast<std::uint64_t>(params.seed),
+                                                {params.preparation, gsr::sample_tag(sample)});
+    gsr::artifact::ArtifactWriter out(ctx.output, {"gsr.deposit", 1},
+                                      {.stage = "prepare", .parameters = gsr::params::canonical_text(params), .seed = seed});
+    out.attribute("preparation", params.preparation);
+    out.attribute("sample", sample);
+    out.attribute("deposition_steps", steps);
+    gsr::dem::write_engine_params(out, model);
+    gsr::dem::write_snapshot(out, snapshot);
+    out.commit();
+    ctx.log.info("wrote " + ctx.output.string() + " (" + std::to_string(snapshot.radius.size()) + " discs, " +
+                 std::to_string(steps) + " deposition steps)");
+  });
+}

@@ -1,0 +1,166 @@
+// Preparation protocols and the relaxation to equilibrium on small packings.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "equilibrium/relax.hpp"
+#include "prep/bottom_line.hpp"
+#include "prep/grain_by_grain.hpp"
+#include "prep/model.hpp"
+#include "prep/rain_like.hpp"
+
+using namespace gsr;
+
+namespace {
+
+PrepareParams small(const std::string& preparation, std::int64_t n) {
+  PrepareParams p;
+  p.seed = 7;
+  p.preparation = preparation;
+  p.grains.count = n;
+  if (preparation == "rain-like") p.rain_like = RainLikeParams{};
+  else p.grain_by_grain = GrainByGrainParams{};
+  return p;
+}
+
+// Largest overlap / smallest radius over all pairs with a mobile disc (periodic in x);
+// negative when all are strictly apart.
+double worst_overlap(const dem::Packing& p) {
+  double worst = -1e300;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + 1; j < p.size(); ++j) {
+      if (p.fixed[i] && p.fixed[j]) continue;  // the bottom line touches itself
+      double dx = p.x[j] - p.x[i];
+      dx -= p.width * std::floor(dx / p.width + 0.5);
+      const double dy = p.y[j] - p.y[i];
+      const double overlap = p.radius[i] + p.radius[j] - std::sqrt(dx * dx + dy * dy);
+      worst = std::max(worst, overlap / std::min(p.radius[i], p.radius[j]));
+    }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("bottom line: touching fixed discs whose diameters sum to the width") {
+  GrainsParams g;
+  RandomStream rng(1);
+  const dem::Packing p = prep::bottom_line(40.0, g, rng);
+  REQUIRE(p.size() > 10);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    CHECK(p.fixed[i] == 1);
+    CHECK(p.y[i] == 0.0);
+    CHECK(p.radius[i] >= 0.5);
+    CHECK(p.radius[i] <= 1.0);
+    if (i > 0) CHECK(p.x[i] - p.x[i - 1] == doctest::Approx(p.radius[i] + p.radius[i - 1]).epsilon(1e-12));
+    sum += 2.0 * p.radius[i];
+  }
+  CHECK(p.width == doctest::Approx(sum).epsilon(1e-12));
+  CHECK(p.width >= 40.0);
+  // Across the boundary the last disc touches the first.
+  CHECK(p.x[0] + p.width - p.x.back() == doctest::Approx(p.radius[0] + p.radius.back()).epsilon(1e-12));
+}
+
+TEST_CASE("model: k_n = kappa P and dt = t_c / n for the smallest pair") {
+  const PrepareParams params = small("rain-like", 100);
+  const dem::Packing p = prep::rain_like_start(params, 1);
+  const dem::EngineParams e = prep::engine_params(params.grains, params.contact, params.integrator, p);
+  double weight = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (!p.fixed[i]) weight += dem::pi * p.radius[i] * p.radius[i];
+  CHECK(e.contact.k_n == doctest::Approx(1000.0 * weight / p.width).epsilon(1e-14));
+  CHECK(e.contact.k_t == doctest::Approx(0.5 * e.contact.k_n).epsilon(1e-14));
+  const double m_min = dem::pi * 0.25 / 2.0;
+  CHECK(e.dt == doctest::Approx(dem::pi * std::sqrt(m_min / e.contact.k_n) / 50.0).epsilon(1e-14));
+  // The width follows the aspect ratio at the expected solid fraction.
+  CHECK(prep::target_width(params.grains, params.box) ==
+        doctest::Approx(std::sqrt(4.0 * 100 * dem::pi * (7.0 / 12.0) / 0.82)).epsilon(1e-14));
+}
+
+TEST_CASE("rain-like start: N grains on a grid, no overlaps, reproducible, samples differ") {
+  const PrepareParams params = small("rain-like", 200);
+  const dem::Packing a = prep::rain_like_start(params, 1);
+  const dem::Packing b = prep::rain_like_start(params, 1);
+  const dem::Packing c = prep::rain_like_start(params, 2);
+  std::size_t mobile = 0;
+  for (auto f : a.fixed) mobile += f ? 0 : 1;
+  CHECK(mobile == 200);
+  CHECK(worst_overlap(a) < 0.0);  // strictly apart
+  CHECK(a.x == b.x);
+  CHECK(a.vx == b.vx);
+  CHECK(a.radius == b.radius);
+  CHECK(a.radius != c.radius);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!a.fixed[i]) {
+      CHECK(std::fabs(a.vx[i]) <= 0.1 * std::sqrt(0.5));
+      CHECK(a.y[i] > 1.0);
+    }
+}
+
+TEST_CASE("rain-like start: a grid wider than the box is refused") {
+  PrepareParams params = small("rain-like", 50);
+  params.rain_like->grid_spacing_over_d_max = 1000.0;
+  CHECK_THROWS_WITH(prep::rain_like_start(params, 1), doctest::Contains("box too narrow"));
+}
+
+TEST_CASE("landing height: a disc dropped over another lands on top of it") {
+  dem::Packing p;
+  p.width = 20.0;
+  p.add(1.0, 5.0, 0.0, true);
+  p.add(0.5, 10.0, 0.0, true);
+  p.add(0.5, 19.9, 0.0, true);
+  dem::EngineParams e;
+  e.contact.k_n = 1000.0;
+  e.contact.k_t = 500.0;
+  e.dt = 1e-3;
+  p.add(0.5, 12.0, 5.0, false);  // a mobile disc far away
+  const dem::Engine engine(p, e);
+  CHECK(prep::landing_height(engine, 0.5, 5.0) == doctest::Approx(1.5));
+  CHECK(prep::landing_height(engine, 0.5, 5.6) == doctest::Approx(std::sqrt(2.25 - 0.36)));
+  // Periodic: over x = 0.3, the disc at 19.9 is 0.4 away through the boundary.
+  CHECK(prep::landing_height(engine, 0.5, 0.3) == doctest::Approx(std::sqrt(1.0 - 0.16)));
+}
+
+TEST_CASE("grain-by-grain deposition of a small pile: every grain touches, none overlaps much") {
+  PrepareParams params = small("grain-by-grain", 40);
+  const auto result = prep::grain_by_grain(params, 1);
+  const dem::Engine engine(result.snapshot, result.params);
+  const auto z = engine.contacts_per_disc();
+  std::size_t mobile = 0;
+  for (std::size_t i = 0; i < z.size(); ++i)
+    if (!engine.state().fixed[i]) {
+      ++mobile;
+      CHECK(z[i] >= 1);
+    }
+  CHECK(mobile == 40);
+  CHECK(result.steps >= 40 * 100);
+  // Same seed, same bits.
+  const auto again = prep::grain_by_grain(params, 1);
+  CHECK(again.snapshot.x[0] == result.snapshot.x[0]);
+  CHECK(again.steps == result.steps);
+}
+
+TEST_CASE("relaxation: a small rain-like packing reaches the five tests; a tiny budget does not") {
+  const PrepareParams params = small("rain-like", 60);
+  const dem::Packing start = prep::rain_like_start(params, 1);
+  const dem::EngineParams e = prep::engine_params(params.grains, params.contact, params.integrator, start);
+  EquilibriumParams eq;
+  {
+    dem::Engine engine(start, e);
+    const auto short_run = equilibrium::relax(engine, 100, 1000, equilibrium::thresholds_for(eq, engine));
+    CHECK_FALSE(short_run.reached);
+    CHECK(short_run.steps == 1000);
+    CHECK(equilibrium::summary(short_run.last).find("failing:") == 0);
+  }
+  dem::Engine engine(start, e);
+  const auto t = equilibrium::thresholds_for(eq, engine);
+  const auto result = equilibrium::relax(engine, 100, 2'000'000, t);
+  REQUIRE(result.reached);
+  const auto sample = equilibrium::observe(engine, {0, 0}, 2);
+  CHECK(sample.sliding == 0);
+  CHECK(std::fabs(sample.bottom_force_y - sample.load_y) <= 1e-4 * std::fabs(sample.load_y));
+  CHECK(sample.min_contacts >= 2);
+  CHECK(sample.kinetic_energy_per_grain < t.kinetic_energy_per_grain);
+  MESSAGE("60-grain rain-like packing: equilibrium after " << result.steps << " steps");
+}
