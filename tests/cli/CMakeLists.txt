@@ -40,3 +40,20 @@ add_test(NAME cli.artifact-check.corrupted-dataset
 add_test(NAME cli.plan.rewrites-only-changes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plan_rewrites_only_changes.sh $<TARGET_FILE:plan>
                  ${CMAKE_SOURCE_DIR}/workflows/ci.yaml)
+
+# prepare / equilibrate (the ci workflow's physics, first samples).
+add_test(NAME cli.stages.reproducible
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stages_reproducible.sh ${CMAKE_BINARY_DIR}/bin
+                 ${CMAKE_SOURCE_DIR}/workflows/ci.yaml)
+add_test(NAME cli.equilibrate.bad-input
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/equilibrate_bad_input.sh ${CMAKE_BINARY_DIR}/bin
+                 ${CMAKE_SOURCE_DIR}/workflows/ci.yaml)
+gsr_cli_test(plan.grid-wider-than-box 0 "prepare-rain-like.yaml|9 files unchanged"
+             $<TARGET_FILE:plan> --log-level debug --params ${BAD}/grid-wider-than-box.yaml
+             --out ${CMAKE_CURRENT_BINARY_DIR}/narrow-run)
+gsr_cli_test(prepare.grid-wider-than-box 2 "box too narrow for the grid of grains"
+             $<TARGET_FILE:prepare> --params ${CMAKE_CURRENT_BINARY_DIR}/narrow-run/params/prepare-rain-like.yaml
+             --sample 1 --out ${CMAKE_CURRENT_BINARY_DIR}/narrow-run/deposit.h5)
+set_tests_properties(cli.prepare.grid-wider-than-box PROPERTIES DEPENDS cli.plan.grid-wider-than-box)
+gsr_cli_test(prepare.missing-sample 2 "--sample.*required"
+             $<TARGET_FILE:prepare> --params ${CMAKE_SOURCE_DIR}/workflows/ci.yaml --out x.h5)
