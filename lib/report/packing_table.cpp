@@ -1,0 +1,133 @@
+#include "report/packing_table.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "artifact/reader.hpp"
+#include "core/error.hpp"
+
+namespace gsr::report {
+namespace {
+
+double scalar(const artifact::ArtifactReader& in, const std::string& name) {
+  const auto v = in.doubles(name);
+  if (v.size() != 1) throw Error::input("expected one value", {.file = in.path().string(), .key = name});
+  return v[0];
+}
+
+std::string format(const MeanError& m, const char* spec) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, spec, m.mean, m.error);
+  return buffer;
+}
+
+// The paper's numbers (Atman et al. 2005) for the table.
+struct PaperValues {
+  const char* phi;
+  const char* z;
+};
+PaperValues paper_values(const std::string& preparation) {
+  if (preparation == "rain-like") return {"0.820(2)", "3.39(1)"};
+  if (preparation == "grain-by-grain") return {"0.812(4)", "3.517(8)"};
+  return {"-", "-"};
+}
+
+}  // namespace
+
+MeanError mean_error(const std::vector<double>& values) {
+  MeanError m;
+  if (values.empty()) return m;
+  for (double v : values) m.mean += v;
+  m.mean /= static_cast<double>(values.size());
+  if (values.size() > 1) {
+    double ss = 0.0;
+    for (double v : values) ss += (v - m.mean) * (v - m.mean);
+    const double n = static_cast<double>(values.size());
+    m.error = std::sqrt(ss / (n - 1.0) / n);
+  }
+  return m;
+}
+
+std::map<std::string, PreparationSummary> summarize_packings(const std::vector<std::filesystem::path>& packings) {
+  struct Columns {
+    std::vector<double> phi, z, h, steps, a2, a4;
+    std::vector<std::vector<double>> contact, force;  // [bin][sample]
+    std::vector<double> angles;
+  };
+  std::map<std::string, Columns> columns;
+  for (const auto& path : packings) {
+    const auto in = artifact::ArtifactReader::open(path, {"gsr.packing", 1});
+    Columns& c = columns[in.text("preparation")];
+    c.phi.push_back(scalar(in, "microstructure/phi_bulk"));
+    c.z.push_back(scalar(in, "microstructure/z_all"));
+    c.h.push_back(scalar(in, "microstructure/h"));
+    c.steps.push_back(static_cast<double>(in.unsigned_integer("steps_to_equilibrium")));
+    const auto fabric = in.doubles("microstructure/fabric");
+    if (fabric.size() != 8) throw Error::input("expected 8 values", {.file = path.string(), .key = "microstructure/fabric"});
+    c.a2.push_back(fabric[4]);
+    c.a4.push_back(fabric[6]);
+    const auto angles = in.doubles("microstructure/angle_bin_centers");
+    const auto contact = in.doubles("microstructure/contact_angle_density");
+    const auto force = in.doubles("microstructure/force_angle_density");
+    if (c.angles.empty()) {
+      c.angles = angles;
+      c.contact.resize(angles.size());
+      c.force.resize(angles.size());
+    }
+    if (angles != c.angles || contact.size() != angles.size() || force.size() != angles.size())
+      throw Error::input("angle bins differ between packings", {.file = path.string(), .key = "microstructure/angle_bin_centers"});
+    for (std::size_t k = 0; k < angles.size(); ++k) {
+      c.contact[k].push_back(contact[k]);
+      c.force[k].push_back(force[k]);
+    }
+  }
+  std::map<std::string, PreparationSummary> out;
+  for (const auto& [prep, c] : columns) {
+    PreparationSummary s;
+    s.preparation = prep;
+    s.samples = c.phi.size();
+    s.phi = mean_error(c.phi);
+    s.z = mean_error(c.z);
+    s.h = mean_error(c.h);
+    s.steps = mean_error(c.steps);
+    s.a2 = mean_error(c.a2);
+    s.a4 = mean_error(c.a4);
+    s.angles_deg = c.angles;
+    for (std::size_t k = 0; k < c.angles.size(); ++k) {
+      s.contact_angle_density.push_back(mean_error(c.contact[k]));
+      s.force_angle_density.push_back(mean_error(c.force[k]));
+    }
+    out[prep] = s;
+  }
+  return out;
+}
+
+std::string markdown_table(const std::map<std::string, PreparationSummary>& summaries) {
+  std::string text =
+      "| preparation | samples | phi_bulk | phi (paper) | Z | Z (paper) | h | steps to equilibrium | a2 | a4 |\n"
+      "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [prep, s] : summaries) {
+    const PaperValues paper = paper_values(prep);
+    text += "| " + prep + " | " + std::to_string(s.samples) + " | " + format(s.phi, "%.4f +- %.4f") + " | " +
+            paper.phi + " | " + format(s.z, "%.3f +- %.3f") + " | " + paper.z + " | " + format(s.h, "%.2f +- %.2f") +
+            " | " + format(s.steps, "%.3g +- %.2g") + " | " + format(s.a2, "%.3f +- %.3f") + " | " +
+            format(s.a4, "%.3f +- %.3f") + " |\n";
+  }
+  return text;
+}
+
+std::string angle_table(const PreparationSummary& s) {
+  std::string text = "# angle_deg contact_density error force_density error  (" + s.preparation + ", " +
+                     std::to_string(s.samples) + " samples; densities per radian, isotropic = 1/pi)\n";
+  char line[160];
+  for (std::size_t k = 0; k <= s.angles_deg.size() && !s.angles_deg.empty(); ++k) {
+    const std::size_t b = k % s.angles_deg.size();
+    const double angle = k == s.angles_deg.size() ? 180.0 : s.angles_deg[b];
+    std::snprintf(line, sizeof line, "%.1f %.6f %.6f %.6f %.6f\n", angle, s.contact_angle_density[b].mean,
+                  s.contact_angle_density[b].error, s.force_angle_density[b].mean, s.force_angle_density[b].error);
+    text += line;
+  }
+  return text;
+}
+
+}  // namespace gsr::report
