@@ -57,3 +57,6 @@ gsr_cli_test(prepare.grid-wider-than-box 2 "box too narrow for the grid of grain
 set_tests_properties(cli.prepare.grid-wider-than-box PROPERTIES DEPENDS cli.plan.grid-wider-than-box)
 gsr_cli_test(prepare.missing-sample 2 "--sample.*required"
              $<TARGET_FILE:prepare> --params ${CMAKE_SOURCE_DIR}/workflows/ci.yaml --out x.h5)
+add_test(NAME cli.pipeline.jobs-reproducible
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline_jobs_reproducible.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.pipeline.jobs-reproducible PROPERTIES TIMEOUT 300)
