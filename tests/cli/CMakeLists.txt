@@ -51,6 +51,7 @@ add_test(NAME cli.equilibrate.bad-input
 gsr_cli_test(plan.grid-wider-than-box 0 "prepare-rain-like.yaml|9 files unchanged"
              $<TARGET_FILE:plan> --log-level debug --params ${BAD}/grid-wider-than-box.yaml
              --out ${CMAKE_CURRENT_BINARY_DIR}/narrow-run)
+# A grid whose pitch exceeds the width cannot hold the grains.
 gsr_cli_test(prepare.grid-wider-than-box 2 "box too narrow for the grid of grains"
              $<TARGET_FILE:prepare> --params ${CMAKE_CURRENT_BINARY_DIR}/narrow-run/params/prepare-rain-like.yaml
              --sample 1 --out ${CMAKE_CURRENT_BINARY_DIR}/narrow-run/deposit.h5)
@@ -60,3 +61,11 @@ gsr_cli_test(prepare.missing-sample 2 "--sample.*required"
 add_test(NAME cli.pipeline.jobs-reproducible
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline_jobs_reproducible.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.pipeline.jobs-reproducible PROPERTIES TIMEOUT 300)
+# A box too narrow for the grains themselves (N = 1: W < 2 (2 R_max + skin)).
+gsr_cli_test(plan.box-too-narrow 0 "prepare-rain-like.yaml|9 files unchanged"
+             $<TARGET_FILE:plan> --log-level debug --params ${BAD}/box-too-narrow.yaml
+             --out ${CMAKE_CURRENT_BINARY_DIR}/tiny-run)
+gsr_cli_test(prepare.box-too-narrow 2 "width: periodic width too small for the largest discs"
+             $<TARGET_FILE:prepare> --params ${CMAKE_CURRENT_BINARY_DIR}/tiny-run/params/prepare-rain-like.yaml
+             --sample 1 --out ${CMAKE_CURRENT_BINARY_DIR}/tiny-run/deposit.h5)
+set_tests_properties(cli.prepare.box-too-narrow PROPERTIES DEPENDS cli.plan.box-too-narrow)

@@ -1,0 +1,3 @@
+name: tiny
+grains:
+  count: 1
