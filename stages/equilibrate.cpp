@@ -26,7 +26,10 @@ int main(int argc, char** argv) {
                                   static_cast<std::uint64_t>(params.max_steps));
     const auto result = gsr::equilibrium::relax(
         engine, static_cast<std::uint64_t>(params.check_every_steps), static_cast<std::uint64_t>(params.max_steps),
-        thresholds, [&](std::uint64_t steps, const std::string& status) { progress.update(steps, status); });
+        thresholds, [&](std::uint64_t steps, const std::string& status) {
+          progress.update(steps, progress.due() ? "t = " + gsr::params::format_number(engine.time()) + ", " + status
+                                                : std::string());
+        });
     progress.finish(gsr::equilibrium::summary(result.last));
     if (!result.reached)
       throw gsr::Error::internal("no equilibrium within equilibrium.max_steps = " + std::to_string(params.max_steps) +

@@ -66,13 +66,15 @@ void Progress::print(std::uint64_t done, const std::string& status, bool final) 
   else std::cerr << text << '\n';
 }
 
+bool Progress::due() const {
+  const auto interval = terminal_ ? std::chrono::milliseconds(200) : std::chrono::milliseconds(5000);
+  return enabled_ && std::chrono::steady_clock::now() - last_print_ >= interval;
+}
+
 void Progress::update(std::uint64_t done, const std::string& status) {
   last_done_ = done;
-  if (!enabled_) return;
-  const auto now = std::chrono::steady_clock::now();
-  const auto interval = terminal_ ? std::chrono::milliseconds(200) : std::chrono::milliseconds(5000);
-  if (now - last_print_ < interval) return;
-  last_print_ = now;
+  if (!due()) return;
+  last_print_ = std::chrono::steady_clock::now();
   print(done, status, false);
 }
 

@@ -17,6 +17,8 @@ class Progress {
 
   // Cheap to call every step: prints only when a refresh is due.
   void update(std::uint64_t done, const std::string& status = "");
+  // True when the next update() would print: lets a caller skip building its status.
+  bool due() const;
   // Prints the final state and a newline.
   void finish(const std::string& status = "");
 
