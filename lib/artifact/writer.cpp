@@ -84,10 +84,16 @@ ArtifactWriter::ArtifactWriter(std::filesystem::path final_path, ArtifactType ty
   attributes_[attr::parameters] = provenance.parameters;
   attributes_[attr::parameters_sha256] = sha256_hex(provenance.parameters);
   attributes_[attr::seed] = provenance.seed;
-  // In sha256sum's own format, so `sha256sum -c` can check the inputs.
+  // In sha256sum's own format, so `sha256sum -c` run in the artifact's folder checks the
+  // inputs. Paths are relative to that folder: the bytes do not depend on where the run
+  // folder lives, only on the layout inside it.
   std::string sums;
-  for (const auto& input : provenance.inputs)
-    sums += sha256_file_hex(input) + "  " + input.generic_string() + "\n";
+  const std::filesystem::path here = std::filesystem::absolute(final_path_).parent_path();
+  for (const auto& input : provenance.inputs) {
+    const std::filesystem::path relative =
+        std::filesystem::absolute(input).lexically_normal().lexically_relative(here.lexically_normal());
+    sums += sha256_file_hex(input) + "  " + relative.generic_string() + "\n";
+  }
   attributes_[attr::input_sha256sums] = sums;
 
   if (final_path_.has_parent_path()) {

@@ -35,7 +35,7 @@ struct Provenance {
   std::string stage;                          // the stage that wrote it
   std::string parameters;                     // canonical parameter text of the stage
   std::uint64_t seed = 0;                     // the stage's derived seed (0 if none)
-  std::vector<std::filesystem::path> inputs;  // input files; their SHA-256 are recorded
+  std::vector<std::filesystem::path> inputs;  // input files; SHA-256 and path relative to the artifact's folder are recorded
 };
 
 class ArtifactWriter {

@@ -8,16 +8,14 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 cd "$src"
 mk() { make -f Makefile.pipeline --no-print-directory WORKFLOW=ci SKIP_BUILD=1 BUILD="$build" "$@"; }
-# Both runs use the same folder (artifacts record their inputs' paths), one after the other.
-mk figure6 RUNS="$dir/run" -j1 > "$dir/a.log" 2>&1 || { cat "$dir/a.log"; exit 1; }
-mv "$dir/run" "$dir/a"
-mk figure6 RUNS="$dir/run" -j2 > "$dir/b.log" 2>&1 || { cat "$dir/b.log"; exit 1; }
-mv "$dir/run" "$dir/b"
+# Two run folders at different places: artifacts record their inputs relative to
+# themselves, so the bytes must not depend on where the folder is.
+mk figure6 RUNS="$dir/a" -j1 > "$dir/a.log" 2>&1 || { cat "$dir/a.log"; exit 1; }
+mk figure6 RUNS="$dir/elsewhere/b" -j2 > "$dir/b.log" 2>&1 || { cat "$dir/b.log"; exit 1; }
 sums() { (cd "$1/ci" && find . -type f \( -name '*.h5' -o -name '*.md' -o -name '*.svg' -o -name '*.png' -o -name '*.dat' \) | sort | xargs sha256sum); }
-a=$(sums "$dir/a") b=$(sums "$dir/b")
+a=$(sums "$dir/a") b=$(sums "$dir/elsewhere/b")
 echo "$a"
 [ "$(echo "$a" | grep -c 'packing.h5')" = 4 ] || { echo "FAIL: expected 4 packings"; exit 1; }
 [ "$a" = "$b" ] || { echo "FAIL: -j1 and -j2 differ"; diff <(echo "$a") <(echo "$b"); exit 1; }
-mv "$dir/b" "$dir/run"
-mk figure6 RUNS="$dir/run" -n 2>&1 | grep -E 'bin/(prepare|equilibrate|packing-summary)' && { echo "FAIL: second make would rerun stages"; exit 1; }
+mk figure6 RUNS="$dir/a" -n 2>&1 | grep -E 'bin/(prepare|equilibrate|packing-summary)' && { echo "FAIL: second make would rerun stages"; exit 1; }
 echo ok

@@ -133,7 +133,7 @@ TEST_CASE("doubles and integers read back bit-exact") {
   CHECK_THROWS_WITH(in.doubles("state/ids"), doctest::Contains("another element type"));
 }
 
-TEST_CASE("input files are recorded with their SHA-256, in sha256sum's format") {
+TEST_CASE("input files are recorded with their SHA-256, in sha256sum's format, relative to the artifact") {
   TempDir dir;
   write_sample(dir.path / "in.h5");
   const fs::path out_path = dir.path / "out.h5";
@@ -143,7 +143,15 @@ TEST_CASE("input files are recorded with their SHA-256, in sha256sum's format") 
     out.commit();
   }
   const std::string sums = ArtifactReader::open(out_path, kType).text("input_sha256sums");
-  CHECK(sums == gsr::sha256_file_hex(dir.path / "in.h5") + "  " + (dir.path / "in.h5").generic_string() + "\n");
+  // Relative to the artifact's folder (here the same folder).
+  CHECK(sums == gsr::sha256_file_hex(dir.path / "in.h5") + "  in.h5\n");
+  {
+    ArtifactWriter out(dir.path / "sub" / "out2.h5", kType, {.stage = "next", .inputs = {dir.path / "in.h5"}});
+    out.write<double>("x", std::vector<double>{1.0}, "1", "x");
+    out.commit();
+  }
+  CHECK(ArtifactReader::open(dir.path / "sub" / "out2.h5", kType).text("input_sha256sums") ==
+        gsr::sha256_file_hex(dir.path / "in.h5") + "  ../in.h5\n");
 }
 
 TEST_CASE("one flipped byte inside a dataset names the file and the dataset") {
