@@ -6,6 +6,16 @@
 
 namespace gsr::artifact {
 
+hid_t memory_type_of(ElementType type) {
+  switch (type) {
+    case ElementType::f64: return H5T_NATIVE_DOUBLE;
+    case ElementType::i64: return H5T_NATIVE_INT64;
+    case ElementType::u64: return H5T_NATIVE_UINT64;
+    case ElementType::u8: return H5T_NATIVE_UINT8;
+  }
+  return H5T_NATIVE_DOUBLE;
+}
+
 void silence_hdf5_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
 std::string hdf5_error_text() {

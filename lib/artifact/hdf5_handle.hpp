@@ -6,6 +6,8 @@
 #include <string>
 #include <utility>
 
+#include "artifact/content.hpp"
+
 namespace gsr::artifact {
 
 // Owns one hid_t and closes it with the matching H5?close function.
@@ -38,6 +40,9 @@ class Handle {
   hid_t id_ = H5I_INVALID_HID;
   Closer close_ = nullptr;
 };
+
+// The in-memory HDF5 type of an element type (native little-endian on x86-64).
+hid_t memory_type_of(ElementType type);
 
 // Stops HDF5 printing its error stack to stderr: errors become gsr::Error messages.
 void silence_hdf5_errors();

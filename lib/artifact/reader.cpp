@@ -73,16 +73,6 @@ std::optional<ElementType> element_type_in_file(hid_t type) {
   return std::nullopt;
 }
 
-hid_t memory_type_of(ElementType type) {
-  switch (type) {
-    case ElementType::f64: return H5T_NATIVE_DOUBLE;
-    case ElementType::i64: return H5T_NATIVE_INT64;
-    case ElementType::u64: return H5T_NATIVE_UINT64;
-    case ElementType::u8: return H5T_NATIVE_UINT8;
-  }
-  return H5T_NATIVE_DOUBLE;
-}
-
 // Full paths of all datasets below the root.
 std::vector<std::string> list_datasets(hid_t file) {
   std::vector<std::string> names;

@@ -19,16 +19,6 @@ hid_t file_type_of(ElementType type) {
   return H5T_IEEE_F64LE;
 }
 
-hid_t memory_type_of(ElementType type) {
-  switch (type) {
-    case ElementType::f64: return H5T_NATIVE_DOUBLE;
-    case ElementType::i64: return H5T_NATIVE_INT64;
-    case ElementType::u64: return H5T_NATIVE_UINT64;
-    case ElementType::u8: return H5T_NATIVE_UINT8;
-  }
-  return H5T_NATIVE_DOUBLE;
-}
-
 void write_scalar_attribute(hid_t object, const std::string& name, hid_t file_type,
                             hid_t memory_type, const void* value) {
   Handle space(checked(H5Screate(H5S_SCALAR), "H5Screate"), H5Sclose);

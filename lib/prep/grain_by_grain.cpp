@@ -9,18 +9,22 @@
 
 namespace gsr::prep {
 
-double landing_height(const dem::Engine& engine, double r, double x) {
-  const dem::ParticleState& s = engine.state();
-  const double width = engine.width();
+double landing_height(const std::vector<double>& xs, const std::vector<double>& ys,
+                      const std::vector<double>& radii, double width, double r, double x) {
   double best = -1e300;
-  for (std::size_t k = 0; k < s.size(); ++k) {
-    double dx = x - s.x[0][k];
+  for (std::size_t k = 0; k < radii.size(); ++k) {
+    double dx = x - xs[k];
     dx -= width * std::floor(dx / width + 0.5);  // minimum image
-    const double reach = r + s.radius[k];
+    const double reach = r + radii[k];
     if (std::fabs(dx) >= reach) continue;
-    best = std::max(best, s.y[0][k] + std::sqrt(reach * reach - dx * dx));
+    best = std::max(best, ys[k] + std::sqrt(reach * reach - dx * dx));
   }
   return best;
+}
+
+double landing_height(const dem::Engine& engine, double r, double x) {
+  const dem::ParticleState& s = engine.state();
+  return landing_height(s.x[0], s.y[0], s.radius, engine.width(), r, x);
 }
 
 dem::Engine with_disc_added(const dem::Engine& engine, const dem::EngineParams& params, double r,
@@ -62,23 +66,9 @@ GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t samp
   for (double r : radii) all.add(r, 0.0, 0.0, false);
   const dem::EngineParams engine_params_ = engine_params(g, params.contact, params.integrator, all);
 
-  // First grain: on the bottom line.
-  const auto place = [&](const dem::Engine* engine, double r, dem::Packing* packing) {
-    const double x = position_rng.uniform(0.0, start.width);
-    if (packing != nullptr) {  // before the engine exists: land on the bottom line
-      double y = -1e300;
-      for (std::size_t k = 0; k < packing->size(); ++k) {
-        double dx = x - packing->x[k];
-        dx -= packing->width * std::floor(dx / packing->width + 0.5);
-        const double reach = r + packing->radius[k];
-        if (std::fabs(dx) < reach) y = std::max(y, packing->y[k] + std::sqrt(reach * reach - dx * dx));
-      }
-      return std::pair{x, y};
-    }
-    return std::pair{x, landing_height(*engine, r, x)};
-  };
-  const auto [x0, y0] = place(nullptr, radii[0], &start);
-  start.add(radii[0], x0, y0, false);
+  // First grain: on the bottom line; then on the pile.
+  const double x0 = position_rng.uniform(0.0, start.width);
+  start.add(radii[0], x0, landing_height(start.x, start.y, start.radius, start.width, radii[0], x0), false);
   dem::Engine engine(start, engine_params_);
 
   const auto all_touch = [&engine] {
@@ -103,8 +93,9 @@ GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t samp
   for (std::int64_t k = 1; k < g.count; ++k) {
     settle_onto_pile(k);
     if (progress) progress(k, engine.step_count());
-    const auto [x, y] = place(&engine, radii[static_cast<std::size_t>(k)], nullptr);
-    engine = with_disc_added(engine, engine_params_, radii[static_cast<std::size_t>(k)], x, y);
+    const double r = radii[static_cast<std::size_t>(k)];
+    const double x = position_rng.uniform(0.0, start.width);
+    engine = with_disc_added(engine, engine_params_, r, x, landing_height(engine, r, x));
   }
   settle_onto_pile(g.count);
   if (progress) progress(g.count, engine.step_count());

@@ -19,8 +19,11 @@
 namespace gsr::prep {
 
 // Height at which a disc of radius r dropped vertically at x first touches one of the
-// discs of `engine` (periodic in x): max over discs k within reach of
+// discs (xs, ys, radii; periodic in x with `width`): max over discs k within reach of
 // y_k + sqrt((r + r_k)^2 - dx^2). It then touches that disc and overlaps none.
+double landing_height(const std::vector<double>& xs, const std::vector<double>& ys,
+                      const std::vector<double>& radii, double width, double r, double x);
+// The same over the discs of an engine.
 double landing_height(const dem::Engine& engine, double r, double x);
 
 // A copy of the engine's state with one more mobile disc at rest at (x, y); the neighbour
