@@ -64,12 +64,12 @@ GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t samp
   // The stiffness is set by the final pile (P = weight of all N grains / W), from the start.
   dem::Packing all = start;
   for (double r : radii) all.add(r, 0.0, 0.0, false);
-  const dem::EngineParams engine_params_ = engine_params(g, params.contact, params.integrator, all);
+  const dem::EngineParams model = engine_params(g, params.contact, params.integrator, all);
 
   // First grain: on the bottom line; then on the pile.
   const double x0 = position_rng.uniform(0.0, start.width);
   start.add(radii[0], x0, landing_height(start.x, start.y, start.radius, start.width, radii[0], x0), false);
-  dem::Engine engine(start, engine_params_);
+  dem::Engine engine(start, model);
 
   const auto all_touch = [&engine] {
     const auto z = engine.contacts_per_disc();
@@ -95,11 +95,11 @@ GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t samp
     if (progress) progress(k, engine.step_count());
     const double r = radii[static_cast<std::size_t>(k)];
     const double x = position_rng.uniform(0.0, start.width);
-    engine = with_disc_added(engine, engine_params_, r, x, landing_height(engine, r, x));
+    engine = with_disc_added(engine, model, r, x, landing_height(engine, r, x));
   }
   settle_onto_pile(g.count);
   if (progress) progress(g.count, engine.step_count());
-  return {engine.snapshot(), engine_params_, engine.step_count()};
+  return {engine.snapshot(), model, engine.step_count()};
 }
 
 }  // namespace gsr::prep
