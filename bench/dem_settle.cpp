@@ -23,6 +23,7 @@
 #include "core/error.hpp"
 #include "dem/engine.hpp"
 #include "dem/lammps_data.hpp"
+#include "deck_engine.hpp"
 
 namespace {
 
@@ -104,15 +105,8 @@ int main(int argc, char** argv) {
   try {
     const LammpsData d = read_lammps_data(path);
     const Packing p = d.packing();
-    const DeckParams deck = lammps_deck_params(p);
-    EngineParams e;
-    e.contact = deck.contact;
-    e.dt = deck.dt;
-    e.skin = 0.2;
-    if (scheme == "vv_half") {
-      e.scheme = Scheme::velocity_verlet;
-      e.verlet_velocity = VerletVelocity::half_step;
-    } else if (scheme != "gear" && scheme != "analyze") {
+    const EngineParams e = gsr::bench::deck_engine_params(p, scheme);
+    if (scheme != "gear" && scheme != "vv_half" && scheme != "analyze") {
       std::fprintf(stderr, "dem_settle: SCHEME is gear, vv_half or analyze\n");
       return 2;
     }
@@ -122,7 +116,7 @@ int main(int argc, char** argv) {
     const std::size_t mobile = d.count_type(1);
     const std::size_t max_steps = scheme == "analyze" ? 0 : 3000000, every = 1000;
     std::printf("dem_settle: %s N=%zu k_n=%.6g dt=%.6g gamma_n=%.6g ketol=%.6g scheme=%s\n",
-                path.c_str(), mobile, deck.k_n, deck.dt, deck.gamma_n, ketol, scheme.c_str());
+                path.c_str(), mobile, e.contact.k_n, e.dt, e.contact.gamma_n, ketol, scheme.c_str());
     const auto ke_deck = [&] {  // deck's KE per mobile grain: rotational part with 2/5 m R^2
       return (eng.translational_kinetic_energy() + 0.8 * eng.rotational_kinetic_energy()) /
              double(mobile);

@@ -19,6 +19,7 @@
 #include "core/error.hpp"
 #include "dem/engine.hpp"
 #include "dem/lammps_data.hpp"
+#include "deck_engine.hpp"
 
 int main(int argc, char** argv) {
   using namespace gsr::dem;
@@ -37,15 +38,7 @@ int main(int argc, char** argv) {
   try {
     const LammpsData d = read_lammps_data(path);
     const Packing p = d.packing();
-    const DeckParams deck = lammps_deck_params(p);
-    EngineParams e;
-    e.contact = deck.contact;
-    e.dt = deck.dt;
-    e.skin = 0.2;
-    if (scheme == "vv_half") {
-      e.scheme = Scheme::velocity_verlet;
-      e.verlet_velocity = VerletVelocity::half_step;
-    }
+    const EngineParams e = gsr::bench::deck_engine_params(p, scheme);
     Engine eng(p, e);
     if (phase == "fall1") eng.run(nrun);
     const auto t0 = std::chrono::steady_clock::now();
