@@ -2,6 +2,11 @@
 
 namespace gsr::prep {
 
+RandomStream sample_stream(const PrepareParams& params, std::int64_t sample, std::string_view purpose) {
+  const std::string tag = sample_tag(sample);
+  return RandomStream(derive_seed(static_cast<std::uint64_t>(params.seed), {params.preparation, tag, purpose}));
+}
+
 double draw_radius(const GrainsParams& g, RandomStream& rng) {
   return rng.uniform(g.r_min, g.r_min * g.r_max_over_r_min);
 }

@@ -52,11 +52,9 @@ GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t samp
                                   const std::function<void(std::int64_t, std::uint64_t)>& progress) {
   const GrainsParams& g = params.grains;
   const GrainByGrainParams& gg = params.grain_by_grain.value();
-  const std::string tag = sample_tag(sample);
-  const auto master = static_cast<std::uint64_t>(params.seed);
-  RandomStream bottom_rng(derive_seed(master, {params.preparation, tag, "bottom"}));
-  RandomStream radii_rng(derive_seed(master, {params.preparation, tag, "radii"}));
-  RandomStream position_rng(derive_seed(master, {params.preparation, tag, "positions"}));
+  RandomStream bottom_rng = sample_stream(params, sample, "bottom");
+  RandomStream radii_rng = sample_stream(params, sample, "radii");
+  RandomStream position_rng = sample_stream(params, sample, "positions");
 
   dem::Packing start = bottom_line(target_width(g, params.box), g, bottom_rng);
   std::vector<double> radii(static_cast<std::size_t>(g.count));

@@ -11,11 +11,9 @@ namespace gsr::prep {
 dem::Packing rain_like_start(const PrepareParams& params, std::int64_t sample) {
   const GrainsParams& g = params.grains;
   const RainLikeParams& rl = params.rain_like.value();
-  const std::string tag = sample_tag(sample);
-  const auto master = static_cast<std::uint64_t>(params.seed);
-  RandomStream bottom_rng(derive_seed(master, {params.preparation, tag, "bottom"}));
-  RandomStream radii_rng(derive_seed(master, {params.preparation, tag, "radii"}));
-  RandomStream velocity_rng(derive_seed(master, {params.preparation, tag, "velocities"}));
+  RandomStream bottom_rng = sample_stream(params, sample, "bottom");
+  RandomStream radii_rng = sample_stream(params, sample, "radii");
+  RandomStream velocity_rng = sample_stream(params, sample, "velocities");
 
   dem::Packing p = bottom_line(target_width(g, params.box), g, bottom_rng);
   const double d_max = 2.0 * g.r_min * g.r_max_over_r_min;
