@@ -39,7 +39,9 @@ std::string content_digest(const std::map<std::string, std::string>& dataset_dig
   Sha256 hash;
   for (const auto& [name, digest] : dataset_digests) hash.update("D " + name + " " + digest + "\n");
   for (const auto& [name, value] : attributes) {
-    if (name == attr::content_sha256 || name == attr::program_version) continue;
+    // Provenance that changes with the build, not with what the artifact says: the
+    // version stamp, and the checksums of the input files (which carry their own stamps).
+    if (name == attr::content_sha256 || name == attr::program_version || name == attr::input_sha256sums) continue;
     std::string line = "A " + name + " ";
     if (const auto* s = std::get_if<std::string>(&value)) {
       line += "s " + std::to_string(s->size()) + " " + *s;

@@ -50,8 +50,9 @@ std::string dataset_digest(const std::string& name, ElementType type,
                            const std::string& description, const void* bytes, std::size_t size);
 
 // content_sha256: over the dataset digests in name order, then the root attributes in
-// name order. It leaves out content_sha256 itself and program_version, so two builds
-// that compute the same numbers give the same content_sha256.
+// name order. It leaves out content_sha256 itself, program_version and input_sha256sums
+// (whose file checksums change with the inputs' version stamps), so two builds that
+// compute the same numbers give the same content_sha256.
 std::string content_digest(const std::map<std::string, std::string>& dataset_digests,
                            const std::map<std::string, AttributeValue>& attributes);
 
