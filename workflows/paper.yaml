@@ -45,7 +45,7 @@ equilibrium:
   max_steps: 20000000
 
 overload:
-  force_over_mean_weight: 2.0
+  force_over_mean_weight: 0.5    # measured: F0 >= 1 weight changes contacts in many overloads (docs/response.md)
   ramp_steps: 10000
   load_points_per_sample: 8
   method: dynamic

@@ -14,6 +14,12 @@ Workflow load_workflow(const std::filesystem::path& file) {
                                               .value = params::format_number(w.elastic_fit.nu_min),
                                               .expected = "less than elastic_fit.nu_max = " +
                                                           params::format_number(w.elastic_fit.nu_max)});
+  if (w.overload.figure7_load_point >= w.overload.load_points_per_sample)
+    throw Error::input("load point index out of range",
+                       {.file = name, .key = "overload.figure7_load_point",
+                        .value = std::to_string(w.overload.figure7_load_point),
+                        .expected = "less than overload.load_points_per_sample = " +
+                                    std::to_string(w.overload.load_points_per_sample)});
   for (std::size_t i = 0; i < w.load_directions_deg.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (direction_tag(w.load_directions_deg[i]) == direction_tag(w.load_directions_deg[j]))

@@ -48,6 +48,12 @@ add_test(NAME cli.stages.reproducible
 add_test(NAME cli.equilibrate.bad-input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/equilibrate_bad_input.sh ${CMAKE_BINARY_DIR}/bin
                  ${CMAKE_SOURCE_DIR}/workflows/ci.yaml)
+add_test(NAME cli.overload.bad-input
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/overload_bad_input.sh ${CMAKE_BINARY_DIR}/bin
+                 ${CMAKE_SOURCE_DIR}/workflows/ci.yaml)
+add_test(NAME cli.overload.threads-identical
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/overload_threads.sh ${CMAKE_BINARY_DIR}/bin
+                 ${CMAKE_SOURCE_DIR}/workflows/ci.yaml)
 gsr_cli_test(plan.grid-wider-than-box 0 "prepare-rain-like.yaml|9 files unchanged"
              $<TARGET_FILE:plan> --log-level debug --params ${BAD}/grid-wider-than-box.yaml
              --out ${CMAKE_CURRENT_BINARY_DIR}/narrow-run)

@@ -1,0 +1,255 @@
+#include "response/overload.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "core/det_math.hpp"
+#include "core/error.hpp"
+#include "equilibrium/criteria.hpp"
+
+namespace gsr::response {
+
+namespace {
+
+double mean_grain_weight(const dem::EngineSnapshot& s, const dem::EngineParams& model) {
+  double w = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < s.radius.size(); ++i)
+    if (!s.fixed[i]) {
+      w += model.density * dem::pi * s.radius[i] * s.radius[i] * model.gravity;
+      ++n;
+    }
+  return n > 0 ? w / static_cast<double>(n) : 0.0;
+}
+
+std::string polish_problem(const PolishResult& p) {
+  std::string why;
+  auto add = [&](const std::string& s) { why += (why.empty() ? "" : "; ") + s; };
+  if (!p.converged)
+    add("static iterations did not converge (residual " + std::to_string(p.max_residual) + " after " +
+        std::to_string(p.iterations) + " iterations)");
+  if (p.opened) add(std::to_string(p.opened) + " contacts open at static equilibrium");
+  if (p.over_coulomb) add(std::to_string(p.over_coulomb) + " contacts beyond the Coulomb limit");
+  if (p.new_overlaps) add(std::to_string(p.new_overlaps) + " new contacts at static equilibrium");
+  return why;
+}
+
+// Bottom forces and contact forces of a static state.
+void record_static(const StaticNetwork& net, const StaticState& s, const std::vector<double>& ext_fx,
+                   const std::vector<double>& ext_fy, const std::vector<std::uint32_t>& bottom,
+                   std::vector<double>& bottom_fx, std::vector<double>& bottom_fy, std::vector<double>& fn,
+                   std::vector<double>& ft) {
+  const StaticForces f = net.forces(s, ext_fx, ext_fy);
+  bottom_fx.clear();
+  bottom_fy.clear();
+  for (std::uint32_t i : bottom) {
+    bottom_fx.push_back(f.fx[i]);
+    bottom_fy.push_back(f.fy[i]);
+  }
+  fn = f.f_n;
+  ft = f.f_t;
+}
+
+// Keeps the count of distinct contacts that slid at some step and of sliding contact-steps.
+struct SlidingTracker {
+  std::set<std::uint64_t> seen;
+  std::uint64_t contact_steps = 0;
+  void observe(const dem::Engine& e) {
+    const std::size_t n = e.sliding_contacts();
+    if (n == 0) return;
+    contact_steps += n;
+    for (const dem::ContactRecord& c : e.pairs())
+      if (c.touching && c.sliding) seen.insert((std::uint64_t(c.i) << 32) | c.j);
+  }
+};
+
+// Contacts of one network missing from the other, by pair (i, j).
+void compare_networks(const Reference& ref, const OverloadResult& r, Audit& audit) {
+  std::set<std::pair<std::uint32_t, std::uint32_t>> before, after;
+  for (const auto& c : ref.contacts) before.insert({c.i, c.j});
+  for (const auto& c : r.contacts) after.insert({c.i, c.j});
+  for (std::size_t k = 0; k < ref.contacts.size(); ++k)
+    if (!after.contains({ref.contacts[k].i, ref.contacts[k].j})) {
+      ++audit.network_lost;
+      audit.largest_changed_force = std::max(audit.largest_changed_force, ref.contact_fn[k]);
+    }
+  for (std::size_t k = 0; k < r.contacts.size(); ++k)
+    if (!before.contains({r.contacts[k].i, r.contacts[k].j})) {
+      ++audit.network_gained;
+      audit.largest_changed_force = std::max(audit.largest_changed_force, r.contact_fn[k]);
+    }
+}
+
+}  // namespace
+
+std::string Audit::reasons() const {
+  std::string why;
+  auto add = [&](const std::string& s) { why += (why.empty() ? "" : "; ") + s; };
+  if (contacts_made || contacts_broken)
+    add(std::to_string(contacts_made) + " contacts made, " + std::to_string(contacts_broken) + " broken");
+  if (!relaxed) add("no equilibrium within equilibrium.max_steps");
+  if (linearity_failed) add("the responses to F0 and F0/2 are not proportional");
+  const std::string p = polish_problem(polish);
+  if (!p.empty()) add(p);
+  return why;
+}
+
+Reference make_reference(const dem::EngineSnapshot& packing, const dem::EngineParams& model,
+                         double polish_tolerance_over_weight) {
+  Reference ref;
+  ref.model = model;
+  ref.snapshot = packing;
+  ref.mean_weight = mean_grain_weight(packing, model);
+  const StaticNetwork net(packing, model);
+  StaticState s = net.state();
+  ref.polish = net.polish(s, packing.external_fx, packing.external_fy, polish_tolerance_over_weight * ref.mean_weight);
+  const std::string problem = polish_problem(ref.polish);
+  if (!problem.empty())
+    throw Error::input("the packing is not in static equilibrium on its contact network: " + problem,
+                       {"", "engine/pairs", "", "an equilibrated packing (equilibrate's output)"});
+  net.write_back(s, packing.external_fx, packing.external_fy, ref.snapshot);
+  for (std::size_t i = 0; i < packing.radius.size(); ++i)
+    if (packing.fixed[i]) ref.bottom.push_back(static_cast<std::uint32_t>(i));
+  ref.contacts = net.contacts();
+  record_static(net, s, packing.external_fx, packing.external_fy, ref.bottom, ref.bottom_fx, ref.bottom_fy,
+                ref.contact_fn, ref.contact_ft);
+  return ref;
+}
+
+OverloadResult run_overload(const Reference& ref, const LoadPoint& point, const OverloadSpec& spec) {
+  OverloadResult out;
+  out.point = point;
+  const double angle = spec.direction_deg * (dem::pi / 180.0);
+  out.force_x = spec.force * det::sin(angle);
+  out.force_y = -spec.force * det::cos(angle);
+  const std::size_t n = ref.snapshot.radius.size();
+  std::vector<double> ext_fx = ref.snapshot.external_fx, ext_fy = ref.snapshot.external_fy;
+  ext_fx[point.disc] += out.force_x;
+  ext_fy[point.disc] += out.force_y;
+  const double tolerance = spec.polish_tolerance_over_weight * ref.mean_weight;
+
+  if (spec.method == "static") {
+    const StaticNetwork net(ref.snapshot, ref.model);
+    StaticState s = net.state();
+    std::vector<double> fx(n, 0.0), fy(n, 0.0), ux, uy, ut;
+    fx[point.disc] = out.force_x;
+    fy[point.disc] = out.force_y;
+    net.linear_response(s, fx, fy, ux, uy, ut);
+    net.displace(s, ux, uy, ut);
+    out.audit.polish = net.polish(s, ext_fx, ext_fy, tolerance);
+    out.contacts = net.contacts();
+    record_static(net, s, ext_fx, ext_fy, ref.bottom, out.bottom_fx, out.bottom_fy, out.contact_fn, out.contact_ft);
+    out.final_state = std::move(s);
+    return out;
+  }
+
+  dem::Engine engine(ref.snapshot, ref.model);
+  const double base_fx = ref.snapshot.external_fx[point.disc], base_fy = ref.snapshot.external_fy[point.disc];
+  // The blow-up reference rises once by the most work F0 can do, not once per ramp step.
+  engine.set_external_force(point.disc, base_fx + out.force_x, base_fy + out.force_y);
+  const double energy_reference = engine.energy_reference();
+  engine.take_contact_changes();
+  SlidingTracker sliding;
+  const auto ramp = static_cast<std::uint64_t>(spec.ramp_steps);
+  for (std::uint64_t k = 1; k <= ramp; ++k) {
+    const double frac = static_cast<double>(k) / static_cast<double>(ramp);
+    engine.set_external_force(point.disc, base_fx + frac * out.force_x, base_fy + frac * out.force_y);
+    engine.set_energy_reference(energy_reference);
+    engine.step();
+    sliding.observe(engine);
+  }
+  out.audit.ramp_steps = ramp;
+  dem::ContactChanges changes = engine.take_contact_changes();
+  out.audit.contacts_made = changes.made;
+  out.audit.contacts_broken = changes.broken;
+
+  const auto thresholds = equilibrium::thresholds_for(spec.equilibrium, engine);
+  const auto period = static_cast<std::uint64_t>(spec.equilibrium.check_every_steps);
+  const auto budget = static_cast<std::uint64_t>(spec.equilibrium.max_steps);
+  out.audit.relaxed = false;
+  std::uint64_t steps = 0;
+  while (steps < budget) {
+    for (std::uint64_t k = 0; k < period; ++k) {
+      engine.step();
+      sliding.observe(engine);
+    }
+    steps += period;
+    changes = engine.take_contact_changes();
+    out.audit.contacts_made += changes.made;
+    out.audit.contacts_broken += changes.broken;
+    const auto tests = equilibrium::evaluate(
+        equilibrium::observe(engine, changes, thresholds.min_contacts), thresholds);
+    if (equilibrium::all_hold(tests)) {
+      out.audit.relaxed = true;
+      break;
+    }
+  }
+  out.audit.relaxation_steps = steps;
+  out.audit.sliding_contacts = sliding.seen.size();
+  out.audit.sliding_contact_steps = sliding.contact_steps;
+
+  const dem::EngineSnapshot final_snapshot = engine.snapshot();
+  const StaticNetwork net(final_snapshot, ref.model);
+  StaticState s = net.state();
+  out.audit.polish = net.polish(s, ext_fx, ext_fy, tolerance);
+  out.contacts = net.contacts();
+  record_static(net, s, ext_fx, ext_fy, ref.bottom, out.bottom_fx, out.bottom_fy, out.contact_fn, out.contact_ft);
+  out.final_state = std::move(s);
+  compare_networks(ref, out, out.audit);
+  return out;
+}
+
+}  // namespace gsr::response
+
+namespace gsr::response {
+
+std::vector<OverloadResult> run_overloads(const Reference& ref, const std::vector<OverloadTask>& tasks,
+                                          unsigned threads, const std::function<void(std::size_t)>& done) {
+  std::vector<OverloadResult> results(tasks.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex lock;
+  std::exception_ptr failure;
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t k = next.fetch_add(1);
+      if (k >= tasks.size()) return;
+      {
+        std::lock_guard<std::mutex> g(lock);
+        if (failure) return;
+      }
+      try {
+        results[k] = run_overload(ref, tasks[k].point, tasks[k].spec);
+        std::lock_guard<std::mutex> g(lock);
+        if (done) done(k);
+      } catch (...) {
+        std::lock_guard<std::mutex> g(lock);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  const unsigned n = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(tasks.size())));
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < n; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return results;
+}
+
+double linearity_difference(const Reference& ref, const OverloadResult& full, const OverloadResult& half) {
+  double diff = 0.0, norm = 0.0;
+  for (std::size_t b = 0; b < ref.bottom.size(); ++b) {
+    const double dfx = full.bottom_fx[b] - ref.bottom_fx[b], dfy = full.bottom_fy[b] - ref.bottom_fy[b];
+    const double hfx = half.bottom_fx[b] - ref.bottom_fx[b], hfy = half.bottom_fy[b] - ref.bottom_fy[b];
+    diff += (dfx - 2.0 * hfx) * (dfx - 2.0 * hfx) + (dfy - 2.0 * hfy) * (dfy - 2.0 * hfy);
+    norm += dfx * dfx + dfy * dfy;
+  }
+  return norm > 0.0 ? std::sqrt(diff / norm) : 0.0;
+}
+
+}  // namespace gsr::response

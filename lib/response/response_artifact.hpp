@@ -1,0 +1,42 @@
+// The response artifact (format gsr.response, one per sample and load direction): for
+// every load point the forces on the bottom grains before and after the overload, their
+// change, each bottom grain's horizontal offset from the load point (nearest periodic
+// image), the linear-regime audit; the linearity check (F0 vs F0/2) and the change of
+// every contact force (figure 7), both for the designated load point. docs/artifacts.md
+// lists the datasets.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "artifact/reader.hpp"
+#include "artifact/writer.hpp"
+#include "response/overload.hpp"
+
+namespace gsr::response {
+
+inline const artifact::ArtifactType kResponseType{"gsr.response", 1};
+
+struct LinearityCheck {
+  std::uint32_t load_point = 0;
+  double relative_difference = 0.0;  // linearity_difference()
+  double tolerance = 0.0;
+  bool holds() const { return relative_difference <= tolerance; }
+};
+
+void write_response(artifact::ArtifactWriter& out, const Reference& ref, const std::vector<OverloadResult>& loads,
+                    const OverloadResult& half, const LinearityCheck& linearity);
+
+// What coarse-graining reads back.
+struct ResponseData {
+  double width = 0.0, layer_thickness = 0.0, mean_diameter = 0.0;
+  double force = 0.0, direction_deg = 0.0;
+  std::size_t load_points = 0, bottom_grains = 0;
+  std::vector<double> offset_x;            // [load point][bottom grain]
+  std::vector<double> delta_fx, delta_fy;  // same layout
+  std::vector<std::uint8_t> linear;        // per load point
+};
+ResponseData read_response(const artifact::ArtifactReader& in);
+
+}  // namespace gsr::response

@@ -1,0 +1,292 @@
+#include "response/static_network.hpp"
+
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+
+namespace gsr::response {
+
+namespace {
+
+// Geometry and static forces of one contact at a state (contact_law.cpp at rest).
+struct ContactGeometry {
+  double nx, ny, tx, ty;  // unit normal (i -> j) and tangent t = (-n_y, n_x)
+  double length, overlap;
+  double a_i, a_j;        // lever arms R - delta/2
+  double f_n, f_t;        // k_n delta and -k_t xi (no cap, no clipping: the network is fixed)
+};
+
+ContactGeometry geometry(const StaticNetwork::Contact& c, const StaticState& s, double xi,
+                         const std::vector<double>& radius, const dem::ContactParams& p) {
+  ContactGeometry g;
+  const double dx = s.x[c.j] - s.x[c.i] + c.shift;
+  const double dy = s.y[c.j] - s.y[c.i];
+  g.length = std::sqrt(dx * dx + dy * dy);
+  g.nx = dx / g.length;
+  g.ny = dy / g.length;
+  g.tx = -g.ny;
+  g.ty = g.nx;
+  g.overlap = radius[c.i] + radius[c.j] - g.length;
+  g.a_i = radius[c.i] - 0.5 * g.overlap;
+  g.a_j = radius[c.j] - 0.5 * g.overlap;
+  g.f_n = p.k_n * g.overlap;
+  g.f_t = -p.k_t * xi;
+  return g;
+}
+
+using Matrix = Eigen::SparseMatrix<double>;
+
+}  // namespace
+
+StaticNetwork::StaticNetwork(const dem::EngineSnapshot& snapshot, const dem::EngineParams& params)
+    : params_(params), base_(snapshot) {
+  if (params.contact.lever != dem::LeverArm::overlap_midpoint)
+    throw Error::input("the static network supports the midpoint lever arm only",
+                       {"", "model/lever", "radius", "overlap-midpoint"});
+  const std::size_t n = snapshot.radius.size();
+  dof_of_.assign(n, -1);
+  mass_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    mass_[i] = params.density * dem::pi * snapshot.radius[i] * snapshot.radius[i];
+    if (!snapshot.fixed[i]) {
+      dof_of_[i] = static_cast<std::int64_t>(3 * mobile_.size());
+      mobile_.push_back(static_cast<std::uint32_t>(i));
+    }
+  }
+  for (std::size_t k = 0; k < snapshot.pairs.size(); ++k) {
+    const dem::ContactRecord& r = snapshot.pairs[k];
+    if (r.touching && !(snapshot.fixed[r.i] && snapshot.fixed[r.j]))
+      contacts_.push_back({r.i, r.j, r.shift, k});
+  }
+}
+
+StaticState StaticNetwork::state() const {
+  StaticState s{base_.x[0], base_.y[0], base_.theta[0], {}};
+  s.xi.reserve(contacts_.size());
+  for (const Contact& c : contacts_) s.xi.push_back(base_.pairs[c.pair_index].xi);
+  return s;
+}
+
+StaticForces StaticNetwork::forces(const StaticState& s, const std::vector<double>& ext_fx,
+                                   const std::vector<double>& ext_fy) const {
+  const std::size_t n = base_.radius.size();
+  StaticForces f;
+  f.fx = ext_fx;
+  f.fy = ext_fy;
+  f.torque.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i)
+    if (!base_.fixed[i]) f.fy[i] -= mass_[i] * params_.gravity;
+  f.f_n.resize(contacts_.size());
+  f.f_t.resize(contacts_.size());
+  f.overlap.resize(contacts_.size());
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    const Contact& c = contacts_[k];
+    const ContactGeometry g = geometry(c, s, s.xi[k], base_.radius, params_.contact);
+    const double fx = g.f_n * g.nx + g.f_t * g.tx;  // on j
+    const double fy = g.f_n * g.ny + g.f_t * g.ty;
+    f.fx[c.j] += fx;
+    f.fy[c.j] += fy;
+    f.fx[c.i] -= fx;
+    f.fy[c.i] -= fy;
+    f.torque[c.i] -= g.a_i * g.f_t;
+    f.torque[c.j] -= g.a_j * g.f_t;
+    f.f_n[k] = g.f_n;
+    f.f_t[k] = g.f_t;
+    f.overlap[k] = g.overlap;
+  }
+  return f;
+}
+
+// Solves J d = rhs for the mobile DOFs, J = dG/du the Jacobian of the residual G (the
+// forces above on mobile discs) with the springs following incrementally. Per contact,
+// with r = u_j - u_i (docs/response.md):
+//   dF_j/dr      = -k_n n n^T - k_t t t^T + (f_n/L) t t^T - (f_t/L) n t^T
+//   dF_j/dth_i,j = k_t a_{i,j} t
+//   dtau_i/dr    = -(f_t/2) n^T + k_t a_i t^T      dtau_i/dth_i = -k_t a_i^2, dtau_i/dth_j = -k_t a_i a_j
+//   dtau_j/dr    = -(f_t/2) n^T + k_t a_j t^T      dtau_j/dth_j = -k_t a_j^2, dtau_j/dth_i = -k_t a_i a_j
+// and F_i = -F_j.
+void StaticNetwork::solve(const StaticState& s, std::vector<double>& rhs) const {
+  const auto ndof = static_cast<Eigen::Index>(mobile_dofs());
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(contacts_.size() * 36);
+  const double kt = params_.contact.k_t, kn = params_.contact.k_n;
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    const Contact& c = contacts_[k];
+    const ContactGeometry g = geometry(c, s, s.xi[k], base_.radius, params_.contact);
+    const double n[2] = {g.nx, g.ny}, t[2] = {g.tx, g.ty};
+    double A[2][2];
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b)
+        A[a][b] = -kn * n[a] * n[b] - kt * t[a] * t[b] + (g.f_n / g.length) * t[a] * t[b] -
+                  (g.f_t / g.length) * n[a] * t[b];
+    // Rows: G of disc (0: i, 1: j), columns: u of disc (0: i, 1: j). dG/du as 3x3 blocks.
+    const double arm[2] = {g.a_i, g.a_j};
+    const std::uint32_t disc[2] = {c.i, c.j};
+    for (int row = 0; row < 2; ++row) {
+      const std::int64_t r0 = dof_of_[disc[row]];
+      if (r0 < 0) continue;
+      const double force_sign = row == 1 ? 1.0 : -1.0;  // F_j = +F, F_i = -F
+      for (int col = 0; col < 2; ++col) {
+        const std::int64_t c0 = dof_of_[disc[col]];
+        if (c0 < 0) continue;
+        const double r_sign = col == 1 ? 1.0 : -1.0;  // dr/du_j = +1, dr/du_i = -1
+        auto add = [&](int a, int b, double v) {
+          if (v != 0.0) triplets.emplace_back(r0 + a, c0 + b, v);
+        };
+        for (int a = 0; a < 2; ++a) {
+          for (int b = 0; b < 2; ++b) add(a, b, force_sign * r_sign * A[a][b]);
+          add(a, 2, force_sign * kt * arm[col] * t[a]);
+        }
+        for (int b = 0; b < 2; ++b)
+          add(2, b, r_sign * (-0.5 * g.f_t * n[b] + kt * arm[row] * t[b]));
+        add(2, 2, -kt * arm[row] * arm[col]);
+      }
+    }
+  }
+  Matrix J(ndof, ndof);
+  J.setFromTriplets(triplets.begin(), triplets.end());
+  Eigen::SparseLU<Matrix, Eigen::COLAMDOrdering<int>> lu;
+  lu.compute(J);
+  if (lu.info() != Eigen::Success)
+    throw Error::internal("the stiffness matrix of the contact network is singular (" + lu.lastErrorMessage() +
+                          "): a grain or a group of grains is not held by its contacts");
+  Eigen::Map<Eigen::VectorXd> b(rhs.data(), ndof);
+  const Eigen::VectorXd d = lu.solve(b);
+  b = d;
+}
+
+void StaticNetwork::displace(StaticState& s, const std::vector<double>& ux, const std::vector<double>& uy,
+                             const std::vector<double>& utheta) const {
+  // Springs first, with the geometry before the move (the engine's rectangle rule).
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    const Contact& c = contacts_[k];
+    const ContactGeometry g = geometry(c, s, s.xi[k], base_.radius, params_.contact);
+    const double drx = ux[c.j] - ux[c.i], dry = uy[c.j] - uy[c.i];
+    s.xi[k] += drx * g.tx + dry * g.ty - g.a_i * utheta[c.i] - g.a_j * utheta[c.j];
+  }
+  for (std::uint32_t i : mobile_) {
+    s.x[i] += ux[i];
+    s.y[i] += uy[i];
+    s.theta[i] += utheta[i];
+  }
+}
+
+void StaticNetwork::linear_response(const StaticState& s, const std::vector<double>& fx,
+                                    const std::vector<double>& fy, std::vector<double>& ux,
+                                    std::vector<double>& uy, std::vector<double>& utheta) const {
+  // K u = f with K = -J.
+  std::vector<double> rhs(mobile_dofs());
+  for (std::uint32_t i : mobile_) {
+    const auto d = static_cast<std::size_t>(dof_of_[i]);
+    rhs[d] = -fx[i];
+    rhs[d + 1] = -fy[i];
+    rhs[d + 2] = 0.0;
+  }
+  solve(s, rhs);
+  const std::size_t n = base_.radius.size();
+  ux.assign(n, 0.0);
+  uy.assign(n, 0.0);
+  utheta.assign(n, 0.0);
+  for (std::uint32_t i : mobile_) {
+    const auto d = static_cast<std::size_t>(dof_of_[i]);
+    ux[i] = rhs[d];
+    uy[i] = rhs[d + 1];
+    utheta[i] = rhs[d + 2];
+  }
+}
+
+PolishResult StaticNetwork::polish(StaticState& s, const std::vector<double>& ext_fx,
+                                   const std::vector<double>& ext_fy, double tolerance,
+                                   int max_iterations) const {
+  PolishResult result;
+  const std::size_t n = base_.radius.size();
+  std::vector<double> rhs(mobile_dofs()), ux(n, 0.0), uy(n, 0.0), ut(n, 0.0);
+  // Round-off floor: a position is known to one ulp of the largest coordinate, which
+  // makes an error of k_n ulp in a contact force; no iteration gets below a few of those.
+  double coordinate = 0.0;
+  for (std::size_t i = 0; i < n; ++i) coordinate = std::max({coordinate, std::fabs(s.x[i]), std::fabs(s.y[i])});
+  const double floor = 16.0 * std::max(params_.contact.k_n, params_.contact.k_t) * coordinate *
+                       std::numeric_limits<double>::epsilon();
+  result.tolerance = std::max(tolerance, floor);
+  double previous = std::numeric_limits<double>::infinity();
+  for (;;) {
+    const StaticForces f = forces(s, ext_fx, ext_fy);
+    result.max_residual = 0.0;
+    for (std::uint32_t i : mobile_) {
+      const double r = std::max({std::fabs(f.fx[i]), std::fabs(f.fy[i]), std::fabs(f.torque[i]) / base_.radius[i]});
+      result.max_residual = std::max(result.max_residual, r);
+    }
+    if (!std::isfinite(result.max_residual))
+      throw Error::internal("static equilibrium iterations diverged (non-finite forces)");
+    if (result.max_residual <= result.tolerance) {
+      result.converged = true;
+      break;
+    }
+    // Newton converges quadratically; no halving means round-off has taken over.
+    if (result.iterations == max_iterations || !(result.max_residual < 0.5 * previous)) break;
+    previous = result.max_residual;
+    ++result.iterations;
+    for (std::uint32_t i : mobile_) {  // J d = -G
+      const auto d = static_cast<std::size_t>(dof_of_[i]);
+      rhs[d] = -f.fx[i];
+      rhs[d + 1] = -f.fy[i];
+      rhs[d + 2] = -f.torque[i];
+    }
+    solve(s, rhs);
+    for (std::uint32_t i : mobile_) {
+      const auto d = static_cast<std::size_t>(dof_of_[i]);
+      ux[i] = rhs[d];
+      uy[i] = rhs[d + 1];
+      ut[i] = rhs[d + 2];
+    }
+    displace(s, ux, uy, ut);
+  }
+
+  // Is the network still the one the forces assume?
+  const StaticForces f = forces(s, ext_fx, ext_fy);
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    if (!(f.overlap[k] > 0.0)) ++result.opened;
+    if (std::fabs(f.f_t[k]) > params_.contact.mu * f.f_n[k]) ++result.over_coulomb;
+  }
+  for (const dem::ContactRecord& r : base_.pairs) {
+    if (r.touching || (base_.fixed[r.i] && base_.fixed[r.j])) continue;
+    const double dx = s.x[r.j] - s.x[r.i] + r.shift, dy = s.y[r.j] - s.y[r.i];
+    const double reach = base_.radius[r.i] + base_.radius[r.j];
+    if (dx * dx + dy * dy < reach * reach) ++result.new_overlaps;
+  }
+  return result;
+}
+
+void StaticNetwork::write_back(const StaticState& s, const std::vector<double>& ext_fx,
+                               const std::vector<double>& ext_fy, dem::EngineSnapshot& snapshot) const {
+  if (snapshot.radius.size() != base_.radius.size() || snapshot.pairs.size() != base_.pairs.size())
+    throw Error::internal("write_back into a snapshot of another packing");
+  snapshot.x[0] = s.x;
+  snapshot.y[0] = s.y;
+  snapshot.theta[0] = s.theta;
+  for (int k = 1; k < 4; ++k) {
+    std::fill(snapshot.x[k].begin(), snapshot.x[k].end(), 0.0);
+    std::fill(snapshot.y[k].begin(), snapshot.y[k].end(), 0.0);
+    std::fill(snapshot.theta[k].begin(), snapshot.theta[k].end(), 0.0);
+  }
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    dem::ContactRecord& r = snapshot.pairs[contacts_[k].pair_index];
+    r.xi = s.xi[k];
+    r.sliding = 0;
+  }
+  snapshot.sliding = 0;
+  const StaticForces f = forces(s, ext_fx, ext_fy);
+  snapshot.fx = f.fx;
+  snapshot.fy = f.fy;
+  snapshot.torque = f.torque;
+  for (std::size_t i = 0; i < snapshot.radius.size(); ++i)  // the engine's forces leave out gravity
+    if (!snapshot.fixed[i]) snapshot.fy[i] += mass_[i] * params_.gravity;
+  snapshot.external_fx = ext_fx;
+  snapshot.external_fy = ext_fy;
+}
+
+}  // namespace gsr::response

@@ -1,0 +1,116 @@
+// coarse-grain: the bottom stress response profiles sigma_zz(x), sigma_xz(x) of one
+// preparation and load direction from the response-<dir>.h5 of all its samples (--in ...)
+// -> profile-<dir>.h5, by the paper's window sum (lib/analysis/coarse_grain.hpp). Only
+// the overloads the audit kept in the linear regime enter; the excluded count is recorded.
+#include <cmath>
+
+#include "analysis/coarse_grain.hpp"
+#include "core/error.hpp"
+#include "response/response_artifact.hpp"
+#include "stage/scaffold.hpp"
+
+int main(int argc, char** argv) {
+  const gsr::stage::Spec spec{.name = "coarse-grain",
+                              .summary = "stress response profiles of one preparation and direction -> profile-<dir>.h5",
+                              .inputs_help = "response-<dir>.h5 of every sample (same preparation and direction)",
+                              .min_inputs = 1};
+  return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {
+    const auto params = ctx.load_params<gsr::CoarseGrainStageParams>().coarse_grain;
+    std::vector<gsr::analysis::SampleResponses> samples;
+    std::string preparation;
+    double direction = 0.0, h_sum = 0.0, d_sum = 0.0, width = 0.0;
+    std::uint64_t excluded = 0, total = 0;
+    std::vector<std::int64_t> sample_numbers;
+    for (std::size_t f = 0; f < ctx.inputs.size(); ++f) {
+      const auto in = gsr::artifact::ArtifactReader::open(ctx.inputs[f], gsr::response::kResponseType);
+      const auto r = gsr::response::read_response(in);
+      const std::string prep = in.text("preparation");
+      if (f == 0) {
+        preparation = prep;
+        direction = r.direction_deg;
+        width = r.width;
+      } else if (prep != preparation || r.direction_deg != direction) {
+        throw gsr::Error::input("responses of different preparations or load directions",
+                                {.file = ctx.inputs[f].string(), .key = "preparation, direction_deg",
+                                 .value = prep + ", " + gsr::params::format_number(r.direction_deg),
+                                 .expected = preparation + ", " + gsr::params::format_number(direction) +
+                                             " (those of " + ctx.inputs[0].string() + ")"});
+      }
+      gsr::analysis::SampleResponses s{.bottom_grains = r.bottom_grains, .force = r.force, .width = r.width};
+      for (std::size_t o = 0; o < r.load_points; ++o) {
+        ++total;
+        if (!r.linear[o]) {
+          ++excluded;
+          continue;
+        }
+        const std::size_t row = o * r.bottom_grains;
+        s.offset.insert(s.offset.end(), r.offset_x.begin() + row, r.offset_x.begin() + row + r.bottom_grains);
+        s.dfx.insert(s.dfx.end(), r.delta_fx.begin() + row, r.delta_fx.begin() + row + r.bottom_grains);
+        s.dfy.insert(s.dfy.end(), r.delta_fy.begin() + row, r.delta_fy.begin() + row + r.bottom_grains);
+        ++s.overloads;
+      }
+      samples.push_back(std::move(s));
+      sample_numbers.push_back(in.integer("sample"));
+      h_sum += r.layer_thickness;
+      d_sum += r.mean_diameter;
+    }
+    const double h = h_sum / static_cast<double>(samples.size());
+    const double d_mean = d_sum / static_cast<double>(samples.size());
+    const double window = params.window_over_mean_diameter * d_mean;
+    // The box repeats every W: beyond |x| = W/2 a profile only repeats itself.
+    const double x_max = std::min(params.x_over_h_max * h, 0.5 * width);
+    const auto grid = gsr::analysis::symmetric_grid(x_max, params.x_over_h_step * h);
+    const auto p = gsr::analysis::coarse_grain(samples, window, grid);
+    if (p.overloads == 0)
+      throw gsr::Error::input("no overload in the linear regime to average",
+                              {.file = ctx.inputs[0].string(), .key = "load_points/linear", .value = "all 0"});
+
+    gsr::artifact::ArtifactWriter out(ctx.output, {"gsr.profile", 1},
+                                      {.stage = "coarse-grain",
+                                       .parameters = gsr::params::canonical_text(gsr::CoarseGrainStageParams{params}),
+                                       .inputs = ctx.inputs});
+    out.attribute("preparation", preparation);
+    out.attribute("direction_deg", direction);
+    out.attribute("layer_thickness", h);
+    out.attribute("mean_diameter", d_mean);
+    out.attribute("window", window);
+    out.attribute("width", width);
+    out.attribute("overloads", std::uint64_t{p.overloads});
+    out.attribute("overloads_excluded", excluded);
+    out.attribute("overloads_total", total);
+    out.attribute("samples", std::uint64_t{p.sample_zz.size()});
+    auto scaled = [&](const std::vector<double>& v) {
+      std::vector<double> s(v);
+      for (double& e : s) e *= h;
+      return s;
+    };
+    std::vector<double> x_over_h(grid);
+    for (double& e : x_over_h) e /= h;
+    out.write("profile/x", p.x, "length", "horizontal distance from the load point");
+    out.write("profile/x_over_h", x_over_h, "1", "x / h, h = mean layer thickness of the samples");
+    out.write("profile/sigma_zz", p.sigma_zz, "1/length", "sigma_zz / F0 (compression positive), mean over overloads");
+    out.write("profile/sigma_xz", p.sigma_xz, "1/length", "sigma_xz / F0, mean over overloads");
+    out.write("profile/se_samples_zz", p.se_samples_zz, "1/length", "standard error over the per-sample means (the error bar)");
+    out.write("profile/se_samples_xz", p.se_samples_xz, "1/length", "standard error over the per-sample means (the error bar)");
+    out.write("profile/se_overloads_zz", p.se_overloads_zz, "1/length", "standard error over overloads, as if independent");
+    out.write("profile/se_overloads_xz", p.se_overloads_xz, "1/length", "standard error over overloads, as if independent");
+    out.write("profile/h_sigma_zz", scaled(p.sigma_zz), "1", "h sigma_zz / F0");
+    out.write("profile/h_sigma_xz", scaled(p.sigma_xz), "1", "h sigma_xz / F0");
+    out.write("profile/h_se_zz", scaled(p.se_samples_zz), "1", "h x standard error over samples");
+    out.write("profile/h_se_xz", scaled(p.se_samples_xz), "1", "h x standard error over samples");
+    std::vector<double> per_zz, per_xz;
+    std::vector<std::uint64_t> counts(p.sample_overloads.begin(), p.sample_overloads.end());
+    for (std::size_t s = 0; s < p.sample_zz.size(); ++s) {
+      per_zz.insert(per_zz.end(), p.sample_zz[s].begin(), p.sample_zz[s].end());
+      per_xz.insert(per_xz.end(), p.sample_xz[s].begin(), p.sample_xz[s].end());
+    }
+    const std::vector<std::uint64_t> shape{p.sample_zz.size(), grid.size()};
+    out.write<double>("samples/sigma_zz", per_zz, shape, "1/length", "[sample, x] per-sample mean sigma_zz / F0");
+    out.write<double>("samples/sigma_xz", per_xz, shape, "1/length", "[sample, x] per-sample mean sigma_xz / F0");
+    out.write("samples/overloads", counts, "1", "linear overloads of each sample (samples without any are left out)");
+    out.commit();
+    ctx.log.info(preparation + " " + gsr::params::format_number(direction) + " deg: " + std::to_string(p.overloads) +
+                 " overloads (" + std::to_string(excluded) + " excluded), h " + gsr::params::format_number(h) +
+                 ", l " + gsr::params::format_number(window));
+  });
+}

@@ -1,0 +1,45 @@
+// response-summary: one line per load point of response-<dir>.h5 files (--in ...): the
+// linear-regime audit, the sum rules and the steps, as a whitespace table on stdout.
+#include <cmath>
+#include <cstdio>
+
+#include "response/response_artifact.hpp"
+#include "stage/scaffold.hpp"
+
+int main(int argc, char** argv) {
+  const gsr::stage::Spec spec{.name = "response-summary",
+                              .summary = "audit and sum rules of response-<dir>.h5 files, one line per load point",
+                              .inputs_help = "response-<dir>.h5 files",
+                              .min_inputs = 1,
+                              .needs_params = false,
+                              .needs_output = false};
+  return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {
+    std::printf("%-28s %5s %6s %4s %4s %4s %4s %4s %9s %5s %7s %9s %9s %6s %s\n", "file", "F0/w", "dir", "lp", "made",
+                "brok", "gain", "lost", "fmax/w", "slid", "steps", "sum_x", "sum_y", "linear", "static:open/coulomb/new");
+    for (const auto& path : ctx.inputs) {
+      const auto in = gsr::artifact::ArtifactReader::open(path, gsr::response::kResponseType);
+      const double w = in.number("mean_grain_weight"), f0 = in.number("force");
+      const auto made = in.uint64s("load_points/contacts_made"), broken = in.uint64s("load_points/contacts_broken");
+      const auto gained = in.uint64s("load_points/network_gained"), lost = in.uint64s("load_points/network_lost");
+      const auto fmax = in.doubles("load_points/largest_changed_force");
+      const auto slid = in.uint64s("load_points/sliding_contacts");
+      const auto ramp = in.uint64s("load_points/ramp_steps"), relax = in.uint64s("load_points/relaxation_steps");
+      const auto fx = in.doubles("load_points/force_x"), fy = in.doubles("load_points/force_y");
+      const auto sx = in.doubles("response/sum_delta_fx"), sy = in.doubles("response/sum_delta_fy");
+      const auto linear = in.uint8s("load_points/linear");
+      const auto opened = in.uint64s("load_points/polish_opened"), coulomb = in.uint64s("load_points/polish_over_coulomb");
+      const auto overlaps = in.uint64s("load_points/polish_new_overlaps");
+      const std::string name = path.parent_path().filename().string() + "/" + path.filename().string();
+      for (std::size_t k = 0; k < linear.size(); ++k)
+        std::printf("%-28s %5.2f %6.1f %4zu %4llu %4llu %4llu %4llu %9.2e %5llu %7llu %9.1e %9.1e %6d %llu/%llu/%llu\n", name.c_str(),
+                    f0 / w, in.number("direction_deg"), k, (unsigned long long)made[k], (unsigned long long)broken[k],
+                    (unsigned long long)gained[k], (unsigned long long)lost[k], fmax[k] / w,
+                    (unsigned long long)slid[k], (unsigned long long)(ramp[k] + relax[k]), (sx[k] - fx[k]) / f0,
+                    (sy[k] - fy[k]) / f0, int(linear[k]), (unsigned long long)opened[k],
+                    (unsigned long long)coulomb[k], (unsigned long long)overlaps[k]);
+      std::printf("# %s: linearity check %.3e (tolerance %.3e), %llu of %zu load points left the linear regime\n",
+                  name.c_str(), in.number("linearity_relative_difference"), in.number("linearity_tolerance"),
+                  (unsigned long long)in.unsigned_integer("nonlinear_count"), linear.size());
+    }
+  });
+}
