@@ -3,17 +3,48 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/files.hpp"
 #include "response/response_artifact.hpp"
 #include "stage/scaffold.hpp"
 
+namespace {
+
+// The figure-7 data of one response artifact as a gnuplot table: one line per contact,
+// x_i y_i dx dy (segment from centre i to centre j) and the change of its normal force.
+void write_figure7(const gsr::artifact::ArtifactReader& in, const std::filesystem::path& file) {
+  const std::string source = in.path().parent_path().filename().string() + "/" + in.path().filename().string();
+  const auto xi = in.doubles("figure7/x_i"), yi = in.doubles("figure7/y_i"), xj = in.doubles("figure7/x_j"),
+             yj = in.doubles("figure7/y_j"), fn0 = in.doubles("figure7/f_n_before"),
+             fn1 = in.doubles("figure7/f_n_after");
+  const double f0 = in.number("force");
+  std::string text = "# x_i y_i dx dy (f_n after - before)/F0   -- figure 7 data of " + source + "\n";
+  char line[200];
+  for (std::size_t k = 0; k < xi.size(); ++k) {
+    std::snprintf(line, sizeof line, "%.6g %.6g %.6g %.6g %.6g\n", xi[k], yi[k], xj[k] - xi[k], yj[k] - yi[k],
+                  (fn1[k] - fn0[k]) / f0);
+    text += line;
+  }
+  gsr::write_text_if_changed(file, text);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  std::string figure7;
   const gsr::stage::Spec spec{.name = "response-summary",
                               .summary = "audit and sum rules of response-<dir>.h5 files, one line per load point",
                               .inputs_help = "response-<dir>.h5 files",
                               .min_inputs = 1,
                               .needs_params = false,
-                              .needs_output = false};
-  return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {
+                              .needs_output = false,
+                              .add_options = [&](auto& o) {
+                                o.add_options()("figure7", gsr::stage::po::value(&figure7),
+                                                "also write the contact-force changes of the first input "
+                                                "(its figure-7 load point) to this gnuplot table");
+                              }};
+  return gsr::stage::run(argc, argv, spec, [&](gsr::stage::Context& ctx) {
+    if (!figure7.empty())
+      write_figure7(gsr::artifact::ArtifactReader::open(ctx.inputs[0], gsr::response::kResponseType), figure7);
     std::printf("%-28s %5s %6s %4s %4s %4s %4s %4s %9s %5s %7s %9s %9s %6s %s\n", "file", "F0/w", "dir", "lp", "made",
                 "brok", "gain", "lost", "fmax/w", "slid", "steps", "sum_x", "sum_y", "linear", "static:open/coulomb/new");
     for (const auto& path : ctx.inputs) {
