@@ -11,7 +11,7 @@ set xrange [-2:2]
 set xlabel "x / h"
 set ylabel "h ".name." / F_0"
 set grid lc rgb "#e0e0e0"
-set key top left samplen 2
+set key top left Left reverse samplen 1.5 font ",11"
 set xzeroaxis lt 1 lc rgb "#a0a0a0"
 set style line 1 lc rgb "black" pt 7 ps 0.6 lw 1.5
 set style line 2 lc rgb "#a0a0a0" pt 5 ps 0.6 lw 1.5

@@ -1,8 +1,10 @@
 // profile-table: the response profiles (profile-<dir>.h5 files, --in ...) as text tables
 // for gnuplot, <out>/<preparation>-<dir>.dat with columns
 //   x/h  h sigma_zz/F0  error  h sigma_xz/F0  error   (errors: standard error over samples)
-// and a Markdown summary (overload counts, h, l, the sigma_xz extrema) on stdout.
+// and a Markdown summary (overload counts, h, l, the sigma_xz extrema) on stdout. fit.h5
+// inputs (elastic-fit) add <preparation>-fit-<dir>.dat theory curves and a table of nu.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -11,6 +13,45 @@
 #include "core/params.hpp"
 #include "core/workflow.hpp"
 #include "stage/scaffold.hpp"
+
+namespace {
+
+// The theory curves of a fit.h5 as <prep>-fit-<dir>.dat (x/h, joint h sigma_zz, h sigma_xz,
+// vertical-fit h sigma_zz, h sigma_xz) and its rows of the fit table.
+std::string fit_tables(const gsr::artifact::ArtifactReader& in, const std::filesystem::path& out) {
+  const std::string prep = in.text("preparation");
+  const bool has_vertical = in.attributes().contains("nu_vertical");
+  for (const std::string& dir : {std::string("0deg"), std::string("45deg")}) {
+    const std::string j = "curves/joint/" + dir + "/";
+    if (!in.has(j + "x_over_h")) continue;
+    const auto x = in.doubles(j + "x_over_h"), zz = in.doubles(j + "h_sigma_zz"), xz = in.doubles(j + "h_sigma_xz");
+    std::vector<double> vzz(x.size(), NAN), vxz(x.size(), NAN);
+    if (has_vertical) {
+      vzz = in.doubles("curves/vertical/" + dir + "/h_sigma_zz");
+      vxz = in.doubles("curves/vertical/" + dir + "/h_sigma_xz");
+    }
+    std::string table = "# " + prep + ", load " + dir + ": x/h  joint-fit h*sigma_zz/F0, h*sigma_xz/F0  vertical-fit zz, xz\n";
+    char line[200];
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      std::snprintf(line, sizeof line, "%.6g %.6g %.6g %.6g %.6g\n", x[k], zz[k], xz[k], vzz[k], vxz[k]);
+      table += line;
+    }
+    gsr::write_text_if_changed(out / (prep + "-fit-" + dir + ".dat"), table);
+  }
+  std::string rows;
+  for (const std::string& name : {std::string("vertical"), std::string("joint")}) {
+    if (!in.attributes().contains("nu_" + name)) continue;
+    char line[240];
+    std::snprintf(line, sizeof line, "| %s | %s | %.3f | %.3f | %.3f | %.3f | %.2f | %llu |\n", prep.c_str(), name.c_str(),
+                  in.number("nu_" + name), in.number("nu_" + name + "_se_curvature"),
+                  in.number("nu_" + name + "_se_bootstrap"), in.number("nu_2d_" + name),
+                  in.number("chi2_per_dof_" + name), (unsigned long long)in.unsigned_integer("points_" + name));
+    rows += line;
+  }
+  return rows;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   const gsr::stage::Spec spec{.name = "profile-table",
@@ -21,7 +62,12 @@ int main(int argc, char** argv) {
   return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {
     std::cout << "| preparation | load | overloads used | excluded | h | l | max h sigma_zz/F0 | max |h sigma_xz/F0| |\n"
                  "|---|---|---|---|---|---|---|---|\n";
+    std::string fits;
     for (const auto& path : ctx.inputs) {
+      if (gsr::artifact::ArtifactReader::open_any(path).format() == "gsr.fit") {
+        fits += fit_tables(gsr::artifact::ArtifactReader::open(path, {"gsr.fit", 1}), ctx.output);
+        continue;
+      }
       const auto in = gsr::artifact::ArtifactReader::open(path, {"gsr.profile", 1});
       const auto x = in.doubles("profile/x_over_h"), zz = in.doubles("profile/h_sigma_zz"),
                  ezz = in.doubles("profile/h_se_zz"), xz = in.doubles("profile/h_sigma_xz"),
@@ -43,5 +89,9 @@ int main(int argc, char** argv) {
                     in.number("window"), *std::max_element(zz.begin(), zz.end()), xz_max);
       std::cout << line;
     }
+    if (!fits.empty())
+      std::cout << "\n| preparation | fit | nu (plane strain) | +- curvature | +- bootstrap | nu_2d | chi2/dof | points |\n"
+                   "|---|---|---|---|---|---|---|---|\n"
+                << fits;
   });
 }

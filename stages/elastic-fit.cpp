@@ -1,0 +1,218 @@
+// elastic-fit: the isotropic-elasticity fit of one preparation's response profiles
+// (--in profile-<dir>.h5 ...) -> fit.h5: the plane-strain Poisson ratio nu from the
+// vertical-load profile alone and from all directions jointly, each with its
+// uncertainty (chi^2 curvature and bootstrap over samples) and chi^2 per degree of
+// freedom, and the theory curves at the fitted nu. lib/analysis/elastic_fit.hpp.
+//
+// --predict: no fit; the theory's bottom profiles for --nu --theta --h --window --period
+// as CSV on stdout (x_over_h,h_sigma_zz,h_sigma_xz; x/h from -3 to 3 by 0.05 unless --x).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "analysis/elastic_fit.hpp"
+#include "analysis/elastic_layer.hpp"
+#include "artifact/reader.hpp"
+#include "artifact/writer.hpp"
+#include "core/error.hpp"
+#include "core/rng.hpp"
+#include "core/workflow.hpp"
+#include "stage/scaffold.hpp"
+
+namespace {
+
+struct Predict {
+  bool on = false;
+  double nu = 0.25, theta = 0.0, h = 1.0, window = 0.0, period = 0.0;
+  std::vector<double> x;
+};
+
+void predict(const Predict& p) {
+  std::vector<double> x_over_h = p.x;
+  if (x_over_h.empty())
+    for (int k = -60; k <= 60; ++k) x_over_h.push_back(0.05 * k);
+  std::vector<double> x;
+  for (double v : x_over_h) x.push_back(v * p.h);
+  const auto s = gsr::analysis::bottom_stress({p.nu, p.h}, p.theta * (3.14159265358979323846 / 180.0), 1.0, x,
+                                              p.window, p.period);
+  std::printf("x_over_h,h_sigma_zz,h_sigma_xz\n");
+  for (std::size_t k = 0; k < x.size(); ++k)
+    std::printf("%.6g,%.17g,%.17g\n", x_over_h[k], p.h * s[k].sigma_zz, p.h * s[k].sigma_xz);
+}
+
+struct Input {
+  gsr::analysis::MeasuredProfile profile;
+  std::vector<std::vector<double>> sample_zz, sample_xz;
+  std::vector<double> sample_weight;  // overloads per sample
+  std::string errors;                 // "samples" or "overloads": what the error bars are
+};
+
+Input read_profile(const std::filesystem::path& path) {
+  const auto in = gsr::artifact::ArtifactReader::open(path, {"gsr.profile", 1});
+  Input r;
+  auto& p = r.profile;
+  p.theta_deg = in.number("direction_deg");
+  p.h = in.number("layer_thickness");
+  p.window = in.number("window");
+  p.period = in.number("width");
+  p.x = in.doubles("profile/x");
+  p.zz = in.doubles("profile/sigma_zz");
+  p.xz = in.doubles("profile/sigma_xz");
+  p.se_zz = in.doubles("profile/se_samples_zz");
+  p.se_xz = in.doubles("profile/se_samples_xz");
+  // With fewer than two samples there is no spread between samples: fall back to the
+  // spread between overloads (treated as independent).
+  r.errors = "samples";
+  if (std::all_of(p.se_zz.begin(), p.se_zz.end(), [](double v) { return v == 0.0; })) {
+    p.se_zz = in.doubles("profile/se_overloads_zz");
+    p.se_xz = in.doubles("profile/se_overloads_xz");
+    r.errors = "overloads";
+  }
+  const auto zz = in.doubles("samples/sigma_zz"), xz = in.doubles("samples/sigma_xz");
+  const auto counts = in.uint64s("samples/overloads");
+  const std::size_t g = p.x.size();
+  for (std::size_t s = 0; s < counts.size(); ++s) {
+    r.sample_zz.emplace_back(zz.begin() + s * g, zz.begin() + (s + 1) * g);
+    r.sample_xz.emplace_back(xz.begin() + s * g, xz.begin() + (s + 1) * g);
+    r.sample_weight.push_back(static_cast<double>(counts[s]));
+  }
+  return r;
+}
+
+// Fit on resampled samples (with replacement, the same draw for every direction: the
+// directions of one sample share its packing), errors kept; the spread of nu.
+double bootstrap_se(const std::vector<Input>& inputs, double nu_min, double nu_max, std::int64_t resamples,
+                    gsr::RandomStream& rng) {
+  if (resamples < 2) return 0.0;
+  const std::size_t samples = inputs[0].sample_weight.size();
+  for (const Input& in : inputs)
+    if (in.sample_weight.size() != samples) return std::nan("");  // samples differ between directions
+  double sum = 0.0, sum2 = 0.0;
+  std::vector<std::size_t> pick(samples);
+  for (std::int64_t b = 0; b < resamples; ++b) {
+    for (auto& k : pick) k = rng.uniform_index(samples);
+    std::vector<gsr::analysis::MeasuredProfile> data;
+    for (const Input& in : inputs) {
+      gsr::analysis::MeasuredProfile p = in.profile;
+      const std::size_t g = p.x.size();
+      std::fill(p.zz.begin(), p.zz.end(), 0.0);
+      std::fill(p.xz.begin(), p.xz.end(), 0.0);
+      double w = 0.0;
+      for (std::size_t k : pick) {
+        w += in.sample_weight[k];
+        for (std::size_t i = 0; i < g; ++i) {
+          p.zz[i] += in.sample_weight[k] * in.sample_zz[k][i];
+          p.xz[i] += in.sample_weight[k] * in.sample_xz[k][i];
+        }
+      }
+      for (std::size_t i = 0; i < g; ++i) {
+        p.zz[i] /= w;
+        p.xz[i] /= w;
+      }
+      data.push_back(std::move(p));
+    }
+    const double nu = gsr::analysis::fit_nu(data, nu_min, nu_max).nu;
+    sum += nu;
+    sum2 += nu * nu;
+  }
+  const double n = static_cast<double>(resamples), mean = sum / n;
+  return std::sqrt(std::max(0.0, (sum2 / n - mean * mean) * n / (n - 1.0)));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Predict pr;
+  const gsr::stage::Spec spec{
+      .name = "elastic-fit",
+      .summary = "fit isotropic elasticity (nu) to one preparation's profile-<dir>.h5 files -> fit.h5",
+      .inputs_help = "profile-<dir>.h5 of one preparation (not with --predict)",
+      .needs_params = false,
+      .needs_output = false,
+      .add_options = [&](auto& o) {
+        namespace po = gsr::stage::po;
+        o.add_options()("predict", po::bool_switch(&pr.on), "print the theory as CSV instead of fitting")(
+            "nu", po::value(&pr.nu), "plane-strain Poisson ratio (--predict)")(
+            "theta", po::value(&pr.theta), "load angle from the vertical, degrees (--predict)")(
+            "h", po::value(&pr.h), "layer thickness (--predict)")(
+            "window", po::value(&pr.window), "coarse-graining window l, same units as h (--predict)")(
+            "period", po::value(&pr.period), "horizontal period W (0: infinite layer) (--predict)")(
+            "x", po::value(&pr.x)->multitoken(), "x/h values (--predict; default -3..3 by 0.05)");
+      }};
+  return gsr::stage::run(argc, argv, spec, [&](gsr::stage::Context& ctx) {
+    if (pr.on) {
+      predict(pr);
+      return;
+    }
+    if (ctx.params_file.empty()) throw gsr::Error::input("missing option", {.key = "--params", .expected = "a parameter file"});
+    if (ctx.output.empty()) throw gsr::Error::input("missing option", {.key = "--out", .expected = "fit.h5"});
+    if (ctx.inputs.empty()) throw gsr::Error::input("missing option", {.key = "--in", .expected = "profile-<dir>.h5 files"});
+    const auto params = ctx.load_params<gsr::ElasticFitStageParams>();
+    const auto& fp = params.elastic_fit;
+    std::vector<Input> inputs;
+    std::string preparation;
+    for (const auto& path : ctx.inputs) {
+      inputs.push_back(read_profile(path));
+      const std::string prep = gsr::artifact::ArtifactReader::open(path, {"gsr.profile", 1}).text("preparation");
+      if (preparation.empty()) preparation = prep;
+      if (prep != preparation)
+        throw gsr::Error::input("profiles of different preparations",
+                                {.file = path.string(), .key = "preparation", .value = prep, .expected = preparation});
+    }
+
+    gsr::artifact::ArtifactWriter out(ctx.output, {"gsr.fit", 1},
+                                      {.stage = "elastic-fit",
+                                       .parameters = gsr::params::canonical_text(params),
+                                       .seed = static_cast<std::uint64_t>(params.seed),
+                                       .inputs = ctx.inputs});
+    out.attribute("preparation", preparation);
+    for (const Input& in : inputs)
+      out.attribute("errors_" + gsr::direction_tag(in.profile.theta_deg), in.errors);
+    std::string summary = preparation + ":";
+    auto run_fit = [&](const std::string& name, const std::vector<Input>& chosen) {
+      std::vector<gsr::analysis::MeasuredProfile> data;
+      for (const Input& in : chosen) data.push_back(in.profile);
+      const auto fit = gsr::analysis::fit_nu(data, fp.nu_min, fp.nu_max);
+      if (fit.points < 2)
+        throw gsr::Error::input("no profile point with an error bar to fit",
+                                {.file = ctx.inputs[0].string(), .key = "profile/se_samples_zz",
+                                 .expected = "at least two overloads in the linear regime"});
+      gsr::RandomStream rng(gsr::derive_seed(static_cast<std::uint64_t>(params.seed), {preparation, name, "bootstrap"}));
+      const double se_boot = bootstrap_se(chosen, fp.nu_min, fp.nu_max, fp.bootstrap_resamples, rng);
+      out.attribute("nu_" + name, fit.nu);
+      out.attribute("nu_2d_" + name, gsr::analysis::nu_2d_from_nu(fit.nu));
+      out.attribute("nu_" + name + "_se_curvature", fit.se_curvature);
+      out.attribute("nu_" + name + "_se_bootstrap", se_boot);
+      out.attribute("chi2_" + name, fit.chi2);
+      out.attribute("chi2_per_dof_" + name, fit.chi2_per_dof);
+      out.attribute("points_" + name, std::uint64_t{fit.points});
+      out.attribute("nu_" + name + "_at_bound", std::int64_t{fit.at_bound ? 1 : 0});
+      out.write("scan/" + name + "/nu", fit.scan_nu, "1", "nu of the coarse chi^2 scan");
+      out.write("scan/" + name + "/chi2", fit.scan_chi2, "1", "chi^2 at each nu of the scan");
+      for (const Input& in : inputs) {  // the theory at this fit's nu, for every direction
+        std::vector<double> zz, xz;
+        gsr::analysis::theory_profile(in.profile, fit.nu, zz, xz);
+        for (double& v : zz) v *= in.profile.h;
+        for (double& v : xz) v *= in.profile.h;
+        const std::string dir = gsr::direction_tag(in.profile.theta_deg);
+        std::vector<double> x_over_h(in.profile.x);
+        for (double& v : x_over_h) v /= in.profile.h;
+        out.write("curves/" + name + "/" + dir + "/x_over_h", x_over_h, "1", "x / h of the profile's grid");
+        out.write("curves/" + name + "/" + dir + "/h_sigma_zz", zz, "1", "theory h sigma_zz / F0 on the profile's x grid");
+        out.write("curves/" + name + "/" + dir + "/h_sigma_xz", xz, "1", "theory h sigma_xz / F0 on the profile's x grid");
+      }
+      char line[200];
+      std::snprintf(line, sizeof line, " %s nu = %.3f +- %.3f (curvature) +- %.3f (bootstrap), chi2/dof %.2f;",
+                    name.c_str(), fit.nu, fit.se_curvature, se_boot, fit.chi2_per_dof);
+      summary += line;
+    };
+    std::vector<Input> vertical;
+    for (const Input& in : inputs)
+      if (in.profile.theta_deg == 0.0) vertical.push_back(in);
+    if (!vertical.empty()) run_fit("vertical", vertical);
+    run_fit("joint", inputs);
+    out.commit();
+    ctx.log.info(summary);
+  });
+}
