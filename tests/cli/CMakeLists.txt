@@ -97,5 +97,8 @@ add_test(NAME golden.missing-list-fails
 add_test(NAME golden.detects-changes
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden_detects_changes.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(golden.detects-changes PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+add_test(NAME cli.pipeline.reruns-what-changed
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/make_reruns_what_changed.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.pipeline.reruns-what-changed PROPERTIES TIMEOUT 300)
 add_test(NAME cli.pipeline.sigkill-leaves-nothing
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sigkill_leaves_nothing.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
