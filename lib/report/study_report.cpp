@@ -1,0 +1,130 @@
+#include "report/study_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "artifact/reader.hpp"
+#include "core/sha256.hpp"
+#include "report/packing_table.hpp"
+
+namespace gsr::report {
+
+namespace {
+
+std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
+  char s[160];
+  std::snprintf(s, sizeof s, f, a, b, c, d);
+  return s;
+}
+
+struct ProfileSummary {
+  double xz_max = 0.0, xz_max_se = 0.0;  // largest |h sigma_xz / F0| and its error bar
+  std::uint64_t used = 0, total = 0;
+};
+
+struct FitSummary {
+  bool has_vertical = false;
+  double nu_v = 0, se_v = 0, boot_v = 0, chi_v = 0, nu_j = 0, se_j = 0, boot_j = 0, chi_j = 0;
+};
+
+const std::map<std::string, std::string> kPaperPhi = {{"rain-like", "0.820(2)"}, {"grain-by-grain", "0.812(4)"}};
+const std::map<std::string, std::string> kPaperZ = {{"rain-like", "3.39(1)"}, {"grain-by-grain", "3.517(8)"}};
+const std::map<std::string, std::string> kPaperNu = {{"rain-like", "0.28(2)"}, {"grain-by-grain", "0.25(2)"}};
+
+std::string get(const std::map<std::string, std::string>& m, const std::string& k) {
+  const auto it = m.find(k);
+  return it == m.end() ? "-" : it->second;
+}
+
+}  // namespace
+
+std::string study_report(const StudyInputs& in) {
+  std::vector<std::filesystem::path> packings;
+  std::map<std::string, std::map<std::string, ProfileSummary>> profiles;  // prep -> dir -> summary
+  std::map<std::string, FitSummary> fits;
+  std::string checksums;
+  for (const auto& path : in.artifacts) {
+    const auto a = artifact::ArtifactReader::open_any(path);
+    checksums += a.content_sha256() + "  " + std::filesystem::relative(path, in.relative_to).string() + "\n";
+    const std::string format = a.format();
+    if (format == "gsr.packing") packings.push_back(path);
+    if (format == "gsr.profile") {
+      ProfileSummary p;
+      const auto xz = a.doubles("profile/h_sigma_xz"), se = a.doubles("profile/h_se_xz");
+      for (std::size_t k = 0; k < xz.size(); ++k)
+        if (std::fabs(xz[k]) > p.xz_max) {
+          p.xz_max = std::fabs(xz[k]);
+          p.xz_max_se = se[k];
+        }
+      p.used = a.unsigned_integer("overloads");
+      p.total = a.unsigned_integer("overloads_total");
+      const double dir = a.number("direction_deg");
+      profiles[a.text("preparation")][fmt("%g deg", dir)] = p;
+    }
+    if (format == "gsr.fit") {
+      FitSummary f;
+      f.has_vertical = a.attributes().contains("nu_vertical");
+      if (f.has_vertical) {
+        f.nu_v = a.number("nu_vertical");
+        f.se_v = a.number("nu_vertical_se_curvature");
+        f.boot_v = a.number("nu_vertical_se_bootstrap");
+        f.chi_v = a.number("chi2_per_dof_vertical");
+      }
+      f.nu_j = a.number("nu_joint");
+      f.se_j = a.number("nu_joint_se_curvature");
+      f.boot_j = a.number("nu_joint_se_bootstrap");
+      f.chi_j = a.number("chi2_per_dof_joint");
+      fits[a.text("preparation")] = f;
+    }
+  }
+
+  std::string r = "# Report: workflow `" + in.workflow + "`\n\n";
+  r += "Atman et al. 2005, *Sensitivity of the stress response function to packing preparation*, "
+       "reproduced. Numbers are mean +- standard error over samples unless said otherwise; nu is the "
+       "plane-strain Poisson ratio of the fit (curvature error, bootstrap error over samples).\n\n";
+  r += "## Paper vs measured\n\n| quantity | preparation | paper | measured |\n|---|---|---|---|\n";
+  const auto summaries = summarize_packings(packings);
+  for (const auto& [prep, s] : summaries) {
+    r += "| solid fraction (bulk) | " + prep + " | " + get(kPaperPhi, prep) + " | " +
+         fmt("%.4f +- %.4f (%g samples)", s.phi.mean, s.phi.error, double(s.samples)) + " |\n";
+    r += "| contacts per grain Z | " + prep + " | " + get(kPaperZ, prep) + " | " +
+         fmt("%.3f +- %.3f", s.z.mean, s.z.error) + " |\n";
+  }
+  for (const auto& [prep, f] : fits) {
+    if (f.has_vertical)
+      r += "| nu, vertical load | " + prep + " | " + get(kPaperNu, prep) + " | " +
+           fmt("%.3f +- %.4f +- %.4f, chi2/dof %.2f", f.nu_v, f.se_v, f.boot_v, f.chi_v) + " |\n";
+    r += "| nu, 0 and 45 deg jointly | " + prep + " | - | " +
+         fmt("%.3f +- %.4f +- %.4f, chi2/dof %.2f", f.nu_j, f.se_j, f.boot_j, f.chi_j) + " |\n";
+  }
+  for (const auto& [prep, dirs] : profiles)
+    for (const auto& [dir, p] : dirs)
+      r += "| max abs(h sigma_xz / F0), " + dir + " | " + prep + " | - | " +
+           fmt("%.3f +- %.3f (%g of %g overloads linear)", p.xz_max, p.xz_max_se, double(p.used), double(p.total)) +
+           " |\n";
+  if (profiles.contains("rain-like") && profiles.contains("grain-by-grain"))
+    for (const auto& [dir, rl] : profiles["rain-like"]) {
+      if (!profiles["grain-by-grain"].contains(dir)) continue;
+      const ProfileSummary& gg = profiles["grain-by-grain"][dir];
+      const double ratio = gg.xz_max / rl.xz_max;
+      const double err = ratio * std::hypot(gg.xz_max_se / gg.xz_max, rl.xz_max_se / rl.xz_max);
+      r += "| sigma_xz maxima GG / RL, " + dir + " | both | about 1.1 | " + fmt("%.3f +- %.3f", ratio, err) + " |\n";
+    }
+  r += "\n## Figures\n\n"
+       "- `figure6.svg`: contact-normal and contact-force angle distributions (polar), RL and GG.\n"
+       "- `figure7.svg`: change of the contact forces in response to one overload (black: increase, red: "
+       "decrease; width by size).\n"
+       "- `figure8.svg`, `figure9.svg`: h sigma_zz / F0 and h sigma_xz / F0 against x / h, RL and GG, vertical and "
+       "45-degree loads.\n"
+       "- `figure10.svg`, `figure11.svg`: RL and GG profiles with isotropic elasticity at the fitted nu.\n"
+       "- Tables: `packings.md` (microstructure), `profiles.md`, `fits.md`, `responses.txt` (audit of the "
+       "figure-7 sample).\n";
+  r += "\n## Parameter files\n\n";
+  for (const auto& p : in.parameter_files)
+    r += "- `" + std::filesystem::relative(p, in.relative_to).string() + "` sha256 " + sha256_file_hex(p) + "\n";
+  r += "\n## Inputs (content_sha256 of each artifact)\n\n```\n" + checksums + "```\n";
+  return r;
+}
+
+}  // namespace gsr::report

@@ -1,0 +1,22 @@
+// report.md of a workflow: the paper's numbers beside ours (solid fraction, contact
+// number, nu of the elastic fits with their uncertainties and chi^2, the sigma_xz maxima
+// and their ratio GG / RL, overload counts), the figures, the parameter files and the
+// content checksums of every input artifact.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace gsr::report {
+
+struct StudyInputs {
+  std::string workflow;
+  std::vector<std::filesystem::path> artifacts;    // packing.h5, profile-*.h5, fit.h5 (any order)
+  std::vector<std::filesystem::path> parameter_files;
+  std::filesystem::path relative_to;               // paths in the report are relative to this
+};
+
+std::string study_report(const StudyInputs& in);
+
+}  // namespace gsr::report
