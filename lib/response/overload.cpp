@@ -113,6 +113,9 @@ Reference make_reference(const dem::EngineSnapshot& packing, const dem::EnginePa
     throw Error::input("the packing is not in static equilibrium on its contact network: " + problem,
                        {"", "engine/pairs", "", "an equilibrated packing (equilibrate's output)"});
   net.write_back(s, packing.external_fx, packing.external_fy, ref.snapshot);
+  auto network = std::make_shared<StaticNetwork>(ref.snapshot, model);
+  network->factorize(network->state());
+  ref.network = std::move(network);
   for (std::size_t i = 0; i < packing.radius.size(); ++i)
     if (packing.fixed[i]) ref.bottom.push_back(static_cast<std::uint32_t>(i));
   ref.contacts = net.contacts();
@@ -134,14 +137,16 @@ OverloadResult run_overload(const Reference& ref, const LoadPoint& point, const 
   const double tolerance = spec.polish_tolerance_over_weight * ref.mean_weight;
 
   if (spec.method == "static") {
-    const StaticNetwork net(ref.snapshot, ref.model);
+    // One back-substitution on the reference factorization, then modified Newton on the
+    // same factorization for the geometric nonlinearity.
+    const StaticNetwork& net = *ref.network;
     StaticState s = net.state();
     std::vector<double> fx(n, 0.0), fy(n, 0.0), ux, uy, ut;
     fx[point.disc] = out.force_x;
     fy[point.disc] = out.force_y;
     net.linear_response(s, fx, fy, ux, uy, ut);
     net.displace(s, ux, uy, ut);
-    out.audit.polish = net.polish(s, ext_fx, ext_fy, tolerance);
+    out.audit.polish = net.polish(s, ext_fx, ext_fy, tolerance, 20, /*reuse=*/true);
     out.contacts = net.contacts();
     record_static(net, s, ext_fx, ext_fy, ref.bottom, out.bottom_fx, out.bottom_fy, out.contact_fn, out.contact_ft);
     out.final_state = std::move(s);

@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,8 @@ struct Reference {
   std::vector<StaticNetwork::Contact> contacts;  // network of the reference state
   std::vector<double> contact_fn, contact_ft;
   double mean_weight = 0.0;  // <m> g of the mobile grains
+  // The reference network with its stiffness factorized once (the static method's solves).
+  std::shared_ptr<const StaticNetwork> network;
 };
 
 // Polishes an equilibrated snapshot. Throws gsr::Error::input if the polish does not

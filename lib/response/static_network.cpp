@@ -1,10 +1,10 @@
 #include "response/static_network.hpp"
 
-#include <Eigen/SparseCore>
-#include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <mutex>
 
 #include "core/error.hpp"
 
@@ -109,7 +109,7 @@ StaticForces StaticNetwork::forces(const StaticState& s, const std::vector<doubl
 //   dtau_i/dr    = -(f_t/2) n^T + k_t a_i t^T      dtau_i/dth_i = -k_t a_i^2, dtau_i/dth_j = -k_t a_i a_j
 //   dtau_j/dr    = -(f_t/2) n^T + k_t a_j t^T      dtau_j/dth_j = -k_t a_j^2, dtau_j/dth_i = -k_t a_i a_j
 // and F_i = -F_j.
-void StaticNetwork::solve(const StaticState& s, std::vector<double>& rhs) const {
+std::shared_ptr<const StaticNetwork::Factorization> StaticNetwork::factor(const StaticState& s) const {
   const auto ndof = static_cast<Eigen::Index>(mobile_dofs());
   std::vector<Eigen::Triplet<double>> triplets;
   triplets.reserve(contacts_.size() * 36);
@@ -149,15 +149,27 @@ void StaticNetwork::solve(const StaticState& s, std::vector<double>& rhs) const 
   }
   Matrix J(ndof, ndof);
   J.setFromTriplets(triplets.begin(), triplets.end());
-  Eigen::SparseLU<Matrix, Eigen::COLAMDOrdering<int>> lu;
-  lu.compute(J);
-  if (lu.info() != Eigen::Success)
-    throw Error::internal("the stiffness matrix of the contact network is singular (" + lu.lastErrorMessage() +
+  auto f = std::make_shared<Factorization>();
+  f->lu.compute(J);
+  if (f->lu.info() != Eigen::Success)
+    throw Error::internal("the stiffness matrix of the contact network is singular (" + f->lu.lastErrorMessage() +
                           "): a grain or a group of grains is not held by its contacts");
-  Eigen::Map<Eigen::VectorXd> b(rhs.data(), ndof);
-  const Eigen::VectorXd d = lu.solve(b);
+  return f;
+}
+
+void StaticNetwork::solve(const Factorization& f, std::vector<double>& rhs) const {
+  Eigen::Map<Eigen::VectorXd> b(rhs.data(), static_cast<Eigen::Index>(rhs.size()));
+  Eigen::VectorXd d;
+  {
+    std::lock_guard<std::mutex> guard(f.lock);  // one solve at a time on a shared factorization
+    d = f.lu.solve(b);
+  }
   b = d;
 }
+
+void StaticNetwork::factorize(const StaticState& s) { reference_lu_ = factor(s); }
+
+
 
 void StaticNetwork::displace(StaticState& s, const std::vector<double>& ux, const std::vector<double>& uy,
                              const std::vector<double>& utheta) const {
@@ -186,7 +198,7 @@ void StaticNetwork::linear_response(const StaticState& s, const std::vector<doub
     rhs[d + 1] = -fy[i];
     rhs[d + 2] = 0.0;
   }
-  solve(s, rhs);
+  solve(reference_lu_ ? *reference_lu_ : *factor(s), rhs);
   const std::size_t n = base_.radius.size();
   ux.assign(n, 0.0);
   uy.assign(n, 0.0);
@@ -201,7 +213,7 @@ void StaticNetwork::linear_response(const StaticState& s, const std::vector<doub
 
 PolishResult StaticNetwork::polish(StaticState& s, const std::vector<double>& ext_fx,
                                    const std::vector<double>& ext_fy, double tolerance,
-                                   int max_iterations) const {
+                                   int max_iterations, bool reuse) const {
   PolishResult result;
   const std::size_t n = base_.radius.size();
   std::vector<double> rhs(mobile_dofs()), ux(n, 0.0), uy(n, 0.0), ut(n, 0.0);
@@ -236,7 +248,9 @@ PolishResult StaticNetwork::polish(StaticState& s, const std::vector<double>& ex
       rhs[d + 1] = -f.fy[i];
       rhs[d + 2] = -f.torque[i];
     }
-    solve(s, rhs);
+    // Full Newton (a new Jacobian each iteration), or modified Newton on the factorization
+    // of factorize(): linear convergence at the rate |J - J_ref| / |J|, tiny in the linear regime.
+    solve(reuse && reference_lu_ ? *reference_lu_ : *factor(s), rhs);
     for (std::uint32_t i : mobile_) {
       const auto d = static_cast<std::size_t>(dof_of_[i]);
       ux[i] = rhs[d];

@@ -14,8 +14,13 @@
 //   net.write_back(s, snapshot);             // a snapshot at rest in that state
 #pragma once
 
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
+
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -74,11 +79,17 @@ class StaticNetwork {
   // coordinate) if that is larger; at most max_iterations, and none once an iteration
   // fails to halve the residual. Springs follow the
   // displacement incrementally, as in the engine: xi += dr . t - a_i dtheta_i - a_j dtheta_j.
+  // reuse: modified Newton on the factorization of factorize() (if one was made).
   PolishResult polish(StaticState& s, const std::vector<double>& ext_fx, const std::vector<double>& ext_fy,
-                      double tolerance, int max_iterations = 20) const;
+                      double tolerance, int max_iterations = 20, bool reuse = false) const;
+
+  // Factorizes the stiffness at s once; linear_response and polish(reuse) then only
+  // back-substitute (thread-safe: solves on the shared factorization are serialised).
+  void factorize(const StaticState& s);
 
   // The linear response: displacement of every mobile disc (dx, dy, dtheta per disc,
-  // zero for fixed ones) solving K u = f for extra forces f, K the stiffness at s.
+  // zero for fixed ones) solving K u = f for extra forces f, K the stiffness at s (or at
+  // the state given to factorize(), if it was called).
   void linear_response(const StaticState& s, const std::vector<double>& fx, const std::vector<double>& fy,
                        std::vector<double>& ux, std::vector<double>& uy, std::vector<double>& utheta) const;
   // Moves s by the displacement u, the springs following incrementally.
@@ -91,7 +102,14 @@ class StaticNetwork {
                   dem::EngineSnapshot& snapshot) const;
 
  private:
-  void solve(const StaticState& s, std::vector<double>& rhs) const;  // rhs := K^-1 rhs (mobile DOFs)
+  struct Factorization {
+    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+    mutable std::mutex lock;
+  };
+  std::shared_ptr<const Factorization> factor(const StaticState& s) const;  // J at s
+  void solve(const Factorization& f, std::vector<double>& rhs) const;       // rhs := J^-1 rhs
+
+  std::shared_ptr<const Factorization> reference_lu_;
 
   dem::EngineParams params_;
   dem::EngineSnapshot base_;             // radii, fixed flags, candidate pairs
