@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
     if (!figure7.empty())
       write_figure7(gsr::artifact::ArtifactReader::open(ctx.inputs[0], gsr::response::kResponseType), figure7);
     std::printf("%-28s %5s %6s %4s %4s %4s %4s %4s %9s %5s %7s %9s %9s %6s %s\n", "file", "F0/w", "dir", "lp", "made",
-                "brok", "gain", "lost", "fmax/w", "slid", "steps", "sum_x", "sum_y", "linear", "static:open/coulomb/new");
+                "brok", "gain", "lost", "fmax/w", "slid", "steps", "sum_x", "sum_y", "linear", "static:open/at-cap/new");
     for (const auto& path : ctx.inputs) {
       const auto in = gsr::artifact::ArtifactReader::open(path, gsr::response::kResponseType);
       const double w = in.number("mean_grain_weight"), f0 = in.number("force");
@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
       const auto fx = in.doubles("load_points/force_x"), fy = in.doubles("load_points/force_y");
       const auto sx = in.doubles("response/sum_delta_fx"), sy = in.doubles("response/sum_delta_fy");
       const auto linear = in.uint8s("load_points/linear");
-      const auto opened = in.uint64s("load_points/polish_opened"), coulomb = in.uint64s("load_points/polish_over_coulomb");
+      const auto opened = in.uint64s("load_points/polish_opened"), coulomb = in.uint64s("load_points/polish_at_coulomb");
       const auto overlaps = in.uint64s("load_points/polish_new_overlaps");
       const std::string name = path.parent_path().filename().string() + "/" + path.filename().string();
       for (std::size_t k = 0; k < linear.size(); ++k)

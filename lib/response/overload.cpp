@@ -34,7 +34,6 @@ std::string polish_problem(const PolishResult& p) {
     add("static iterations did not converge (residual " + std::to_string(p.max_residual) + " after " +
         std::to_string(p.iterations) + " iterations)");
   if (p.opened) add(std::to_string(p.opened) + " contacts open at static equilibrium");
-  if (p.over_coulomb) add(std::to_string(p.over_coulomb) + " contacts beyond the Coulomb limit");
   if (p.new_overlaps) add(std::to_string(p.new_overlaps) + " new contacts at static equilibrium");
   return why;
 }
@@ -94,6 +93,7 @@ std::string Audit::reasons() const {
     add(std::to_string(contacts_made) + " contacts made, " + std::to_string(contacts_broken) + " broken");
   if (!relaxed) add("no equilibrium within equilibrium.max_steps");
   if (linearity_failed) add("the responses to F0 and F0/2 are not proportional");
+  if (new_at_coulomb) add(std::to_string(new_at_coulomb) + " more contacts at the Coulomb limit (static method)");
   const std::string p = polish_problem(polish);
   if (!p.empty()) add(p);
   return why;
@@ -144,9 +144,14 @@ OverloadResult run_overload(const Reference& ref, const LoadPoint& point, const 
     std::vector<double> fx(n, 0.0), fy(n, 0.0), ux, uy, ut;
     fx[point.disc] = out.force_x;
     fy[point.disc] = out.force_y;
+    const std::vector<std::int8_t> reference_regimes = net.regimes(s);
     net.linear_response(s, fx, fy, ux, uy, ut);
     net.displace(s, ux, uy, ut);
-    out.audit.polish = net.polish(s, ext_fx, ext_fy, tolerance, 20, /*reuse=*/true);
+    out.audit.polish = net.polish(s, ext_fx, ext_fy, tolerance, 20, /*reuse=*/true, &reference_regimes);
+    // The static solve cannot follow a contact that starts to slide: one more contact at
+    // the cap than in the reference means the overload left the sticking network.
+    if (out.audit.polish.at_coulomb > ref.polish.at_coulomb)
+      out.audit.new_at_coulomb = out.audit.polish.at_coulomb - ref.polish.at_coulomb;
     out.contacts = net.contacts();
     record_static(net, s, ext_fx, ext_fy, ref.bottom, out.bottom_fx, out.bottom_fy, out.contact_fn, out.contact_ft);
     out.final_state = std::move(s);

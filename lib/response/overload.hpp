@@ -65,8 +65,9 @@ struct Audit {
   double largest_changed_force = 0.0;
   PolishResult polish;
   bool linearity_failed = false;           // F0 vs F0/2 disagree (checked on one load point)
+  std::uint64_t new_at_coulomb = 0;        // static method: contacts brought to the cap
   bool linear() const { return contacts_made == 0 && contacts_broken == 0 && relaxed && polish.converged &&
-                               polish.network_intact() && !linearity_failed; }
+                               polish.network_intact() && !linearity_failed && new_at_coulomb == 0; }
   std::string reasons() const;             // "" when linear, else why not
 };
 

@@ -104,7 +104,7 @@ void write_response(artifact::ArtifactWriter& out, const Reference& ref, const s
   out.write("load_points/relaxation_steps", per_load<std::uint64_t>(loads, [](auto& r) { return r.audit.relaxation_steps; }), "1", "steps until the equilibrium tests held");
   out.write("load_points/polish_iterations", per_load<std::uint64_t>(loads, [](auto& r) { return r.audit.polish.iterations; }), "1", "Newton iterations of the static polish");
   out.write("load_points/polish_opened", per_load<std::uint64_t>(loads, [](auto& r) { return r.audit.polish.opened; }), "1", "network contacts open at the static state");
-  out.write("load_points/polish_over_coulomb", per_load<std::uint64_t>(loads, [](auto& r) { return r.audit.polish.over_coulomb; }), "1", "network contacts beyond the Coulomb limit at the static state");
+  out.write("load_points/polish_at_coulomb", per_load<std::uint64_t>(loads, [](auto& r) { return r.audit.polish.at_coulomb; }), "1", "network contacts at the Coulomb cap (sliding) at the static state");
   out.write("load_points/polish_new_overlaps", per_load<std::uint64_t>(loads, [](auto& r) { return r.audit.polish.new_overlaps; }), "1", "non-network pairs overlapping at the static state");
   out.write("load_points/polish_residual", per_load<double>(loads, [](auto& r) { return r.audit.polish.max_residual; }), "force", "largest out-of-balance force left on a grain");
 
@@ -154,6 +154,7 @@ void write_response(artifact::ArtifactWriter& out, const Reference& ref, const s
   out.attribute("nonlinear_count", excluded);
   out.attribute("reference_polish_iterations", std::uint64_t(ref.polish.iterations));
   out.attribute("reference_polish_residual", ref.polish.max_residual);
+  out.attribute("reference_at_coulomb", std::uint64_t(ref.polish.at_coulomb));
 }
 
 ResponseData read_response(const artifact::ArtifactReader& in) {

@@ -17,10 +17,12 @@ struct ContactGeometry {
   double nx, ny, tx, ty;  // unit normal (i -> j) and tangent t = (-n_y, n_x)
   double length, overlap;
   double a_i, a_j;        // lever arms R - delta/2
-  double f_n, f_t;        // k_n delta and -k_t xi (no cap, no clipping: the network is fixed)
+  double f_n, f_t;        // k_n delta (no clipping: the network is fixed) and the spring force
+  bool capped;            // |k_t xi| > mu f_n: the contact slides, f_t = slip mu f_n
+  double slip;            // sign of f_t when capped
 };
 
-ContactGeometry geometry(const StaticNetwork::Contact& c, const StaticState& s, double xi,
+ContactGeometry geometry(const StaticNetwork::Contact& c, const StaticState& s, std::size_t k,
                          const std::vector<double>& radius, const dem::ContactParams& p) {
   ContactGeometry g;
   const double dx = s.x[c.j] - s.x[c.i] + c.shift;
@@ -34,7 +36,18 @@ ContactGeometry geometry(const StaticNetwork::Contact& c, const StaticState& s, 
   g.a_i = radius[c.i] - 0.5 * g.overlap;
   g.a_j = radius[c.j] - 0.5 * g.overlap;
   g.f_n = p.k_n * g.overlap;
-  g.f_t = -p.k_t * xi;
+  g.f_t = -p.k_t * s.xi[k];
+  // Coulomb, as the engine: a spring beyond the cap slides at the cap. During a polish the
+  // regime of each contact is frozen (s.slip: 0 stick, +-1 sliding with that sign of f_t).
+  const double cap = p.mu * std::max(g.f_n, 0.0);
+  if (s.slip.empty()) {
+    g.capped = std::fabs(g.f_t) > cap;
+    g.slip = g.f_t < 0.0 ? -1.0 : 1.0;
+  } else {
+    g.capped = s.slip[k] != 0;
+    g.slip = s.slip[k];
+  }
+  if (g.capped) g.f_t = g.slip * cap;
   return g;
 }
 
@@ -85,7 +98,7 @@ StaticForces StaticNetwork::forces(const StaticState& s, const std::vector<doubl
   f.overlap.resize(contacts_.size());
   for (std::size_t k = 0; k < contacts_.size(); ++k) {
     const Contact& c = contacts_[k];
-    const ContactGeometry g = geometry(c, s, s.xi[k], base_.radius, params_.contact);
+    const ContactGeometry g = geometry(c, s, k, base_.radius, params_.contact);
     const double fx = g.f_n * g.nx + g.f_t * g.tx;  // on j
     const double fy = g.f_n * g.ny + g.f_t * g.ty;
     f.fx[c.j] += fx;
@@ -102,8 +115,8 @@ StaticForces StaticNetwork::forces(const StaticState& s, const std::vector<doubl
 }
 
 // Solves J d = rhs for the mobile DOFs, J = dG/du the Jacobian of the residual G (the
-// forces above on mobile discs) with the springs following incrementally. Per contact,
-// with r = u_j - u_i (docs/response.md):
+// forces above on mobile discs) with the springs following incrementally. Per sticking
+// contact, with r = u_j - u_i (docs/response.md; sliding contacts: f_t = slip mu k_n delta):
 //   dF_j/dr      = -k_n n n^T - k_t t t^T + (f_n/L) t t^T - (f_t/L) n t^T
 //   dF_j/dth_i,j = k_t a_{i,j} t
 //   dtau_i/dr    = -(f_t/2) n^T + k_t a_i t^T      dtau_i/dth_i = -k_t a_i^2, dtau_i/dth_j = -k_t a_i a_j
@@ -116,15 +129,22 @@ std::shared_ptr<const StaticNetwork::Factorization> StaticNetwork::factor(const 
   const double kt = params_.contact.k_t, kn = params_.contact.k_n;
   for (std::size_t k = 0; k < contacts_.size(); ++k) {
     const Contact& c = contacts_[k];
-    const ContactGeometry g = geometry(c, s, s.xi[k], base_.radius, params_.contact);
+    const ContactGeometry g = geometry(c, s, k, base_.radius, params_.contact);
     const double n[2] = {g.nx, g.ny}, t[2] = {g.tx, g.ty};
+    const double arm[2] = {g.a_i, g.a_j};
+    // Derivatives of f_t: sticking f_t = -k_t xi (dxi = dr.t - a_i dth_i - a_j dth_j);
+    // sliding f_t = slip mu k_n delta (d delta = -n.dr), independent of the rotations.
+    double gr[2], gth[2];
+    for (int b = 0; b < 2; ++b) {
+      gr[b] = g.capped ? -g.slip * params_.contact.mu * kn * n[b] : -kt * t[b];
+      gth[b] = g.capped ? 0.0 : kt * arm[b];
+    }
     double A[2][2];
     for (int a = 0; a < 2; ++a)
       for (int b = 0; b < 2; ++b)
-        A[a][b] = -kn * n[a] * n[b] - kt * t[a] * t[b] + (g.f_n / g.length) * t[a] * t[b] -
+        A[a][b] = -kn * n[a] * n[b] + t[a] * gr[b] + (g.f_n / g.length) * t[a] * t[b] -
                   (g.f_t / g.length) * n[a] * t[b];
     // Rows: G of disc (0: i, 1: j), columns: u of disc (0: i, 1: j). dG/du as 3x3 blocks.
-    const double arm[2] = {g.a_i, g.a_j};
     const std::uint32_t disc[2] = {c.i, c.j};
     for (int row = 0; row < 2; ++row) {
       const std::int64_t r0 = dof_of_[disc[row]];
@@ -139,13 +159,23 @@ std::shared_ptr<const StaticNetwork::Factorization> StaticNetwork::factor(const 
         };
         for (int a = 0; a < 2; ++a) {
           for (int b = 0; b < 2; ++b) add(a, b, force_sign * r_sign * A[a][b]);
-          add(a, 2, force_sign * kt * arm[col] * t[a]);
+          add(a, 2, force_sign * gth[col] * t[a]);
         }
         for (int b = 0; b < 2; ++b)
-          add(2, b, r_sign * (-0.5 * g.f_t * n[b] + kt * arm[row] * t[b]));
-        add(2, 2, -kt * arm[row] * arm[col]);
+          add(2, b, r_sign * (-0.5 * g.f_t * n[b] - arm[row] * gr[b]));
+        add(2, 2, -arm[row] * gth[col]);
       }
     }
+  }
+  // A disc whose contacts all slide has no rotational stiffness (a free spin of the static
+  // problem): a stiffness 1e-10 k_n on every diagonal keeps J invertible. It changes only
+  // the Newton step, not the equations whose residual decides convergence.
+  for (std::uint32_t i : mobile_) {
+    const auto d = dof_of_[i];
+    const double r = base_.radius[i];
+    triplets.emplace_back(d, d, -1e-10 * kn);
+    triplets.emplace_back(d + 1, d + 1, -1e-10 * kn);
+    triplets.emplace_back(d + 2, d + 2, -1e-10 * kn * r * r);
   }
   Matrix J(ndof, ndof);
   J.setFromTriplets(triplets.begin(), triplets.end());
@@ -169,6 +199,17 @@ void StaticNetwork::solve(const Factorization& f, std::vector<double>& rhs) cons
 
 void StaticNetwork::factorize(const StaticState& s) { reference_lu_ = factor(s); }
 
+std::vector<std::int8_t> StaticNetwork::regimes(const StaticState& s) const {
+  StaticState natural = s;
+  natural.slip.clear();
+  std::vector<std::int8_t> r(contacts_.size(), 0);
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    const ContactGeometry g = geometry(contacts_[k], natural, k, base_.radius, params_.contact);
+    if (g.capped) r[k] = static_cast<std::int8_t>(g.slip);
+  }
+  return r;
+}
+
 
 
 void StaticNetwork::displace(StaticState& s, const std::vector<double>& ux, const std::vector<double>& uy,
@@ -176,7 +217,7 @@ void StaticNetwork::displace(StaticState& s, const std::vector<double>& ux, cons
   // Springs first, with the geometry before the move (the engine's rectangle rule).
   for (std::size_t k = 0; k < contacts_.size(); ++k) {
     const Contact& c = contacts_[k];
-    const ContactGeometry g = geometry(c, s, s.xi[k], base_.radius, params_.contact);
+    const ContactGeometry g = geometry(c, s, k, base_.radius, params_.contact);
     const double drx = ux[c.j] - ux[c.i], dry = uy[c.j] - uy[c.i];
     s.xi[k] += drx * g.tx + dry * g.ty - g.a_i * utheta[c.i] - g.a_j * utheta[c.j];
   }
@@ -184,6 +225,11 @@ void StaticNetwork::displace(StaticState& s, const std::vector<double>& ux, cons
     s.x[i] += ux[i];
     s.y[i] += uy[i];
     s.theta[i] += utheta[i];
+  }
+  // A spring beyond the cap at the new geometry slides: truncated to the cap (the engine).
+  for (std::size_t k = 0; k < contacts_.size(); ++k) {
+    const ContactGeometry g = geometry(contacts_[k], s, k, base_.radius, params_.contact);
+    if (g.capped) s.xi[k] = -g.f_t / params_.contact.k_t;
   }
 }
 
@@ -213,7 +259,8 @@ void StaticNetwork::linear_response(const StaticState& s, const std::vector<doub
 
 PolishResult StaticNetwork::polish(StaticState& s, const std::vector<double>& ext_fx,
                                    const std::vector<double>& ext_fy, double tolerance,
-                                   int max_iterations, bool reuse) const {
+                                   int max_iterations, bool reuse,
+                                   const std::vector<std::int8_t>* frozen) const {
   PolishResult result;
   const std::size_t n = base_.radius.size();
   std::vector<double> rhs(mobile_dofs()), ux(n, 0.0), uy(n, 0.0), ut(n, 0.0);
@@ -224,7 +271,15 @@ PolishResult StaticNetwork::polish(StaticState& s, const std::vector<double>& ex
   const double floor = 16.0 * std::max(params_.contact.k_n, params_.contact.k_t) * coordinate *
                        std::numeric_limits<double>::epsilon();
   result.tolerance = std::max(tolerance, floor);
+  // Newton with every contact's regime (stick or slide) frozen, so that the equations
+  // are smooth; then sticking contacts found beyond the cap are switched to sliding and
+  // Newton runs again (at most 5 rounds). Sliding contacts stay sliding.
+  // With `frozen` given, those regimes are kept throughout (one round).
+  s.slip = frozen ? *frozen : regimes(s);
+  for (int round = 0; round < (frozen ? 1 : 5); ++round) {
+  result.converged = false;
   double previous = std::numeric_limits<double>::infinity();
+  int stalled = 0;
   for (;;) {
     const StaticForces f = forces(s, ext_fx, ext_fy);
     result.max_residual = 0.0;
@@ -238,8 +293,16 @@ PolishResult StaticNetwork::polish(StaticState& s, const std::vector<double>& ex
       result.converged = true;
       break;
     }
-    // Newton converges quadratically; no halving means round-off has taken over.
-    if (result.iterations == max_iterations || !(result.max_residual < 0.5 * previous)) break;
+    // Newton converges quadratically; an iteration that does not halve the residual means
+    // a contact changed regime (stick <-> slip: the reused factorization is then wrong for
+    // it, so switch to fresh Jacobians) or, three times in a row, round-off has taken over.
+    if (result.iterations >= max_iterations * (round + 1)) break;
+    if (!(result.max_residual < 0.5 * previous)) {
+      reuse = false;
+      if (++stalled == 3) break;
+    } else {
+      stalled = 0;
+    }
     previous = result.max_residual;
     ++result.iterations;
     for (std::uint32_t i : mobile_) {  // J d = -G
@@ -259,12 +322,26 @@ PolishResult StaticNetwork::polish(StaticState& s, const std::vector<double>& ex
     }
     displace(s, ux, uy, ut);
   }
+  bool switched = false;
+  for (std::size_t k = 0; k < contacts_.size() && !frozen; ++k) {
+    if (s.slip[k] != 0) continue;
+    const ContactGeometry g = geometry(contacts_[k], s, k, base_.radius, params_.contact);
+    if (std::fabs(g.f_t) > params_.contact.mu * std::max(g.f_n, 0.0)) {
+      s.slip[k] = g.f_t < 0.0 ? -1 : 1;
+      switched = true;
+    }
+  }
+  if (!switched) break;
+  }
+  // Sliding springs sit exactly at the cap (displace truncated them): the natural law
+  // gives the same forces from here on.
+  s.slip.clear();
 
   // Is the network still the one the forces assume?
   const StaticForces f = forces(s, ext_fx, ext_fy);
   for (std::size_t k = 0; k < contacts_.size(); ++k) {
     if (!(f.overlap[k] > 0.0)) ++result.opened;
-    if (std::fabs(f.f_t[k]) > params_.contact.mu * f.f_n[k]) ++result.over_coulomb;
+    if (!(std::fabs(f.f_t[k]) < params_.contact.mu * f.f_n[k])) ++result.at_coulomb;
   }
   for (const dem::ContactRecord& r : base_.pairs) {
     if (r.touching || (base_.fixed[r.i] && base_.fixed[r.j])) continue;

@@ -1,5 +1,5 @@
 // Static equilibrium on a fixed contact network: the forces of the engine's contact law at
-// rest (no dashpot, every contact sticking), their Jacobian, and Newton iterations that
+// rest (no dashpot; Coulomb cap as in the engine), their Jacobian, and Newton iterations that
 // remove the out-of-balance forces a dynamic relaxation leaves behind.
 //
 // Why: the equilibrium tests let the bottom carry the weight to 1e-4 of the weight, that
@@ -32,6 +32,9 @@ namespace gsr::response {
 struct StaticState {
   std::vector<double> x, y, theta;
   std::vector<double> xi;  // per network contact, signed length along t (contact_law.hpp)
+  // Empty: each contact sticks or slides by the Coulomb cap. Inside polish(): the frozen
+  // regime of each contact (0 sticking, +1 / -1 sliding with that sign of f_t).
+  std::vector<std::int8_t> slip;
 };
 
 // Forces at a static state: per disc the sum of contact forces, weight and external
@@ -48,9 +51,9 @@ struct PolishResult {
   double tolerance = 0.0;         // the one used: the requested one or the round-off floor
   bool converged = false;
   std::size_t opened = 0;         // network contacts with overlap <= 0 at the end
-  std::size_t over_coulomb = 0;   // network contacts with |f_t| > mu f_n at the end
+  std::size_t at_coulomb = 0;     // network contacts at the Coulomb cap (sliding) at the end
   std::size_t new_overlaps = 0;   // non-network candidate pairs that overlap at the end
-  bool network_intact() const { return opened == 0 && over_coulomb == 0 && new_overlaps == 0; }
+  bool network_intact() const { return opened == 0 && new_overlaps == 0; }
 };
 
 class StaticNetwork {
@@ -76,12 +79,17 @@ class StaticNetwork {
 
   // Newton iterations until every mobile disc's residual force (and torque / radius) is
   // below tolerance (absolute, force units) or the round-off floor 16 k ulp(largest
-  // coordinate) if that is larger; at most max_iterations, and none once an iteration
-  // fails to halve the residual. Springs follow the
+  // coordinate) if that is larger; at most max_iterations, and none after three in a row
+  // that fail to halve the residual. Springs follow the
   // displacement incrementally, as in the engine: xi += dr . t - a_i dtheta_i - a_j dtheta_j.
   // reuse: modified Newton on the factorization of factorize() (if one was made).
+  // frozen: keep these regimes (stick / slide per contact) instead of letting sticking
+  // contacts that pass the cap start to slide (the static method's sticking network).
   PolishResult polish(StaticState& s, const std::vector<double>& ext_fx, const std::vector<double>& ext_fy,
-                      double tolerance, int max_iterations = 20, bool reuse = false) const;
+                      double tolerance, int max_iterations = 20, bool reuse = false,
+                      const std::vector<std::int8_t>* frozen = nullptr) const;
+  // The regime of every contact at s by the Coulomb cap: 0 sticking, +-1 sliding.
+  std::vector<std::int8_t> regimes(const StaticState& s) const;
 
   // Factorizes the stiffness at s once; linear_response and polish(reuse) then only
   // back-substitute (thread-safe: solves on the shared factorization are serialised).

@@ -112,15 +112,24 @@ TEST_CASE("Static and dynamic responses agree when the dynamic overload stays li
   else CHECK(rel < 0.2);
 }
 
-TEST_CASE("The static response is linear in F0 (geometric nonlinearity only)") {
+TEST_CASE("The static response is linear in F0 while every contact sticks; a contact at the cap flags it") {
   const auto& ref = fixture().ref;
-  const auto point = choose_load_points(ref.snapshot, 2)[0];
-  const OverloadResult full = run_overload(ref, point, spec("static", 2.0, 45.0));
-  const OverloadResult half = run_overload(ref, point, spec("static", 1.0, 45.0));
+  const auto point = choose_load_points(ref.snapshot, 2)[1];
+  // F0 = 0.5 weights (the workflow default), vertical: the sticking network holds here.
+  const OverloadResult full = run_overload(ref, point, spec("static", 0.5, 0.0));
+  const OverloadResult half = run_overload(ref, point, spec("static", 0.25, 0.0));
   const double d = linearity_difference(ref, full, half);
-  MESSAGE("static |d(F0) - 2 d(F0/2)| / |d(F0)| = " << d);
+  MESSAGE("static, F0 = 0.5 weights: |d(F0) - 2 d(F0/2)| / |d(F0)| = " << d << ", contacts brought to the cap "
+                                                                     << full.audit.new_at_coulomb);
+  REQUIRE(full.audit.new_at_coulomb == 0);
+  CHECK(full.audit.linear());
   CHECK(d < 1e-3);
   CHECK(d > 0.0);  // the geometry does change a little
+  // F0 = 2 weights at 45 degrees pushes contacts of this small packing past the Coulomb
+  // cap: the static method cannot follow sliding and must say so.
+  const OverloadResult strong = run_overload(ref, point, spec("static", 2.0, 45.0));
+  MESSAGE("static, F0 = 2 weights: contacts brought to the cap " << strong.audit.new_at_coulomb);
+  if (strong.audit.new_at_coulomb > 0) CHECK_FALSE(strong.audit.linear());
 }
 
 TEST_CASE("Overloads give the same bits on 1 and 2 threads") {
