@@ -105,22 +105,41 @@ Reference make_reference(const dem::EngineSnapshot& packing, const dem::EnginePa
   ref.model = model;
   ref.snapshot = packing;
   ref.mean_weight = mean_grain_weight(packing, model);
-  const StaticNetwork net(packing, model);
-  StaticState s = net.state();
-  ref.polish = net.polish(s, packing.external_fx, packing.external_fy, polish_tolerance_over_weight * ref.mean_weight);
-  const std::string problem = polish_problem(ref.polish);
-  if (!problem.empty())
-    throw Error::input("the packing is not in static equilibrium on its contact network: " + problem,
-                       {"", "engine/pairs", "", "an equilibrated packing (equilibrate's output)"});
-  net.write_back(s, packing.external_fx, packing.external_fy, ref.snapshot);
+  // A pair a hair apart may close (or a contact a hair deep open) when the polish removes
+  // the last out-of-balance forces: it then joins (leaves) the network, with a zero
+  // spring, and the polish runs again -- at most three times, then it is an error.
+  for (int round = 0;; ++round) {
+    const StaticNetwork net(ref.snapshot, model);
+    StaticState s = net.state();
+    ref.polish = net.polish(s, packing.external_fx, packing.external_fy, polish_tolerance_over_weight * ref.mean_weight);
+    net.write_back(s, packing.external_fx, packing.external_fy, ref.snapshot);
+    if (ref.polish.converged && ref.polish.network_intact()) break;
+    const std::string problem = polish_problem(ref.polish);
+    if (round == 3 || !ref.polish.converged)
+      throw Error::input("the packing is not in static equilibrium on its contact network: " + problem,
+                         {"", "engine/pairs", "", "an equilibrated packing (equilibrate's output)"});
+    for (dem::ContactRecord& r : ref.snapshot.pairs) {
+      if (ref.snapshot.fixed[r.i] && ref.snapshot.fixed[r.j]) continue;
+      const double dx = ref.snapshot.x[0][r.j] - ref.snapshot.x[0][r.i] + r.shift;
+      const double dy = ref.snapshot.y[0][r.j] - ref.snapshot.y[0][r.i];
+      const double reach = ref.snapshot.radius[r.i] + ref.snapshot.radius[r.j];
+      const bool overlaps = dx * dx + dy * dy < reach * reach;
+      if (overlaps != (r.touching != 0)) {
+        r.touching = overlaps ? 1 : 0;
+        r.xi = 0.0;
+        r.sliding = 0;
+      }
+    }
+  }
   auto network = std::make_shared<StaticNetwork>(ref.snapshot, model);
-  network->factorize(network->state());
-  ref.network = std::move(network);
+  StaticState s = network->state();
+  network->factorize(s);
   for (std::size_t i = 0; i < packing.radius.size(); ++i)
     if (packing.fixed[i]) ref.bottom.push_back(static_cast<std::uint32_t>(i));
-  ref.contacts = net.contacts();
-  record_static(net, s, packing.external_fx, packing.external_fy, ref.bottom, ref.bottom_fx, ref.bottom_fy,
+  ref.contacts = network->contacts();
+  record_static(*network, s, packing.external_fx, packing.external_fy, ref.bottom, ref.bottom_fx, ref.bottom_fy,
                 ref.contact_fn, ref.contact_ft);
+  ref.network = std::move(network);
   return ref;
 }
 
