@@ -10,11 +10,16 @@
 #include "stage/scaffold.hpp"
 
 int main(int argc, char** argv) {
+  bool all_overloads = false;
   const gsr::stage::Spec spec{.name = "coarse-grain",
                               .summary = "stress response profiles of one preparation and direction -> profile-<dir>.h5",
                               .inputs_help = "response-<dir>.h5 of every sample (same preparation and direction)",
-                              .min_inputs = 1};
-  return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {
+                              .min_inputs = 1,
+                              .add_options = [&](auto& o) {
+                                o.add_options()("all-overloads", gsr::stage::po::bool_switch(&all_overloads),
+                                                "diagnostic: keep the overloads flagged non-linear too");
+                              }};
+  return gsr::stage::run(argc, argv, spec, [&](gsr::stage::Context& ctx) {
     const auto params = ctx.load_params<gsr::CoarseGrainStageParams>().coarse_grain;
     std::vector<gsr::analysis::SampleResponses> samples;
     std::string preparation;
@@ -39,7 +44,7 @@ int main(int argc, char** argv) {
       gsr::analysis::SampleResponses s{.bottom_grains = r.bottom_grains, .force = r.force, .width = r.width};
       for (std::size_t o = 0; o < r.load_points; ++o) {
         ++total;
-        if (!r.linear[o]) {
+        if (!r.linear[o] && !all_overloads) {
           ++excluded;
           continue;
         }
@@ -79,6 +84,7 @@ int main(int argc, char** argv) {
     out.attribute("overloads_excluded", excluded);
     out.attribute("overloads_total", total);
     out.attribute("samples", std::uint64_t{p.sample_zz.size()});
+    out.attribute("nonlinear_included", std::int64_t{all_overloads ? 1 : 0});
     auto scaled = [&](const std::vector<double>& v) {
       std::vector<double> s(v);
       for (double& e : s) e *= h;
