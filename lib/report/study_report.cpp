@@ -108,7 +108,10 @@ std::string study_report(const StudyInputs& in) {
       if (!profiles["grain-by-grain"].contains(dir)) continue;
       const ProfileSummary& gg = profiles["grain-by-grain"][dir];
       const double ratio = gg.xz_max / rl.xz_max;
-      const double err = ratio * std::hypot(gg.xz_max_se / gg.xz_max, rl.xz_max_se / rl.xz_max);
+      // sqrt of a sum of squares, not std::hypot: libm's hypot need not give the same bits
+      // everywhere, and this number reaches report.md.
+      const double a = gg.xz_max_se / gg.xz_max, b = rl.xz_max_se / rl.xz_max;
+      const double err = ratio * std::sqrt(a * a + b * b);
       r += "| sigma_xz maxima GG / RL, " + dir + " | both | about 1.1 | " + fmt("%.3f +- %.3f", ratio, err) + " |\n";
     }
   r += "\n## Figures\n\n"

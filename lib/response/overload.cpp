@@ -70,10 +70,11 @@ struct SlidingTracker {
 // Contacts of one network missing from the other, by pair (i, j).
 void compare_networks(const Reference& ref, const OverloadResult& r, Audit& audit) {
   std::set<std::pair<std::uint32_t, std::uint32_t>> before, after;
-  for (const auto& c : ref.contacts) before.insert({c.i, c.j});
+  const auto& reference = ref.network->contacts();
+  for (const auto& c : reference) before.insert({c.i, c.j});
   for (const auto& c : r.contacts) after.insert({c.i, c.j});
-  for (std::size_t k = 0; k < ref.contacts.size(); ++k)
-    if (!after.contains({ref.contacts[k].i, ref.contacts[k].j})) {
+  for (std::size_t k = 0; k < reference.size(); ++k)
+    if (!after.contains({reference[k].i, reference[k].j})) {
       ++audit.network_lost;
       audit.largest_changed_force = std::max(audit.largest_changed_force, ref.contact_fn[k]);
     }
@@ -136,7 +137,6 @@ Reference make_reference(const dem::EngineSnapshot& packing, const dem::EnginePa
   network->factorize(s);
   for (std::size_t i = 0; i < packing.radius.size(); ++i)
     if (packing.fixed[i]) ref.bottom.push_back(static_cast<std::uint32_t>(i));
-  ref.contacts = network->contacts();
   record_static(*network, s, packing.external_fx, packing.external_fy, ref.bottom, ref.bottom_fx, ref.bottom_fy,
                 ref.contact_fn, ref.contact_ft);
   ref.network = std::move(network);
@@ -173,7 +173,6 @@ OverloadResult run_overload(const Reference& ref, const LoadPoint& point, const 
       out.audit.new_at_coulomb = out.audit.polish.at_coulomb - ref.polish.at_coulomb;
     out.contacts = net.contacts();
     record_static(net, s, ext_fx, ext_fy, ref.bottom, out.bottom_fx, out.bottom_fy, out.contact_fn, out.contact_ft);
-    out.final_state = std::move(s);
     return out;
   }
 
@@ -228,7 +227,6 @@ OverloadResult run_overload(const Reference& ref, const LoadPoint& point, const 
   out.audit.polish = net.polish(s, ext_fx, ext_fy, tolerance);
   out.contacts = net.contacts();
   record_static(net, s, ext_fx, ext_fy, ref.bottom, out.bottom_fx, out.bottom_fy, out.contact_fn, out.contact_ft);
-  out.final_state = std::move(s);
   compare_networks(ref, out, out.audit);
   return out;
 }

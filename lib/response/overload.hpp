@@ -31,8 +31,7 @@ struct Reference {
   PolishResult polish;
   std::vector<std::uint32_t> bottom;  // fixed discs, ascending
   std::vector<double> bottom_fx, bottom_fy;
-  std::vector<StaticNetwork::Contact> contacts;  // network of the reference state
-  std::vector<double> contact_fn, contact_ft;
+  std::vector<double> contact_fn, contact_ft;    // per contact of network->contacts()
   double mean_weight = 0.0;  // <m> g of the mobile grains
   // The reference network with its stiffness factorized once (the static method's solves).
   std::shared_ptr<const StaticNetwork> network;
@@ -79,7 +78,6 @@ struct OverloadResult {
   // Network of the final state with its forces (kept for the figure-7 load point).
   std::vector<StaticNetwork::Contact> contacts;
   std::vector<double> contact_fn, contact_ft;
-  StaticState final_state;
 };
 
 // Reads ref only: overloads of one reference may run in parallel threads.

@@ -24,9 +24,10 @@ void write_contact_changes(artifact::ArtifactWriter& out, const Reference& ref, 
     double shift = 0.0, fn0 = 0.0, ft0 = 0.0, fn1 = 0.0, ft1 = 0.0;
   };
   std::map<std::pair<std::uint32_t, std::uint32_t>, Entry> by_pair;
-  for (std::size_t k = 0; k < ref.contacts.size(); ++k) {
-    Entry& e = by_pair[{ref.contacts[k].i, ref.contacts[k].j}];
-    e.shift = ref.contacts[k].shift;
+  const auto& reference = ref.network->contacts();
+  for (std::size_t k = 0; k < reference.size(); ++k) {
+    Entry& e = by_pair[{reference[k].i, reference[k].j}];
+    e.shift = reference[k].shift;
     e.fn0 = ref.contact_fn[k];
     e.ft0 = ref.contact_ft[k];
   }
