@@ -46,11 +46,13 @@ struct Input {
   std::vector<std::vector<double>> sample_zz, sample_xz;
   std::vector<double> sample_weight;  // overloads per sample
   std::string errors;                 // "samples" or "overloads": what the error bars are
+  std::string preparation;
 };
 
 Input read_profile(const std::filesystem::path& path) {
   const auto in = gsr::artifact::ArtifactReader::open(path, {"gsr.profile", 1});
   Input r;
+  r.preparation = in.text("preparation");
   auto& p = r.profile;
   p.theta_deg = in.number("direction_deg");
   p.h = in.number("layer_thickness");
@@ -154,7 +156,7 @@ int main(int argc, char** argv) {
     std::string preparation;
     for (const auto& path : ctx.inputs) {
       inputs.push_back(read_profile(path));
-      const std::string prep = gsr::artifact::ArtifactReader::open(path, {"gsr.profile", 1}).text("preparation");
+      const std::string& prep = inputs.back().preparation;
       if (preparation.empty()) preparation = prep;
       if (prep != preparation)
         throw gsr::Error::input("profiles of different preparations",

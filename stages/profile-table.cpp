@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "artifact/reader.hpp"
+#include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/params.hpp"
 #include "core/workflow.hpp"
@@ -64,11 +65,17 @@ int main(int argc, char** argv) {
                  "|---|---|---|---|---|---|---|---|\n";
     std::string fits;
     for (const auto& path : ctx.inputs) {
-      if (gsr::artifact::ArtifactReader::open_any(path).format() == "gsr.fit") {
-        fits += fit_tables(gsr::artifact::ArtifactReader::open(path, {"gsr.fit", 1}), ctx.output);
+      // Read and verified once; the format decides which table it feeds.
+      const auto in = gsr::artifact::ArtifactReader::open_any(path);
+      const bool fit = in.format() == "gsr.fit";
+      if ((!fit && in.format() != "gsr.profile") || in.format_version() != 1)
+        throw gsr::Error::input("not a profile or fit artifact",
+                                {.file = path.string(), .key = "format", .value = in.format(),
+                                 .expected = "gsr.profile or gsr.fit, version 1"});
+      if (fit) {
+        fits += fit_tables(in, ctx.output);
         continue;
       }
-      const auto in = gsr::artifact::ArtifactReader::open(path, {"gsr.profile", 1});
       const auto x = in.doubles("profile/x_over_h"), zz = in.doubles("profile/h_sigma_zz"),
                  ezz = in.doubles("profile/h_se_zz"), xz = in.doubles("profile/h_sigma_xz"),
                  exz = in.doubles("profile/h_se_xz");
