@@ -406,7 +406,11 @@ void Engine::set_external_force(std::size_t i, double fx, double fy) {
     if (k == 0 || state_.y[0][k] > y_hi) y_hi = state_.y[0][k];
     r_max = std::max(r_max, state_.radius[k]);
   }
-  energy_reference_ += std::sqrt(fx * fx + fy * fy) * (y_hi - y_lo + 2.0 * r_max);
+  // Only the growth of this disc's force raises it, so a force ramped up in many calls
+  // raises the reference once in all (by |F_final| times the height), not once per call.
+  const double before = std::sqrt(ext_fx_[i] * ext_fx_[i] + ext_fy_[i] * ext_fy_[i]);
+  const double growth = std::sqrt(fx * fx + fy * fy) - before;
+  if (growth > 0.0) energy_reference_ += growth * (y_hi - y_lo + 2.0 * r_max);
   ext_fx_[i] = fx;
   ext_fy_[i] = fy;
 }

@@ -127,7 +127,8 @@ class Engine {
   std::size_t neighbor_rebuilds() const { return nlist_.rebuild_count(); }
 
   // External force on disc i (e.g. the overload), constant until changed. Raises the
-  // energy reference by |F| times the height of the packing, the most work it can do.
+  // energy reference by the growth of |F| on that disc times the height of the packing,
+  // the most extra work it can do (a ramp of many calls raises it by |F_final| x height).
   void set_external_force(std::size_t i, double fx, double fy);
   // Blow-up threshold: kinetic energy > blowup_factor * reference. The default reference
   // is the initial kinetic + gravitational (above the lowest disc) + elastic energy.

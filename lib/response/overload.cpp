@@ -178,16 +178,12 @@ OverloadResult run_overload(const Reference& ref, const LoadPoint& point, const 
 
   dem::Engine engine(ref.snapshot, ref.model);
   const double base_fx = ref.snapshot.external_fx[point.disc], base_fy = ref.snapshot.external_fy[point.disc];
-  // The blow-up reference rises once by the most work F0 can do, not once per ramp step.
-  engine.set_external_force(point.disc, base_fx + out.force_x, base_fy + out.force_y);
-  const double energy_reference = engine.energy_reference();
   engine.take_contact_changes();
   SlidingTracker sliding;
   const auto ramp = static_cast<std::uint64_t>(spec.ramp_steps);
   for (std::uint64_t k = 1; k <= ramp; ++k) {
     const double frac = static_cast<double>(k) / static_cast<double>(ramp);
     engine.set_external_force(point.disc, base_fx + frac * out.force_x, base_fy + frac * out.force_y);
-    engine.set_energy_reference(energy_reference);
     engine.step();
     sliding.observe(engine);
   }
