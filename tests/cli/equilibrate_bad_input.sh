@@ -4,19 +4,8 @@
 # small fails with the tests that still fail and writes nothing.
 # usage: equilibrate_bad_input.sh BIN_DIR WORKFLOW_YAML
 set -eu
-bin=$1 workflow=$2
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-"$bin/plan" --params "$workflow" --out "$dir/plan" --log-level warn
-P=$dir/plan/params
+source "$(dirname "$0")/stage_setup.sh" "$1" "$2"
 "$bin/prepare" --log-level warn --params "$P/prepare-rain-like.yaml" --sample 1 --out "$dir/deposit.h5"
-expect() {  # expect CODE PATTERN -- command...
-  local want=$1 pattern=$2; shift 3
-  set +e; out=$("$@" 2>&1); got=$?; set -e
-  echo "$out" | tail -2
-  [ "$got" = "$want" ] || { echo "FAIL: exit $got, expected $want"; exit 1; }
-  grep -Eq -- "$pattern" <<<"$out" || { echo "FAIL: no /$pattern/"; exit 1; }
-}
 # Damage one byte in the middle of the positions dataset (its offset from h5ls).
 cp "$dir/deposit.h5" "$dir/bad.h5"
 offset=$(h5ls -va "$dir/bad.h5/engine/x" 2>/dev/null | awk '/Address:/{print $2; exit}')
