@@ -8,6 +8,7 @@ add_library(gsr_dem STATIC
   timestep.cpp
   engine.cpp
   lammps_data.cpp
-  checkpoint.cpp)
+  checkpoint.cpp
+  retime.cpp)
 target_include_directories(gsr_dem PUBLIC ${CMAKE_SOURCE_DIR}/lib)
 target_link_libraries(gsr_dem PUBLIC gsr_core gsr_artifact Eigen3::Eigen)

@@ -166,7 +166,8 @@ OverloadResult run_overload(const Reference& ref, const LoadPoint& point, const 
     const std::vector<std::int8_t> reference_regimes = net.regimes(s);
     net.linear_response(s, fx, fy, ux, uy, ut);
     net.displace(s, ux, uy, ut);
-    out.audit.polish = net.polish(s, ext_fx, ext_fy, tolerance, 20, /*reuse=*/true, &reference_regimes);
+    if (spec.polish)
+      out.audit.polish = net.polish(s, ext_fx, ext_fy, tolerance, 20, /*reuse=*/true, &reference_regimes);
     // The static solve cannot follow a contact that starts to slide: one more contact at
     // the cap than in the reference means the overload left the sticking network.
     if (out.audit.polish.at_coulomb > ref.polish.at_coulomb)
@@ -220,7 +221,7 @@ OverloadResult run_overload(const Reference& ref, const LoadPoint& point, const 
   const dem::EngineSnapshot final_snapshot = engine.snapshot();
   const StaticNetwork net(final_snapshot, ref.model);
   StaticState s = net.state();
-  out.audit.polish = net.polish(s, ext_fx, ext_fy, tolerance);
+  if (spec.polish) out.audit.polish = net.polish(s, ext_fx, ext_fy, tolerance);
   out.contacts = net.contacts();
   record_static(net, s, ext_fx, ext_fy, ref.bottom, out.bottom_fx, out.bottom_fy, out.contact_fn, out.contact_ft);
   compare_networks(ref, out, out.audit);

@@ -49,6 +49,9 @@ struct OverloadSpec {
   std::int64_t ramp_steps = 10'000;
   EquilibriumParams equilibrium;   // when the dynamic relaxation stops
   double polish_tolerance_over_weight = 1e-10;
+  // false: the response as the method leaves it, unpolished (the speed-vs-accuracy
+  // study, bench/speed_accuracy.cpp); audit.polish then stays empty, so not linear().
+  bool polish = true;
 };
 
 struct Audit {

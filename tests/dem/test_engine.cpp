@@ -10,6 +10,8 @@
 #include "core/error.hpp"
 #include "dem/engine.hpp"
 #include "dem/lammps_data.hpp"
+#include "dem/retime.hpp"
+#include "dem/timestep.hpp"
 #include "helpers.hpp"
 
 using namespace gsr::dem;
@@ -196,4 +198,96 @@ TEST_CASE("The settled N=900 LAMMPS packing is read with image flags") {
   const LammpsData d = read_lammps_data(path);
   CHECK(d.count_type(1) == 900);
   CHECK(d.count_type(2) == 60);
+}
+
+namespace {
+// 150 discs settled on the bottom line (kinetic energy < 1e-12 of the weight x mean
+// diameter), built once for the stability tests.
+const EngineSnapshot& settled_pile() {
+  static const EngineSnapshot s = [] {
+    const Packing p = test::grid_packing(150, 20.0, 2.05, 2.2, 0.1, 7);
+    Engine eng(p, test::paper_params(p));
+    for (int blocks = 0; blocks < 400 && !(eng.kinetic_energy() < 1.5e-12 * eng.total_weight()); ++blocks)
+      eng.run(1000);
+    REQUIRE(eng.kinetic_energy() < 1.5e-12 * eng.total_weight());
+    return eng.snapshot();
+  }();
+  return s;
+}
+
+// The settled pile under another scheme and damping ratio, every mobile disc given a
+// random velocity up to 1e-3 (so that every mode is excited), at time step dt.
+Engine perturbed_pile(Scheme scheme, double zeta, double dt_over_limit, double& dt) {
+  const EngineSnapshot& pile = settled_pile();
+  EngineParams e;
+  {
+    Packing p;
+    p.width = pile.width;
+    for (std::size_t i = 0; i < pile.radius.size(); ++i)
+      p.add(pile.radius[i], pile.x[0][i], pile.y[0][i], pile.fixed[i] != 0);
+    e = test::paper_params(p);
+  }
+  e.scheme = scheme;
+  e.verlet_velocity = VerletVelocity::half_step;
+  e.contact.zeta = zeta;
+  EngineSnapshot base = pile;
+  refresh_damping(base, e);
+  std::mt19937_64 g(3);
+  for (std::size_t i = 0; i < base.radius.size(); ++i)
+    if (!base.fixed[i]) {
+      base.x[1][i] += 1e-3 * (2.0 * test::uniform(g) - 1.0) * base.dt;
+      base.y[1][i] += 1e-3 * (2.0 * test::uniform(g) - 1.0) * base.dt;
+    }
+  ParticleState discs;
+  discs.resize(base.radius.size());
+  for (std::size_t i = 0; i < discs.size(); ++i) discs.set_disc(i, base.radius[i], e.density, base.fixed[i] != 0);
+  dt = dt_over_limit *
+       stability_margin(e.contact, scheme, e.verlet_velocity, smallest_pair_mass(discs), largest_pair_mass(discs), 1.0)
+           .dt_max;
+  e.dt = dt;
+  return Engine(retimed(base, dt, scheme), e);
+}
+}  // namespace
+
+TEST_CASE("On a settled pile the largest accepted time step is stable, 4x that is stopped") {
+  // The engine's limit is its single-contact limit times kPackingStabilityFactor; this is
+  // the packing-level guarantee that factor buys (docs/stability.md has the measured map).
+  // Unstable modes grow from the perturbation by orders of magnitude within a few thousand
+  // steps; stable ones keep or lose their energy.
+  for (Scheme scheme : {Scheme::gear4, Scheme::velocity_verlet}) {
+    for (double zeta : {0.0, 0.1, 1.0}) {
+      CAPTURE(int(scheme));
+      CAPTURE(zeta);
+      double dt = 0.0;
+      Engine stable = perturbed_pile(scheme, zeta, 0.999, dt);
+      const double ke0 = stable.kinetic_energy();
+      CHECK_NOTHROW(stable.run(20000));
+      CHECK(stable.kinetic_energy() < 10.0 * ke0);
+      // Past the limit (the snapshot path does not re-check dt). Either the blow-up guard
+      // stops the run with an error, or -- when the instability saturates because the
+      // contacts it shakes open carry no tension (Gear at zeta = 1: kinetic energy ~1e-4
+      // <m> g <d> per grain, far below the guard's threshold) -- the pile is left boiling:
+      // contacts keep opening and the kinetic energy stays orders above the perturbation,
+      // so the equilibrium tests (no contact change, kinetic energy) never hold and no stage
+      // writes it as a packing (equilibrate fails after max_steps, exit 1, no artifact).
+      Engine unstable = perturbed_pile(scheme, zeta, 4.0, dt);
+      bool stopped = false;
+      try {
+        unstable.run(200000);
+      } catch (const gsr::Error& err) {
+        stopped = true;
+        CHECK(err.kind() == gsr::ErrorKind::internal);
+        CHECK(std::string(err.what()).find("blow-up") != std::string::npos);
+      }
+      if (!stopped) {
+        unstable.take_contact_changes();
+        unstable.run(1000);
+        const ContactChanges c = unstable.take_contact_changes();
+        MESSAGE("not stopped by the guard: KE / KE0 = " << unstable.kinetic_energy() / ke0 << ", contacts made "
+                << c.made << ", broken " << c.broken << " in 1000 steps");
+        CHECK(unstable.kinetic_energy() > 1e3 * ke0);
+        CHECK(c.made + c.broken > 0);
+      }
+    }
+  }
 }

@@ -133,7 +133,9 @@ double oscillator_error(Scheme scheme, VerletVelocity vv, double steps_per_tc, d
   EngineParams e;
   e.gravity = 1.0;
   e.contact.k_n = 100.0;
-  e.contact.k_t = 50.0;
+  // No tangential motion here, so no tangential spring: with one, the refusal's
+  // tangential mode (at the packing factor) would refuse t_c/25 at z = 0.7.
+  e.contact.k_t = 0.0;
   e.contact.zeta = z;
   e.contact.clip_normal = false;
   e.scheme = scheme;
@@ -279,32 +281,42 @@ TEST_CASE("A time step just below the limit is accepted, just above refused") {
   EngineParams e;
   e.gravity = 0.0;
   e.contact.k_n = 1000.0;
-  e.contact.k_t = 500.0;
   e.contact.zeta = 1.0;
   const double m_eff = pi / 8.0, w = std::sqrt(1000.0 / m_eff);
-  for (Scheme s : {Scheme::gear4, Scheme::velocity_verlet}) {
-    e.scheme = s;
-    const double dt_max = stability_limit(s, VerletVelocity::extrapolated, 1.0) / w;
-    e.dt = 0.999 * dt_max;
-    CHECK_NOTHROW(Engine(p, e));
-    e.dt = 1.001 * dt_max;
-    try {
-      Engine eng(p, e);
-      FAIL("a time step above the limit was accepted");
-    } catch (const gsr::Error& err) {
-      CHECK(err.kind() == gsr::ErrorKind::bad_input);
-      CHECK(err.context().key == "dt");
-      const std::string msg = err.what();
-      CHECK(msg.find("omega*dt") != std::string::npos);
-      CHECK(msg.find("limit") != std::string::npos);
+  // The two modes, written out: the normal one at zeta, the tangential one (inverse mass
+  // 3 / m_eff) at the damping-ratio bound zeta w_t / w, both times the packing factor
+  // (timestep.cpp).
+  auto dt_max = [&](Scheme s, double k_t, bool& tangential) {
+    const double f = kPackingStabilityFactor;
+    const double normal = f * stability_limit(s, VerletVelocity::extrapolated, 1.0) / w;
+    const double wt = std::sqrt(3.0 * k_t / m_eff);
+    const double tang = f * stability_limit(s, VerletVelocity::extrapolated, 1.0 * wt / w) / wt;
+    tangential = tang < normal;
+    return std::min(normal, tang);
+  };
+  for (double k_t : {0.0, 500.0, 1e5}) {  // none, the paper's k_n / 2, far stiffer than k_n
+    e.contact.k_t = k_t;
+    for (Scheme s : {Scheme::gear4, Scheme::velocity_verlet}) {
+      e.scheme = s;
+      bool tangential = false;
+      const double limit = dt_max(s, k_t, tangential);
+      CAPTURE(k_t);
+      CAPTURE(int(s));
+      CHECK(tangential == (k_t > 0.0));  // with k_t = k_n / 2 the damped tangential mode binds
+      e.dt = 0.999 * limit;
+      CHECK_NOTHROW(Engine(p, e));
+      e.dt = 1.001 * limit;
+      try {
+        Engine eng(p, e);
+        FAIL("a time step above the limit was accepted");
+      } catch (const gsr::Error& err) {
+        CHECK(err.kind() == gsr::ErrorKind::bad_input);
+        CHECK(err.context().key == "dt");
+        const std::string msg = err.what();
+        CHECK(msg.find("omega*dt") != std::string::npos);
+        CHECK(msg.find("limit") != std::string::npos);
+        CHECK(msg.find(tangential ? "tangential" : "normal") != std::string::npos);
+      }
     }
   }
-  // The tangential mode binds when k_t is large: w_t = sqrt(3 k_t / m_eff), undamped.
-  e.scheme = Scheme::gear4;
-  e.contact.k_t = 100.0 * e.contact.k_n;
-  const double wt = std::sqrt(3.0 * e.contact.k_t / m_eff);
-  e.dt = 1.001 * stability_limit(Scheme::gear4, VerletVelocity::extrapolated, 0.0) / wt;
-  CHECK_THROWS_AS(Engine(p, e), gsr::Error);
-  e.dt = 0.999 * stability_limit(Scheme::gear4, VerletVelocity::extrapolated, 0.0) / wt;
-  CHECK_NOTHROW(Engine(p, e));
 }

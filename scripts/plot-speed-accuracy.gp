@@ -1,0 +1,51 @@
+# The speed-vs-accuracy chart (docs/speed-accuracy.md): error against cost for each method.
+# usage: gnuplot -e "dir='runs/methods'; out='runs/methods/speed-accuracy'" scripts/plot-speed-accuracy.gp
+# Inputs (bench/speed_accuracy.cpp, bench/cvode_overload.cpp; CSV scene,method,setting,error,cpu,evaluations,note):
+#   dir/speed-accuracy-two-disc.csv, dir/speed-accuracy-overload.csv, dir/cvode-overload.csv (optional)
+if (!exists("out")) out = dir."/speed-accuracy"
+set datafile separator ","
+set logscale xy
+set format x "10^{%L}"
+set format y "10^{%L}"
+set grid
+set key bottom left font ",9"
+# Rows of one scene and method: the error, else NaN (gnuplot skips it).
+pick(scene, method) = (strcol(1) eq scene && strcol(2) eq method && column(4) > 0) ? column(4) : NaN
+two = dir."/speed-accuracy-two-disc.csv"
+ovl = dir."/speed-accuracy-overload.csv"
+cvo = dir."/cvode-overload.csv"
+have_cvode = system("test -s '".cvo."' && echo 1 || echo 0") + 0
+do for [fmt in "svg png"] {
+  if (fmt eq "svg") { set terminal svg size 1200,420 background rgb "white" font "Helvetica,12" }
+  else { set terminal pngcairo size 1200,420 font "Helvetica,11" }
+  set output out.".".fmt
+  set multiplot layout 1,3
+  set xlabel "force evaluations"
+  set ylabel "max velocity error / u0"
+  set title "two-disc collision, head-on (vs exact)"
+  plot two using 6:(pick("two-disc-head-on", "gear4")) with linespoints pt 7 title "Gear4, t_c/10 ... t_c/200", \
+       two using 6:(pick("two-disc-head-on", "velocity_verlet")) with linespoints pt 5 title "velocity Verlet", \
+       two using 6:(pick("two-disc-head-on", "cvode")) with linespoints pt 9 title "CVODE rtol 1e-4 ... 1e-10"
+  set title "two-disc, oblique with friction (vs CVODE 1e-12)"
+  plot two using 6:(pick("two-disc-oblique", "gear4")) with linespoints pt 7 title "Gear4", \
+       two using 6:(pick("two-disc-oblique", "velocity_verlet")) with linespoints pt 5 title "velocity Verlet", \
+       two using 6:(pick("two-disc-oblique", "cvode")) with linespoints pt 9 title "CVODE"
+  set xlabel "CPU seconds per overload"
+  set ylabel "relative error of the bottom response"
+  set title "overload of a ci packing (vs static, polished)"
+  if (have_cvode) {
+    plot ovl using 5:(pick("overload", "gear4")) with linespoints pt 7 title "Gear4 (relaxed, raw)", \
+         ovl using 5:(pick("overload", "gear4+polish")) with linespoints pt 6 title "Gear4 + polish", \
+         ovl using 5:(pick("overload", "vv_half")) with linespoints pt 5 title "Verlet (raw)", \
+         ovl using 5:(pick("overload", "vv_half+polish")) with linespoints pt 4 title "Verlet + polish", \
+         ovl using 5:(pick("overload", "static")) with points pt 13 ps 1.5 title "static, one solve", \
+         cvo using 5:(pick("overload", "cvode")) with linespoints pt 9 title "CVODE"
+  } else {
+    plot ovl using 5:(pick("overload", "gear4")) with linespoints pt 7 title "Gear4 (relaxed, raw)", \
+         ovl using 5:(pick("overload", "gear4+polish")) with linespoints pt 6 title "Gear4 + polish", \
+         ovl using 5:(pick("overload", "vv_half")) with linespoints pt 5 title "Verlet (raw)", \
+         ovl using 5:(pick("overload", "vv_half+polish")) with linespoints pt 4 title "Verlet + polish", \
+         ovl using 5:(pick("overload", "static")) with points pt 13 ps 1.5 title "static, one solve"
+  }
+  unset multiplot
+}
