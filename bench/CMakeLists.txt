@@ -13,3 +13,7 @@ target_link_libraries(stability_map PRIVATE gsr_dem gsr_core)
 # The speed-vs-accuracy chart of issue 6 (docs/speed-accuracy.md).
 add_executable(speed_accuracy speed_accuracy.cpp)
 target_link_libraries(speed_accuracy PRIVATE gsr_response gsr_crosscheck gsr_dem gsr_core)
+
+# Gear and velocity Verlet against CVODE on an overload of a ci packing (docs/crosscheck.md).
+add_executable(cvode_overload cvode_overload.cpp)
+target_link_libraries(cvode_overload PRIVATE gsr_crosscheck gsr_response gsr_dem gsr_core)

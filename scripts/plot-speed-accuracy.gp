@@ -11,15 +11,17 @@ set grid
 set key bottom left font ",9"
 # Rows of one scene and method: the error, else NaN (gnuplot skips it).
 pick(scene, method) = (strcol(1) eq scene && strcol(2) eq method && column(4) > 0) ? column(4) : NaN
+# cvode-overload.csv: method,setting,response_error,max_position_error,cpu_s,... (bench/cvode_overload.cpp)
+cpick(method) = (strcol(1) eq method && strcol(3) ne "reference" && column(3) > 0) ? column(3) : NaN
 two = dir."/speed-accuracy-two-disc.csv"
 ovl = dir."/speed-accuracy-overload.csv"
 cvo = dir."/cvode-overload.csv"
 have_cvode = system("test -s '".cvo."' && echo 1 || echo 0") + 0
 do for [fmt in "svg png"] {
-  if (fmt eq "svg") { set terminal svg size 1200,420 background rgb "white" font "Helvetica,12" }
-  else { set terminal pngcairo size 1200,420 font "Helvetica,11" }
+  if (fmt eq "svg") { set terminal svg size 1100,850 background rgb "white" font "Helvetica,12" }
+  else { set terminal pngcairo size 1100,850 font "Helvetica,11" }
   set output out.".".fmt
-  set multiplot layout 1,3
+  set multiplot layout 2,2
   set xlabel "force evaluations"
   set ylabel "max velocity error / u0"
   set title "two-disc collision, head-on (vs exact)"
@@ -32,20 +34,17 @@ do for [fmt in "svg png"] {
        two using 6:(pick("two-disc-oblique", "cvode")) with linespoints pt 9 title "CVODE"
   set xlabel "CPU seconds per overload"
   set ylabel "relative error of the bottom response"
-  set title "overload of a ci packing (vs static, polished)"
+  set title "overload to rest, ci packing (vs static, polished)"
+  plot ovl using 5:(pick("overload", "gear4")) with linespoints pt 7 title "Gear4 t_c/50...200, raw", \
+       ovl using 5:(pick("overload", "gear4+polish")) with linespoints pt 6 title "Gear4 + polish", \
+       ovl using 5:(pick("overload", "vv_half")) with linespoints pt 5 title "Verlet t_c/20...200, raw", \
+       ovl using 5:(pick("overload", "vv_half+polish")) with linespoints pt 4 title "Verlet + polish", \
+       ovl using 5:(pick("overload", "static")) with points pt 13 ps 1.5 title "static, one solve"
+  set title "overload, fixed 1000 t_c window (vs CVODE 1e-12)"
   if (have_cvode) {
-    plot ovl using 5:(pick("overload", "gear4")) with linespoints pt 7 title "Gear4 (relaxed, raw)", \
-         ovl using 5:(pick("overload", "gear4+polish")) with linespoints pt 6 title "Gear4 + polish", \
-         ovl using 5:(pick("overload", "vv_half")) with linespoints pt 5 title "Verlet (raw)", \
-         ovl using 5:(pick("overload", "vv_half+polish")) with linespoints pt 4 title "Verlet + polish", \
-         ovl using 5:(pick("overload", "static")) with points pt 13 ps 1.5 title "static, one solve", \
-         cvo using 5:(pick("overload", "cvode")) with linespoints pt 9 title "CVODE"
-  } else {
-    plot ovl using 5:(pick("overload", "gear4")) with linespoints pt 7 title "Gear4 (relaxed, raw)", \
-         ovl using 5:(pick("overload", "gear4+polish")) with linespoints pt 6 title "Gear4 + polish", \
-         ovl using 5:(pick("overload", "vv_half")) with linespoints pt 5 title "Verlet (raw)", \
-         ovl using 5:(pick("overload", "vv_half+polish")) with linespoints pt 4 title "Verlet + polish", \
-         ovl using 5:(pick("overload", "static")) with points pt 13 ps 1.5 title "static, one solve"
+    plot cvo using 5:(cpick("gear4")) with linespoints pt 7 title "Gear4", \
+         cvo using 5:(cpick("velocity_verlet")) with linespoints pt 5 title "velocity Verlet", \
+         cvo using 5:(cpick("cvode")) with linespoints pt 9 title "CVODE rtol 1e-4 ... 1e-10"
   }
   unset multiplot
 }

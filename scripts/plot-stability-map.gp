@@ -15,6 +15,8 @@ lim = dir."/stability-limits.csv"
 rl = dir."/stability-rain-like.csv"
 gg = dir."/stability-grain-by-grain.csv"
 sel(s) = (strcol(2) eq s) ? column(11) : NaN
+# The limit the engine enforces, in the same units: w_n dt_max = (w_n dt at blow-up) / f_unstable.
+enforced(s) = (strcol(2) eq s) ? column(11) / column(8) : NaN
 do for [fmt in "svg png"] {
   if (fmt eq "svg") { set terminal svg size 800,520 background rgb "white" font "Helvetica,12" }
   else { set terminal pngcairo size 800,520 font "Helvetica,11" }
@@ -25,5 +27,7 @@ do for [fmt in "svg png"] {
        gg using 3:(sel("gear4")) with points pt 5 lc rgb "#1f5fbf" title "Gear4, ci packing GG", \
        rl using 3:(sel("vv_half")) with points pt 7 lc rgb "#c03030" title "Verlet, ci packing RL", \
        gg using 3:(sel("vv_half")) with points pt 5 lc rgb "#c03030" title "Verlet, ci packing GG", \
+       rl using 3:(enforced("gear4")) with lines dt 3 lw 2 lc rgb "#1f5fbf" title "Gear4: the engine refuses above", \
+       rl using 3:(enforced("vv_half")) with lines dt 3 lw 2 lc rgb "#c03030" title "Verlet: the engine refuses above", \
        pi/50 with lines dt 2 lc rgb "black" title "the workflows' dt = t_c/50"
 }

@@ -2,3 +2,10 @@
 gsr_add_doctest(crosscheck_tests
   SOURCES test_two_disc.cpp
   LIBS gsr_crosscheck)
+
+# The engine against CVODE on an overload of a small settled packing (fixed network,
+# event-free window).
+gsr_add_doctest(crosscheck_packing_tests
+  SOURCES test_packing_overload.cpp
+  LIBS gsr_crosscheck gsr_response)
+target_include_directories(crosscheck_packing_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/dem)
