@@ -7,12 +7,13 @@
 // two-disc: head-on (zeta 0.3; reference: the closed form, head_on_exact.hpp) and oblique
 //   with spin and friction (zeta 0.3; reference: CVODE at rtol 1e-12). error = largest
 //   velocity difference over the samples (every t_c / 10 up to 2 t_c), in units of the
-//   approach speed u0 = 1. Gear4 and velocity Verlet (extrapolated velocity) at
+//   approach speed u0 = 1. Gear4 and velocity Verlet (extrapolated velocity, "vv_extrapolated") at
 //   dt = t_c / n, CVODE at several rtol (atol = rtol / 100). cpu = median of 5 timings.
 // overload: F0 = 0.5 mean weights, vertical, on the first of two load points
 //   (load_points.hpp). Reference: the static solve polished to 1e-12 weights. error =
 //   |dF - dF_ref| / |dF_ref| over the bottom-force changes dF (both components). Dynamic
-//   runs (Gear4, velocity Verlet half-step) ramp F0 over the same physical time at every dt
+//   runs (Gear4, velocity Verlet half-step "vv_half"; one timing each) ramp F0 over the
+//   same physical time as the workflow (10^4 of its steps) at every dt
 //   and relax until the workflow's five tests hold, then are read unpolished and polished;
 //   the static method unpolished (one back-substitution) and polished.
 #include <algorithm>
@@ -118,7 +119,8 @@ int two_disc() {
       }
     }
     for (dem::Scheme scheme : {dem::Scheme::gear4, dem::Scheme::velocity_verlet}) {
-      const std::string method = scheme == dem::Scheme::gear4 ? "gear4" : "velocity_verlet";
+      // run_engine's Verlet is the engine's default variant, the extrapolated velocity.
+      const std::string method = scheme == dem::Scheme::gear4 ? "gear4" : "vv_extrapolated";
       for (int n : kSteps) {
         // The sample times must be multiples of dt: every t_c / 10 is, for these n.
         try {
@@ -182,9 +184,7 @@ int overload(const std::string& file) {
   const dem::EngineParams model = dem::read_engine_params(in);
   const dem::EngineSnapshot packing = dem::read_snapshot(in);
   const response::Reference ref = response::make_reference(packing, model, 1e-10);  // factorized
-  dem::ParticleState discs;
-  discs.resize(packing.radius.size());
-  for (std::size_t i = 0; i < discs.size(); ++i) discs.set_disc(i, packing.radius[i], model.density, packing.fixed[i] != 0);
+  const dem::ParticleState discs = dem::disc_properties(packing, model.density);
   const double m_min = dem::smallest_pair_mass(discs), m_max = dem::largest_pair_mass(discs);
   const response::LoadPoint point = response::choose_load_points(ref.snapshot, 2).front();
   response::OverloadSpec spec;
@@ -213,8 +213,7 @@ int overload(const std::string& file) {
     row(scene, "static-factorization", "per packing", NAN, cpu, 1.0, "sparse LU of the reference stiffness");
   }
 
-  const double t_c50 = model.dt;  // the workflow's dt = t_c / 50
-  const double t_c = 50.0 * t_c50;
+  const double t_c = dem::undamped_contact_time(model.contact.k_n, m_min);  // of the lightest pair
   for (dem::Scheme scheme : {dem::Scheme::gear4, dem::Scheme::velocity_verlet}) {
     const std::string method = scheme == dem::Scheme::gear4 ? "gear4" : "vv_half";
     for (int n : kSteps) {
@@ -229,8 +228,8 @@ int overload(const std::string& file) {
       const response::Reference r_n = retimed_reference(ref, dt, scheme);
       response::OverloadSpec s = spec;
       // The same physical ramp (10^4 steps of t_c/50) and check period (100 steps of t_c/50).
-      s.ramp_steps = 10000 * n / 50;
-      s.equilibrium.check_every_steps = std::max(1, 100 * n / 50);
+      s.ramp_steps = static_cast<std::int64_t>(std::llround(10000.0 * model.dt / dt));
+      s.equilibrium.check_every_steps = std::max<std::int64_t>(1, std::llround(100.0 * model.dt / dt));
       // A run that has not relaxed in 2000 t_c never will (measured: 20x longer changes nothing).
       s.equilibrium.max_steps = 2000 * n;
       for (bool polish : {false, true}) {

@@ -10,8 +10,9 @@
 // mode is excited, 1e-3 sqrt(g <r>)), and runs STEPS steps (default 20000) at
 // dt = f * dt_max, where dt_max is the limit the engine itself enforces for that model
 // (timestep.hpp: the binding mode of the lightest pair, normal or tangential). The
-// engine's refusal is bypassed by restoring a retimed snapshot (dem/retime.hpp; the
-// snapshot path does not re-check dt). A run is "unstable" when the engine's blow-up
+// engine's refusal is bypassed (a retimed snapshot, dem/retime.hpp, restored with
+// Engine::TimeStepCheck::bypass). The damping ratio reaches every pair because the engine
+// recomputes the pairs' coefficients from the params. A run is "unstable" when the engine's blow-up
 // guard stops it or the kinetic energy grows 100-fold (an unstable mode grows from the
 // perturbation and saturates in contact rearrangements at ~1e-4 <m> g <d> per grain, so a
 // larger factor misses it; stable runs keep or lose their initial energy); f at the threshold is bisected to
@@ -58,7 +59,7 @@ struct Trial {
 Trial run_trial(const EngineSnapshot& base, const EngineParams& model, double dt, std::size_t steps) {
   EngineParams p = model;
   p.dt = dt;
-  Engine e(retimed(base, dt, p.scheme), p);
+  Engine e(retimed(base, dt, p.scheme), p, Engine::TimeStepCheck::bypass);
   const double ke0 = e.kinetic_energy();
   try {
     for (std::size_t done = 0; done < steps; done += 100) {
@@ -76,13 +77,7 @@ int measure_packing(const std::string& file, std::size_t steps) {
   const auto in = gsr::artifact::ArtifactReader::open(file, {"gsr.packing", 1});
   const EngineParams stored = read_engine_params(in);
   const EngineSnapshot packing = read_snapshot(in);
-  const ParticleState masses = [&] {
-    ParticleState s;
-    s.resize(packing.radius.size());
-    for (std::size_t i = 0; i < packing.radius.size(); ++i)
-      s.set_disc(i, packing.radius[i], stored.density, packing.fixed[i] != 0);
-    return s;
-  }();
+  const ParticleState masses = disc_properties(packing, stored.density);
   const double m_min = smallest_pair_mass(masses), m_max = largest_pair_mass(masses);
   double r_mean = 0.0;
   for (double r : packing.radius) r_mean += r;
@@ -90,7 +85,8 @@ int measure_packing(const std::string& file, std::size_t steps) {
 
   std::printf("packing,scheme,zeta,binding_mode,limit_omega_dt,dt_max,f_stable,f_unstable,how,steps,omega_n_dt_unstable\n");
   const std::pair<Scheme, VerletVelocity> schemes[] = {{Scheme::gear4, VerletVelocity::extrapolated},
-                                                       {Scheme::velocity_verlet, VerletVelocity::half_step}};
+                                                       {Scheme::velocity_verlet, VerletVelocity::half_step},
+                                                       {Scheme::velocity_verlet, VerletVelocity::extrapolated}};
   for (const auto& [scheme, vv] : schemes) {
     for (double zeta : {0.0, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.5, 0.75, 1.0, 1.5}) {
       EngineParams model = stored;
@@ -99,7 +95,6 @@ int measure_packing(const std::string& file, std::size_t steps) {
       model.contact.damping = DampingModel::pair_ratio;
       model.contact.zeta = zeta;
       EngineSnapshot base = packing;
-      refresh_damping(base, model);
       // Small random velocities excite every mode (fixed seed: the map is reproducible).
       gsr::RandomStream rng(20051);
       const double v0 = 1e-3 * std::sqrt(stored.gravity * r_mean);

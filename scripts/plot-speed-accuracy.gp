@@ -12,7 +12,9 @@ set key bottom left font ",9"
 # Rows of one scene and method: the error, else NaN (gnuplot skips it).
 pick(scene, method) = (strcol(1) eq scene && strcol(2) eq method && column(4) > 0) ? column(4) : NaN
 # cvode-overload.csv: method,setting,response_error,max_position_error,cpu_s,... (bench/cvode_overload.cpp)
-cpick(method) = (strcol(1) eq method && strcol(3) ne "reference" && column(3) > 0) ? column(3) : NaN
+# (rows whose run stopped at an event, e.g. CVODE at rtol 1e-4, are left out: their error
+# is not over the same window)
+cpick(method) = (strcol(1) eq method && strcol(3) ne "reference" && strcol(9) eq "none" && column(3) > 0) ? column(3) : NaN
 two = dir."/speed-accuracy-two-disc.csv"
 ovl = dir."/speed-accuracy-overload.csv"
 cvo = dir."/cvode-overload.csv"
@@ -25,26 +27,26 @@ do for [fmt in "svg png"] {
   set xlabel "force evaluations"
   set ylabel "max velocity error / u0"
   set title "two-disc collision, head-on (vs exact)"
-  plot two using 6:(pick("two-disc-head-on", "gear4")) with linespoints pt 7 title "Gear4, t_c/10 ... t_c/200", \
-       two using 6:(pick("two-disc-head-on", "velocity_verlet")) with linespoints pt 5 title "velocity Verlet", \
+  plot two using 6:(pick("two-disc-head-on", "gear4")) with linespoints pt 7 title "Gear4, t_c/20 ... t_c/200", \
+       two using 6:(pick("two-disc-head-on", "vv_extrapolated")) with linespoints pt 5 title "Verlet (extrapolated v)", \
        two using 6:(pick("two-disc-head-on", "cvode")) with linespoints pt 9 title "CVODE rtol 1e-4 ... 1e-10"
   set title "two-disc, oblique with friction (vs CVODE 1e-12)"
   plot two using 6:(pick("two-disc-oblique", "gear4")) with linespoints pt 7 title "Gear4", \
-       two using 6:(pick("two-disc-oblique", "velocity_verlet")) with linespoints pt 5 title "velocity Verlet", \
+       two using 6:(pick("two-disc-oblique", "vv_extrapolated")) with linespoints pt 5 title "Verlet (extrapolated v)", \
        two using 6:(pick("two-disc-oblique", "cvode")) with linespoints pt 9 title "CVODE"
   set xlabel "CPU seconds per overload"
   set ylabel "relative error of the bottom response"
   set title "overload to rest, ci packing (vs static, polished)"
   plot ovl using 5:(pick("overload", "gear4")) with linespoints pt 7 title "Gear4 t_c/50...200, raw", \
        ovl using 5:(pick("overload", "gear4+polish")) with linespoints pt 6 title "Gear4 + polish", \
-       ovl using 5:(pick("overload", "vv_half")) with linespoints pt 5 title "Verlet t_c/20...200, raw", \
-       ovl using 5:(pick("overload", "vv_half+polish")) with linespoints pt 4 title "Verlet + polish", \
+       ovl using 5:(pick("overload", "vv_half")) with linespoints pt 5 title "Verlet half-step t_c/20...200, raw", \
+       ovl using 5:(pick("overload", "vv_half+polish")) with linespoints pt 4 title "Verlet half-step + polish", \
        ovl using 5:(pick("overload", "static")) with points pt 13 ps 1.5 title "static, one solve"
   set title "overload, fixed 1000 t_c window (vs CVODE 1e-12)"
   if (have_cvode) {
     plot cvo using 5:(cpick("gear4")) with linespoints pt 7 title "Gear4", \
-         cvo using 5:(cpick("velocity_verlet")) with linespoints pt 5 title "velocity Verlet", \
-         cvo using 5:(cpick("cvode")) with linespoints pt 9 title "CVODE rtol 1e-4 ... 1e-10"
+         cvo using 5:(cpick("velocity_verlet")) with linespoints pt 5 title "Verlet (extrapolated v)", \
+         cvo using 5:(cpick("cvode")) with linespoints pt 9 title "CVODE rtol 1e-6 ... 1e-10"
   }
   unset multiplot
 }

@@ -6,35 +6,12 @@
 
 #include "core/error.hpp"
 #include "dem/engine.hpp"
+#include "dem/retime.hpp"
 #include "dem/timestep.hpp"
 
 namespace gsr::crosscheck {
 
 namespace {
-
-dem::ParticleState discs_of(const dem::EngineSnapshot& s, const dem::EngineParams& p) {
-  dem::ParticleState st;
-  st.resize(s.radius.size());
-  for (std::size_t i = 0; i < s.radius.size(); ++i) st.set_disc(i, s.radius[i], p.density, s.fixed[i] != 0);
-  return st;
-}
-
-// The snapshot at time step dt and scheme: q_k = h^k q^(k) / k! scales exactly by
-// (dt / dt_old)^k. Velocity Verlet carries no third derivative.
-dem::EngineSnapshot rescaled(dem::EngineSnapshot s, double dt, dem::Scheme scheme) {
-  const double r = dt / s.dt;
-  double f = 1.0;
-  for (int k = 1; k < 4; ++k) {
-    f *= r;
-    for (auto* q : {&s.x[k], &s.y[k], &s.theta[k]})
-      for (double& v : *q) v *= f;
-  }
-  if (scheme == dem::Scheme::velocity_verlet)
-    for (auto* q : {&s.x[3], &s.y[3], &s.theta[3]}) q->assign(q->size(), 0.0);
-  s.dt = dt;
-  s.scheme = scheme;
-  return s;
-}
 
 PackingSample engine_sample(const dem::Engine& e, const PackingModel& m, const dem::EngineSnapshot& start, double t) {
   PackingSample s;
@@ -86,7 +63,7 @@ PackingSample engine_sample(const dem::Engine& e, const PackingModel& m, const d
 }  // namespace
 
 double contact_time(const dem::EngineSnapshot& snapshot, const dem::EngineParams& params) {
-  return dem::undamped_contact_time(params.contact.k_n, dem::smallest_pair_mass(discs_of(snapshot, params)));
+  return dem::undamped_contact_time(params.contact.k_n, dem::smallest_pair_mass(dem::disc_properties(snapshot, params.density)));
 }
 
 PackingEngineRun run_packing_engine(const PackingModel& model, const dem::EngineSnapshot& snapshot, double dt,
@@ -95,11 +72,8 @@ PackingEngineRun run_packing_engine(const PackingModel& model, const dem::Engine
   params.dt = dt;
   params.scheme = scheme;
   params.validate();
-  // A restored snapshot is not checked against the stability limit: check here.
-  const dem::ParticleState discs = discs_of(snapshot, params);
-  dem::check_time_step(params.contact, scheme, params.verlet_velocity, dem::smallest_pair_mass(discs),
-                       dem::largest_pair_mass(discs), dt);
-  const dem::EngineSnapshot start = rescaled(snapshot, dt, scheme);
+  // The restored engine refuses a dt above the stability limit (Engine's snapshot path).
+  const dem::EngineSnapshot start = dem::retimed(snapshot, dt, scheme);
   dem::Engine engine(start, params);
   engine.take_contact_changes();
 

@@ -169,7 +169,7 @@ Engine::Engine(const Packing& pk, const EngineParams& params)
   energy_reference_ = std::max(e, 1e-6 * k_max * r_min * r_min);
 }
 
-Engine::Engine(const EngineSnapshot& s, const EngineParams& params)
+Engine::Engine(const EngineSnapshot& s, const EngineParams& params, TimeStepCheck check)
     : params_(params),
       nlist_(params.skin),
       integ_(params.scheme, params.verlet_velocity, params.dt),
@@ -209,6 +209,9 @@ Engine::Engine(const EngineSnapshot& s, const EngineParams& params)
   state_.resize(n);
   for (std::size_t i = 0; i < n; ++i) state_.set_disc(i, s.radius[i], params_.density, s.fixed[i] != 0);
   check_width(state_, box_.width, params_.skin);
+  if (check == TimeStepCheck::enforce)
+    check_time_step(params_.contact, params_.scheme, params_.verlet_velocity, smallest_pair_mass(state_),
+                    largest_pair_mass(state_), params_.dt);
   state_.x = s.x;
   state_.y = s.y;
   state_.theta = s.theta;

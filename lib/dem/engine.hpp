@@ -73,8 +73,13 @@ class Engine {
   // builds the neighbour list and initialises q2 (force at t0) and q3 (integrator.cpp).
   // Contacts present at t0 are not counted as "made".
   Engine(const Packing& packing, const EngineParams& params);
-  // From a snapshot (same params, same dt and scheme as when it was taken).
-  Engine(const EngineSnapshot& snapshot, const EngineParams& params);
+  // From a snapshot (same dt and scheme as when it was taken). The time step is checked
+  // against the stability limit of params (which may differ from the snapshot's model);
+  // TimeStepCheck::bypass skips that, for studies and tests that push a run past the
+  // limit on purpose (bench/stability_map.cpp, tests/dem/test_engine.cpp).
+  enum class TimeStepCheck { enforce, bypass };
+  Engine(const EngineSnapshot& snapshot, const EngineParams& params,
+         TimeStepCheck check = TimeStepCheck::enforce);
 
   void step();
   void run(std::size_t steps);

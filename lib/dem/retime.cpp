@@ -21,14 +21,11 @@ EngineSnapshot retimed(EngineSnapshot s, double dt, Scheme scheme) {
   return s;
 }
 
-void refresh_damping(EngineSnapshot& s, const EngineParams& params) {
+ParticleState disc_properties(const EngineSnapshot& s, double density) {
   ParticleState discs;
   discs.resize(s.radius.size());
-  for (std::size_t i = 0; i < s.radius.size(); ++i) discs.set_disc(i, s.radius[i], params.density, s.fixed[i] != 0);
-  for (ContactRecord& c : s.pairs) {
-    const double m_eff = effective_mass(discs.mass[c.i], discs.fixed[c.i] != 0, discs.mass[c.j], discs.fixed[c.j] != 0);
-    c.damping = damping_coefficient(params.contact, m_eff);
-  }
+  for (std::size_t i = 0; i < s.radius.size(); ++i) discs.set_disc(i, s.radius[i], density, s.fixed[i] != 0);
+  return discs;
 }
 
 }  // namespace gsr::dem

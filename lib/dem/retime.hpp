@@ -1,11 +1,8 @@
-// A snapshot re-expressed for another time step, integrator or damping, so that a study
-// (the stability map, the speed-vs-accuracy chart) can continue one physical state under
-// other numerical settings. The state itself is unchanged: positions, velocities,
-// accelerations, springs and contact flags are the same physical quantities.
-//
-// Engine(snapshot, params) does not re-check the time step against the stability limit
-// (a checkpoint was checked when it was made), so a retimed snapshot is also how a test
-// pushes a run past the limit on purpose.
+// A snapshot re-expressed for another time step or integrator, so that a study (the
+// stability map, the speed-vs-accuracy chart) can continue one physical state under other
+// numerical settings. The state itself is unchanged: positions, velocities,
+// accelerations, springs and contact flags are the same physical quantities. (The damping
+// coefficients need no such care: Engine(snapshot, params) recomputes them from params.)
 #pragma once
 
 #include "dem/engine.hpp"
@@ -16,8 +13,7 @@ namespace gsr::dem {
 // keeps no third derivative (q_3 = 0).
 EngineSnapshot retimed(EngineSnapshot s, double dt, Scheme scheme);
 
-// Every candidate pair's viscous coefficient recomputed from params (after a change of
-// the damping model or ratio); density from params.
-void refresh_damping(EngineSnapshot& s, const EngineParams& params);
+// The discs of a snapshot with their masses and inertias (for pair masses, energies).
+ParticleState disc_properties(const EngineSnapshot& s, double density);
 
 }  // namespace gsr::dem

@@ -177,21 +177,12 @@ StabilityMargin stability_margin(const ContactParams& p, Scheme scheme, VerletVe
       const double r = std::sqrt(std::sqrt(std::sqrt(m_max / m_min)));  // (ratio)^(1/8)
       for (int e = 0; e < k; ++e) m *= r;
     }
-    const double omega_n = std::sqrt(p.k_n / m), zeta_n = damping_ratio(p, m);
-    consider(omega_n, zeta_n, m, false);
-    // Tangential-rotational mode of a sticking contact: the relative tangential
-    // displacement has inverse mass 1/m_i + 1/m_j + a_i^2/I_i + a_j^2/I_j = 3/m_eff for
-    // discs. Alone it is undamped, but in a packing it mixes with the normal motion of
-    // the neighbouring contacts and their dashpots damp it. Among contacts of one pair
-    // mass, any mode of frequency w has damping ratio phi'C phi / (2 w phi'M phi) <=
-    // (c/k_n) w / 2 = zeta_n w / w_n (C = (c/k_n) K_normal <= (c/k_n) K), and the limits
-    // fall with the damping ratio, so the mode is taken at that bound. (Taken undamped,
-    // packings blew up at 0.87 of the accepted dt for zeta_n = 0.1: docs/stability.md.)
-    if (p.k_t > 0.0) {
-      const double omega_t = std::sqrt(3.0 * p.k_t / m);
-      consider(omega_t, zeta_n * omega_t / omega_n, m, true);
-    }
+    consider(std::sqrt(p.k_n / m), damping_ratio(p, m), m, false);
   }
+  // Tangential-rotational mode of a sticking contact: the relative tangential
+  // displacement has inverse mass 1/m_i + 1/m_j + a_i^2/I_i + a_j^2/I_j = 3/m_eff for
+  // discs; undamped.
+  if (p.k_t > 0.0) consider(std::sqrt(3.0 * p.k_t / m_min), 0.0, m_min, true);
   return worst;
 }
 

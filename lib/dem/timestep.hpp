@@ -38,13 +38,13 @@ double stability_limit(Scheme scheme, VerletVelocity vv, double zeta);
 
 // The binding mode of a set of discs at time step dt: the normal mode of every pair mass in
 // [m_min, m_max] (normal stiffness k_n, damping ratio from the damping model) and the
-// tangential-rotational mode (stiffness k_t, inverse mass 3/m_eff for discs, damping ratio
-// at its bound zeta_n w_t / w_n, timestep.cpp).
+// undamped tangential-rotational mode (stiffness k_t, inverse mass 3/m_eff for discs).
 //
-// The engine enforces kPackingStabilityFactor times the single-contact limit: in a packing
-// a light disc with several contacts has modes faster than any single contact's, and
-// measured packings became unstable at 0.59-0.91 of the single-contact dt
-// (bench/stability_map.cpp, docs/stability.md).
+// The engine enforces kPackingStabilityFactor times that single-contact limit: in a packing
+// a light disc with several contacts has modes faster than any single contact's (and the
+// tangential modes mix with the normal dashpots), and the measured ci packings became
+// unstable at 0.56-0.84 of the single-contact dt (bench/stability_map.cpp,
+// docs/stability.md).
 inline constexpr double kPackingStabilityFactor = 0.5;
 struct StabilityMargin {
   double omega_h = 0.0;  // w dt of the binding mode

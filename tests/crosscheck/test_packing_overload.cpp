@@ -200,8 +200,8 @@ TEST_CASE("Packing overload: Gear against CVODE over the ramp and the relaxation
   std::printf("window %.0f t_c (ramp %.0f t_c), %zu samples; largest displacement %.3e (%.3e R_min)\n",
               kWindowOverTc, kRampOverTc, f.times.size(), u_max, u_max / 0.5);
 
-  // t_c/25 is refused by the engine's packing stability margin (0.5 x the single-contact
-  // limit, dem/timestep.hpp), so the order is measured from the paper's t_c/50 down.
+  // The order is measured from the paper's t_c/50 down (t_c/25 is within 5 % of the
+  // engine's stability limit, 0.5 x the single-contact limit, dem/timestep.hpp).
   const int ns[3] = {50, 100, 200};
   double err[3], rest[3];
   for (int k = 0; k < 3; ++k) {
@@ -239,7 +239,7 @@ TEST_CASE("Packing overload: Gear against CVODE over the ramp and the relaxation
   CHECK(p1 < 1.1);
   CHECK(p2 > 0.9);
   CHECK(p2 < 1.1);
-  CHECK(err[1] < 1e-4 * u_max);  // measured 3.2e-5 at the paper's t_c/50
+  CHECK(err[0] < 1e-4 * u_max);  // measured 3.2e-5 at the paper's t_c/50
   // The spring lead is the whole first-order term: it leaves 0.3 % of the difference at
   // t_c/50, 0.08 % at t_c/200, and that rest is second order (measured 2.01, 2.00: the
   // rectangle rule's next term, ahead of the Gear scheme's third order).

@@ -103,9 +103,10 @@ TEST_CASE("Blow-up is detected and reported") {
   EngineParams e = test::paper_params(p);
   EngineSnapshot s = Engine(p, e).snapshot();
   EngineParams stiff = e;
-  stiff.contact.k_n *= 1e4;  // the snapshot path does not re-check dt: blow-up guard must act
+  stiff.contact.k_n *= 1e4;  // the dt check bypassed: the blow-up guard must act
   stiff.contact.k_t *= 1e4;
-  Engine eng(s, stiff);
+  CHECK_THROWS_AS(Engine(s, stiff), gsr::Error);  // refused by default
+  Engine eng(s, stiff, Engine::TimeStepCheck::bypass);
   try {
     eng.run(200000);
     FAIL("no blow-up detected");
@@ -216,61 +217,61 @@ const EngineSnapshot& settled_pile() {
 }
 
 // The settled pile under another scheme and damping ratio, every mobile disc given a
-// random velocity up to 1e-3 (so that every mode is excited), at time step dt.
-Engine perturbed_pile(Scheme scheme, double zeta, double dt_over_limit, double& dt) {
-  const EngineSnapshot& pile = settled_pile();
+// random velocity up to 1e-3 (so that every mode is excited), at dt_over_limit times the
+// largest time step the engine accepts for it (the check bypassed, to go past it).
+Engine perturbed_pile(Scheme scheme, VerletVelocity vv, double zeta, double dt_over_limit) {
+  EngineSnapshot base = settled_pile();
   EngineParams e;
   {
     Packing p;
-    p.width = pile.width;
-    for (std::size_t i = 0; i < pile.radius.size(); ++i)
-      p.add(pile.radius[i], pile.x[0][i], pile.y[0][i], pile.fixed[i] != 0);
+    p.width = base.width;
+    for (std::size_t i = 0; i < base.radius.size(); ++i)
+      p.add(base.radius[i], base.x[0][i], base.y[0][i], base.fixed[i] != 0);
     e = test::paper_params(p);
   }
   e.scheme = scheme;
-  e.verlet_velocity = VerletVelocity::half_step;
-  e.contact.zeta = zeta;
-  EngineSnapshot base = pile;
-  refresh_damping(base, e);
+  e.verlet_velocity = vv;
+  e.contact.zeta = zeta;  // the engine recomputes every pair's damping from it
   std::mt19937_64 g(3);
   for (std::size_t i = 0; i < base.radius.size(); ++i)
     if (!base.fixed[i]) {
       base.x[1][i] += 1e-3 * (2.0 * test::uniform(g) - 1.0) * base.dt;
       base.y[1][i] += 1e-3 * (2.0 * test::uniform(g) - 1.0) * base.dt;
     }
-  ParticleState discs;
-  discs.resize(base.radius.size());
-  for (std::size_t i = 0; i < discs.size(); ++i) discs.set_disc(i, base.radius[i], e.density, base.fixed[i] != 0);
-  dt = dt_over_limit *
-       stability_margin(e.contact, scheme, e.verlet_velocity, smallest_pair_mass(discs), largest_pair_mass(discs), 1.0)
-           .dt_max;
-  e.dt = dt;
-  return Engine(retimed(base, dt, scheme), e);
+  const ParticleState discs = disc_properties(base, e.density);
+  e.dt = dt_over_limit *
+         stability_margin(e.contact, scheme, vv, smallest_pair_mass(discs), largest_pair_mass(discs), 1.0).dt_max;
+  return Engine(retimed(base, e.dt, scheme), e, Engine::TimeStepCheck::bypass);
 }
 }  // namespace
 
-TEST_CASE("On a settled pile the largest accepted time step is stable, 4x that is stopped") {
-  // The engine's limit is its single-contact limit times kPackingStabilityFactor; this is
-  // the packing-level guarantee that factor buys (docs/stability.md has the measured map).
+TEST_CASE("On a settled pile the largest accepted time step is stable; far past it, no valid state") {
+  // The engine's limit is its single-contact limit times kPackingStabilityFactor; the
+  // first half is the packing-level guarantee that factor buys (docs/stability.md has the
+  // measured map of where these packings really become unstable).
   // Unstable modes grow from the perturbation by orders of magnitude within a few thousand
   // steps; stable ones keep or lose their energy.
-  for (Scheme scheme : {Scheme::gear4, Scheme::velocity_verlet}) {
+  const std::pair<Scheme, VerletVelocity> schemes[] = {{Scheme::gear4, VerletVelocity::extrapolated},
+                                                       {Scheme::velocity_verlet, VerletVelocity::extrapolated},
+                                                       {Scheme::velocity_verlet, VerletVelocity::half_step}};
+  for (const auto& [scheme, vv] : schemes) {
     for (double zeta : {0.0, 0.1, 1.0}) {
       CAPTURE(int(scheme));
+      CAPTURE(int(vv));
       CAPTURE(zeta);
-      double dt = 0.0;
-      Engine stable = perturbed_pile(scheme, zeta, 0.999, dt);
+      Engine stable = perturbed_pile(scheme, vv, zeta, 0.999);
       const double ke0 = stable.kinetic_energy();
       CHECK_NOTHROW(stable.run(20000));
       CHECK(stable.kinetic_energy() < 10.0 * ke0);
-      // Past the limit (the snapshot path does not re-check dt). Either the blow-up guard
+      // Far past the limit (4x, twice the single-contact limit). Either the blow-up guard
       // stops the run with an error, or -- when the instability saturates because the
       // contacts it shakes open carry no tension (Gear at zeta = 1: kinetic energy ~1e-4
       // <m> g <d> per grain, far below the guard's threshold) -- the pile is left boiling:
       // contacts keep opening and the kinetic energy stays orders above the perturbation,
       // so the equilibrium tests (no contact change, kinetic energy) never hold and no stage
       // writes it as a packing (equilibrate fails after max_steps, exit 1, no artifact).
-      Engine unstable = perturbed_pile(scheme, zeta, 4.0, dt);
+      Engine unstable = perturbed_pile(scheme, vv, zeta, 4.0);
+      const double ke_start = unstable.kinetic_energy();
       bool stopped = false;
       try {
         unstable.run(200000);
@@ -283,9 +284,9 @@ TEST_CASE("On a settled pile the largest accepted time step is stable, 4x that i
         unstable.take_contact_changes();
         unstable.run(1000);
         const ContactChanges c = unstable.take_contact_changes();
-        MESSAGE("not stopped by the guard: KE / KE0 = " << unstable.kinetic_energy() / ke0 << ", contacts made "
-                << c.made << ", broken " << c.broken << " in 1000 steps");
-        CHECK(unstable.kinetic_energy() > 1e3 * ke0);
+        MESSAGE("not stopped by the guard: KE / KE0 = " << unstable.kinetic_energy() / ke_start
+                << ", contacts made " << c.made << ", broken " << c.broken << " in 1000 steps");
+        CHECK(unstable.kinetic_energy() > 1e3 * ke_start);
         CHECK(c.made + c.broken > 0);
       }
     }

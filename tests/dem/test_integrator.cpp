@@ -133,9 +133,7 @@ double oscillator_error(Scheme scheme, VerletVelocity vv, double steps_per_tc, d
   EngineParams e;
   e.gravity = 1.0;
   e.contact.k_n = 100.0;
-  // No tangential motion here, so no tangential spring: with one, the refusal's
-  // tangential mode (at the packing factor) would refuse t_c/25 at z = 0.7.
-  e.contact.k_t = 0.0;
+  e.contact.k_t = 50.0;
   e.contact.zeta = z;
   e.contact.clip_normal = false;
   e.scheme = scheme;
@@ -283,17 +281,19 @@ TEST_CASE("A time step just below the limit is accepted, just above refused") {
   e.contact.k_n = 1000.0;
   e.contact.zeta = 1.0;
   const double m_eff = pi / 8.0, w = std::sqrt(1000.0 / m_eff);
-  // The two modes, written out: the normal one at zeta, the tangential one (inverse mass
-  // 3 / m_eff) at the damping-ratio bound zeta w_t / w, both times the packing factor
-  // (timestep.cpp).
+  // The two modes, written out: the normal one at zeta, the undamped tangential one
+  // (inverse mass 3 / m_eff), both times the packing factor (timestep.cpp).
   auto dt_max = [&](Scheme s, double k_t, bool& tangential) {
     const double f = kPackingStabilityFactor;
     const double normal = f * stability_limit(s, VerletVelocity::extrapolated, 1.0) / w;
     const double wt = std::sqrt(3.0 * k_t / m_eff);
-    const double tang = f * stability_limit(s, VerletVelocity::extrapolated, 1.0 * wt / w) / wt;
+    const double tang = f * stability_limit(s, VerletVelocity::extrapolated, 0.0) / wt;
     tangential = tang < normal;
     return std::min(normal, tang);
   };
+  // One value pinned: Gear at zeta = 1, enforced w dt = 0.5 x 0.263275 (docs/stability.md).
+  CHECK(kPackingStabilityFactor * stability_limit(Scheme::gear4, VerletVelocity::extrapolated, 1.0) ==
+        doctest::Approx(0.5 * 0.263275).epsilon(1e-5));
   for (double k_t : {0.0, 500.0, 1e5}) {  // none, the paper's k_n / 2, far stiffer than k_n
     e.contact.k_t = k_t;
     for (Scheme s : {Scheme::gear4, Scheme::velocity_verlet}) {
@@ -302,7 +302,7 @@ TEST_CASE("A time step just below the limit is accepted, just above refused") {
       const double limit = dt_max(s, k_t, tangential);
       CAPTURE(k_t);
       CAPTURE(int(s));
-      CHECK(tangential == (k_t > 0.0));  // with k_t = k_n / 2 the damped tangential mode binds
+      CHECK(tangential == (k_t > 1000.0));  // the normal mode binds at zeta = 1 unless k_t >> k_n
       e.dt = 0.999 * limit;
       CHECK_NOTHROW(Engine(p, e));
       e.dt = 1.001 * limit;
