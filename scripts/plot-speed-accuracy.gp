@@ -27,7 +27,7 @@ do for [fmt in "svg png"] {
   set xlabel "force evaluations"
   set ylabel "max velocity error / u0"
   set title "two-disc collision, head-on (vs exact)"
-  plot two using 6:(pick("two-disc-head-on", "gear4")) with linespoints pt 7 title "Gear4, t_c/20 ... t_c/200", \
+  plot two using 6:(pick("two-disc-head-on", "gear4")) with linespoints pt 7 title "Gear4, t_c/10 ... t_c/200", \
        two using 6:(pick("two-disc-head-on", "vv_extrapolated")) with linespoints pt 5 title "Verlet (extrapolated v)", \
        two using 6:(pick("two-disc-head-on", "cvode")) with linespoints pt 9 title "CVODE rtol 1e-4 ... 1e-10"
   set title "two-disc, oblique with friction (vs CVODE 1e-12)"
@@ -39,7 +39,7 @@ do for [fmt in "svg png"] {
   set title "overload to rest, ci packing (vs static, polished)"
   plot ovl using 5:(pick("overload", "gear4")) with linespoints pt 7 title "Gear4 t_c/50...200, raw", \
        ovl using 5:(pick("overload", "gear4+polish")) with linespoints pt 6 title "Gear4 + polish", \
-       ovl using 5:(pick("overload", "vv_half")) with linespoints pt 5 title "Verlet half-step t_c/20...200, raw", \
+       ovl using 5:(pick("overload", "vv_half")) with linespoints pt 5 title "Verlet half-step t_c/10...200, raw", \
        ovl using 5:(pick("overload", "vv_half+polish")) with linespoints pt 4 title "Verlet half-step + polish", \
        ovl using 5:(pick("overload", "static")) with points pt 13 ps 1.5 title "static, one solve"
   set title "overload, fixed 1000 t_c window (vs CVODE 1e-12)"
