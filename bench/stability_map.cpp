@@ -3,7 +3,8 @@
 // dt grows.
 //
 // usage: stability_map limits                       CSV: zeta, Gear, VV extrapolated, VV half-step
-//        stability_map packing FILE [STEPS]         CSV: measured blow-up per scheme and zeta
+//        stability_map packing FILE [STEPS [ZETAS]] CSV: measured blow-up per scheme and zeta
+//                                                   (ZETAS: comma list, default 0 .. 1.5)
 //
 // The packing mode takes an equilibrated packing artifact (packing.h5), sets every pair's
 // damping ratio to zeta, gives every mobile grain a small random velocity (so that every
@@ -20,7 +21,9 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "artifact/reader.hpp"
 #include "core/error.hpp"
@@ -73,7 +76,7 @@ Trial run_trial(const EngineSnapshot& base, const EngineParams& model, double dt
   return {};
 }
 
-int measure_packing(const std::string& file, std::size_t steps) {
+int measure_packing(const std::string& file, std::size_t steps, const std::vector<double>& zetas) {
   const auto in = gsr::artifact::ArtifactReader::open(file, {"gsr.packing", 1});
   const EngineParams stored = read_engine_params(in);
   const EngineSnapshot packing = read_snapshot(in);
@@ -88,7 +91,7 @@ int measure_packing(const std::string& file, std::size_t steps) {
                                                        {Scheme::velocity_verlet, VerletVelocity::half_step},
                                                        {Scheme::velocity_verlet, VerletVelocity::extrapolated}};
   for (const auto& [scheme, vv] : schemes) {
-    for (double zeta : {0.0, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.5, 0.75, 1.0, 1.5}) {
+    for (double zeta : zetas) {
       EngineParams model = stored;
       model.scheme = scheme;
       model.verlet_velocity = vv;
@@ -143,12 +146,19 @@ int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "";
   try {
     if (mode == "limits" && argc == 2) return print_limits();
-    if (mode == "packing" && (argc == 3 || argc == 4))
-      return measure_packing(argv[2], argc == 4 ? std::strtoul(argv[3], nullptr, 10) : 20000);
+    if (mode == "packing" && argc >= 3 && argc <= 5) {
+      std::vector<double> zetas = {0.0, 0.02, 0.05, 0.1, 0.15, 0.2, 0.3, 0.5, 0.75, 1.0, 1.5};
+      if (argc == 5) {
+        zetas.clear();
+        std::stringstream list(argv[4]);
+        for (std::string z; std::getline(list, z, ',');) zetas.push_back(std::strtod(z.c_str(), nullptr));
+      }
+      return measure_packing(argv[2], argc >= 4 ? std::strtoul(argv[3], nullptr, 10) : 20000, zetas);
+    }
   } catch (const gsr::Error& e) {
     std::fprintf(stderr, "stability_map: %s\n", e.what());
     return e.exit_code();
   }
-  std::fprintf(stderr, "usage: stability_map limits | stability_map packing FILE [STEPS]\n");
+  std::fprintf(stderr, "usage: stability_map limits | stability_map packing FILE [STEPS [ZETAS]]\n");
   return 2;
 }
