@@ -66,15 +66,10 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-double max_position_difference(const std::vector<PackingSample>& a, const std::vector<PackingSample>& b) {
-  double d = 0.0;
-  for (std::size_t s = 0; s < std::min(a.size(), b.size()); ++s)
-    for (std::size_t k = 0; k < a[s].ux.size(); ++k)
-      d = std::max({d, std::fabs(a[s].ux[k] - b[s].ux[k]), std::fabs(a[s].uy[k] - b[s].uy[k])});
-  return d;
-}
-
 // Relative L2 difference of the bottom force changes (first sample -> sample `last`).
+// Not relative_l2_difference (packing_cvode.hpp): that one adds the x and y terms of a
+// disc to the sums one at a time, this one adds their sum, which rounds differently; kept
+// so that the CSV stays what it was.
 double response_difference(const std::vector<PackingSample>& a, const std::vector<PackingSample>& ref, std::size_t last) {
   double diff = 0.0, norm = 0.0;
   for (std::size_t b = 0; b < ref[0].bottom_fx.size(); ++b) {

@@ -10,16 +10,48 @@
 // Law and parameters: lammps_deck_params(packing) (k_n, k_t, gamma_n, dt = t_c/50,
 // ContactParams::lammps_hooke_history), skin 0.2 (run_bench.sh's SKIN default).
 // Prints: gsr_ns_per_particle_step N=<mobile> phase=<phase> value=<ns>
-// with ns = wall time of the timed window / (mobile grains * NRUN).
+// with ns = wall time of the timed window / (mobile grains * NRUN), and on stderr a
+// diagnostic line ending in digest=<FNV-1a of the final state's bits>.
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
+#include <vector>
 
 #include "core/error.hpp"
 #include "dem/engine.hpp"
 #include "dem/lammps_data.hpp"
 #include "deck_engine.hpp"
+
+namespace {
+
+// FNV-1a over the bits of the final state (all scaled derivatives, forces, springs): two
+// builds of the engine that print the same digest computed the same trajectory.
+std::uint64_t state_digest(const gsr::dem::EngineSnapshot& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto eat = [&h](double v) {
+    std::uint64_t b;
+    std::memcpy(&b, &v, sizeof b);
+    for (int k = 0; k < 8; ++k) {
+      h ^= (b >> (8 * k)) & 0xffu;
+      h *= 1099511628211ull;
+    }
+  };
+  for (const auto* q : {&s.x, &s.y, &s.theta})
+    for (const std::vector<double>& a : *q)
+      for (double v : a) eat(v);
+  for (const auto* a : {&s.fx, &s.fy, &s.torque})
+    for (double v : *a) eat(v);
+  for (const gsr::dem::ContactRecord& c : s.pairs) {
+    eat(c.xi);
+    eat(double(c.touching + 2 * c.sliding));
+  }
+  return h;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace gsr::dem;
@@ -47,8 +79,9 @@ int main(int argc, char** argv) {
     const double ns = std::chrono::duration<double, std::nano>(t1 - t0).count();
     const std::size_t mobile = d.count_type(1);
     std::fprintf(stderr, "dem_window: %s phase=%s steps=%zu scheme=%s wall=%.3fs contacts=%zu "
-                 "rebuilds=%zu pairs=%zu\n", path.c_str(), phase.c_str(), nrun, scheme.c_str(),
-                 ns * 1e-9, eng.touching_contacts(), eng.neighbor_rebuilds(), eng.pairs().size());
+                 "rebuilds=%zu pairs=%zu digest=%016llx\n", path.c_str(), phase.c_str(), nrun,
+                 scheme.c_str(), ns * 1e-9, eng.touching_contacts(), eng.neighbor_rebuilds(),
+                 eng.pairs().size(), (unsigned long long)state_digest(eng.snapshot()));
     std::printf("gsr_ns_per_particle_step N=%zu phase=%s value=%.2f\n", mobile, phase.c_str(),
                 ns / (double(mobile) * double(nrun)));
   } catch (const gsr::Error& err) {

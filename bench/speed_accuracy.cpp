@@ -27,6 +27,7 @@
 #include "artifact/reader.hpp"
 #include "core/error.hpp"
 #include "crosscheck/head_on_exact.hpp"
+#include "crosscheck/packing_cvode.hpp"
 #include "crosscheck/two_disc_cvode.hpp"
 #include "crosscheck/two_disc_engine.hpp"
 #include "dem/checkpoint.hpp"
@@ -159,15 +160,6 @@ std::vector<double> response_of(const response::Reference& ref, const response::
   return d;
 }
 
-double relative_difference(const std::vector<double>& a, const std::vector<double>& b) {
-  double num = 0.0, den = 0.0;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    num += (a[k] - b[k]) * (a[k] - b[k]);
-    den += b[k] * b[k];
-  }
-  return std::sqrt(num / den);
-}
-
 // The reference re-expressed for another time step and integrator (it is at rest, so
 // only dt and the scheme change).
 response::Reference retimed_reference(const response::Reference& ref, double dt, dem::Scheme scheme) {
@@ -204,8 +196,8 @@ int overload(const std::string& file) {
     s.polish = polish;
     response::OverloadResult r = response::run_overload(ref, point, s);
     const double cpu = cpu_seconds([&] { r = response::run_overload(ref, point, s); });
-    row(scene, polish ? "static+polish" : "static", "one solve", relative_difference(response_of(ref, r), truth), cpu,
-        1.0 + r.audit.polish.iterations, polish ? "" : "factorization excluded (once per packing)");
+    row(scene, polish ? "static+polish" : "static", "one solve", relative_l2_difference(response_of(ref, r), truth),
+        cpu, 1.0 + r.audit.polish.iterations, polish ? "" : "factorization excluded (once per packing)");
   }
   {
     response::StaticNetwork net = *ref.network;
@@ -243,7 +235,7 @@ int overload(const std::string& file) {
           note += "contact events: made " + std::to_string(a.contacts_made) + " broken " +
                   std::to_string(a.contacts_broken) + " sliding " + std::to_string(a.sliding_contacts);
         row(scene, polish ? method + "+polish" : method, "t_c/" + std::to_string(n),
-            relative_difference(response_of(ref, r), truth), cpu,
+            relative_l2_difference(response_of(ref, r), truth), cpu,
             double(a.ramp_steps + a.relaxation_steps + a.polish.iterations), note);
       }
     }

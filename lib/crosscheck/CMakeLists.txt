@@ -3,6 +3,7 @@
 # contact law, the closed-form head-on collision, and the engine run on the same setup;
 # the overload of a settled packing on its fixed contact network (CVODE vs the engine).
 add_library(gsr_crosscheck STATIC
+  sundials_session.cpp
   two_disc_model.cpp
   two_disc_cvode.cpp
   two_disc_engine.cpp

@@ -25,12 +25,12 @@
 #include <algorithm>
 #include <cmath>
 #include <ctime>
-#include <cstdlib>
 #include <exception>
 #include <limits>
 #include <string>
 
 #include "core/error.hpp"
+#include "crosscheck/sundials_session.hpp"
 
 namespace gsr::crosscheck {
 
@@ -201,56 +201,17 @@ int sparse_jacobian(sunrealtype t, N_Vector yv, N_Vector fy, SUNMatrix jac, void
   }
 }
 
-// Owns the SUNDIALS objects (freed in reverse order of creation).
-struct Sundials {
-  SUNContext context = nullptr;
-  N_Vector y = nullptr, atol = nullptr;
-  SUNMatrix matrix = nullptr;
-  SUNLinearSolver solver = nullptr;
-  void* cvode = nullptr;
-  Sundials() = default;
-  Sundials(const Sundials&) = delete;
-  Sundials& operator=(const Sundials&) = delete;
-  ~Sundials() {
-    if (cvode) CVodeFree(&cvode);
-    if (solver) SUNLinSolFree(solver);
-    if (matrix) SUNMatDestroy(matrix);
-    if (atol) N_VDestroy(atol);
-    if (y) N_VDestroy(y);
-    if (context) SUNContext_Free(&context);
-  }
-};
-
-std::string flag_name(int flag) {
-  char* name = CVodeGetReturnFlagName(flag);  // malloc'ed by SUNDIALS
-  std::string s = name ? name : std::to_string(flag);
-  std::free(name);
-  return s;
-}
-
-void check(int flag, const char* call, const Problem& p) {
-  if (flag >= 0) return;
-  std::string what = std::string("CVODE failed in ") + call;
-  if (!p.failure.empty()) what += ": " + p.failure;
-  throw Error::internal(what, {"", call, flag_name(flag), "CV_SUCCESS"});
-}
-
-template <class T>
-void require_created(T* ptr, const char* what) {
-  if (!ptr) throw Error::internal(std::string("SUNDIALS could not create ") + what, {"", what, "", ""});
-}
-
 void add_counts(void* cvode, PackingCvodeCounts& c, const Problem& p) {
   long steps = 0, rhs = 0, rhs_ls = 0, jac = 0, roots = 0, etf = 0, ncf = 0;
-  check(CVodeGetNumErrTestFails(cvode, &etf), "CVodeGetNumErrTestFails", p);
-  check(CVodeGetNumNonlinSolvConvFails(cvode, &ncf), "CVodeGetNumNonlinSolvConvFails", p);
+  check_cvode(CVodeGetNumErrTestFails(cvode, &etf), "CVodeGetNumErrTestFails", p.failure);
+  check_cvode(CVodeGetNumNonlinSolvConvFails(cvode, &ncf), "CVodeGetNumNonlinSolvConvFails", p.failure);
   c.error_test_failures += etf;
   c.newton_failures += ncf;
-  check(CVodeGetNumSteps(cvode, &steps), "CVodeGetNumSteps", p);
-  check(CVodeGetNumRhsEvals(cvode, &rhs), "CVodeGetNumRhsEvals", p);
-  check(CVodeGetNumLinRhsEvals(cvode, &rhs_ls), "CVodeGetNumLinRhsEvals", p);
-  check(CVodeGetNumJacEvals(cvode, &jac), "CVodeGetNumJacEvals", p);
-  check(CVodeGetNumGEvals(cvode, &roots), "CVodeGetNumGEvals", p);
+  check_cvode(CVodeGetNumSteps(cvode, &steps), "CVodeGetNumSteps", p.failure);
+  check_cvode(CVodeGetNumRhsEvals(cvode, &rhs), "CVodeGetNumRhsEvals", p.failure);
+  check_cvode(CVodeGetNumLinRhsEvals(cvode, &rhs_ls), "CVodeGetNumLinRhsEvals", p.failure);
+  check_cvode(CVodeGetNumJacEvals(cvode, &jac), "CVodeGetNumJacEvals", p.failure);
+  check_cvode(CVodeGetNumGEvals(cvode, &roots), "CVodeGetNumGEvals", p.failure);
   c.steps += steps;
   c.rhs += rhs;
   c.rhs_jacobian += rhs_ls;
@@ -286,8 +247,8 @@ PackingCvodeRun integrate_packing(const PackingModel& model, const std::vector<d
   problem.scales = model.component_scales();
   const std::size_t n = model.state_size();
 
-  Sundials sun;
-  check(SUNContext_Create(nullptr, &sun.context), "SUNContext_Create", problem);
+  SundialsSession sun;
+  check_cvode(SUNContext_Create(nullptr, &sun.context), "SUNContext_Create", problem.failure);
   sun.y = N_VNew_Serial(static_cast<sunindextype>(n), sun.context);
   require_created(sun.y, "N_Vector");
   sun.atol = N_VClone(sun.y);
@@ -301,12 +262,13 @@ PackingCvodeRun integrate_packing(const PackingModel& model, const std::vector<d
   sun.cvode = CVodeCreate(CV_BDF, sun.context);
   require_created(sun.cvode, "CVODE memory");
   void* cv = sun.cvode;
-  check(CVodeInit(cv, rhs_callback, 0.0, sun.y), "CVodeInit", problem);
-  check(CVodeSVtolerances(cv, settings.rtol, sun.atol), "CVodeSVtolerances", problem);
-  check(CVodeSetUserData(cv, &problem), "CVodeSetUserData", problem);
-  check(CVodeSetMaxNumSteps(cv, settings.max_steps), "CVodeSetMaxNumSteps", problem);
-  check(CVodeSetStabLimDet(cv, settings.stability_limit_detection ? SUNTRUE : SUNFALSE), "CVodeSetStabLimDet", problem);
-  check(CVodeSetMaxOrd(cv, settings.max_order), "CVodeSetMaxOrd", problem);
+  check_cvode(CVodeInit(cv, rhs_callback, 0.0, sun.y), "CVodeInit", problem.failure);
+  check_cvode(CVodeSVtolerances(cv, settings.rtol, sun.atol), "CVodeSVtolerances", problem.failure);
+  check_cvode(CVodeSetUserData(cv, &problem), "CVodeSetUserData", problem.failure);
+  check_cvode(CVodeSetMaxNumSteps(cv, settings.max_steps), "CVodeSetMaxNumSteps", problem.failure);
+  check_cvode(CVodeSetStabLimDet(cv, settings.stability_limit_detection ? SUNTRUE : SUNFALSE), "CVodeSetStabLimDet",
+              problem.failure);
+  check_cvode(CVodeSetMaxOrd(cv, settings.max_order), "CVodeSetMaxOrd", problem.failure);
   const auto nn = static_cast<sunindextype>(n);
   SparsePattern pattern;
   if (settings.solver == PackingLinearSolver::dense) {
@@ -315,7 +277,7 @@ PackingCvodeRun integrate_packing(const PackingModel& model, const std::vector<d
     sun.solver = SUNLinSol_Dense(sun.y, sun.matrix, sun.context);
     require_created(sun.solver, "dense linear solver");
     // No Jacobian routine: CVODE's own difference quotients (counted as linear-solver RHS).
-    check(CVodeSetLinearSolver(cv, sun.solver, sun.matrix), "CVodeSetLinearSolver", problem);
+    check_cvode(CVodeSetLinearSolver(cv, sun.solver, sun.matrix), "CVodeSetLinearSolver", problem.failure);
   } else {
     pattern = sparse_pattern(model);
     problem.pattern = &pattern;
@@ -323,21 +285,21 @@ PackingCvodeRun integrate_packing(const PackingModel& model, const std::vector<d
     require_created(sun.matrix, "sparse matrix");
     sun.solver = SUNLinSol_KLU(sun.y, sun.matrix, sun.context);
     require_created(sun.solver, "KLU linear solver");
-    check(CVodeSetLinearSolver(cv, sun.solver, sun.matrix), "CVodeSetLinearSolver", problem);
-    check(CVodeSetJacFn(cv, sparse_jacobian), "CVodeSetJacFn", problem);
+    check_cvode(CVodeSetLinearSolver(cv, sun.solver, sun.matrix), "CVodeSetLinearSolver", problem.failure);
+    check_cvode(CVodeSetJacFn(cv, sparse_jacobian), "CVodeSetJacFn", problem.failure);
   }
   const int n_events = static_cast<int>(model.event_count());
   if (n_events > 0) {
-    check(CVodeRootInit(cv, n_events, root_callback), "CVodeRootInit", problem);
+    check_cvode(CVodeRootInit(cv, n_events, root_callback), "CVodeRootInit", problem.failure);
     // Every event function is > 0 inside the regime: only falling zeros end it.
     std::vector<int> directions(model.event_count(), -1);
-    check(CVodeSetRootDirection(cv, directions.data()), "CVodeSetRootDirection", problem);
+    check_cvode(CVodeSetRootDirection(cv, directions.data()), "CVodeSetRootDirection", problem.failure);
   }
 
   const double t_end = times.empty() ? 0.0 : times.back();
   const double ramp = model.load().ramp_time;
   bool ramp_done = !(ramp < t_end);
-  check(CVodeSetStopTime(cv, ramp_done ? t_end : ramp), "CVodeSetStopTime", problem);
+  check_cvode(CVodeSetStopTime(cv, ramp_done ? t_end : ramp), "CVodeSetStopTime", problem.failure);
   out.samples.reserve(times.size());
   double t = 0.0;
   bool called_since_restart = false;
@@ -345,11 +307,11 @@ PackingCvodeRun integrate_packing(const PackingModel& model, const std::vector<d
     while (t < tout) {
       sunrealtype tret = t;
       const int flag = CVode(cv, tout, sun.y, &tret, CV_NORMAL);
-      check(flag, "CVode", problem);
+      check_cvode(flag, "CVode", problem.failure);
       called_since_restart = true;
       if (flag == CV_ROOT_RETURN) {
         std::vector<int> fired(model.event_count(), 0);
-        check(CVodeGetRootInfo(cv, fired.data()), "CVodeGetRootInfo", problem);
+        check_cvode(CVodeGetRootInfo(cv, fired.data()), "CVodeGetRootInfo", problem.failure);
         const auto first = static_cast<std::size_t>(std::find_if(fired.begin(), fired.end(), [](int f) { return f != 0; }) -
                                                     fired.begin());
         out.event = PackingEvent{tret, model.event_site(std::min(first, fired.size() - 1))};
@@ -362,8 +324,8 @@ PackingCvodeRun integrate_packing(const PackingModel& model, const std::vector<d
         // The ramp's end: restart at order 1 beyond the kink of F(t).
         t = tret;
         add_counts(cv, out.counts, problem);
-        check(CVodeReInit(cv, t, sun.y), "CVodeReInit", problem);
-        check(CVodeSetStopTime(cv, t_end), "CVodeSetStopTime", problem);
+        check_cvode(CVodeReInit(cv, t, sun.y), "CVodeReInit", problem.failure);
+        check_cvode(CVodeSetStopTime(cv, t_end), "CVodeSetStopTime", problem.failure);
         ramp_done = true;
         called_since_restart = false;
         continue;
@@ -376,6 +338,23 @@ PackingCvodeRun integrate_packing(const PackingModel& model, const std::vector<d
   out.counts.rhs_jacobian += problem.jacobian_rhs;
   out.counts.cpu_seconds = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   return out;
+}
+
+double max_position_difference(const std::vector<PackingSample>& a, const std::vector<PackingSample>& b) {
+  double d = 0.0;
+  for (std::size_t s = 0; s < std::min(a.size(), b.size()); ++s)
+    for (std::size_t k = 0; k < a[s].ux.size(); ++k)
+      d = std::max({d, std::fabs(a[s].ux[k] - b[s].ux[k]), std::fabs(a[s].uy[k] - b[s].uy[k])});
+  return d;
+}
+
+double relative_l2_difference(const std::vector<double>& a, const std::vector<double>& ref) {
+  double diff = 0.0, norm = 0.0;
+  for (std::size_t k = 0; k < ref.size(); ++k) {
+    diff += (a[k] - ref[k]) * (a[k] - ref[k]);
+    norm += ref[k] * ref[k];
+  }
+  return std::sqrt(diff / norm);
 }
 
 }  // namespace gsr::crosscheck

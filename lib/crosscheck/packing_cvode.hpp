@@ -60,4 +60,12 @@ struct PackingCvodeRun {
 PackingCvodeRun integrate_packing(const PackingModel& model, const std::vector<double>& times,
                                   const PackingCvodeSettings& settings = {});
 
+// Largest difference of the displacements (x and y) over the mobile discs and the samples
+// both runs have (a run stopped by an event has fewer).
+double max_position_difference(const std::vector<PackingSample>& a, const std::vector<PackingSample>& b);
+
+// Relative L2 difference |a - ref| / |ref| of two responses (e.g. bottom force changes),
+// over ref's components; a must have at least as many.
+double relative_l2_difference(const std::vector<double>& a, const std::vector<double>& ref);
+
 }  // namespace gsr::crosscheck

@@ -16,11 +16,11 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <exception>
 #include <string>
 
 #include "core/error.hpp"
+#include "crosscheck/sundials_session.hpp"
 
 namespace gsr::crosscheck {
 
@@ -56,51 +56,13 @@ int root_callback(sunrealtype, N_Vector y, sunrealtype* g, void* user) {
   }
 }
 
-// Owns the SUNDIALS objects (freed in reverse order of creation).
-struct Sundials {
-  SUNContext context = nullptr;
-  N_Vector y = nullptr;
-  SUNMatrix matrix = nullptr;
-  SUNLinearSolver solver = nullptr;
-  void* cvode = nullptr;
-  Sundials() = default;
-  Sundials(const Sundials&) = delete;
-  Sundials& operator=(const Sundials&) = delete;
-  ~Sundials() {
-    if (cvode) CVodeFree(&cvode);
-    if (solver) SUNLinSolFree(solver);
-    if (matrix) SUNMatDestroy(matrix);
-    if (y) N_VDestroy(y);
-    if (context) SUNContext_Free(&context);
-  }
-};
-
-std::string flag_name(int flag) {
-  char* name = CVodeGetReturnFlagName(flag);  // malloc'ed by SUNDIALS
-  std::string s = name ? name : std::to_string(flag);
-  std::free(name);
-  return s;
-}
-
-void check(int flag, const char* call, const Problem& p) {
-  if (flag >= 0) return;
-  std::string what = std::string("CVODE failed in ") + call;
-  if (!p.failure.empty()) what += ": " + p.failure;
-  throw Error::internal(what, {"", call, flag_name(flag), "CV_SUCCESS"});
-}
-
-template <class T>
-void require_created(T* ptr, const char* what) {
-  if (!ptr) throw Error::internal(std::string("SUNDIALS could not create ") + what, {"", what, "", ""});
-}
-
 void add_counts(void* cvode, CvodeCounts& c, const Problem& p) {
   long steps = 0, rhs = 0, rhs_ls = 0, jac = 0, roots = 0;
-  check(CVodeGetNumSteps(cvode, &steps), "CVodeGetNumSteps", p);
-  check(CVodeGetNumRhsEvals(cvode, &rhs), "CVodeGetNumRhsEvals", p);
-  check(CVodeGetNumLinRhsEvals(cvode, &rhs_ls), "CVodeGetNumLinRhsEvals", p);
-  check(CVodeGetNumJacEvals(cvode, &jac), "CVodeGetNumJacEvals", p);
-  check(CVodeGetNumGEvals(cvode, &roots), "CVodeGetNumGEvals", p);
+  check_cvode(CVodeGetNumSteps(cvode, &steps), "CVodeGetNumSteps", p.failure);
+  check_cvode(CVodeGetNumRhsEvals(cvode, &rhs), "CVodeGetNumRhsEvals", p.failure);
+  check_cvode(CVodeGetNumLinRhsEvals(cvode, &rhs_ls), "CVodeGetNumLinRhsEvals", p.failure);
+  check_cvode(CVodeGetNumJacEvals(cvode, &jac), "CVodeGetNumJacEvals", p.failure);
+  check_cvode(CVodeGetNumGEvals(cvode, &roots), "CVodeGetNumGEvals", p.failure);
   c.steps += steps;
   c.rhs += rhs;
   c.rhs_jacobian += rhs_ls;
@@ -110,7 +72,7 @@ void add_counts(void* cvode, CvodeCounts& c, const Problem& p) {
 
 void set_directions(void* cvode, const TwoDiscModel& model, const Problem& p) {
   std::array<int, TwoDiscModel::kEvents> dir = model.event_directions(p.mode);
-  check(CVodeSetRootDirection(cvode, dir.data()), "CVodeSetRootDirection", p);
+  check_cvode(CVodeSetRootDirection(cvode, dir.data()), "CVodeSetRootDirection", p.failure);
 }
 
 void validate(const std::vector<double>& times, const CvodeSettings& s) {
@@ -149,8 +111,8 @@ CvodeTrajectory integrate_cvode(const TwoDiscSetup& setup, const std::vector<dou
   Problem problem;
   problem.model = &model;
 
-  Sundials sun;
-  check(SUNContext_Create(nullptr, &sun.context), "SUNContext_Create", problem);
+  SundialsSession sun;
+  check_cvode(SUNContext_Create(nullptr, &sun.context), "SUNContext_Create", problem.failure);
   sun.y = N_VNew_Serial(static_cast<sunindextype>(kStateSize), sun.context);
   require_created(sun.y, "N_Vector");
   double* y = N_VGetArrayPointer(sun.y);
@@ -161,10 +123,10 @@ CvodeTrajectory integrate_cvode(const TwoDiscSetup& setup, const std::vector<dou
   sun.cvode = CVodeCreate(CV_BDF, sun.context);
   require_created(sun.cvode, "CVODE memory");
   void* cv = sun.cvode;
-  check(CVodeInit(cv, rhs_callback, 0.0, sun.y), "CVodeInit", problem);
-  check(CVodeSStolerances(cv, settings.rtol, settings.atol), "CVodeSStolerances", problem);
-  check(CVodeSetUserData(cv, &problem), "CVodeSetUserData", problem);
-  check(CVodeSetMaxNumSteps(cv, settings.max_steps), "CVodeSetMaxNumSteps", problem);
+  check_cvode(CVodeInit(cv, rhs_callback, 0.0, sun.y), "CVodeInit", problem.failure);
+  check_cvode(CVodeSStolerances(cv, settings.rtol, settings.atol), "CVodeSStolerances", problem.failure);
+  check_cvode(CVodeSetUserData(cv, &problem), "CVodeSetUserData", problem.failure);
+  check_cvode(CVodeSetMaxNumSteps(cv, settings.max_steps), "CVodeSetMaxNumSteps", problem.failure);
   const auto n = static_cast<sunindextype>(kStateSize);
   sun.matrix = SUNDenseMatrix(n, n, sun.context);
   require_created(sun.matrix, "dense matrix");
@@ -172,8 +134,8 @@ CvodeTrajectory integrate_cvode(const TwoDiscSetup& setup, const std::vector<dou
   require_created(sun.solver, "dense linear solver");
   // With a linear solver attached CVODE uses its Newton iteration; no Jacobian routine:
   // difference quotients (their RHS calls are counted apart).
-  check(CVodeSetLinearSolver(cv, sun.solver, sun.matrix), "CVodeSetLinearSolver", problem);
-  check(CVodeRootInit(cv, TwoDiscModel::kEvents, root_callback), "CVodeRootInit", problem);
+  check_cvode(CVodeSetLinearSolver(cv, sun.solver, sun.matrix), "CVodeSetLinearSolver", problem.failure);
+  check_cvode(CVodeRootInit(cv, TwoDiscModel::kEvents, root_callback), "CVodeRootInit", problem.failure);
   set_directions(cv, model, problem);
 
   CvodeTrajectory out;
@@ -186,14 +148,14 @@ CvodeTrajectory integrate_cvode(const TwoDiscSetup& setup, const std::vector<dou
     while (t < tout) {
       sunrealtype tret = t;
       const int flag = CVode(cv, tout, sun.y, &tret, CV_NORMAL);
-      check(flag, "CVode", problem);
+      check_cvode(flag, "CVode", problem.failure);
       restarted = false;
       if (flag != CV_ROOT_RETURN) {
         t = tout;
         break;
       }
       int fired[TwoDiscModel::kEvents] = {0, 0, 0, 0};
-      check(CVodeGetRootInfo(cv, fired), "CVodeGetRootInfo", problem);
+      check_cvode(CVodeGetRootInfo(cv, fired), "CVodeGetRootInfo", problem.failure);
       const Mode next = model.transition(problem.mode, fired, y);
       out.changes.push_back({tret, problem.mode.regime, next.regime});
       if (out.changes.size() > settings.max_events)
@@ -202,7 +164,7 @@ CvodeTrajectory integrate_cvode(const TwoDiscSetup& setup, const std::vector<dou
       add_counts(cv, out.counts, problem);
       problem.mode = next;
       t = tret;
-      check(CVodeReInit(cv, t, sun.y), "CVodeReInit", problem);
+      check_cvode(CVodeReInit(cv, t, sun.y), "CVodeReInit", problem.failure);
       set_directions(cv, model, problem);
       ++out.counts.restarts;
       restarted = true;

@@ -37,8 +37,11 @@
 // (the predicted one for Gear, see integrator.cpp): s(t+h) = s(t) + h v_t(t+h).
 #include "dem/contact_law.hpp"
 
+#include <emmintrin.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include "core/error.hpp"
@@ -47,45 +50,80 @@ namespace gsr::dem {
 
 namespace {
 
-// The law for one touching pair; inlined into the loop below. The three switches of
-// ContactParams are template arguments so the hot loop carries no test for them.
-template <bool kMidpointLever, bool kClip, bool kCapOnTotal>
-inline ContactForce contact_law(const ContactParams& p, double nx, double ny, double delta,
-                                double r_i, double r_j, double dvx, double dvy, double w_i,
-                                double w_j, double dt_inc, ContactRecord& c) {
-  ContactForce f;
+// What the law needs of a pair besides its geometry, as plain values: the law is a pure
+// function of them, so that the contact loop can evaluate it on two pairs at once.
+struct LawConstants {
+  double k_n, k_t, mu;
+};
+
+// The law is written once for a value type V: double (one pair) or Pack (two pairs in one
+// SSE2 register, the x86-64 baseline). Packed IEEE operations round exactly as the scalar
+// ones, and the helpers below give both types the same semantics, so a pair gets the same
+// bits either way.
+using Pack = double __attribute__((vector_size(16)));
+using PackBits = decltype(Pack{} < Pack{});  // lane masks: all bits set where true
+
+template <class V> V splat(double v);
+template <> inline double splat<double>(double v) { return v; }
+template <> inline Pack splat<Pack>(double v) { return Pack{v, v}; }
+
+inline double abs_of(double v) { return std::fabs(v); }
+inline Pack abs_of(Pack v) {
+  constexpr long magnitude = 0x7fffffffffffffffL;
+  return (Pack)((PackBits)v & PackBits{magnitude, magnitude});
+}
+// std::min and std::max, written out (for NaN and signed zeros these are their semantics).
+template <class V> V min_of(V a, V b) { return b < a ? b : a; }
+template <class V> V max_of(V a, V b) { return a < b ? b : a; }
+
+template <class V>
+struct LawResult {
+  V fx, fy;              // force on j (i gets -f)
+  V torque_i, torque_j;
+  V f_n, f_t;            // normal force (after clipping), signed tangential force
+  V xi;                  // the spring after this evaluation
+  V slip;                // 1 if the contact slides, else 0
+};
+
+// The law for one touching pair (or two); inlined into the loops below. The three switches
+// of ContactParams are template arguments so the hot loop carries no test for them, and
+// every choice is a select, not a branch.
+template <class V, bool kMidpointLever, bool kClip, bool kCapOnTotal>
+inline LawResult<V> contact_law(const LawConstants& p, V nx, V ny, V delta, V r_i, V r_j,
+                                V dvx, V dvy, V w_i, V w_j, V damping, V xi, double dt_inc) {
+  LawResult<V> f;
+  const V zero = splat<V>(0.0), one = splat<V>(1.0);
 
   // Lever arms from each centre to the contact point.
-  const double a_i = kMidpointLever ? r_i - 0.5 * delta : r_i;
-  const double a_j = kMidpointLever ? r_j - 0.5 * delta : r_j;
+  const V a_i = kMidpointLever ? r_i - 0.5 * delta : r_i;
+  const V a_j = kMidpointLever ? r_j - 0.5 * delta : r_j;
 
   // Relative velocity of the contact points (j's point relative to i's point).
-  const double tx = -ny, ty = nx;
-  const double spin = a_i * w_i + a_j * w_j;
-  const double vrx = dvx - spin * tx;
-  const double vry = dvy - spin * ty;
+  const V tx = -ny, ty = nx;
+  const V spin = a_i * w_i + a_j * w_j;
+  const V vrx = dvx - spin * tx;
+  const V vry = dvy - spin * ty;
 
   // Normal force: linear spring plus viscous dashpot, optionally no attraction.
-  const double vn = vrx * nx + vry * ny;
-  const double fn_elastic = p.k_n * delta;
-  double fn = fn_elastic - c.damping * vn;
-  if (kClip && fn < 0.0) fn = 0.0;
+  const V vn = vrx * nx + vry * ny;
+  const V fn_elastic = p.k_n * delta;
+  V fn = fn_elastic - damping * vn;
+  if (kClip) fn = fn < zero ? zero : fn;
 
   // The stored spring follows the tangent line of the rotated pair (xi along the new t,
   // length kept), then advances by the tangential relative displacement of this step.
-  const double vt = vrx * tx + vry * ty;
-  c.xi += vt * dt_inc;
+  const V vt = vrx * tx + vry * ty;
+  xi += vt * dt_inc;
 
   // Trial elastic tangential force, then the Coulomb cap (slip truncates the spring).
-  double ft = -p.k_t * c.xi;
-  const double fn_cap = kCapOnTotal ? std::fabs(fn) : fn_elastic;
-  const double ft_max = p.mu * fn_cap;
-  // (Written as selects rather than a branch: slip is frequent and unpredictable.)
-  const bool slip = std::fabs(ft) > ft_max;
-  const double ft_capped = std::min(std::max(ft, -ft_max), ft_max);
-  c.xi = slip ? -ft_capped / p.k_t : c.xi;  // on slip |xi| = mu f_n / k_t
-  ft = ft_capped;
-  c.sliding = slip ? 1 : 0;
+  const V ft_trial = -p.k_t * xi;
+  const V fn_cap = kCapOnTotal ? abs_of(fn) : fn_elastic;
+  const V ft_max = p.mu * fn_cap;
+  const auto slip = abs_of(ft_trial) > ft_max;
+  const V ft = min_of(max_of(ft_trial, -ft_max), ft_max);
+  const V xi_slip = -ft / p.k_t;  // on slip |xi| = mu f_n / k_t
+  f.xi = slip ? xi_slip : xi;
+  f.slip = slip ? one : zero;
 
   // Total force on j and the torques on both discs (the normal part has no torque).
   f.fx = fn * nx + ft * tx;
@@ -96,6 +134,8 @@ inline ContactForce contact_law(const ContactParams& p, double nx, double ny, do
   f.f_t = ft;
   return f;
 }
+
+LawConstants law_constants(const ContactParams& p) { return {p.k_n, p.k_t, p.mu}; }
 
 }  // namespace
 
@@ -168,9 +208,13 @@ void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const
 ContactForce evaluate_contact(const ContactParams& p, double nx, double ny, double delta,
                               double r_i, double r_j, double dvx, double dvy, double w_i,
                               double w_j, double dt_inc, ContactRecord& rec) {
-  return with_law_switches(p, [&]<bool kMid, bool kClip, bool kCap>() {
-    return contact_law<kMid, kClip, kCap>(p, nx, ny, delta, r_i, r_j, dvx, dvy, w_i, w_j, dt_inc, rec);
+  const LawResult<double> r = with_law_switches(p, [&]<bool kMid, bool kClip, bool kCap>() {
+    return contact_law<double, kMid, kClip, kCap>(law_constants(p), nx, ny, delta, r_i, r_j, dvx,
+                                                  dvy, w_i, w_j, rec.damping, rec.xi, dt_inc);
   });
+  rec.xi = r.xi;
+  rec.sliding = r.slip != 0.0 ? 1 : 0;
+  return {r.fx, r.fy, r.torque_i, r.torque_j, r.f_n, r.f_t};
 }
 
 void accumulate_contact_forces(const ContactParams& p, std::vector<ContactRecord>& pairs,
@@ -182,91 +226,172 @@ void accumulate_contact_forces(const ContactParams& p, std::vector<ContactRecord
 
 namespace {
 
+// Two pairs at a time, in SSE2 registers (the x86-64 baseline, so no run-time dispatch).
+// The pairs are taken in blocks whose work arrays stay in the L1 cache, each block in
+// three passes:
+//   1. separations, lengths and inverses (packed sqrt and division, whose long latencies
+//      are thus off the law's chain of operations);
+//   2. the law on every pair of the block, touching or not (the results of a pair that does
+//      not touch are never read), into the block's arrays;
+//   3. in (i, j) order: contacts open and close, springs are stored, forces summed.
+// Every pair sees the same operations in the same order as in a pair-by-pair loop, and the
+// sums run in the same order: the same bits. Dense packing, N = 3600: 15 % faster than the
+// pair-by-pair loop (docs/dem-engine.md, "Performance", has the variants that were not).
+constexpr std::size_t kBlock = 128;
+
+struct alignas(16) BlockArrays {
+  double dx[kBlock], dy[kBlock], d[kBlock], inv_d[kBlock];                 // pass 1
+  double fx[kBlock], fy[kBlock], t_i[kBlock], t_j[kBlock], xi[kBlock];     // pass 2
+  std::uint8_t apart[kBlock], slip[kBlock];                                // pass 2
+};
+
+// Loads and stores of one lane (V = double) or two (V = Pack) from lane-consecutive data.
+template <class V>
+constexpr int kLanes = sizeof(V) / sizeof(double);
+template <class V> V gather(const double* a, const std::uint32_t* idx);
+template <> inline double gather<double>(const double* a, const std::uint32_t* idx) { return a[idx[0]]; }
+template <> inline Pack gather<Pack>(const double* a, const std::uint32_t* idx) {
+  return Pack{a[idx[0]], a[idx[1]]};
+}
+template <class V> V load(const double* v) {
+  V x;
+  std::memcpy(&x, v, sizeof x);
+  return x;
+}
+template <class V> void store(double* v, V x) { std::memcpy(v, &x, sizeof x); }
+inline double square_root(double v) { return std::sqrt(v); }
+inline Pack square_root(Pack v) { return (Pack)_mm_sqrt_pd((__m128d)v); }
+// One 0/1 byte per lane of a comparison's result.
+inline void store_flags(std::uint8_t* out, bool m) { out[0] = m ? 1 : 0; }
+inline void store_flags(std::uint8_t* out, PackBits m) {
+  const int bits = _mm_movemask_pd((__m128d)m);
+  out[0] = bits & 1;
+  out[1] = (bits >> 1) & 1;
+}
+
+// Pass 1 for the kLanes<V> pairs rec[0..], into the block's arrays at k.
+template <class V>
+inline void separations(const ContactArrays& a, const ContactRecord* rec, BlockArrays& b,
+                        std::size_t k) {
+  std::uint32_t ii[kLanes<V>], jj[kLanes<V>];
+  double shift[kLanes<V>];
+  for (int l = 0; l < kLanes<V>; ++l) {
+    ii[l] = rec[l].i;
+    jj[l] = rec[l].j;
+    shift[l] = rec[l].shift;
+  }
+  const V dx = gather<V>(a.x, jj) - gather<V>(a.x, ii) + load<V>(shift);
+  const V dy = gather<V>(a.y, jj) - gather<V>(a.y, ii);
+  const V d = square_root(dx * dx + dy * dy);
+  store<V>(b.dx + k, dx);
+  store<V>(b.dy + k, dy);
+  store<V>(b.d + k, d);
+  store<V>(b.inv_d + k, 1.0 / d);
+}
+
+// Pass 2 for the kLanes<V> pairs rec[0..], into the block's arrays at k.
+template <class V, bool kMid, bool kClip, bool kCapOnTotal>
+inline void law_on_pairs(const LawConstants& law, const ContactArrays& a,
+                         const ContactRecord* rec, BlockArrays& b, std::size_t k,
+                         double dt_inc) {
+  std::uint32_t ii[kLanes<V>], jj[kLanes<V>];
+  double damping[kLanes<V>], xi[kLanes<V>];
+  for (int l = 0; l < kLanes<V>; ++l) {
+    ii[l] = rec[l].i;
+    jj[l] = rec[l].j;
+    damping[l] = rec[l].damping;
+    xi[l] = rec[l].xi;
+  }
+  const V dx = load<V>(b.dx + k), dy = load<V>(b.dy + k);
+  const V r_i = gather<V>(a.radius, ii), r_j = gather<V>(a.radius, jj);
+  const V rsum = r_i + r_j;
+  store_flags(b.apart + k, dx * dx + dy * dy > rsum * rsum);
+  const V inv_d = load<V>(b.inv_d + k);
+  const LawResult<V> f = contact_law<V, kMid, kClip, kCapOnTotal>(
+      law, dx * inv_d, dy * inv_d, rsum - load<V>(b.d + k), r_i, r_j,
+      gather<V>(a.vx, jj) - gather<V>(a.vx, ii), gather<V>(a.vy, jj) - gather<V>(a.vy, ii),
+      gather<V>(a.w, ii), gather<V>(a.w, jj), load<V>(damping), load<V>(xi), dt_inc);
+  store<V>(b.fx + k, f.fx);
+  store<V>(b.fy + k, f.fy);
+  store<V>(b.t_i + k, f.torque_i);
+  store<V>(b.t_j + k, f.torque_j);
+  store<V>(b.xi + k, f.xi);
+  store_flags(b.slip + k, f.slip > splat<V>(0.0));
+}
+
 template <bool kMid, bool kClip, bool kCapOnTotal>
 void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const ContactArrays& a,
                 double dt_inc, ContactEvents& ev) {
+  const LawConstants law = law_constants(p);
   std::size_t touching = 0, sliding = 0;
   // Pairs come sorted by i: the force on the current i is summed in registers and written
   // once per i, which keeps consecutive pairs independent (no store-to-load chain).
   constexpr std::uint32_t none = ~std::uint32_t(0);
   std::uint32_t cur = none;
   double fxi = 0.0, fyi = 0.0, tqi = 0.0;
-  auto flush = [&] {
-    if (cur == none) return;
-    a.fx[cur] += fxi;
-    a.fy[cur] += fyi;
-    a.torque[cur] += tqi;
-  };
-  // Pass 1: the separation of every candidate pair, then its length and inverse in a
-  // loop of their own. sqrt and the division are the longest-latency operations of the
-  // law; done apart (two at a time by the compiler's packed sqrt/div, which round exactly
-  // as the scalar ones) they no longer stall the contact loop after each mispredicted
-  // touching test (dense packing: 10 % faster). Same operations in the same order: the
-  // same bits. (Listing only the touching pairs for the law was slower: measured.)
+  double* const fx = a.fx;
+  double* const fy = a.fy;
+  double* const tq = a.torque;
+  thread_local BlockArrays b;
   const std::size_t np = pairs.size();
-  thread_local std::vector<double> geometry;  // per pair: dx, dy, d^2, d, 1/d
-  geometry.resize(5 * np);
-  double* const gdx = geometry.data();
-  double* const gdy = gdx + np;
-  double* const gd2 = gdy + np;
-  double* const gd = gd2 + np;
-  double* const ginv = gd + np;
-  for (std::size_t k = 0; k < np; ++k) {
-    const std::uint32_t i = pairs[k].i, j = pairs[k].j;
-    const double dx = a.x[j] - a.x[i] + pairs[k].shift;
-    const double dy = a.y[j] - a.y[i];
-    gdx[k] = dx;
-    gdy[k] = dy;
-    gd2[k] = dx * dx + dy * dy;
-  }
-  for (std::size_t k = 0; k < np; ++k) {
-    gd[k] = std::sqrt(gd2[k]);
-    ginv[k] = 1.0 / gd[k];
-  }
-  // Pass 2: the law, pair by pair in (i, j) order.
-  for (std::size_t k = 0; k < np; ++k) {
-    ContactRecord& c = pairs[k];
-    const std::uint32_t i = c.i, j = c.j;
-    const double dx = gdx[k], dy = gdy[k];
-    const double rsum = a.radius[i] + a.radius[j];
-    if (gd2[k] > rsum * rsum) {
-      // Apart: a contact that just opened forgets its history.
-      if (c.touching) {
-        ++ev.broken;
-        c.touching = 0;
-        c.sliding = 0;
-        c.xi = 0.0;
+  for (std::size_t base = 0; base < np; base += kBlock) {
+    const std::size_t m = std::min(kBlock, np - base);
+    const std::size_t even = m & ~std::size_t(1);
+    ContactRecord* const block = pairs.data() + base;
+    // 1. separations and lengths
+    for (std::size_t k = 0; k < even; k += 2) separations<Pack>(a, block + k, b, k);
+    if (even < m) separations<double>(a, block + even, b, even);
+    // 2. the law
+    for (std::size_t k = 0; k < even; k += 2)
+      law_on_pairs<Pack, kMid, kClip, kCapOnTotal>(law, a, block + k, b, k, dt_inc);
+    if (even < m) law_on_pairs<double, kMid, kClip, kCapOnTotal>(law, a, block + even, b, even, dt_inc);
+    // 3. contacts, springs and sums, in (i, j) order
+    for (std::size_t k = 0; k < m; ++k) {
+      ContactRecord& c = block[k];
+      if (b.apart[k]) {
+        // Apart: a contact that just opened forgets its history.
+        if (c.touching) {
+          ++ev.broken;
+          c.touching = 0;
+          c.sliding = 0;
+          c.xi = 0.0;
+        }
+        continue;
       }
-      continue;
+      if (!c.touching) {
+        ++ev.made;
+        c.touching = 1;
+      }
+      if (!(b.d[k] > 0.0))
+        throw Error::internal("blow-up: non-finite or coincident disc centres",
+                              {"", "contact", std::to_string(c.i) + "," + std::to_string(c.j), ""});
+      c.xi = b.xi[k];
+      c.sliding = b.slip[k];
+      const std::uint32_t i = c.i, j = c.j;
+      if (i != cur) {
+        if (cur != none) {
+          fx[cur] += fxi;
+          fy[cur] += fyi;
+          tq[cur] += tqi;
+        }
+        cur = i;
+        fxi = fyi = tqi = 0.0;
+      }
+      fxi -= b.fx[k];
+      fyi -= b.fy[k];
+      tqi += b.t_i[k];
+      fx[j] += b.fx[k];
+      fy[j] += b.fy[k];
+      tq[j] += b.t_j[k];
+      ++touching;
+      sliding += c.sliding;
     }
-    if (!c.touching) {
-      ++ev.made;
-      c.touching = 1;
-    }
-    const double d = gd[k];
-    if (!(d > 0.0))
-      throw Error::internal("blow-up: non-finite or coincident disc centres",
-                            {"", "contact", std::to_string(i) + "," + std::to_string(j), ""});
-    const double inv_d = ginv[k];
-    const double nx = dx * inv_d, ny = dy * inv_d;
-    const ContactForce f =
-        contact_law<kMid, kClip, kCapOnTotal>(p, nx, ny, rsum - d, a.radius[i], a.radius[j], a.vx[j] - a.vx[i],
-                    a.vy[j] - a.vy[i], a.w[i], a.w[j], dt_inc, c);
-    if (i != cur) {
-      flush();
-      cur = i;
-      fxi = fyi = tqi = 0.0;
-    }
-    fxi -= f.fx;
-    fyi -= f.fy;
-    tqi += f.torque_i;
-    a.fx[j] += f.fx;
-    a.fy[j] += f.fy;
-    a.torque[j] += f.torque_j;
-    ++touching;
-    sliding += c.sliding;
   }
-  flush();
+  if (cur != none) {
+    fx[cur] += fxi;
+    fy[cur] += fyi;
+    tq[cur] += tqi;
+  }
   ev.touching = touching;
   ev.sliding = sliding;
 }

@@ -1,5 +1,7 @@
 #include "dem/neighbor_list.hpp"
 
+#include <emmintrin.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -13,8 +15,26 @@ bool NeighborList::needs_rebuild(const ParticleState& s) const {
   const double limit2 = 0.25 * skin_ * skin_;
   const double* x = s.x[0].data();
   const double* y = s.y[0].data();
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    const double dx = x[i] - x_ref_[i], dy = y[i] - y_ref_[i];
+  const double* xr = x_ref_.data();
+  const double* yr = y_ref_.data();
+  // Two discs at a time, in blocks without an exit inside a block (this runs every step;
+  // the answer is the same as disc by disc).
+  const std::size_t n = s.size();
+  const __m128d limit = _mm_set1_pd(limit2);
+  constexpr std::size_t block = 256;
+  std::size_t i = 0;
+  for (; i + block <= n; i += block) {
+    __m128d moved = _mm_setzero_pd();
+    for (std::size_t k = i; k < i + block; k += 2) {
+      const __m128d dx = _mm_sub_pd(_mm_loadu_pd(x + k), _mm_loadu_pd(xr + k));
+      const __m128d dy = _mm_sub_pd(_mm_loadu_pd(y + k), _mm_loadu_pd(yr + k));
+      const __m128d d2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
+      moved = _mm_or_pd(moved, _mm_cmpgt_pd(d2, limit));
+    }
+    if (_mm_movemask_pd(moved)) return true;
+  }
+  for (; i < n; ++i) {
+    const double dx = x[i] - xr[i], dy = y[i] - yr[i];
     if (dx * dx + dy * dy > limit2) return true;
   }
   return false;

@@ -99,15 +99,6 @@ const PackingEngineRun& gear(int n) {
   return run;
 }
 
-// Largest difference of the displacements (x and y) over all samples and mobile discs.
-double max_position_difference(const std::vector<PackingSample>& a, const std::vector<PackingSample>& b) {
-  double d = 0.0;
-  for (std::size_t s = 0; s < std::min(a.size(), b.size()); ++s)
-    for (std::size_t k = 0; k < a[s].ux.size(); ++k)
-      d = std::max({d, std::fabs(a[s].ux[k] - b[s].ux[k]), std::fabs(a[s].uy[k] - b[s].uy[k])});
-  return d;
-}
-
 double max_displacement(const std::vector<PackingSample>& a) {
   double d = 0.0;
   for (const PackingSample& s : a)
@@ -123,15 +114,6 @@ std::vector<double> bottom_response(const std::vector<PackingSample>& s) {
     d.push_back(s.back().bottom_fy[b] - s.front().bottom_fy[b]);
   }
   return d;
-}
-
-double relative_l2(const std::vector<double>& a, const std::vector<double>& ref) {
-  double diff = 0.0, norm = 0.0;
-  for (std::size_t k = 0; k < ref.size(); ++k) {
-    diff += (a[k] - ref[k]) * (a[k] - ref[k]);
-    norm += ref[k] * ref[k];
-  }
-  return std::sqrt(diff / norm);
 }
 
 }  // namespace
@@ -281,7 +263,7 @@ TEST_CASE("Packing overload: bottom response of CVODE and Gear, and the sum rule
   sum_rule("CVODE rtol 1e-9", ref.samples);
   for (int n : {50, 100, 200}) {
     const PackingEngineRun& g = gear(n);
-    const double rel = relative_l2(bottom_response(g.samples), dc);
+    const double rel = relative_l2_difference(bottom_response(g.samples), dc);
     char who[64];
     std::snprintf(who, sizeof who, "Gear t_c/%d", n);
     std::printf("%s: bottom response vs CVODE %.3e (relative L2)\n", who, rel);
@@ -300,7 +282,7 @@ TEST_CASE("Packing overload: CVODE's own convergence is far below Gear's error")
   REQUIRE_FALSE(loose.event.has_value());
   auto report = [&](const char* what, const PackingCvodeRun& a) {
     const double d = max_position_difference(a.samples, reference.samples);
-    const double r = relative_l2(bottom_response(a.samples), bottom_response(reference.samples));
+    const double r = relative_l2_difference(bottom_response(a.samples), bottom_response(reference.samples));
     std::printf("%s vs CVODE rtol 1e-11: max position difference %.3e, bottom response %.3e (relative L2)\n", what, d,
                 r);
     return std::array<double, 2>{d, r};

@@ -1,9 +1,12 @@
 // Contact law: Coulomb stick/slip and spring truncation (a table of loadings), Newton's
-// third law and angular momentum per contact, and the periodic boundary.
+// third law and angular momentum per contact, the periodic boundary, and the contact loop
+// (two pairs at a time) against the one-pair law, bit for bit.
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
+#include <vector>
 
 #include "dem/contact_law.hpp"
 #include "dem/engine.hpp"
@@ -181,4 +184,128 @@ TEST_CASE("A contact across the periodic boundary gives the unwrapped force") {
   }
   CHECK(std::fabs(a.force_x()[0]) > 1.0);  // there is a real force to compare
   CHECK(a.force_x()[0] == -a.force_x()[1]);
+}
+
+namespace {
+
+// The contact loop as it was written before it took two pairs at a time: pair after pair,
+// the one-pair law (evaluate_contact), the force on the current i summed in registers.
+void reference_loop(const ContactParams& p, std::vector<ContactRecord>& pairs,
+                    const ContactArrays& a, double dt_inc, ContactEvents& ev) {
+  std::uint32_t cur = ~0u;
+  double fxi = 0.0, fyi = 0.0, tqi = 0.0;
+  auto flush = [&] {
+    if (cur == ~0u) return;
+    a.fx[cur] += fxi;
+    a.fy[cur] += fyi;
+    a.torque[cur] += tqi;
+  };
+  ev.touching = ev.sliding = 0;
+  for (ContactRecord& c : pairs) {
+    const std::uint32_t i = c.i, j = c.j;
+    const double dx = a.x[j] - a.x[i] + c.shift, dy = a.y[j] - a.y[i];
+    const double rsum = a.radius[i] + a.radius[j];
+    if (dx * dx + dy * dy > rsum * rsum) {
+      if (c.touching) {
+        ++ev.broken;
+        c.touching = c.sliding = 0;
+        c.xi = 0.0;
+      }
+      continue;
+    }
+    if (!c.touching) {
+      ++ev.made;
+      c.touching = 1;
+    }
+    const double d = std::sqrt(dx * dx + dy * dy), inv_d = 1.0 / d;
+    const ContactForce f =
+        evaluate_contact(p, dx * inv_d, dy * inv_d, rsum - d, a.radius[i], a.radius[j],
+                         a.vx[j] - a.vx[i], a.vy[j] - a.vy[i], a.w[i], a.w[j], dt_inc, c);
+    if (i != cur) {
+      flush();
+      cur = i;
+      fxi = fyi = tqi = 0.0;
+    }
+    fxi -= f.fx;
+    fyi -= f.fy;
+    tqi += f.torque_i;
+    a.fx[j] += f.fx;
+    a.fy[j] += f.fy;
+    a.torque[j] += f.torque_j;
+    ++ev.touching;
+    ev.sliding += c.sliding;
+  }
+  flush();
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+}  // namespace
+
+TEST_CASE("The contact loop (two pairs at a time) gives the bits of the one-pair law") {
+  // Random discs on a line of near-touching pairs: about a third apart, some sliding, some
+  // just opened (touching flag set, now apart), some with a stored spring; pair counts
+  // around the loop's block size and odd counts (a single last pair).
+  std::mt19937_64 g(7);
+  auto u = [&] { return test::uniform(g); };
+  for (std::size_t npairs : {1u, 2u, 3u, 127u, 128u, 129u, 300u}) {
+    const std::size_t n = npairs + 1;
+    std::vector<double> x(n), y(n), vx(n), vy(n), w(n), r(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      r[i] = 0.5 + 0.5 * u();
+      x[i] = i == 0 ? 0.0 : x[i - 1] + r[i - 1] + r[i] - 0.04 + 0.06 * u();
+      y[i] = 0.02 * (u() - 0.5);
+      vx[i] = u() - 0.5;
+      vy[i] = u() - 0.5;
+      w[i] = 2.0 * (u() - 0.5);
+    }
+    for (int variant = 0; variant < 8; ++variant) {
+      ContactParams p;
+      p.k_n = 1000.0;
+      p.k_t = 500.0;
+      p.mu = 0.3;
+      p.lever = variant & 1 ? LeverArm::radius : LeverArm::overlap_midpoint;
+      p.clip_normal = (variant & 2) == 0;
+      p.coulomb = variant & 4 ? CoulombNormal::elastic : CoulombNormal::total;
+      std::vector<ContactRecord> pairs(npairs);
+      for (std::size_t k = 0; k < npairs; ++k) {
+        pairs[k].i = std::uint32_t(k);
+        pairs[k].j = std::uint32_t(k + 1);
+        pairs[k].damping = 20.0 * u();
+        pairs[k].touching = u() < 0.5;
+        pairs[k].xi = pairs[k].touching ? 0.02 * (u() - 0.5) : 0.0;
+      }
+      std::vector<ContactRecord> ref_pairs = pairs;
+      std::vector<double> fx(n, 0.25), fy(n, -0.5), tq(n, 0.0);
+      std::vector<double> rfx = fx, rfy = fy, rtq = tq;
+      const ContactArrays a{x.data(), y.data(), vx.data(), vy.data(), w.data(),
+                            r.data(), fx.data(), fy.data(), tq.data()};
+      const ContactArrays ra{x.data(), y.data(), vx.data(), vy.data(), w.data(),
+                             r.data(), rfx.data(), rfy.data(), rtq.data()};
+      ContactEvents ev, rev;
+      accumulate_contact_forces(p, pairs, a, 1e-3, ev);
+      reference_loop(p, ref_pairs, ra, 1e-3, rev);
+      CAPTURE(npairs);
+      CAPTURE(variant);
+      int differ = 0;
+      for (std::size_t i = 0; i < n; ++i)
+        differ += !same_bits(fx[i], rfx[i]) + !same_bits(fy[i], rfy[i]) + !same_bits(tq[i], rtq[i]);
+      for (std::size_t k = 0; k < npairs; ++k)
+        differ += !same_bits(pairs[k].xi, ref_pairs[k].xi) +
+                  (pairs[k].touching != ref_pairs[k].touching) +
+                  (pairs[k].sliding != ref_pairs[k].sliding);
+      CHECK(differ == 0);
+      CHECK(ev.made == rev.made);
+      CHECK(ev.broken == rev.broken);
+      CHECK(ev.touching == rev.touching);
+      CHECK(ev.sliding == rev.sliding);
+      if (npairs >= 127) {  // the case mixes what it should
+        CHECK(rev.touching > npairs / 4);
+        CHECK(rev.touching < npairs);
+        CHECK(rev.sliding > 0);
+        CHECK(rev.broken > 0);
+        CHECK(rev.made > 0);
+      }
+    }
+  }
 }
