@@ -85,54 +85,83 @@ struct LawResult {
   V slip;                // 1 if the contact slides, else 0
 };
 
-// The law for one touching pair (or two); inlined into the loops below. The three switches
-// of ContactParams are template arguments so the hot loop carries no test for them, and
-// every choice is a select, not a branch.
-template <class V, bool kMidpointLever, bool kClip, bool kCapOnTotal>
-inline LawResult<V> contact_law(const LawConstants& p, V nx, V ny, V delta, V r_i, V r_j,
-                                V dvx, V dvy, V w_i, V w_j, V damping, V xi, double dt_inc) {
-  LawResult<V> f;
-  const V zero = splat<V>(0.0), one = splat<V>(1.0);
+// The law for one touching pair (or two), in two halves so that the contact loop can run
+// them in passes of their own (two short chains of dependent operations overlap better
+// than one long one); inlined into the loops below. The three switches of ContactParams
+// are template arguments so the hot loop carries no test for them, and every choice is a
+// select, not a branch.
+template <class V>
+struct NormalPart {
+  V a_i, a_j;      // lever arms
+  V fn, fn_elastic;
+  V xi;            // the spring advanced by this step, before the Coulomb cap
+};
+
+// Lever arms, relative velocity, normal force, the advanced spring.
+template <class V, bool kMidpointLever, bool kClip>
+inline NormalPart<V> contact_law_normal(const LawConstants& p, V nx, V ny, V delta, V r_i,
+                                        V r_j, V dvx, V dvy, V w_i, V w_j, V damping, V xi,
+                                        double dt_inc) {
+  NormalPart<V> h;
+  const V zero = splat<V>(0.0);
 
   // Lever arms from each centre to the contact point.
-  const V a_i = kMidpointLever ? r_i - 0.5 * delta : r_i;
-  const V a_j = kMidpointLever ? r_j - 0.5 * delta : r_j;
+  h.a_i = kMidpointLever ? r_i - 0.5 * delta : r_i;
+  h.a_j = kMidpointLever ? r_j - 0.5 * delta : r_j;
 
   // Relative velocity of the contact points (j's point relative to i's point).
   const V tx = -ny, ty = nx;
-  const V spin = a_i * w_i + a_j * w_j;
+  const V spin = h.a_i * w_i + h.a_j * w_j;
   const V vrx = dvx - spin * tx;
   const V vry = dvy - spin * ty;
 
   // Normal force: linear spring plus viscous dashpot, optionally no attraction.
   const V vn = vrx * nx + vry * ny;
-  const V fn_elastic = p.k_n * delta;
-  V fn = fn_elastic - damping * vn;
-  if (kClip) fn = fn < zero ? zero : fn;
+  h.fn_elastic = p.k_n * delta;
+  h.fn = h.fn_elastic - damping * vn;
+  if (kClip) h.fn = h.fn < zero ? zero : h.fn;
 
   // The stored spring follows the tangent line of the rotated pair (xi along the new t,
   // length kept), then advances by the tangential relative displacement of this step.
   const V vt = vrx * tx + vry * ty;
-  xi += vt * dt_inc;
+  h.xi = xi + vt * dt_inc;
+  return h;
+}
+
+// The Coulomb cap, the forces and torques.
+template <class V, bool kCapOnTotal>
+inline LawResult<V> contact_law_tangential(const LawConstants& p, V nx, V ny,
+                                           const NormalPart<V>& h) {
+  LawResult<V> f;
+  const V zero = splat<V>(0.0), one = splat<V>(1.0);
+  const V tx = -ny, ty = nx;
 
   // Trial elastic tangential force, then the Coulomb cap (slip truncates the spring).
-  const V ft_trial = -p.k_t * xi;
-  const V fn_cap = kCapOnTotal ? abs_of(fn) : fn_elastic;
+  const V ft_trial = -p.k_t * h.xi;
+  const V fn_cap = kCapOnTotal ? abs_of(h.fn) : h.fn_elastic;
   const V ft_max = p.mu * fn_cap;
   const auto slip = abs_of(ft_trial) > ft_max;
   const V ft = min_of(max_of(ft_trial, -ft_max), ft_max);
   const V xi_slip = -ft / p.k_t;  // on slip |xi| = mu f_n / k_t
-  f.xi = slip ? xi_slip : xi;
+  f.xi = slip ? xi_slip : h.xi;
   f.slip = slip ? one : zero;
 
   // Total force on j and the torques on both discs (the normal part has no torque).
-  f.fx = fn * nx + ft * tx;
-  f.fy = fn * ny + ft * ty;
-  f.torque_i = -a_i * ft;  // (a_i n) x (-ft t)
-  f.torque_j = -a_j * ft;  // (-a_j n) x (+ft t)
-  f.f_n = fn;
+  f.fx = h.fn * nx + ft * tx;
+  f.fy = h.fn * ny + ft * ty;
+  f.torque_i = -h.a_i * ft;  // (a_i n) x (-ft t)
+  f.torque_j = -h.a_j * ft;  // (-a_j n) x (+ft t)
+  f.f_n = h.fn;
   f.f_t = ft;
   return f;
+}
+
+template <class V, bool kMidpointLever, bool kClip, bool kCapOnTotal>
+inline LawResult<V> contact_law(const LawConstants& p, V nx, V ny, V delta, V r_i, V r_j,
+                                V dvx, V dvy, V w_i, V w_j, V damping, V xi, double dt_inc) {
+  const NormalPart<V> h = contact_law_normal<V, kMidpointLever, kClip>(
+      p, nx, ny, delta, r_i, r_j, dvx, dvy, w_i, w_j, damping, xi, dt_inc);
+  return contact_law_tangential<V, kCapOnTotal>(p, nx, ny, h);
 }
 
 LawConstants law_constants(const ContactParams& p) { return {p.k_n, p.k_t, p.mu}; }
@@ -289,11 +318,11 @@ inline void separations(const ContactArrays& a, const ContactRecord* rec, BlockA
   store<V>(b.inv_d + k, 1.0 / d);
 }
 
-// Pass 2 for the kLanes<V> pairs rec[0..], into the block's arrays at k.
-template <class V, bool kMid, bool kClip, bool kCapOnTotal>
-inline void law_on_pairs(const LawConstants& law, const ContactArrays& a,
-                         const ContactRecord* rec, BlockArrays& b, std::size_t k,
-                         double dt_inc) {
+// Pass 2a for the kLanes<V> pairs rec[0..], into the block's arrays at k.
+template <class V, bool kMid, bool kClip>
+inline void law_normal_on_pairs(const LawConstants& law, const ContactArrays& a,
+                                const ContactRecord* rec, BlockArrays& b, std::size_t k,
+                                double dt_inc) {
   std::uint32_t ii[kLanes<V>], jj[kLanes<V>];
   double damping[kLanes<V>], xi[kLanes<V>];
   for (int l = 0; l < kLanes<V>; ++l) {
@@ -307,10 +336,25 @@ inline void law_on_pairs(const LawConstants& law, const ContactArrays& a,
   const V rsum = r_i + r_j;
   store_flags(b.apart + k, dx * dx + dy * dy > rsum * rsum);
   const V inv_d = load<V>(b.inv_d + k);
-  const LawResult<V> f = contact_law<V, kMid, kClip, kCapOnTotal>(
+  const NormalPart<V> h = contact_law_normal<V, kMid, kClip>(
       law, dx * inv_d, dy * inv_d, rsum - load<V>(b.d + k), r_i, r_j,
       gather<V>(a.vx, jj) - gather<V>(a.vx, ii), gather<V>(a.vy, jj) - gather<V>(a.vy, ii),
       gather<V>(a.w, ii), gather<V>(a.w, jj), load<V>(damping), load<V>(xi), dt_inc);
+  store<V>(b.t_i + k, h.a_i);  // (the torque's slots hold the lever arms until pass 2b)
+  store<V>(b.t_j + k, h.a_j);
+  store<V>(b.fx + k, h.fn);  // (and the force's slots the normal forces)
+  store<V>(b.fy + k, h.fn_elastic);
+  store<V>(b.xi + k, h.xi);
+}
+
+// Pass 2b for the kLanes<V> pairs at k of the block's arrays.
+template <class V, bool kCapOnTotal>
+inline void law_tangential_on_pairs(const LawConstants& law, BlockArrays& b, std::size_t k) {
+  const V inv_d = load<V>(b.inv_d + k);
+  const NormalPart<V> h{load<V>(b.t_i + k), load<V>(b.t_j + k), load<V>(b.fx + k),
+                        load<V>(b.fy + k), load<V>(b.xi + k)};
+  const LawResult<V> f = contact_law_tangential<V, kCapOnTotal>(
+      law, load<V>(b.dx + k) * inv_d, load<V>(b.dy + k) * inv_d, h);
   store<V>(b.fx + k, f.fx);
   store<V>(b.fy + k, f.fy);
   store<V>(b.t_i + k, f.torque_i);
@@ -341,10 +385,12 @@ void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const
     // 1. separations and lengths
     for (std::size_t k = 0; k < even; k += 2) separations<Pack>(a, block + k, b, k);
     if (even < m) separations<double>(a, block + even, b, even);
-    // 2. the law
+    // 2. the law, in two halves
     for (std::size_t k = 0; k < even; k += 2)
-      law_on_pairs<Pack, kMid, kClip, kCapOnTotal>(law, a, block + k, b, k, dt_inc);
-    if (even < m) law_on_pairs<double, kMid, kClip, kCapOnTotal>(law, a, block + even, b, even, dt_inc);
+      law_normal_on_pairs<Pack, kMid, kClip>(law, a, block + k, b, k, dt_inc);
+    if (even < m) law_normal_on_pairs<double, kMid, kClip>(law, a, block + even, b, even, dt_inc);
+    for (std::size_t k = 0; k < even; k += 2) law_tangential_on_pairs<Pack, kCapOnTotal>(law, b, k);
+    if (even < m) law_tangential_on_pairs<double, kCapOnTotal>(law, b, even);
     // 3. contacts, springs and sums, in (i, j) order
     for (std::size_t k = 0; k < m; ++k) {
       ContactRecord& c = block[k];

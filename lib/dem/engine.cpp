@@ -221,6 +221,7 @@ Engine::Engine(const EngineSnapshot& s, const EngineParams& params, TimeStepChec
   tq_ = s.torque;
   ext_fx_ = s.external_fx;
   ext_fy_ = s.external_fy;
+  list_external_discs();
   nlist_.restore(s.pairs, s.x_ref, s.y_ref, s.rebuilds);
   // The damping coefficient is a function of the params: recompute it, do not trust it.
   for (ContactRecord& c : nlist_.pairs())
@@ -264,8 +265,12 @@ EngineSnapshot Engine::snapshot() const {
 }
 
 void Engine::evaluate_forces(const double* x, const double* y, double dt_inc) {
-  std::copy(ext_fx_.begin(), ext_fx_.end(), fx_.begin());
-  std::copy(ext_fy_.begin(), ext_fy_.end(), fy_.begin());
+  std::fill(fx_.begin(), fx_.end(), 0.0);
+  std::fill(fy_.begin(), fy_.end(), 0.0);
+  for (std::uint32_t i : ext_discs_) {
+    fx_[i] = ext_fx_[i];
+    fy_[i] = ext_fy_[i];
+  }
   std::fill(tq_.begin(), tq_.end(), 0.0);
   const ContactArrays a{x,          y,          vx_.data(), vy_.data(), w_.data(),
                         state_.radius.data(), fx_.data(), fy_.data(), tq_.data()};
@@ -416,6 +421,22 @@ void Engine::set_external_force(std::size_t i, double fx, double fy) {
   if (growth > 0.0) energy_reference_ += growth * (y_hi - y_lo + 2.0 * r_max);
   ext_fx_[i] = fx;
   ext_fy_[i] = fy;
+  const auto at = std::lower_bound(ext_discs_.begin(), ext_discs_.end(), std::uint32_t(i));
+  const bool listed = at != ext_discs_.end() && *at == i;
+  if (!external_force_is_zero(i) && !listed) ext_discs_.insert(at, std::uint32_t(i));
+  if (external_force_is_zero(i) && listed) ext_discs_.erase(at);
+}
+
+// By bits, not by value: a -0 must be copied like any other force.
+bool Engine::external_force_is_zero(std::size_t i) const {
+  auto positive_zero = [](double v) { return v == 0.0 && !std::signbit(v); };
+  return positive_zero(ext_fx_[i]) && positive_zero(ext_fy_[i]);
+}
+
+void Engine::list_external_discs() {
+  ext_discs_.clear();
+  for (std::size_t i = 0; i < ext_fx_.size(); ++i)
+    if (!external_force_is_zero(i)) ext_discs_.push_back(std::uint32_t(i));
 }
 
 }  // namespace gsr::dem

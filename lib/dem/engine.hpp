@@ -156,6 +156,11 @@ class Engine {
   std::vector<double> vx_, vy_, w_;      // velocities at which forces are evaluated
   std::vector<double> fx_, fy_, tq_;     // forces of the last evaluation
   std::vector<double> ext_fx_, ext_fy_;  // external forces
+  // Discs whose external force is not +0 in both components (so a force reset is a fill
+  // with zeros plus these few copies, not a copy of two whole arrays); ascending.
+  std::vector<std::uint32_t> ext_discs_;
+  void list_external_discs();
+  bool external_force_is_zero(std::size_t i) const;
   ContactEvents events_;
   std::size_t touching_ = 0, sliding_ = 0;
   double energy_reference_ = 0.0;
