@@ -257,21 +257,22 @@ namespace {
 
 // Two pairs at a time, in SSE2 registers (the x86-64 baseline, so no run-time dispatch).
 // The pairs are taken in blocks whose work arrays stay in the L1 cache, each block in
-// three passes:
+// four passes:
 //   1. separations, lengths and inverses (packed sqrt and division, whose long latencies
 //      are thus off the law's chain of operations);
-//   2. the law on every pair of the block, touching or not (the results of a pair that does
-//      not touch are never read), into the block's arrays;
+//   2a. the normal half of the law on every pair of the block, touching or not (the
+//      results of a pair that does not touch are never read), into the block's arrays;
+//   2b. the tangential half (Coulomb cap, forces, torques);
 //   3. in (i, j) order: contacts open and close, springs are stored, forces summed.
 // Every pair sees the same operations in the same order as in a pair-by-pair loop, and the
-// sums run in the same order: the same bits. Dense packing, N = 3600: 15 % faster than the
+// sums run in the same order: the same bits. Dense packing, N = 3600: 18 % faster than the
 // pair-by-pair loop (docs/dem-engine.md, "Performance", has the variants that were not).
 constexpr std::size_t kBlock = 128;
 
 struct alignas(16) BlockArrays {
   double dx[kBlock], dy[kBlock], d[kBlock], inv_d[kBlock];                 // pass 1
-  double fx[kBlock], fy[kBlock], t_i[kBlock], t_j[kBlock], xi[kBlock];     // pass 2
-  std::uint8_t apart[kBlock], slip[kBlock];                                // pass 2
+  double fx[kBlock], fy[kBlock], t_i[kBlock], t_j[kBlock], xi[kBlock];     // passes 2a, 2b
+  std::uint8_t apart[kBlock], slip[kBlock];                                // passes 2a, 2b
 };
 
 // Loads and stores of one lane (V = double) or two (V = Pack) from lane-consecutive data.
@@ -385,7 +386,7 @@ void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const
     // 1. separations and lengths
     for (std::size_t k = 0; k < even; k += 2) separations<Pack>(a, block + k, b, k);
     if (even < m) separations<double>(a, block + even, b, even);
-    // 2. the law, in two halves
+    // 2a, 2b. the law, in two halves
     for (std::size_t k = 0; k < even; k += 2)
       law_normal_on_pairs<Pack, kMid, kClip>(law, a, block + k, b, k, dt_inc);
     if (even < m) law_normal_on_pairs<double, kMid, kClip>(law, a, block + even, b, even, dt_inc);
