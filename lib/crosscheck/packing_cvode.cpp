@@ -342,13 +342,22 @@ PackingCvodeRun integrate_packing(const PackingModel& model, const std::vector<d
 
 double max_position_difference(const std::vector<PackingSample>& a, const std::vector<PackingSample>& b) {
   double d = 0.0;
-  for (std::size_t s = 0; s < std::min(a.size(), b.size()); ++s)
+  for (std::size_t s = 0; s < std::min(a.size(), b.size()); ++s) {
+    if (a[s].ux.size() != b[s].ux.size() || a[s].uy.size() != b[s].uy.size())
+      throw Error::internal("samples of different packings compared",
+                            {"", "displacements", std::to_string(a[s].ux.size()),
+                             std::to_string(b[s].ux.size()) + " discs"});
     for (std::size_t k = 0; k < a[s].ux.size(); ++k)
       d = std::max({d, std::fabs(a[s].ux[k] - b[s].ux[k]), std::fabs(a[s].uy[k] - b[s].uy[k])});
+  }
   return d;
 }
 
 double relative_l2_difference(const std::vector<double>& a, const std::vector<double>& ref) {
+  if (a.size() < ref.size())
+    throw Error::internal("responses of different lengths compared",
+                          {"", "response", std::to_string(a.size()),
+                           ">= " + std::to_string(ref.size()) + " components"});
   double diff = 0.0, norm = 0.0;
   for (std::size_t k = 0; k < ref.size(); ++k) {
     diff += (a[k] - ref[k]) * (a[k] - ref[k]);

@@ -50,8 +50,9 @@ namespace gsr::dem {
 
 namespace {
 
-// What the law needs of a pair besides its geometry, as plain values: the law is a pure
-// function of them, so that the contact loop can evaluate it on two pairs at once.
+// The parameters of the law shared by all pairs, as plain values (the per-pair inputs are
+// arguments): the law is a pure function, so that the contact loop can evaluate it on two
+// pairs at once.
 struct LawConstants {
   double k_n, k_t, mu;
 };
@@ -60,6 +61,9 @@ struct LawConstants {
 // SSE2 register, the x86-64 baseline). Packed IEEE operations round exactly as the scalar
 // ones, and the helpers below give both types the same semantics, so a pair gets the same
 // bits either way.
+#if !defined(__SSE2__)
+#error "the contact loop needs SSE2 (the x86-64 baseline)"
+#endif
 using Pack = double __attribute__((vector_size(16)));
 using PackBits = decltype(Pack{} < Pack{});  // lane masks: all bits set where true
 
@@ -69,7 +73,7 @@ template <> inline Pack splat<Pack>(double v) { return Pack{v, v}; }
 
 inline double abs_of(double v) { return std::fabs(v); }
 inline Pack abs_of(Pack v) {
-  constexpr long magnitude = 0x7fffffffffffffffL;
+  constexpr std::int64_t magnitude = 0x7fffffffffffffff;
   return (Pack)((PackBits)v & PackBits{magnitude, magnitude});
 }
 // std::min and std::max, written out (for NaN and signed zeros these are their semantics).
@@ -260,19 +264,22 @@ namespace {
 // four passes:
 //   1. separations, lengths and inverses (packed sqrt and division, whose long latencies
 //      are thus off the law's chain of operations);
-//   2a. the normal half of the law on every pair of the block, touching or not (the
-//      results of a pair that does not touch are never read), into the block's arrays;
+//   2a. the normal half of the law on every pair of the block, touching or not (pass 3
+//      ignores the results of a pair that does not touch), into the block's arrays;
 //   2b. the tangential half (Coulomb cap, forces, torques);
 //   3. in (i, j) order: contacts open and close, springs are stored, forces summed.
 // Every pair sees the same operations in the same order as in a pair-by-pair loop, and the
-// sums run in the same order: the same bits. Dense packing, N = 3600: 18 % faster than the
-// pair-by-pair loop (docs/dem-engine.md, "Performance", has the variants that were not).
+// sums run in the same order: the same bits (tests/dem/test_contact_law.cpp checks it
+// against the old loop). Dense packing, N = 3600: 53.5 -> 44 ns per particle-step
+// (docs/dem-engine.md, "Performance", also has the variants that were slower).
 constexpr std::size_t kBlock = 128;
 
 struct alignas(16) BlockArrays {
   double dx[kBlock], dy[kBlock], d[kBlock], inv_d[kBlock];                 // pass 1
-  double fx[kBlock], fy[kBlock], t_i[kBlock], t_j[kBlock], xi[kBlock];     // passes 2a, 2b
-  std::uint8_t apart[kBlock], slip[kBlock];                                // passes 2a, 2b
+  // passes 2a -> 2b: fx, fy hold f_n and k_n delta, t_i, t_j the lever arms, xi the
+  // advanced spring; after 2b the forces, torques and capped spring
+  double fx[kBlock], fy[kBlock], t_i[kBlock], t_j[kBlock], xi[kBlock];
+  std::uint8_t apart[kBlock], slip[kBlock];                                // 2a, 2b
 };
 
 // Loads and stores of one lane (V = double) or two (V = Pack) from lane-consecutive data.
@@ -341,9 +348,9 @@ inline void law_normal_on_pairs(const LawConstants& law, const ContactArrays& a,
       law, dx * inv_d, dy * inv_d, rsum - load<V>(b.d + k), r_i, r_j,
       gather<V>(a.vx, jj) - gather<V>(a.vx, ii), gather<V>(a.vy, jj) - gather<V>(a.vy, ii),
       gather<V>(a.w, ii), gather<V>(a.w, jj), load<V>(damping), load<V>(xi), dt_inc);
-  store<V>(b.t_i + k, h.a_i);  // (the torque's slots hold the lever arms until pass 2b)
+  store<V>(b.t_i + k, h.a_i);  // slots reused, see BlockArrays
   store<V>(b.t_j + k, h.a_j);
-  store<V>(b.fx + k, h.fn);  // (and the force's slots the normal forces)
+  store<V>(b.fx + k, h.fn);
   store<V>(b.fy + k, h.fn_elastic);
   store<V>(b.xi + k, h.xi);
 }
@@ -377,6 +384,12 @@ void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const
   double* const fx = a.fx;
   double* const fy = a.fy;
   double* const tq = a.torque;
+  auto flush = [&] {
+    if (cur == none) return;
+    fx[cur] += fxi;
+    fy[cur] += fyi;
+    tq[cur] += tqi;
+  };
   thread_local BlockArrays b;
   const std::size_t np = pairs.size();
   for (std::size_t base = 0; base < np; base += kBlock) {
@@ -416,11 +429,7 @@ void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const
       c.sliding = b.slip[k];
       const std::uint32_t i = c.i, j = c.j;
       if (i != cur) {
-        if (cur != none) {
-          fx[cur] += fxi;
-          fy[cur] += fyi;
-          tq[cur] += tqi;
-        }
+        flush();
         cur = i;
         fxi = fyi = tqi = 0.0;
       }
@@ -434,11 +443,7 @@ void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const
       sliding += c.sliding;
     }
   }
-  if (cur != none) {
-    fx[cur] += fxi;
-    fy[cur] += fyi;
-    tq[cur] += tqi;
-  }
+  flush();
   ev.touching = touching;
   ev.sliding = sliding;
 }

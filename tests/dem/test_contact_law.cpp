@@ -1,8 +1,9 @@
 // Contact law: Coulomb stick/slip and spring truncation (a table of loadings), Newton's
 // third law and angular momentum per contact, the periodic boundary, and the contact loop
-// (two pairs at a time) against the one-pair law, bit for bit.
+// (two pairs at a time) against the frozen scalar loop it replaced, bit for bit.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -188,10 +189,47 @@ TEST_CASE("A contact across the periodic boundary gives the unwrapped force") {
 
 namespace {
 
-// The contact loop as it was written before it took two pairs at a time: pair after pair,
-// the one-pair law (evaluate_contact), the force on the current i summed in registers.
-void reference_loop(const ContactParams& p, std::vector<ContactRecord>& pairs,
-                    const ContactArrays& a, double dt_inc, ContactEvents& ev) {
+// The law and the contact loop exactly as they were before the loop took two pairs at a
+// time (lib/dem/contact_law.cpp at ce9381f, scalar, pair after pair), frozen here as the
+// reference: the engine's loop must reproduce them bit for bit.
+ContactForce frozen_law(const ContactParams& p, double nx, double ny, double delta, double r_i,
+                        double r_j, double dvx, double dvy, double w_i, double w_j,
+                        double dt_inc, ContactRecord& c) {
+  const bool mid = p.lever == LeverArm::overlap_midpoint;
+  const bool clip = p.clip_normal;
+  const bool cap_on_total = p.coulomb == CoulombNormal::total;
+  ContactForce f;
+  const double a_i = mid ? r_i - 0.5 * delta : r_i;
+  const double a_j = mid ? r_j - 0.5 * delta : r_j;
+  const double tx = -ny, ty = nx;
+  const double spin = a_i * w_i + a_j * w_j;
+  const double vrx = dvx - spin * tx;
+  const double vry = dvy - spin * ty;
+  const double vn = vrx * nx + vry * ny;
+  const double fn_elastic = p.k_n * delta;
+  double fn = fn_elastic - c.damping * vn;
+  if (clip && fn < 0.0) fn = 0.0;
+  const double vt = vrx * tx + vry * ty;
+  c.xi += vt * dt_inc;
+  double ft = -p.k_t * c.xi;
+  const double fn_cap = cap_on_total ? std::fabs(fn) : fn_elastic;
+  const double ft_max = p.mu * fn_cap;
+  const bool slip = std::fabs(ft) > ft_max;
+  const double ft_capped = std::min(std::max(ft, -ft_max), ft_max);
+  c.xi = slip ? -ft_capped / p.k_t : c.xi;
+  ft = ft_capped;
+  c.sliding = slip ? 1 : 0;
+  f.fx = fn * nx + ft * tx;
+  f.fy = fn * ny + ft * ty;
+  f.torque_i = -a_i * ft;
+  f.torque_j = -a_j * ft;
+  f.f_n = fn;
+  f.f_t = ft;
+  return f;
+}
+
+void frozen_loop(const ContactParams& p, std::vector<ContactRecord>& pairs,
+                 const ContactArrays& a, double dt_inc, ContactEvents& ev) {
   std::uint32_t cur = ~0u;
   double fxi = 0.0, fyi = 0.0, tqi = 0.0;
   auto flush = [&] {
@@ -205,7 +243,8 @@ void reference_loop(const ContactParams& p, std::vector<ContactRecord>& pairs,
     const std::uint32_t i = c.i, j = c.j;
     const double dx = a.x[j] - a.x[i] + c.shift, dy = a.y[j] - a.y[i];
     const double rsum = a.radius[i] + a.radius[j];
-    if (dx * dx + dy * dy > rsum * rsum) {
+    const double d2 = dx * dx + dy * dy;
+    if (d2 > rsum * rsum) {
       if (c.touching) {
         ++ev.broken;
         c.touching = c.sliding = 0;
@@ -217,10 +256,10 @@ void reference_loop(const ContactParams& p, std::vector<ContactRecord>& pairs,
       ++ev.made;
       c.touching = 1;
     }
-    const double d = std::sqrt(dx * dx + dy * dy), inv_d = 1.0 / d;
+    const double d = std::sqrt(d2), inv_d = 1.0 / d;
     const ContactForce f =
-        evaluate_contact(p, dx * inv_d, dy * inv_d, rsum - d, a.radius[i], a.radius[j],
-                         a.vx[j] - a.vx[i], a.vy[j] - a.vy[i], a.w[i], a.w[j], dt_inc, c);
+        frozen_law(p, dx * inv_d, dy * inv_d, rsum - d, a.radius[i], a.radius[j],
+                   a.vx[j] - a.vx[i], a.vy[j] - a.vy[i], a.w[i], a.w[j], dt_inc, c);
     if (i != cur) {
       flush();
       cur = i;
@@ -240,25 +279,67 @@ void reference_loop(const ContactParams& p, std::vector<ContactRecord>& pairs,
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
+// Discs on a strip of a few rows, each disc paired with its next few neighbours in index
+// order (runs of 1 to 6 pairs per i, so sums over i and j have many terms and cross the
+// loop's blocks of 128 pairs), some pairs through the periodic boundary (shift != 0).
+struct PairScene {
+  std::vector<double> x, y, vx, vy, w, r;
+  std::vector<ContactRecord> pairs;
+};
+
+PairScene pair_scene(std::size_t npairs, std::mt19937_64& g) {
+  auto u = [&] { return test::uniform(g); };
+  PairScene s;
+  const double width = 1000.0;
+  for (std::uint32_t i = 0; s.pairs.size() < npairs; ++i) {
+    const int run = 1 + int(6.0 * u());
+    for (int m = 1; m <= run && s.pairs.size() < npairs; ++m) {
+      ContactRecord c;
+      c.i = i;
+      c.j = i + std::uint32_t(m);
+      c.shift = u() < 0.1 ? width : 0.0;  // j's image is one width to the right
+      c.damping = 20.0 * u();
+      c.touching = u() < 0.5;
+      c.xi = c.touching ? 0.05 * (u() - 0.5) : 0.0;
+      s.pairs.push_back(c);
+    }
+  }
+  std::size_t n = 0;
+  for (const ContactRecord& c : s.pairs) n = std::max<std::size_t>(n, c.j + 1);
+  for (std::size_t k = 0; k < n; ++k) {
+    s.r.push_back(0.5 + 0.5 * u());
+    s.vx.push_back(u() - 0.5);
+    s.vy.push_back(u() - 0.5);
+    s.w.push_back(2.0 * (u() - 0.5));
+  }
+  // Each disc sits near its pair partners' contact distance from i: place j relative to i
+  // for the first pair that names it, with a gap of -4 % .. +2 % of the radii.
+  s.x.assign(n, 0.0);
+  s.y.assign(n, 0.0);
+  std::vector<bool> placed(n, false);
+  placed[0] = true;
+  for (const ContactRecord& c : s.pairs) {
+    if (!placed[c.i]) {
+      s.x[c.i] = s.x[c.i - 1] + 0.1;
+      placed[c.i] = true;
+    }
+    if (placed[c.j]) continue;
+    const double ang = 3.0 * (u() - 0.5);
+    const double d = (s.r[c.i] + s.r[c.j]) * (0.96 + 0.06 * u());
+    s.x[c.j] = s.x[c.i] + d * std::cos(ang) - c.shift;
+    s.y[c.j] = s.y[c.i] + d * std::sin(ang);
+    placed[c.j] = true;
+  }
+  return s;
+}
+
 }  // namespace
 
-TEST_CASE("The contact loop (two pairs at a time) gives the bits of the one-pair law") {
-  // Random discs on a line of near-touching pairs: about a third apart, some sliding, some
-  // just opened (touching flag set, now apart), some with a stored spring; pair counts
-  // around the loop's block size and odd counts (a single last pair).
+TEST_CASE("The contact loop (two pairs at a time) reproduces the frozen scalar loop bit for bit") {
   std::mt19937_64 g(7);
-  auto u = [&] { return test::uniform(g); };
-  for (std::size_t npairs : {1u, 2u, 3u, 127u, 128u, 129u, 300u}) {
-    const std::size_t n = npairs + 1;
-    std::vector<double> x(n), y(n), vx(n), vy(n), w(n), r(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      r[i] = 0.5 + 0.5 * u();
-      x[i] = i == 0 ? 0.0 : x[i - 1] + r[i - 1] + r[i] - 0.04 + 0.06 * u();
-      y[i] = 0.02 * (u() - 0.5);
-      vx[i] = u() - 0.5;
-      vy[i] = u() - 0.5;
-      w[i] = 2.0 * (u() - 0.5);
-    }
+  for (std::size_t npairs : {1u, 2u, 3u, 127u, 128u, 129u, 600u}) {
+    const PairScene scene = pair_scene(npairs, g);
+    const std::size_t n = scene.x.size();
     for (int variant = 0; variant < 8; ++variant) {
       ContactParams p;
       p.k_n = 1000.0;
@@ -267,30 +348,23 @@ TEST_CASE("The contact loop (two pairs at a time) gives the bits of the one-pair
       p.lever = variant & 1 ? LeverArm::radius : LeverArm::overlap_midpoint;
       p.clip_normal = (variant & 2) == 0;
       p.coulomb = variant & 4 ? CoulombNormal::elastic : CoulombNormal::total;
-      std::vector<ContactRecord> pairs(npairs);
-      for (std::size_t k = 0; k < npairs; ++k) {
-        pairs[k].i = std::uint32_t(k);
-        pairs[k].j = std::uint32_t(k + 1);
-        pairs[k].damping = 20.0 * u();
-        pairs[k].touching = u() < 0.5;
-        pairs[k].xi = pairs[k].touching ? 0.02 * (u() - 0.5) : 0.0;
-      }
-      std::vector<ContactRecord> ref_pairs = pairs;
+      std::vector<ContactRecord> pairs = scene.pairs, ref_pairs = scene.pairs;
       std::vector<double> fx(n, 0.25), fy(n, -0.5), tq(n, 0.0);
       std::vector<double> rfx = fx, rfy = fy, rtq = tq;
-      const ContactArrays a{x.data(), y.data(), vx.data(), vy.data(), w.data(),
-                            r.data(), fx.data(), fy.data(), tq.data()};
-      const ContactArrays ra{x.data(), y.data(), vx.data(), vy.data(), w.data(),
-                             r.data(), rfx.data(), rfy.data(), rtq.data()};
+      const ContactArrays a{scene.x.data(), scene.y.data(), scene.vx.data(), scene.vy.data(),
+                            scene.w.data(), scene.r.data(), fx.data(), fy.data(), tq.data()};
+      const ContactArrays ra{scene.x.data(), scene.y.data(), scene.vx.data(), scene.vy.data(),
+                             scene.w.data(), scene.r.data(), rfx.data(), rfy.data(), rtq.data()};
       ContactEvents ev, rev;
+      ev.made = rev.made = 3;  // made and broken accumulate over calls
       accumulate_contact_forces(p, pairs, a, 1e-3, ev);
-      reference_loop(p, ref_pairs, ra, 1e-3, rev);
+      frozen_loop(p, ref_pairs, ra, 1e-3, rev);
       CAPTURE(npairs);
       CAPTURE(variant);
       int differ = 0;
       for (std::size_t i = 0; i < n; ++i)
         differ += !same_bits(fx[i], rfx[i]) + !same_bits(fy[i], rfy[i]) + !same_bits(tq[i], rtq[i]);
-      for (std::size_t k = 0; k < npairs; ++k)
+      for (std::size_t k = 0; k < pairs.size(); ++k)
         differ += !same_bits(pairs[k].xi, ref_pairs[k].xi) +
                   (pairs[k].touching != ref_pairs[k].touching) +
                   (pairs[k].sliding != ref_pairs[k].sliding);
@@ -299,13 +373,30 @@ TEST_CASE("The contact loop (two pairs at a time) gives the bits of the one-pair
       CHECK(ev.broken == rev.broken);
       CHECK(ev.touching == rev.touching);
       CHECK(ev.sliding == rev.sliding);
-      if (npairs >= 127) {  // the case mixes what it should
+      if (npairs >= 127) {  // the scene mixes what it should
         CHECK(rev.touching > npairs / 4);
         CHECK(rev.touching < npairs);
         CHECK(rev.sliding > 0);
-        CHECK(rev.broken > 0);
-        CHECK(rev.made > 0);
+        CHECK(rev.broken > 3);
+        CHECK(rev.made > 3);
       }
     }
   }
+}
+
+TEST_CASE("Coincident disc centres in the contact loop are a blow-up error") {
+  std::vector<double> x{0.0, 1.0, 1.0}, y{0.0, 0.0, 0.0}, v(3, 0.0), r(3, 0.5), f(3, 0.0);
+  std::vector<ContactRecord> pairs(2);
+  pairs[0].i = 0;
+  pairs[0].j = 1;
+  pairs[1].i = 1;
+  pairs[1].j = 2;  // same centre as disc 1
+  ContactParams p;
+  p.k_n = 1000.0;
+  p.k_t = 500.0;
+  const ContactArrays a{x.data(), y.data(), v.data(), v.data(), v.data(),
+                        r.data(), f.data(), f.data(), f.data()};
+  ContactEvents ev;
+  CHECK_THROWS_WITH(accumulate_contact_forces(p, pairs, a, 1e-3, ev),
+                    doctest::Contains("coincident"));
 }

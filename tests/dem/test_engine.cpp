@@ -1,5 +1,5 @@
 // Engine: a settled packing carries its weight, exact continuation through a snapshot,
-// blow-up detection, and the LAMMPS data reader.
+// blow-up detection, the LAMMPS data reader, external forces bit for bit, the skin test.
 #include <doctest/doctest.h>
 
 #include <chrono>
@@ -290,5 +290,60 @@ TEST_CASE("On a settled pile the largest accepted time step is stable; far past 
         CHECK(c.made + c.broken > 0);
       }
     }
+  }
+}
+
+TEST_CASE("External forces reach the force arrays bit for bit, -0 included, through snapshots") {
+  Packing p;
+  p.width = 40.0;
+  for (int k = 0; k < 4; ++k) p.add(0.5, 1.0 + 5.0 * k, 3.0, false);  // apart: no contacts
+  EngineParams e;
+  e.gravity = 0.0;
+  e.contact.k_n = 1000.0;
+  e.contact.k_t = 500.0;
+  e.dt = 1e-3;
+  Engine eng(p, e);
+  eng.set_external_force(1, -0.0, 0.5);
+  eng.set_external_force(2, 0.25, -0.0);
+  eng.set_external_force(3, 0.75, 0.0);
+  eng.set_external_force(3, 0.0, 0.0);  // cleared again
+  eng.run(3);
+  auto bits = [](double v) { return std::signbit(v) ? -1 : (v == 0.0 ? 0 : 1); };
+  CHECK(bits(eng.force_x()[1]) == -1);  // -0 stays -0
+  CHECK(eng.force_y()[1] == 0.5);
+  CHECK(eng.force_x()[2] == 0.25);
+  CHECK(bits(eng.force_y()[2]) == -1);
+  CHECK(bits(eng.force_x()[3]) == 0);
+  CHECK(bits(eng.force_x()[0]) == 0);
+  Engine again(eng.snapshot(), e);
+  again.run(2);
+  CHECK(bits(again.force_x()[1]) == -1);
+  CHECK(again.force_x()[2] == 0.25);
+  CHECK(bits(again.force_y()[2]) == -1);
+  CHECK(bits(again.force_x()[3]) == 0);
+}
+
+TEST_CASE("The skin test sees a disc that moved, in a block of 256 discs or in the rest") {
+  ParticleState s;
+  s.resize(300);
+  for (std::size_t i = 0; i < 300; ++i) {
+    s.set_disc(i, 0.5, 1.0, false);
+    s.x[0][i] = 1.1 * double(i % 100);
+    s.y[0][i] = 1.1 * double(i / 100);
+  }
+  const Box box{200.0};
+  ContactParams c;
+  c.k_n = 1000.0;
+  NeighborList nl(0.2);
+  nl.rebuild(s, box, c);
+  CHECK_FALSE(nl.needs_rebuild(s));
+  for (std::size_t i : {0u, 131u, 255u, 256u, 299u}) {
+    CAPTURE(i);
+    const double x0 = s.x[0][i];
+    s.x[0][i] = x0 + 0.099;  // just under skin/2
+    CHECK_FALSE(nl.needs_rebuild(s));
+    s.x[0][i] = x0 + 0.101;  // just over
+    CHECK(nl.needs_rebuild(s));
+    s.x[0][i] = x0;
   }
 }
