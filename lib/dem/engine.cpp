@@ -279,30 +279,63 @@ void Engine::evaluate_forces(const double* x, const double* y, double dt_inc) {
   sliding_ = events_.sliding;
 }
 
-void Engine::step() {
+void Engine::predict_all() {
   const std::size_t n = state_.size();
   const std::uint8_t* fixed = state_.fixed.data();
-  const Coordinate cx = coordinate(state_.x), cy = coordinate(state_.y),
-                   ct = coordinate(state_.theta);
-  // 1. Predict positions (and velocities) at t + h.
-  integ_.predict(cx, vx_.data(), fixed, n);
-  integ_.predict(cy, vy_.data(), fixed, n);
-  integ_.predict(ct, w_.data(), fixed, n);
-  // 2. Keep the candidate pairs valid.
-  if (nlist_.needs_rebuild(state_)) nlist_.rebuild(state_, box_, params_.contact);
-  // 3. Forces at the predicted state; the springs advance by h.
-  evaluate_forces(state_.x[0].data(), state_.y[0].data(), params_.dt);
-  // 4. Correct.
-  const double* mobile = state_.mobile.data();
-  integ_.correct(cx, fx_.data(), state_.inv_mass.data(), 0.0, mobile, n);
-  integ_.correct(cy, fy_.data(), state_.inv_mass.data(), -params_.gravity, mobile, n);
-  integ_.correct(ct, tq_.data(), state_.inv_inertia.data(), 0.0, mobile, n);
-  ++step_;
-  if (step_ % params_.energy_check_interval == 0) check_health();
+  integ_.predict(coordinate(state_.x), vx_.data(), fixed, n);
+  integ_.predict(coordinate(state_.y), vy_.data(), fixed, n);
+  integ_.predict(coordinate(state_.theta), w_.data(), fixed, n);
 }
 
+void Engine::forces_at_prediction() {
+  // Keep the candidate pairs valid, then the forces at the predicted state; the springs
+  // advance by h.
+  if (nlist_.needs_rebuild(state_)) nlist_.rebuild(state_, box_, params_.contact);
+  evaluate_forces(state_.x[0].data(), state_.y[0].data(), params_.dt);
+}
+
+void Engine::correct_all() {
+  const std::size_t n = state_.size();
+  const double* mobile = state_.mobile.data();
+  integ_.correct(coordinate(state_.x), fx_.data(), state_.inv_mass.data(), 0.0, mobile, n);
+  integ_.correct(coordinate(state_.y), fy_.data(), state_.inv_mass.data(), -params_.gravity,
+                 mobile, n);
+  integ_.correct(coordinate(state_.theta), tq_.data(), state_.inv_inertia.data(), 0.0, mobile, n);
+}
+
+void Engine::correct_predict_all() {
+  const std::size_t n = state_.size();
+  const double* mobile = state_.mobile.data();
+  integ_.correct_predict(coordinate(state_.x), vx_.data(), fx_.data(), state_.inv_mass.data(),
+                         0.0, mobile, n);
+  integ_.correct_predict(coordinate(state_.y), vy_.data(), fy_.data(), state_.inv_mass.data(),
+                         -params_.gravity, mobile, n);
+  integ_.correct_predict(coordinate(state_.theta), w_.data(), tq_.data(),
+                         state_.inv_inertia.data(), 0.0, mobile, n);
+}
+
+void Engine::step() { run(1); }
+
+// A step is predict -> forces at the predicted state -> correct. Inside one run the
+// correct of a step and the predict of the next go together (correct_predict: the same
+// bits, less memory traffic); the state is whole (corrected) at every health check and
+// when run() returns.
 void Engine::run(std::size_t steps) {
-  for (std::size_t k = 0; k < steps; ++k) step();
+  if (steps == 0) return;
+  predict_all();
+  for (std::size_t k = 0; k < steps; ++k) {
+    forces_at_prediction();
+    ++step_;
+    const bool last = k + 1 == steps;
+    const bool health = step_ % params_.energy_check_interval == 0;
+    if (!last && !health) {
+      correct_predict_all();
+      continue;
+    }
+    correct_all();
+    if (health) check_health();
+    if (!last) predict_all();
+  }
 }
 
 void Engine::check_health() const {

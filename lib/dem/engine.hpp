@@ -142,6 +142,11 @@ class Engine {
 
  private:
   void evaluate_forces(const double* x, const double* y, double dt_inc);
+  // The stages of a step (run()).
+  void predict_all();
+  void forces_at_prediction();
+  void correct_all();
+  void correct_predict_all();
   void check_health() const;
   Coordinate coordinate(Derivatives& d) { return {d[0].data(), d[1].data(), d[2].data(), d[3].data()}; }
   void allocate_work();

@@ -98,7 +98,60 @@ void correct_verlet(double* __restrict q1, double* __restrict q2, const double* 
   }
 }
 
+// The Gear misfit D of every disc (a fixed disc gets an exact zero), as in correct_gear.
+void gear_misfit(double* __restrict d, const double* __restrict q2, const double* __restrict f,
+                 const double* __restrict im, const double* __restrict mobile, double half_h2,
+                 double a_const, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) d[i] = mobile[i] * (half_h2 * (f[i] * im[i] + a_const) - q2[i]);
+}
+
+// correct_gear from the misfits, then the Gear predictor, element by element.
+void gear_correct_predict(double* __restrict q0, double* __restrict q1, double* __restrict q2,
+                          double* __restrict q3, double* __restrict v, const double* __restrict d,
+                          double inv_h, std::size_t n) {
+  constexpr double c0 = Integrator::c0, c1 = Integrator::c1, c3 = Integrator::c3;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = q0[i] + c0 * d[i], a = q1[i] + c1 * d[i], b = q2[i] + d[i],
+                 e = q3[i] + c3 * d[i];
+    q0[i] = x + (a + b + e);
+    q1[i] = a + 2.0 * b + 3.0 * e;
+    q2[i] = b + 3.0 * e;
+    q3[i] = e;
+    v[i] = (a + 2.0 * b + 3.0 * e) * inv_h;
+  }
+}
+
+// correct_verlet then the Verlet position update, element by element.
+void verlet_correct_predict(double* __restrict q0, double* __restrict q1, double* __restrict q2,
+                            double* __restrict v, const double* __restrict f,
+                            const double* __restrict im, const double* __restrict mobile,
+                            double half_h2, double a_const, double k, double inv_h,
+                            std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double q2_new = mobile[i] * (half_h2 * (f[i] * im[i] + a_const));
+    const double q1_new = q1[i] + (q2[i] + q2_new);
+    q0[i] += q1_new + q2_new;
+    q1[i] = q1_new;
+    q2[i] = q2_new;
+    v[i] = (q1_new + k * q2_new) * inv_h;
+  }
+}
+
 }  // namespace
+
+void Integrator::correct_predict(Coordinate c, double* v, const double* force,
+                                 const double* inv_m, double a_const, const double* mobile,
+                                 std::size_t n) const {
+  if (scheme_ == Scheme::gear4) {
+    misfit_.resize(n);
+    gear_misfit(misfit_.data(), c.q2, force, inv_m, mobile, half_h2_, a_const, n);
+    gear_correct_predict(c.q0, c.q1, c.q2, c.q3, v, misfit_.data(), inv_h_, n);
+    return;
+  }
+  const double k = vv_ == VerletVelocity::extrapolated ? 2.0 : 1.0;
+  verlet_correct_predict(c.q0, c.q1, c.q2, v, force, inv_m, mobile, half_h2_, a_const, k, inv_h_,
+                         n);
+}
 
 void Integrator::correct(Coordinate c, const double* force, const double* inv_m,
                          double a_const, const double* mobile, std::size_t n) const {

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace gsr::dem {
 
@@ -44,6 +45,13 @@ class Integrator {
   void correct(Coordinate c, const double* force, const double* inv_m, double a_const,
                const double* mobile, std::size_t n) const;
 
+  // correct() of this step and predict() of the next in one call: the same operations on
+  // every element, hence the same bits. Gear in two passes (the misfits D, then the
+  // corrector and predictor together): each q_k is stored once instead of twice, and the
+  // chains of dependent operations stay short.
+  void correct_predict(Coordinate c, double* v, const double* force, const double* inv_m,
+                       double a_const, const double* mobile, std::size_t n) const;
+
   // Start-up, from q0 and q1 (= h v) set by the caller:
   // (a) q2 = h^2 a(t0) / 2 from the force at t0;
   void start_second(Coordinate c, const double* force, const double* inv_m, double a_const,
@@ -63,6 +71,7 @@ class Integrator {
   Scheme scheme_;
   VerletVelocity vv_;
   double h_, inv_h_, half_h2_;
+  mutable std::vector<double> misfit_;  // correct_predict's D, one coordinate at a time
 };
 
 }  // namespace gsr::dem
