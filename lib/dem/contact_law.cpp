@@ -86,7 +86,7 @@ struct LawResult {
   V torque_i, torque_j;
   V f_n, f_t;            // normal force (after clipping), signed tangential force
   V xi;                  // the spring after this evaluation
-  V slip;                // 1 if the contact slides, else 0
+  decltype(V{} < V{}) slip;  // the contact slides (bool, or a lane mask)
 };
 
 // The law for one touching pair (or two), in two halves so that the contact loop can run
@@ -137,18 +137,16 @@ template <class V, bool kCapOnTotal>
 inline LawResult<V> contact_law_tangential(const LawConstants& p, V nx, V ny,
                                            const NormalPart<V>& h) {
   LawResult<V> f;
-  const V zero = splat<V>(0.0), one = splat<V>(1.0);
   const V tx = -ny, ty = nx;
 
   // Trial elastic tangential force, then the Coulomb cap (slip truncates the spring).
   const V ft_trial = -p.k_t * h.xi;
   const V fn_cap = kCapOnTotal ? abs_of(h.fn) : h.fn_elastic;
   const V ft_max = p.mu * fn_cap;
-  const auto slip = abs_of(ft_trial) > ft_max;
+  f.slip = abs_of(ft_trial) > ft_max;
   const V ft = min_of(max_of(ft_trial, -ft_max), ft_max);
   const V xi_slip = -ft / p.k_t;  // on slip |xi| = mu f_n / k_t
-  f.xi = slip ? xi_slip : h.xi;
-  f.slip = slip ? one : zero;
+  f.xi = f.slip ? xi_slip : h.xi;
 
   // Total force on j and the torques on both discs (the normal part has no torque).
   f.fx = h.fn * nx + ft * tx;
@@ -246,7 +244,7 @@ ContactForce evaluate_contact(const ContactParams& p, double nx, double ny, doub
                                                   dvy, w_i, w_j, rec.damping, rec.xi, dt_inc);
   });
   rec.xi = r.xi;
-  rec.sliding = r.slip != 0.0 ? 1 : 0;
+  rec.sliding = r.slip ? 1 : 0;
   return {r.fx, r.fy, r.torque_i, r.torque_j, r.f_n, r.f_t};
 }
 
@@ -368,7 +366,7 @@ inline void law_tangential_on_pairs(const LawConstants& law, BlockArrays& b, std
   store<V>(b.t_i + k, f.torque_i);
   store<V>(b.t_j + k, f.torque_j);
   store<V>(b.xi + k, f.xi);
-  store_flags(b.slip + k, f.slip > splat<V>(0.0));
+  store_flags(b.slip + k, f.slip);
 }
 
 template <bool kMid, bool kClip, bool kCapOnTotal>

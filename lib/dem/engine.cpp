@@ -221,7 +221,6 @@ Engine::Engine(const EngineSnapshot& s, const EngineParams& params, TimeStepChec
   tq_ = s.torque;
   ext_fx_ = s.external_fx;
   ext_fy_ = s.external_fy;
-  list_external_discs();
   nlist_.restore(s.pairs, s.x_ref, s.y_ref, s.rebuilds);
   // The damping coefficient is a function of the params: recompute it, do not trust it.
   for (ContactRecord& c : nlist_.pairs())
@@ -265,12 +264,8 @@ EngineSnapshot Engine::snapshot() const {
 }
 
 void Engine::evaluate_forces(const double* x, const double* y, double dt_inc) {
-  std::fill(fx_.begin(), fx_.end(), 0.0);
-  std::fill(fy_.begin(), fy_.end(), 0.0);
-  for (std::uint32_t i : ext_discs_) {
-    fx_[i] = ext_fx_[i];
-    fy_[i] = ext_fy_[i];
-  }
+  std::copy(ext_fx_.begin(), ext_fx_.end(), fx_.begin());
+  std::copy(ext_fy_.begin(), ext_fy_.end(), fy_.begin());
   std::fill(tq_.begin(), tq_.end(), 0.0);
   const ContactArrays a{x,          y,          vx_.data(), vy_.data(), w_.data(),
                         state_.radius.data(), fx_.data(), fy_.data(), tq_.data()};
@@ -279,12 +274,14 @@ void Engine::evaluate_forces(const double* x, const double* y, double dt_inc) {
   sliding_ = events_.sliding;
 }
 
+std::array<Engine::Axis, 3> Engine::axes() {
+  return {{{coordinate(state_.x), vx_.data(), fx_.data(), state_.inv_mass.data(), 0.0},
+           {coordinate(state_.y), vy_.data(), fy_.data(), state_.inv_mass.data(), -params_.gravity},
+           {coordinate(state_.theta), w_.data(), tq_.data(), state_.inv_inertia.data(), 0.0}}};
+}
+
 void Engine::predict_all() {
-  const std::size_t n = state_.size();
-  const std::uint8_t* fixed = state_.fixed.data();
-  integ_.predict(coordinate(state_.x), vx_.data(), fixed, n);
-  integ_.predict(coordinate(state_.y), vy_.data(), fixed, n);
-  integ_.predict(coordinate(state_.theta), w_.data(), fixed, n);
+  for (const Axis& a : axes()) integ_.predict(a.q, a.v, state_.fixed.data(), state_.size());
 }
 
 void Engine::forces_at_prediction() {
@@ -295,23 +292,13 @@ void Engine::forces_at_prediction() {
 }
 
 void Engine::correct_all() {
-  const std::size_t n = state_.size();
-  const double* mobile = state_.mobile.data();
-  integ_.correct(coordinate(state_.x), fx_.data(), state_.inv_mass.data(), 0.0, mobile, n);
-  integ_.correct(coordinate(state_.y), fy_.data(), state_.inv_mass.data(), -params_.gravity,
-                 mobile, n);
-  integ_.correct(coordinate(state_.theta), tq_.data(), state_.inv_inertia.data(), 0.0, mobile, n);
+  for (const Axis& a : axes())
+    integ_.correct(a.q, a.f, a.inv_m, a.a_const, state_.mobile.data(), state_.size());
 }
 
 void Engine::correct_predict_all() {
-  const std::size_t n = state_.size();
-  const double* mobile = state_.mobile.data();
-  integ_.correct_predict(coordinate(state_.x), vx_.data(), fx_.data(), state_.inv_mass.data(),
-                         0.0, mobile, n);
-  integ_.correct_predict(coordinate(state_.y), vy_.data(), fy_.data(), state_.inv_mass.data(),
-                         -params_.gravity, mobile, n);
-  integ_.correct_predict(coordinate(state_.theta), w_.data(), tq_.data(),
-                         state_.inv_inertia.data(), 0.0, mobile, n);
+  for (const Axis& a : axes())
+    integ_.correct_predict(a.q, a.v, a.f, a.inv_m, a.a_const, state_.mobile.data(), state_.size());
 }
 
 void Engine::step() { run(1); }
@@ -454,22 +441,6 @@ void Engine::set_external_force(std::size_t i, double fx, double fy) {
   if (growth > 0.0) energy_reference_ += growth * (y_hi - y_lo + 2.0 * r_max);
   ext_fx_[i] = fx;
   ext_fy_[i] = fy;
-  const auto at = std::lower_bound(ext_discs_.begin(), ext_discs_.end(), std::uint32_t(i));
-  const bool listed = at != ext_discs_.end() && *at == i;
-  if (!external_force_is_zero(i) && !listed) ext_discs_.insert(at, std::uint32_t(i));
-  if (external_force_is_zero(i) && listed) ext_discs_.erase(at);
-}
-
-// By bits, not by value: a -0 must be copied like any other force.
-bool Engine::external_force_is_zero(std::size_t i) const {
-  auto positive_zero = [](double v) { return v == 0.0 && !std::signbit(v); };
-  return positive_zero(ext_fx_[i]) && positive_zero(ext_fy_[i]);
-}
-
-void Engine::list_external_discs() {
-  ext_discs_.clear();
-  for (std::size_t i = 0; i < ext_fx_.size(); ++i)
-    if (!external_force_is_zero(i)) ext_discs_.push_back(std::uint32_t(i));
 }
 
 }  // namespace gsr::dem

@@ -11,6 +11,7 @@
 // force on them is recorded.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -142,7 +143,16 @@ class Engine {
 
  private:
   void evaluate_forces(const double* x, const double* y, double dt_inc);
-  // The stages of a step (run()).
+  // The stages of a step (run()), over the three coordinates x, y, theta, each with its
+  // velocity, force, inverse mass or inertia and constant acceleration (gravity on y).
+  struct Axis {
+    Coordinate q;
+    double* v;
+    const double* f;
+    const double* inv_m;
+    double a_const;
+  };
+  std::array<Axis, 3> axes();
   void predict_all();
   void forces_at_prediction();
   void correct_all();
@@ -161,11 +171,6 @@ class Engine {
   std::vector<double> vx_, vy_, w_;      // velocities at which forces are evaluated
   std::vector<double> fx_, fy_, tq_;     // forces of the last evaluation
   std::vector<double> ext_fx_, ext_fy_;  // external forces
-  // Discs whose external force is not +0 in both components (so a force reset is a fill
-  // with zeros plus these few copies, not a copy of two whole arrays); ascending.
-  std::vector<std::uint32_t> ext_discs_;
-  void list_external_discs();
-  bool external_force_is_zero(std::size_t i) const;
   ContactEvents events_;
   std::size_t touching_ = 0, sliding_ = 0;
   double energy_reference_ = 0.0;

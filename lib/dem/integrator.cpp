@@ -42,49 +42,65 @@ Integrator::Integrator(Scheme scheme, VerletVelocity vv, double h)
 // The loops below have no branch on the fixed flag, so that the compiler can vectorise
 // them (element-wise IEEE operations: same bits). Fixed discs stay put because their
 // q1 = q2 = q3 = 0 (the predictor adds exact zeros) and their correction is multiplied by
-// mobile[i] = 0 (see correct).
-void Integrator::predict(Coordinate c, double* v, const std::uint8_t* fixed,
-                         std::size_t n) const {
-  (void)fixed;  // fixed discs have q1 = q2 = q3 = 0: they stay, with v = 0
-  double* __restrict q0 = c.q0;
-  double* __restrict q1 = c.q1;
-  double* __restrict q2 = c.q2;
-  const double* __restrict q3 = c.q3;
-  double* __restrict vv = v;
-  // Members copied to locals: the stores could alias them, which blocks vectorisation.
-  const double inv_h = inv_h_;
-  if (scheme_ == Scheme::gear4) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const double a = q1[i], b = q2[i], d = q3[i];
-      q0[i] += a + b + d;
-      q1[i] = a + 2.0 * b + 3.0 * d;
-      q2[i] = b + 3.0 * d;
-      vv[i] = q1[i] * inv_h;
-    }
-    return;
-  }
-  const double k = vv_ == VerletVelocity::extrapolated ? 2.0 : 1.0;
+// mobile[i] = 0. The loops are free functions of plain restrict pointers: GCC vectorises
+// them; as member code it did not.
+namespace {
+
+// The schemes on one element, shared by the separate loops and the joined ones (so that
+// correct_predict does exactly what correct followed by predict does).
+inline double gear_misfit(double f, double im, double mobile, double q2, double half_h2,
+                          double a_const) {
+  return mobile * (half_h2 * (f * im + a_const) - q2);
+}
+inline void gear_correct(double& q0, double& q1, double& q2, double& q3, double d) {
+  q0 += Integrator::c0 * d;
+  q1 += Integrator::c1 * d;
+  q2 += d;  // c2 = 1
+  q3 += Integrator::c3 * d;
+}
+inline void gear_predict(double& q0, double& q1, double& q2, double q3) {
+  const double a = q1, b = q2;
+  q0 += a + b + q3;
+  q1 = a + 2.0 * b + 3.0 * q3;
+  q2 = b + 3.0 * q3;
+}
+inline double verlet_q2(double f, double im, double mobile, double half_h2, double a_const) {
+  return mobile * (half_h2 * (f * im + a_const));
+}
+
+void predict_gear(double* __restrict q0, double* __restrict q1, double* __restrict q2,
+                  const double* __restrict q3, double* __restrict v, double inv_h,
+                  std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
-    q0[i] += q1[i] + q2[i];
-    vv[i] = (q1[i] + k * q2[i]) * inv_h;
+    double x = q0[i], a = q1[i], b = q2[i];
+    gear_predict(x, a, b, q3[i]);
+    q0[i] = x;
+    q1[i] = a;
+    q2[i] = b;
+    v[i] = a * inv_h;
   }
 }
 
-namespace {
+void predict_verlet(double* __restrict q0, const double* __restrict q1,
+                    const double* __restrict q2, double* __restrict v, double k, double inv_h,
+                    std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    q0[i] += q1[i] + q2[i];
+    v[i] = (q1[i] + k * q2[i]) * inv_h;
+  }
+}
 
-// The corrector loops as free functions of plain restrict pointers: GCC vectorises them
-// (element-wise IEEE operations, same bits as scalar code); as member code it did not.
 void correct_gear(double* __restrict q0, double* __restrict q1, double* __restrict q2,
                   double* __restrict q3, const double* __restrict f, const double* __restrict im,
                   const double* __restrict mobile, double half_h2, double a_const, std::size_t n) {
-  constexpr double c0 = Integrator::c0, c1 = Integrator::c1, c3 = Integrator::c3;
   for (std::size_t i = 0; i < n; ++i) {
-    // A fixed disc (mobile = 0) gets an exact zero correction.
-    const double d = mobile[i] * (half_h2 * (f[i] * im[i] + a_const) - q2[i]);
-    q0[i] += c0 * d;
-    q1[i] += c1 * d;
-    q2[i] += d;  // c2 = 1
-    q3[i] += c3 * d;
+    const double d = gear_misfit(f[i], im[i], mobile[i], q2[i], half_h2, a_const);
+    double x = q0[i], a = q1[i], b = q2[i], e = q3[i];
+    gear_correct(x, a, b, e, d);
+    q0[i] = x;
+    q1[i] = a;
+    q2[i] = b;
+    q3[i] = e;
   }
 }
 
@@ -92,43 +108,42 @@ void correct_verlet(double* __restrict q1, double* __restrict q2, const double* 
                     const double* __restrict im, const double* __restrict mobile, double half_h2,
                     double a_const, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
-    const double q2_new = mobile[i] * (half_h2 * (f[i] * im[i] + a_const));
+    const double q2_new = verlet_q2(f[i], im[i], mobile[i], half_h2, a_const);
     q1[i] += q2[i] + q2_new;
     q2[i] = q2_new;
   }
 }
 
-// The Gear misfit D of every disc (a fixed disc gets an exact zero), as in correct_gear.
-void gear_misfit(double* __restrict d, const double* __restrict q2, const double* __restrict f,
+// Gear joined in two passes: the misfits, then corrector and predictor per element (one
+// loop for both was slower: one long chain of dependent operations per element).
+void misfit_gear(double* __restrict d, const double* __restrict q2, const double* __restrict f,
                  const double* __restrict im, const double* __restrict mobile, double half_h2,
                  double a_const, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) d[i] = mobile[i] * (half_h2 * (f[i] * im[i] + a_const) - q2[i]);
+  for (std::size_t i = 0; i < n; ++i) d[i] = gear_misfit(f[i], im[i], mobile[i], q2[i], half_h2, a_const);
 }
 
-// correct_gear from the misfits, then the Gear predictor, element by element.
-void gear_correct_predict(double* __restrict q0, double* __restrict q1, double* __restrict q2,
+void correct_predict_gear(double* __restrict q0, double* __restrict q1, double* __restrict q2,
                           double* __restrict q3, double* __restrict v, const double* __restrict d,
                           double inv_h, std::size_t n) {
-  constexpr double c0 = Integrator::c0, c1 = Integrator::c1, c3 = Integrator::c3;
   for (std::size_t i = 0; i < n; ++i) {
-    const double x = q0[i] + c0 * d[i], a = q1[i] + c1 * d[i], b = q2[i] + d[i],
-                 e = q3[i] + c3 * d[i];
-    q0[i] = x + (a + b + e);
-    q1[i] = a + 2.0 * b + 3.0 * e;
-    q2[i] = b + 3.0 * e;
+    double x = q0[i], a = q1[i], b = q2[i], e = q3[i];
+    gear_correct(x, a, b, e, d[i]);
+    gear_predict(x, a, b, e);
+    q0[i] = x;
+    q1[i] = a;
+    q2[i] = b;
     q3[i] = e;
-    v[i] = (a + 2.0 * b + 3.0 * e) * inv_h;
+    v[i] = a * inv_h;
   }
 }
 
-// correct_verlet then the Verlet position update, element by element.
-void verlet_correct_predict(double* __restrict q0, double* __restrict q1, double* __restrict q2,
+void correct_predict_verlet(double* __restrict q0, double* __restrict q1, double* __restrict q2,
                             double* __restrict v, const double* __restrict f,
                             const double* __restrict im, const double* __restrict mobile,
                             double half_h2, double a_const, double k, double inv_h,
                             std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
-    const double q2_new = mobile[i] * (half_h2 * (f[i] * im[i] + a_const));
+    const double q2_new = verlet_q2(f[i], im[i], mobile[i], half_h2, a_const);
     const double q1_new = q1[i] + (q2[i] + q2_new);
     q0[i] += q1_new + q2_new;
     q1[i] = q1_new;
@@ -139,18 +154,28 @@ void verlet_correct_predict(double* __restrict q0, double* __restrict q1, double
 
 }  // namespace
 
+double Integrator::verlet_k() const { return vv_ == VerletVelocity::extrapolated ? 2.0 : 1.0; }
+
+void Integrator::predict(Coordinate c, double* v, const std::uint8_t* fixed,
+                         std::size_t n) const {
+  (void)fixed;  // fixed discs have q1 = q2 = q3 = 0: they stay, with v = 0
+  if (scheme_ == Scheme::gear4)
+    predict_gear(c.q0, c.q1, c.q2, c.q3, v, inv_h_, n);
+  else
+    predict_verlet(c.q0, c.q1, c.q2, v, verlet_k(), inv_h_, n);
+}
+
 void Integrator::correct_predict(Coordinate c, double* v, const double* force,
                                  const double* inv_m, double a_const, const double* mobile,
-                                 std::size_t n) const {
+                                 std::size_t n) {
   if (scheme_ == Scheme::gear4) {
     misfit_.resize(n);
-    gear_misfit(misfit_.data(), c.q2, force, inv_m, mobile, half_h2_, a_const, n);
-    gear_correct_predict(c.q0, c.q1, c.q2, c.q3, v, misfit_.data(), inv_h_, n);
+    misfit_gear(misfit_.data(), c.q2, force, inv_m, mobile, half_h2_, a_const, n);
+    correct_predict_gear(c.q0, c.q1, c.q2, c.q3, v, misfit_.data(), inv_h_, n);
     return;
   }
-  const double k = vv_ == VerletVelocity::extrapolated ? 2.0 : 1.0;
-  verlet_correct_predict(c.q0, c.q1, c.q2, v, force, inv_m, mobile, half_h2_, a_const, k, inv_h_,
-                         n);
+  correct_predict_verlet(c.q0, c.q1, c.q2, v, force, inv_m, mobile, half_h2_, a_const,
+                         verlet_k(), inv_h_, n);
 }
 
 void Integrator::correct(Coordinate c, const double* force, const double* inv_m,

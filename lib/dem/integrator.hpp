@@ -50,7 +50,7 @@ class Integrator {
   // corrector and predictor together): each q_k is stored once instead of twice, and the
   // chains of dependent operations stay short.
   void correct_predict(Coordinate c, double* v, const double* force, const double* inv_m,
-                       double a_const, const double* mobile, std::size_t n) const;
+                       double a_const, const double* mobile, std::size_t n);
 
   // Start-up, from q0 and q1 (= h v) set by the caller:
   // (a) q2 = h^2 a(t0) / 2 from the force at t0;
@@ -71,7 +71,8 @@ class Integrator {
   Scheme scheme_;
   VerletVelocity vv_;
   double h_, inv_h_, half_h2_;
-  mutable std::vector<double> misfit_;  // correct_predict's D, one coordinate at a time
+  std::vector<double> misfit_;  // correct_predict's D, one coordinate at a time
+  double verlet_k() const;      // velocity estimate (q1 + k q2) / h of velocity Verlet
 };
 
 }  // namespace gsr::dem
