@@ -6,6 +6,7 @@
 #include <memory>
 #include <mutex>
 
+#include "core/eigen_blocking.hpp"
 #include "core/error.hpp"
 
 namespace gsr::response {
@@ -57,6 +58,7 @@ using Matrix = Eigen::SparseMatrix<double>;
 
 StaticNetwork::StaticNetwork(const dem::EngineSnapshot& snapshot, const dem::EngineParams& params)
     : params_(params), base_(snapshot) {
+  pin_eigen_blocking();  // before SparseLU's first dense product (core/eigen_blocking.hpp)
   if (params.contact.lever != dem::LeverArm::overlap_midpoint)
     throw Error::input("the static network supports the midpoint lever arm only",
                        {"", "model/lever", "radius", "overlap-midpoint"});

@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "core/eigen_blocking.hpp"
 #include "core/error.hpp"
 #include "gsr/program_version.hpp"
 
@@ -67,6 +68,7 @@ int run(int argc, char** argv, const Spec& spec, const std::function<void(Contex
     if (vm.count("out")) context.output = vm["out"].as<std::string>();
     else if (spec.needs_output) throw Error::input("missing option", {.key = "--out", .expected = "an output file"});
 
+    pin_eigen_blocking();  // the same product blocking on every CPU (core/eigen_blocking.hpp)
     body(context);
     return 0;
   } catch (const Error& e) {

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# The static solve gives the same bits on every emulated machine: Eigen's cache sizes of
+# CPUs seen in use (the golden machine, an AVX-512 EPYC, small and large caches), glibc
+# without its AVX2/FMA paths, 1 and 2 threads. Before that, it checks that the test can
+# fail: with the emulated sizes left in force (--unpinned) the bits must differ somewhere,
+# otherwise the network no longer reaches Eigen's blocked kernels and the test proves nothing.
+# usage: emulate_machine.sh EMULATE_MACHINE_BINARY
+set -u
+bin=$1
+configs=(
+  "32768 524288 8388608"      # Zen 1 (the goldens' machine)
+  "49152 1048576 33554432"    # Zen 4 EPYC, AVX-512
+  "16384 262144 2097152"
+  "8192 131072 1048576"
+)
+digest() { "$bin" "$@" || { echo "FAIL: emulate_machine $* exited $?" >&2; exit 1; }; }
+
+unpinned=()
+for c in "${configs[@]}"; do unpinned+=("$(digest $c 1 --unpinned)"); done
+if [ "$(printf '%s\n' "${unpinned[@]}" | sort -u | wc -l)" -lt 2 ]; then
+  echo "FAIL: the emulated cache sizes change no bit even unpinned: the network is too small to test anything"
+  exit 1
+fi
+
+declare -A seen
+run() { local d; d=$(digest "$@"); seen[$d]+="[$*] "; echo "$d  $*"; }
+for c in "${configs[@]}"; do
+  run $c 1
+  run $c 2
+  GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA run $c 2
+done
+if [ "${#seen[@]}" -ne 1 ]; then
+  echo "FAIL: ${#seen[@]} different results:"
+  for d in "${!seen[@]}"; do echo "  $d from ${seen[$d]}"; done
+  exit 1
+fi
+echo "ok: one result on every emulated machine (unpinned: ${#unpinned[@]} runs, $(printf '%s\n' "${unpinned[@]}" | sort -u | wc -l) distinct)"
