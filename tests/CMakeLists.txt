@@ -1,10 +1,14 @@
 # Unit and physics tests (doctest, one executable per concern, each test case registered
 # with CTest) and command-line tests (exit codes and messages of the executables).
-set(GSR_NO_FMA_ENV "GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA")
+# tests/no_fma.sh runs a test under GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA, the setting
+# that makes glibc's libm take its non-FMA code paths, after checking with the probe that
+# the setting changes libm's results on this CPU (otherwise the test is skipped).
+add_executable(libm_path_probe libm_path_probe.cpp)
+set(GSR_NO_FMA ${CMAKE_SOURCE_DIR}/tests/no_fma.sh $<TARGET_FILE:libm_path_probe>)
 
 # gsr_add_doctest(NAME SOURCES a.cpp b.cpp LIBS gsr_core ... [NO_FMA_TOO])
-# NO_FMA_TOO registers the whole binary once more under the GLIBC_TUNABLES setting that
-# makes glibc's libm take its non-FMA code paths: results must not change bits.
+# NO_FMA_TOO registers the whole binary once more under glibc's non-FMA libm paths
+# (tests/no_fma.sh): results must not change bits.
 function(gsr_add_doctest name)
   cmake_parse_arguments(T "NO_FMA_TOO" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES} ${CMAKE_SOURCE_DIR}/tests/doctest_main.cpp)
@@ -13,8 +17,8 @@ function(gsr_add_doctest name)
                                              GSR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   doctest_discover_tests(${name})
   if(T_NO_FMA_TOO)
-    add_test(NAME ${name}.no-fma COMMAND ${name})
-    set_tests_properties(${name}.no-fma PROPERTIES ENVIRONMENT "${GSR_NO_FMA_ENV}")
+    add_test(NAME ${name}.no-fma COMMAND ${GSR_NO_FMA} $<TARGET_FILE:${name}>)
+    set_tests_properties(${name}.no-fma PROPERTIES SKIP_RETURN_CODE 77)
   endif()
 endfunction()
 

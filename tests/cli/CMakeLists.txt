@@ -76,21 +76,21 @@ gsr_cli_test(prepare.box-too-narrow 2 "width: periodic width too small for the l
              --sample 1 --out ${CMAKE_CURRENT_BINARY_DIR}/tiny-run/deposit.h5)
 set_tests_properties(cli.prepare.box-too-narrow PROPERTIES DEPENDS cli.plan.box-too-narrow)
 
-# The golden regression of the ci workflow: rerun from scratch, every file byte for byte
-# against golden/ci/SHA256SUMS -- and again with glibc's non-FMA code paths.
+# The golden regression of the ci workflow: rerun from scratch, every artifact's contents
+# and every other file's bytes against golden/ci -- and again with glibc's non-FMA code paths.
 add_test(NAME golden.ci
          COMMAND make -f Makefile.pipeline --no-print-directory check-golden WORKFLOW=ci SKIP_BUILD=1
                  BUILD=${CMAKE_BINARY_DIR} -j2
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME golden.ci.no-fma
-         COMMAND make -f Makefile.pipeline --no-print-directory check-golden WORKFLOW=ci SKIP_BUILD=1
+         COMMAND ${GSR_NO_FMA} make -f Makefile.pipeline --no-print-directory check-golden WORKFLOW=ci SKIP_BUILD=1
                  BUILD=${CMAKE_BINARY_DIR} -j2
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(golden.ci.no-fma PROPERTIES ENVIRONMENT "${GSR_NO_FMA_ENV}")
+set_tests_properties(golden.ci.no-fma PROPERTIES SKIP_RETURN_CODE 77)
 set_tests_properties(golden.ci golden.ci.no-fma PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 # A missing golden list fails the check.
 add_test(NAME golden.missing-list-fails
-         COMMAND ${EXPECT} 2 "no golden/none/SHA256SUMS" --
+         COMMAND ${EXPECT} 2 "no golden/none/CONTENT_SHA256" --
                  make -f Makefile.pipeline --no-print-directory check-golden WORKFLOW=none SKIP_BUILD=1
                  BUILD=${CMAKE_BINARY_DIR}
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
