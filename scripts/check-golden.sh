@@ -20,7 +20,7 @@ cd "$run" || exit 2
 failed=0
 
 # Bytes of the non-artifact files.
-sha256sum --quiet -c "$golden/FILES_SHA256" 2>&1 | grep -v '^sha256sum: WARNING' && failed=1
+if ! out=$(sha256sum --quiet --strict -c "$golden/FILES_SHA256" 2>&1); then echo "$out"; failed=1; fi
 
 # Every file the run made must be pinned by one of the lists.
 find . -type f ! -name '*.tmp' ! -name '*.png' | LC_ALL=C sort > "$run.made"

@@ -31,11 +31,11 @@ sed -i '1s/^./x/' "$dir/g/CONTENT_SHA256"
 awk 'index($5, "grain-by-grain/fit.h5:scan/joint/nu") && !done { $1 = "0" substr($1, 2); $3 = $3 * 1.001; done = 1 } { print }' \
   golden/ci/DATASETS > "$dir/g/DATASETS"
 expect_fail "$dir/g" "grain-by-grain/fit.h5: content differs" "a changed artifact content"
-grep -Eq "grain-by-grain/fit.h5:scan/joint/nu \([0-9]+ values\): sum\|v\| .* \(relative 0.001" "$dir/log" \
+grep -Eq "grain-by-grain/fit.h5:scan/joint/nu \([0-9]+ values\): sum\|v\| .* \(relative 0\.00(1|099)\)" "$dir/log" \
   || { cat "$dir/log"; echo "FAIL: the differing dataset and its relative change are not named"; exit 1; }
 
 fresh
-sed -i '1s/^./x/' "$dir/g/FILES_SHA256"
+awk 'NR == 1 { c = substr($0, 1, 1); $0 = (c == "0" ? "1" : "0") substr($0, 2) } { print }' golden/ci/FILES_SHA256 > "$dir/g/FILES_SHA256"
 expect_fail "$dir/g" "FAILED" "a changed table or figure"
 
 fresh
