@@ -6,7 +6,8 @@
 set -euo pipefail
 packages=(cmake g++ make pkg-config libeigen3-dev libsundials-dev libhdf5-dev hdf5-tools
           libyaml-cpp-dev libboost-program-options-dev doctest-dev libssl-dev libsleef-dev
-          gnuplot-nox "$@")
+          gnuplot-nox qemu-user "$@")
+# qemu-user: the tests run the static solve on other emulated CPUs (tests/response/emulate_machine.sh).
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

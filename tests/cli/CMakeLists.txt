@@ -87,7 +87,14 @@ add_test(NAME golden.ci.no-fma
                  BUILD=${CMAKE_BINARY_DIR} -j2
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(golden.ci.no-fma PROPERTIES SKIP_RETURN_CODE 77)
-set_tests_properties(golden.ci golden.ci.no-fma PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+# Once more in an environment unlike the blessing one: another locale, time zone, freshly
+# allocated memory filled with a pattern, thread-count variables of OpenMP and Eigen.
+add_test(NAME golden.ci.environment
+         COMMAND env LANG=C.UTF-8 LC_ALL=C.UTF-8 TZ=Pacific/Chatham MALLOC_PERTURB_=165 OMP_NUM_THREADS=3
+                 EIGEN_NUM_THREADS=3 make -f Makefile.pipeline --no-print-directory check-golden WORKFLOW=ci
+                 SKIP_BUILD=1 BUILD=${CMAKE_BINARY_DIR} -j1
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(golden.ci golden.ci.no-fma golden.ci.environment PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 # A missing golden list fails the check.
 add_test(NAME golden.missing-list-fails
          COMMAND ${EXPECT} 2 "no golden/none/CONTENT_SHA256" --

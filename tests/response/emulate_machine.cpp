@@ -3,16 +3,17 @@
 // sizes it is given (what Eigen would have read on a CPU with those caches), then solves
 // K u = f for several point loads on a network large enough for SparseLU to reach the
 // blocked product kernels, and prints the SHA-256 of the bits of every displacement.
-// tests/response/emulate_machine.sh runs it under several cache sizes, glibc hwcaps masks
-// and thread counts and requires one digest.
+// tests/response/emulate_machine.sh runs it under several cache sizes, glibc hwcaps masks,
+// thread counts and qemu CPU models, and requires one digest.
 //
-//   emulate_machine L1 L2 L3 THREADS [--unpinned]
+//   emulate_machine THREADS [L1 L2 L3 [--unpinned]]
 //
 // --unpinned sets the cache sizes once more after the network is built, i.e. after the
 // library has pinned them: the solve then runs with the emulated sizes, which shows that
 // the network does reach code whose bits depend on them.
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -55,14 +56,16 @@ std::string bits_digest(const std::vector<std::vector<double>>& fields) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 5) {
-    std::fprintf(stderr, "usage: emulate_machine L1 L2 L3 THREADS [--unpinned]\n");
+  if (argc != 2 && argc != 5 && argc != 6) {
+    std::fprintf(stderr, "usage: emulate_machine THREADS [L1 L2 L3 [--unpinned]]\n");
     return 2;
   }
-  const std::ptrdiff_t l1 = std::atol(argv[1]), l2 = std::atol(argv[2]), l3 = std::atol(argv[3]);
-  const int threads = std::atoi(argv[4]);
-  const bool unpinned = argc > 5 && std::string(argv[5]) == "--unpinned";
-  Eigen::setCpuCacheSizes(l1, l2, l3);  // the CPU this run pretends to be
+  const int threads = std::max(1, std::atoi(argv[1]));
+  const bool emulate_caches = argc >= 5;
+  const std::ptrdiff_t l1 = emulate_caches ? std::atol(argv[2]) : 0, l2 = emulate_caches ? std::atol(argv[3]) : 0,
+                       l3 = emulate_caches ? std::atol(argv[4]) : 0;
+  const bool unpinned = argc == 6 && std::string(argv[5]) == "--unpinned";
+  if (emulate_caches) Eigen::setCpuCacheSizes(l1, l2, l3);  // the CPU this run pretends to be
 
   const dem::Packing p = lattice(48, 48);
   const dem::EngineParams params = dem::test::paper_params(p, 1.0, 0.5);

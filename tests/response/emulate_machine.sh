@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The static solve gives the same bits on every emulated machine: Eigen's cache sizes of
 # CPUs seen in use (the golden machine, an AVX-512 EPYC, small and large caches), glibc
-# without its AVX2/FMA paths, 1 and 2 threads. Before that, it checks that the test can
+# without its AVX2/FMA paths, 1 and 2 threads, and whole other CPUs run by qemu (their
+# CPUID gives Eigen other cache sizes and glibc other code paths). Before that, it checks that the test can
 # fail: with the emulated sizes left in force (--unpinned) the bits must differ somewhere,
 # otherwise the network no longer reaches Eigen's blocked kernels and the test proves nothing.
 # usage: emulate_machine.sh EMULATE_MACHINE_BINARY
@@ -16,7 +17,7 @@ configs=(
 digest() { "$bin" "$@" || { echo "FAIL: emulate_machine $* exited $?" >&2; exit 1; }; }
 
 unpinned=()
-for c in "${configs[@]}"; do unpinned+=("$(digest $c 1 --unpinned)"); done
+for c in "${configs[@]}"; do unpinned+=("$(digest 1 $c --unpinned)"); done
 if [ "$(printf '%s\n' "${unpinned[@]}" | sort -u | wc -l)" -lt 2 ]; then
   echo "FAIL: the emulated cache sizes change no bit even unpinned: the network is too small to test anything"
   exit 1
@@ -24,11 +25,22 @@ fi
 
 declare -A seen
 run() { local d; d=$(digest "$@"); seen[$d]+="[$*] "; echo "$d  $*"; }
+run 1
 for c in "${configs[@]}"; do
-  run $c 1
-  run $c 2
-  GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA run $c 2
+  run 1 $c
+  run 2 $c
+  GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA run 2 $c
 done
+# qemu's CPU models report other caches to Eigen (EPYC: 32K/512K/8M, Skylake-Server:
+# 32K/4M/16M, qemu64: 64K/512K/16M) and lack AVX2/FMA (glibc's SSE2 paths).
+if command -v qemu-x86_64 > /dev/null; then
+  for cpu in EPYC Skylake-Server qemu64; do run_qemu() { qemu-x86_64 -cpu $cpu "$bin" "$@" 2>/dev/null; }
+    d=$(run_qemu 2) || { echo "FAIL: qemu-x86_64 -cpu $cpu exited $?"; exit 1; }
+    seen[$d]+="[qemu -cpu $cpu] "; echo "$d  qemu -cpu $cpu"
+  done
+else
+  echo "note: qemu-x86_64 (Debian qemu-user) not installed: whole-CPU emulation not run"
+fi
 if [ "${#seen[@]}" -ne 1 ]; then
   echo "FAIL: ${#seen[@]} different results:"
   for d in "${!seen[@]}"; do echo "  $d from ${seen[$d]}"; done
