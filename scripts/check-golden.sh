@@ -17,16 +17,17 @@ done
 golden=$(cd "$golden" && pwd)
 [ -z "$reference" ] || reference=$(cd "$reference" && pwd)
 cd "$run" || exit 2
+made=$(mktemp) pinned=$(mktemp)
+trap 'rm -f "$made" "$pinned"' EXIT
 failed=0
 
 # Bytes of the non-artifact files.
 if ! out=$(sha256sum --quiet --strict -c "$golden/FILES_SHA256" 2>&1); then echo "$out"; failed=1; fi
 
 # Every file the run made must be pinned by one of the lists.
-find . -type f ! -name '*.tmp' ! -name '*.png' | LC_ALL=C sort > "$run.made"
-awk '{print $2}' "$golden/FILES_SHA256" "$golden/CONTENT_SHA256" | LC_ALL=C sort > "$run.pinned"
-LC_ALL=C comm -23 "$run.made" "$run.pinned" | sed 's/^/not in the golden lists: /' | grep . && failed=1
-rm -f "$run.made" "$run.pinned"
+find . -type f ! -name '*.tmp' ! -name '*.png' | LC_ALL=C sort > "$made"
+awk '{print $2}' "$golden/FILES_SHA256" "$golden/CONTENT_SHA256" | LC_ALL=C sort > "$pinned"
+LC_ALL=C comm -23 "$made" "$pinned" | sed 's/^/not in the golden lists: /' | grep . && failed=1
 
 # Contents of the artifacts, and where they differ.
 while read -r want file; do
