@@ -42,6 +42,10 @@ int main(int argc, char** argv) {
       snapshot = std::move(result.snapshot);
       model = result.params;
       steps = result.steps;
+      // What the deposition cost: the discs the engine integrated, on average per step.
+      ctx.log.info("grain-by-grain: " + std::to_string(steps) + " steps, " +
+                   gsr::params::format_number(steps ? static_cast<double>(result.disc_steps) / static_cast<double>(steps) : 0.0) +
+                   " discs per step on average, " + std::to_string(result.held_at_end) + " grains held at the end");
     }
     const std::uint64_t seed = gsr::derive_seed(static_cast<std::uint64_t>(params.seed),
                                                 {params.preparation, gsr::sample_tag(sample)});

@@ -82,14 +82,33 @@ struct RainLikeParams {
   }
 };
 
+// Grains held at rest during a grain-by-grain deposition (prep/held_pile.hpp): a grain
+// whose top lies more than depth_over_d_max largest diameters below the local free surface
+// and that moves slower than rest_speed is integrated no more; held grains within
+// boundary_over_d_max diameters of a moving grain stay in the simulation as fixed discs,
+// the others leave it until the deposition ends and every grain is released.
+struct HoldParams {
+  double depth_over_d_max = 4.0;
+  double rest_speed = 1e-3;          // in units of sqrt(g d_max)
+  double boundary_over_d_max = 1.0;
+  template <class V>
+  void visit(V& v) {
+    v("depth_over_d_max", depth_over_d_max, params::between(1.0, 1e6));
+    v("rest_speed", rest_speed, params::positive());
+    v("boundary_over_d_max", boundary_over_d_max, params::between(0.5, 1e6));
+  }
+};
+
 struct GrainByGrainParams {
   std::int64_t steps_between_grains = 100;
   // A grain that has not settled onto the pile after this many steps stops the run.
   std::int64_t max_steps_per_grain = 1'000'000;
+  std::optional<HoldParams> hold;  // absent: every grain integrated at every step
   template <class V>
   void visit(V& v) {
     v("steps_between_grains", steps_between_grains, params::between(1, 1'000'000'000));
     v("max_steps_per_grain", max_steps_per_grain, params::between(1, 1e12));
+    v.section("hold", hold);
   }
 };
 

@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "prep/bottom_line.hpp"
+#include "prep/held_pile.hpp"
 #include "prep/model.hpp"
 
 namespace gsr::prep {
@@ -69,35 +70,54 @@ GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t samp
   start.add(radii[0], x0, landing_height(start.x, start.y, start.radius, start.width, radii[0], x0), false);
   dem::Engine engine(start, model);
 
-  const auto all_touch = [&engine] {
-    const auto z = engine.contacts_per_disc();
+  // Every mobile disc of the engine touches something (held discs are fixed in it).
+  const auto all_touch = [](const dem::Engine& e) {
+    const auto z = e.contacts_per_disc();
     for (std::size_t i = 0; i < z.size(); ++i)
-      if (!engine.state().fixed[i] && z[i] == 0) return false;
+      if (!e.state().fixed[i] && z[i] == 0) return false;
     return true;
   };
-  const auto settle_onto_pile = [&](std::int64_t placed) {
+  std::uint64_t disc_steps = 0;
+  const auto settle_onto_pile = [&](dem::Engine& e, std::int64_t placed) {
     std::uint64_t waited = 0;
     do {
-      engine.run(static_cast<std::size_t>(gg.steps_between_grains));
+      e.run(static_cast<std::size_t>(gg.steps_between_grains));
       waited += static_cast<std::uint64_t>(gg.steps_between_grains);
+      disc_steps += e.size() * static_cast<std::uint64_t>(gg.steps_between_grains);
       if (waited > static_cast<std::uint64_t>(gg.max_steps_per_grain))
         throw Error::internal("grain-by-grain: some grain still has no contact " + std::to_string(waited) +
                                   " steps after grain " + std::to_string(placed) + " was placed",
                               {.key = "grain_by_grain.max_steps_per_grain",
                                .value = std::to_string(gg.max_steps_per_grain)});
-    } while (!all_touch());
+    } while (!all_touch(e));
   };
 
+  if (gg.hold) {  // buried grains held at rest (held_pile.hpp)
+    HeldPile pile(engine.snapshot(), *gg.hold, model, 2.0 * g.r_min * g.r_max_over_r_min);
+    for (std::int64_t k = 1; k < g.count; ++k) {
+      settle_onto_pile(pile.engine(), k);
+      if (progress) progress(k, pile.engine().step_count());
+      const double x = position_rng.uniform(0.0, start.width);
+      pile.add_disc(radii[static_cast<std::size_t>(k)], x);
+    }
+    settle_onto_pile(pile.engine(), g.count);
+    if (progress) progress(g.count, pile.engine().step_count());
+    const std::size_t held = pile.held_count();
+    dem::EngineSnapshot all = pile.release();
+    const std::uint64_t steps = all.step;
+    return {std::move(all), model, steps, disc_steps, held};
+  }
+
   for (std::int64_t k = 1; k < g.count; ++k) {
-    settle_onto_pile(k);
+    settle_onto_pile(engine, k);
     if (progress) progress(k, engine.step_count());
     const double r = radii[static_cast<std::size_t>(k)];
     const double x = position_rng.uniform(0.0, start.width);
     engine = with_disc_added(engine, model, r, x, landing_height(engine, r, x));
   }
-  settle_onto_pile(g.count);
+  settle_onto_pile(engine, g.count);
   if (progress) progress(g.count, engine.step_count());
-  return {engine.snapshot(), model, engine.step_count()};
+  return {engine.snapshot(), model, engine.step_count(), disc_steps, 0};
 }
 
 }  // namespace gsr::prep

@@ -36,6 +36,8 @@ struct GrainByGrainResult {
   dem::EngineSnapshot snapshot;  // state after the last grain touched the pile
   dem::EngineParams params;
   std::uint64_t steps = 0;
+  std::uint64_t disc_steps = 0;   // sum over steps of the discs the engine simulated (the cost)
+  std::size_t held_at_end = 0;    // grains held when the last grain was placed (grain_by_grain.hold)
 };
 
 // progress(grains placed, steps so far).

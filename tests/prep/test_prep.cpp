@@ -141,6 +141,42 @@ TEST_CASE("grain-by-grain deposition of a small pile: every grain touches, none 
   CHECK(again.steps == result.steps);
 }
 
+TEST_CASE("grain-by-grain with buried grains held: the engine follows the surface, the released pile is whole") {
+  PrepareParams params = small("grain-by-grain", 200);
+  params.box.layer_aspect_ratio = 1.0;  // a tall pile: about ten largest diameters
+  params.grain_by_grain->hold = HoldParams{.depth_over_d_max = 2.0};
+  const auto held = prep::grain_by_grain(params, 1);
+  params.grain_by_grain->hold.reset();
+  const auto exact = prep::grain_by_grain(params, 1);
+  MESSAGE("held at the end: " << held.held_at_end << " of 200; disc-steps " << held.disc_steps << " vs "
+                              << exact.disc_steps << " with every grain integrated");
+  CHECK(held.held_at_end > 50);
+  CHECK(exact.held_at_end == 0);
+  CHECK(held.disc_steps < exact.disc_steps * 3 / 4);
+  // The released pile: every grain mobile again (only the bottom fixed), the held ones at
+  // rest, every grain touching, no large overlap, the contact history intact.
+  REQUIRE(held.snapshot.radius.size() == exact.snapshot.radius.size());
+  for (std::size_t i = 0; i < held.snapshot.radius.size(); ++i)
+    CHECK(held.snapshot.fixed[i] == exact.snapshot.fixed[i]);
+  const dem::Engine engine(held.snapshot, held.params);
+  const auto z = engine.contacts_per_disc();
+  for (std::size_t i = 0; i < z.size(); ++i)
+    if (!engine.state().fixed[i]) CHECK(z[i] >= 1);
+  dem::Packing p;
+  p.width = held.snapshot.width;
+  for (std::size_t i = 0; i < held.snapshot.radius.size(); ++i)
+    p.add(held.snapshot.radius[i], held.snapshot.x[0][i], held.snapshot.y[0][i], held.snapshot.fixed[i] != 0);
+  CHECK(worst_overlap(p) < 0.05);
+  std::size_t sticking_springs = 0;
+  for (const auto& c : held.snapshot.pairs) sticking_springs += c.touching && c.xi != 0.0;
+  CHECK(sticking_springs > 200);
+  // Same seed, same bits.
+  params.grain_by_grain->hold = HoldParams{.depth_over_d_max = 2.0};
+  const auto again = prep::grain_by_grain(params, 1);
+  CHECK(again.snapshot.x[0] == held.snapshot.x[0]);
+  CHECK(again.steps == held.steps);
+}
+
 TEST_CASE("relaxation: a small rain-like packing reaches the five tests; a tiny budget does not") {
   const PrepareParams params = small("rain-like", 60);
   const dem::Packing start = prep::rain_like_start(params, 1);

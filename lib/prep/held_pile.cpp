@@ -1,0 +1,228 @@
+#include "prep/held_pile.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "prep/grain_by_grain.hpp"
+
+namespace gsr::prep {
+
+namespace {
+
+bool pair_order(const dem::ContactRecord& a, const dem::ContactRecord& b) {
+  return a.i < b.i || (a.i == b.i && a.j < b.j);
+}
+
+// x brought into [0, W) (positions are not wrapped between neighbour-list builds).
+double wrapped(double x, double width) { return x - width * std::floor(x / width); }
+
+}  // namespace
+
+HeldPile::HeldPile(const dem::EngineSnapshot& start, const HoldParams& hold, const dem::EngineParams& model,
+                   double d_max)
+    : hold_(hold), model_(model), d_max_(d_max), pile_(start), held_(start.radius.size(), 0) {
+  start_engine();
+}
+
+std::size_t HeldPile::held_count() const {
+  return static_cast<std::size_t>(std::count(held_.begin(), held_.end(), std::uint8_t{1}));
+}
+
+void HeldPile::take_engine_state() {
+  const dem::EngineSnapshot s = engine_->snapshot();
+  const std::size_t n = pile_.radius.size();
+  std::vector<std::uint8_t> moving(n, 0);  // mobile in the engine: the engine's pairs are theirs
+  for (std::size_t e = 0; e < ids_.size(); ++e) {
+    const std::uint32_t g = ids_[e];
+    for (int k = 0; k < 4; ++k) {
+      pile_.x[k][g] = s.x[k][e];
+      pile_.y[k][g] = s.y[k][e];
+      pile_.theta[k][g] = s.theta[k][e];
+    }
+    pile_.fx[g] = s.fx[e];
+    pile_.fy[g] = s.fy[e];
+    pile_.torque[g] = s.torque[e];
+    pile_.x_ref[g] = s.x_ref[e];
+    pile_.y_ref[g] = s.y_ref[e];
+    moving[g] = s.fixed[e] ? 0 : 1;
+  }
+  // Pairs with a moving end are the engine's (it may have made or dropped candidates);
+  // the others (held with held or bottom) keep their history here.
+  std::vector<dem::ContactRecord> pairs;
+  pairs.reserve(pile_.pairs.size() + s.pairs.size());
+  for (const dem::ContactRecord& p : pile_.pairs)
+    if (!moving[p.i] && !moving[p.j]) pairs.push_back(p);
+  for (dem::ContactRecord p : s.pairs) {
+    p.i = ids_[p.i];
+    p.j = ids_[p.j];
+    pairs.push_back(p);
+  }
+  std::sort(pairs.begin(), pairs.end(), pair_order);
+  // Every pair's damping is that of its two discs as they really are (a pair the engine
+  // made with a boundary disc got the coefficient of a contact with a fixed grain).
+  for (dem::ContactRecord& p : pairs) {
+    const double m_i = model_.density * dem::pi * pile_.radius[p.i] * pile_.radius[p.i];
+    const double m_j = model_.density * dem::pi * pile_.radius[p.j] * pile_.radius[p.j];
+    p.damping = dem::damping_coefficient(model_.contact,
+                                         dem::effective_mass(m_i, pile_.fixed[p.i], m_j, pile_.fixed[p.j]));
+  }
+  pile_.pairs = std::move(pairs);
+  pile_.step = s.step;
+  pile_.rebuilds = s.rebuilds;
+  pile_.contacts_made = s.contacts_made;
+  pile_.contacts_broken = s.contacts_broken;
+  pile_.touching = s.touching;
+  pile_.sliding = s.sliding;
+}
+
+void HeldPile::hold_deep_grains() {
+  const std::size_t n = pile_.radius.size();
+  const double width = pile_.width;
+  // The free surface: the highest disc top over bins one largest diameter wide.
+  const auto bins = static_cast<std::size_t>(std::max(1.0, std::floor(width / d_max_)));
+  const double bin_width = width / static_cast<double>(bins);
+  std::vector<double> top(bins, -std::numeric_limits<double>::infinity());
+  const auto bin_range = [&](double x, double half, auto&& visit) {
+    const auto lo = static_cast<std::int64_t>(std::floor((x - half) / bin_width));
+    const auto hi = static_cast<std::int64_t>(std::floor((x + half) / bin_width));
+    for (std::int64_t b = lo; b <= hi; ++b)
+      visit(static_cast<std::size_t>(((b % std::int64_t(bins)) + std::int64_t(bins)) % std::int64_t(bins)));
+  };
+  for (std::size_t g = 0; g < n; ++g) {
+    const double t = pile_.y[0][g] + pile_.radius[g];
+    bin_range(wrapped(pile_.x[0][g], width), pile_.radius[g], [&](std::size_t b) { top[b] = std::max(top[b], t); });
+  }
+  const double depth = hold_.depth_over_d_max * d_max_;
+  const double rest = hold_.rest_speed * std::sqrt(model_.gravity * d_max_) * model_.dt;  // per step, as q[1]
+  for (std::size_t g = 0; g < n; ++g) {
+    if (pile_.fixed[g] || held_[g]) continue;
+    double surface = -std::numeric_limits<double>::infinity();
+    bin_range(wrapped(pile_.x[0][g], width), d_max_, [&](std::size_t b) { surface = std::max(surface, top[b]); });
+    if (surface - (pile_.y[0][g] + pile_.radius[g]) <= depth) continue;
+    const double speed = std::sqrt(pile_.x[1][g] * pile_.x[1][g] + pile_.y[1][g] * pile_.y[1][g]);
+    if (speed >= rest || std::fabs(pile_.theta[1][g]) * pile_.radius[g] >= rest) continue;
+    held_[g] = 1;
+    for (int k = 1; k < 4; ++k) pile_.x[k][g] = pile_.y[k][g] = pile_.theta[k][g] = 0.0;
+  }
+}
+
+void HeldPile::start_engine() {
+  const std::size_t n = pile_.radius.size();
+  const double width = pile_.width;
+  std::vector<std::uint8_t> active(n, 0), in_engine(n, 0);
+  for (std::size_t g = 0; g < n; ++g) active[g] = !pile_.fixed[g] && !held_[g];
+
+  // Boundary: held grains closer than boundary_over_d_max d_max (surface to surface) to an
+  // active grain, found through cells at least that reach plus two radii wide.
+  const double reach = hold_.boundary_over_d_max * d_max_;
+  const double cell = reach + d_max_;
+  const auto nx = static_cast<std::size_t>(std::max(1.0, std::floor(width / cell)));
+  const double cell_w = width / static_cast<double>(nx);
+  double y_min = std::numeric_limits<double>::infinity(), y_max = -y_min;
+  for (std::size_t g = 0; g < n; ++g) {
+    y_min = std::min(y_min, pile_.y[0][g]);
+    y_max = std::max(y_max, pile_.y[0][g]);
+  }
+  const auto ny = static_cast<std::size_t>(std::floor((y_max - y_min) / cell)) + 1;
+  std::vector<std::vector<std::uint32_t>> cells(nx * ny);
+  const auto cell_x = [&](double x) { return std::min(nx - 1, static_cast<std::size_t>(wrapped(x, width) / cell_w)); };
+  const auto cell_y = [&](double y) { return std::min(ny - 1, static_cast<std::size_t>((y - y_min) / cell)); };
+  for (std::size_t g = 0; g < n; ++g)
+    if (active[g]) cells[cell_y(pile_.y[0][g]) * nx + cell_x(pile_.x[0][g])].push_back(static_cast<std::uint32_t>(g));
+  for (std::size_t g = 0; g < n; ++g) {
+    in_engine[g] = pile_.fixed[g] || active[g];
+    if (!held_[g]) continue;
+    const std::size_t cx = cell_x(pile_.x[0][g]), cy = cell_y(pile_.y[0][g]);
+    for (std::size_t dy = 0; dy < 3 && !in_engine[g]; ++dy) {
+      if (cy + dy < 1 || cy + dy - 1 >= ny) continue;
+      for (std::size_t dx = 0; dx < 3 && !in_engine[g]; ++dx)
+        for (std::uint32_t a : cells[(cy + dy - 1) * nx + (cx + nx + dx - 1) % nx]) {
+          double sx = pile_.x[0][a] - pile_.x[0][g];
+          sx -= width * std::floor(sx / width + 0.5);
+          const double sy = pile_.y[0][a] - pile_.y[0][g];
+          const double cut = pile_.radius[a] + pile_.radius[g] + reach;
+          if (sx * sx + sy * sy < cut * cut) {
+            in_engine[g] = 1;
+            break;
+          }
+        }
+    }
+  }
+
+  ids_.clear();
+  std::vector<std::int64_t> index(n, -1);
+  for (std::size_t g = 0; g < n; ++g)
+    if (in_engine[g]) {
+      index[g] = static_cast<std::int64_t>(ids_.size());
+      ids_.push_back(static_cast<std::uint32_t>(g));
+    }
+
+  dem::EngineSnapshot s;
+  s.step = pile_.step;
+  s.dt = pile_.dt;
+  s.width = pile_.width;
+  s.scheme = pile_.scheme;
+  s.rebuilds = pile_.rebuilds;
+  s.energy_reference = pile_.energy_reference;
+  s.contacts_made = pile_.contacts_made;
+  s.contacts_broken = pile_.contacts_broken;
+  s.touching = pile_.touching;
+  s.sliding = pile_.sliding;
+  for (std::uint32_t g : ids_) {
+    s.radius.push_back(pile_.radius[g]);
+    s.fixed.push_back(pile_.fixed[g] || held_[g] ? 1 : 0);
+    for (int k = 0; k < 4; ++k) {
+      s.x[k].push_back(pile_.x[k][g]);
+      s.y[k].push_back(pile_.y[k][g]);
+      s.theta[k].push_back(pile_.theta[k][g]);
+    }
+    s.fx.push_back(pile_.fx[g]);
+    s.fy.push_back(pile_.fy[g]);
+    s.torque.push_back(pile_.torque[g]);
+    s.external_fx.push_back(pile_.external_fx[g]);
+    s.external_fy.push_back(pile_.external_fy[g]);
+    s.x_ref.push_back(pile_.x_ref[g]);
+    s.y_ref.push_back(pile_.y_ref[g]);
+  }
+  for (dem::ContactRecord p : pile_.pairs) {
+    if (index[p.i] < 0 || index[p.j] < 0 || !(active[p.i] || active[p.j])) continue;
+    p.i = static_cast<std::uint32_t>(index[p.i]);
+    p.j = static_cast<std::uint32_t>(index[p.j]);
+    s.pairs.push_back(p);
+  }
+  // Discs that were outside the engine may now be within reach: rebuild at the first step.
+  s.x_ref[0] = s.x[0][0] + model_.skin;
+  engine_ = std::make_unique<dem::Engine>(s, model_);
+}
+
+void HeldPile::add_disc(double r, double x) {
+  take_engine_state();
+  hold_deep_grains();
+  const double y = landing_height(pile_.x[0], pile_.y[0], pile_.radius, pile_.width, r, x);
+  const double h = model_.dt;
+  pile_.radius.push_back(r);
+  pile_.fixed.push_back(0);
+  held_.push_back(0);
+  for (auto* d : {&pile_.x, &pile_.y, &pile_.theta})
+    for (auto& order : *d) order.push_back(0.0);
+  pile_.x[0].back() = x;
+  pile_.y[0].back() = y;
+  pile_.y[2].back() = -0.5 * h * h * model_.gravity;  // free fall: a = -g
+  for (auto* v : {&pile_.fx, &pile_.fy, &pile_.torque, &pile_.external_fx, &pile_.external_fy}) v->push_back(0.0);
+  pile_.x_ref.push_back(x);
+  pile_.y_ref.push_back(y);
+  const double mass = model_.density * dem::pi * r * r;
+  pile_.energy_reference += mass * model_.gravity * std::max(y + r, 0.0);
+  start_engine();
+}
+
+dem::EngineSnapshot HeldPile::release() {
+  take_engine_state();
+  std::fill(held_.begin(), held_.end(), std::uint8_t{0});
+  dem::EngineSnapshot all = pile_;
+  all.x_ref[0] = all.x[0][0] + model_.skin;  // held pairs never built are found at the first step
+  return all;
+}
+
+}  // namespace gsr::prep

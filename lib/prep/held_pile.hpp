@@ -1,0 +1,60 @@
+// A grain-by-grain pile whose buried grains are held at rest, so that the cost of a step
+// follows the grains that move, not the size of the pile.
+//
+// The pile is kept whole here (every disc's state and every pair's contact history); the
+// engine simulates only part of it: the bottom line, the *active* grains (not held) and
+// the *boundary*: held grains within reach of an active one, as fixed discs. A grain is
+// held when it lies deep below the local free surface and is at rest (HoldParams); its
+// velocity and higher derivatives are then set to zero and it stays held until the end.
+// Held grains away from the boundary are not in the engine at all; their contacts with
+// each other keep their springs, untouched. release() gives the whole pile with every
+// grain mobile again, to be relaxed by equilibrate like any deposit.
+//
+//   HeldPile pile(first_engine_state, hold, model, d_max);
+//   pile.add_disc(r, x);          // holds what is deep and at rest, places the new grain
+//   pile.engine().run(steps);     // the active part only
+//   EngineSnapshot all = pile.release();
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/workflow.hpp"
+#include "dem/engine.hpp"
+
+namespace gsr::prep {
+
+class HeldPile {
+ public:
+  HeldPile(const dem::EngineSnapshot& start, const HoldParams& hold, const dem::EngineParams& model, double d_max);
+
+  dem::Engine& engine() { return *engine_; }
+  const dem::Engine& engine() const { return *engine_; }
+
+  // Takes the engine's state into the pile, holds the grains now deep and at rest, and
+  // restarts the engine on the new active part with one more grain of radius r at
+  // horizontal position x, at rest at its landing height on the active part.
+  void add_disc(double r, double x);
+
+  // The whole pile, every grain mobile (held ones at rest), in placement order.
+  dem::EngineSnapshot release();
+
+  std::size_t held_count() const;
+  std::size_t engine_size() const { return ids_.size(); }
+
+ private:
+  void take_engine_state();      // engine -> pile_
+  void hold_deep_grains();       // marks held_, zeroes their derivatives
+  void start_engine();           // pile_ -> engine_ over bottom + boundary + active
+
+  HoldParams hold_;
+  dem::EngineParams model_;
+  double d_max_;
+  dem::EngineSnapshot pile_;            // every disc, every pair (contact history)
+  std::vector<std::uint8_t> held_;      // per disc of pile_
+  std::vector<std::uint32_t> ids_;      // engine index -> pile_ index (ascending)
+  std::unique_ptr<dem::Engine> engine_;
+};
+
+}  // namespace gsr::prep
