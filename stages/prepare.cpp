@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
       steps = result.steps;
       // What the deposition cost: the discs the engine integrated, on average per step.
       ctx.log.info("grain-by-grain: " + std::to_string(steps) + " steps, " +
-                   gsr::params::format_number(steps ? static_cast<double>(result.disc_steps) / static_cast<double>(steps) : 0.0) +
+                   std::to_string(steps ? result.disc_steps / steps : 0) +
                    " discs per step on average, " + std::to_string(result.held_at_end) + " grains held at the end");
     }
     const std::uint64_t seed = gsr::derive_seed(static_cast<std::uint64_t>(params.seed),
