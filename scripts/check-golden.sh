@@ -15,7 +15,7 @@ for f in FILES_SHA256 CONTENT_SHA256 DATASETS; do
   [ -f "$golden/$f" ] || { echo "check-golden: no $golden/$f" >&2; exit 2; }
 done
 golden=$(cd "$golden" && pwd)
-[ -z "$reference" ] || reference=$(cd "$reference" && pwd)
+[ -z "$reference" ] || reference=$(cd "$reference" && pwd) || { echo "check-golden: no reference run $4" >&2; exit 2; }
 cd "$run" || exit 2
 made=$(mktemp) pinned=$(mktemp)
 trap 'rm -f "$made" "$pinned"' EXIT

@@ -71,7 +71,11 @@ std::optional<ValueDifference> first_difference(const ArtifactReader& a, const A
     ValueDifference d{.index = k, .a = va[k], .b = vb[k], .count_a = n, .count_b = n};
     const double scale = std::max(std::fabs(va[k]), std::fabs(vb[k]));
     d.relative = scale > 0 ? std::fabs(va[k] - vb[k]) / scale : 0.0;
-    if (f64) d.ulps = ordered(vb[k]) - ordered(va[k]);
+    if (f64) {  // saturated: values of opposite sign far apart exceed 64 bits
+      const __int128 u = static_cast<__int128>(ordered(vb[k])) - ordered(va[k]);
+      const __int128 lim = std::numeric_limits<std::int64_t>::max();
+      d.ulps = static_cast<std::int64_t>(u > lim ? lim : (u < -lim ? -lim : u));
+    }
     return d;
   }
   return std::nullopt;

@@ -9,10 +9,9 @@
 
 namespace gsr {
 
-// The pinned sizes: those of the machine that blessed golden/paper (AMD Zen 1: L1d 32 KiB,
-// L2 512 KiB, L3 8 MiB), so that today's golden contents are kept. They decide only the
-// blocking, never correctness; speed on other CPUs is within a few per cent for the sizes
-// the static solve reaches.
+// The pinned sizes: those of the machine that produced golden/paper (AMD Zen 1: L1d 32 KiB,
+// L2 512 KiB, L3 8 MiB), with which its contents were computed. They decide only the
+// blocking, never the accuracy of a result.
 inline constexpr std::ptrdiff_t pinned_l1_cache = 32768;
 inline constexpr std::ptrdiff_t pinned_l2_cache = 524288;
 inline constexpr std::ptrdiff_t pinned_l3_cache = 8388608;

@@ -221,6 +221,16 @@ dem::EngineSnapshot HeldPile::release() {
   take_engine_state();
   std::fill(held_.begin(), held_.end(), std::uint8_t{0});
   dem::EngineSnapshot all = pile_;
+  // Pairs kept here may date from before an engine wrapped one of their discs into
+  // [0, W): their periodic image is taken again, and the contacts counted over all pairs.
+  const double w = all.width;
+  all.touching = all.sliding = 0;
+  for (dem::ContactRecord& p : all.pairs) {
+    const double raw = all.x[0][p.j] - all.x[0][p.i];
+    p.shift = raw > 0.5 * w ? -w : (raw < -0.5 * w ? w : 0.0);
+    all.touching += p.touching;
+    all.sliding += p.sliding;
+  }
   all.x_ref[0] = all.x[0][0] + model_.skin;  // held pairs never built are found at the first step
   return all;
 }

@@ -34,10 +34,11 @@ class HeldPile {
 
   // Takes the engine's state into the pile, holds the grains now deep and at rest, and
   // restarts the engine on the new active part with one more grain of radius r at
-  // horizontal position x, at rest at its landing height on the active part.
+  // horizontal position x, at rest at its landing height on the whole pile.
   void add_disc(double r, double x);
 
-  // The whole pile, every grain mobile (held ones at rest), in placement order.
+  // The whole pile, every grain mobile (held ones at rest), in placement order; the last
+  // call (the engine is not restarted).
   dem::EngineSnapshot release();
 
   std::size_t held_count() const;

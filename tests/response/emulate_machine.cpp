@@ -30,8 +30,8 @@ using namespace gsr;
 
 namespace {
 
-// A compressed triangular lattice (every neighbour overlaps by 1 % of a diameter, radii
-// 0.495 .. 0.5) of `columns` x `rows` discs on a fixed bottom row, periodic in x:
+// A compressed triangular lattice (pitch 0.99, radii 0.495 .. 0.5: every neighbour
+// overlaps by up to 1 % of a diameter) of `columns` x `rows` discs on a fixed bottom row, periodic in x:
 // six contacts per disc, so the factors have wide supernodes.
 dem::Packing lattice(int columns, int rows) {
   const double a = 0.99;  // lattice pitch (diameter 1)
