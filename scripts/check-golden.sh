@@ -14,6 +14,8 @@ run=$1 golden=$2 check=$3 reference=${4:-}
 for f in FILES_SHA256 CONTENT_SHA256 DATASETS; do
   [ -f "$golden/$f" ] || { echo "check-golden: no $golden/$f" >&2; exit 2; }
 done
+[ -x "$check" ] || { echo "check-golden: no artifact-check at $check" >&2; exit 2; }
+check=$(cd "$(dirname "$check")" && pwd)/$(basename "$check")
 golden=$(cd "$golden" && pwd)
 [ -z "$reference" ] || reference=$(cd "$reference" && pwd) || { echo "check-golden: no reference run $4" >&2; exit 2; }
 cd "$run" || exit 2
