@@ -114,7 +114,10 @@ void HeldPile::start_engine() {
   for (std::size_t g = 0; g < n; ++g) active[g] = !pile_.fixed[g] && !held_[g];
 
   // Boundary: held grains closer than boundary_over_d_max d_max (surface to surface) to an
-  // active grain, found through cells at least that reach plus two radii wide.
+  // active grain, found through cells at least that reach plus two radii wide, so that
+  // the 3 x 3 cells around a held grain hold every active grain that can be that close.
+  // The reach exceeds the Verlet skin, so every candidate pair of an active grain has
+  // both its discs in the engine.
   const double reach = hold_.boundary_over_d_max * d_max_;
   const double cell = reach + d_max_;
   const auto nx = static_cast<std::size_t>(std::max(1.0, std::floor(width / cell)));
