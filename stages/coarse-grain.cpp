@@ -6,6 +6,7 @@
 
 #include "analysis/coarse_grain.hpp"
 #include "core/error.hpp"
+#include "core/workflow.hpp"
 #include "response/response_artifact.hpp"
 #include "stage/scaffold.hpp"
 
@@ -29,7 +30,7 @@ int main(int argc, char** argv) {
     for (std::size_t f = 0; f < ctx.inputs.size(); ++f) {
       const auto in = gsr::artifact::ArtifactReader::open(ctx.inputs[f], gsr::response::kResponseType);
       const auto r = gsr::response::read_response(in);
-      const std::string prep = in.text("preparation");
+      const std::string prep = in.choice("preparation", gsr::kPreparations);
       if (f == 0) {
         preparation = prep;
         direction = r.direction_deg;

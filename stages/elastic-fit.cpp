@@ -52,7 +52,7 @@ struct Input {
 Input read_profile(const std::filesystem::path& path) {
   const auto in = gsr::artifact::ArtifactReader::open(path, {"gsr.profile", 1});
   Input r;
-  r.preparation = in.text("preparation");
+  r.preparation = in.choice("preparation", gsr::kPreparations);
   auto& p = r.profile;
   p.theta_deg = in.number("direction_deg");
   p.h = in.number("layer_thickness");

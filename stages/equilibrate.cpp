@@ -2,6 +2,7 @@
 // writes the static packing -- its full state and its microstructure -- to packing.h5.
 // Reaching equilibrium.max_steps first is a failure: no artifact, and the message says
 // which tests still fail and by how much.
+#include "core/workflow.hpp"
 #include "equilibrium/microstructure_output.hpp"
 #include "core/error.hpp"
 #include "dem/checkpoint.hpp"
@@ -41,7 +42,7 @@ int main(int argc, char** argv) {
                                        .parameters = gsr::params::canonical_text(gsr::EquilibrateParams{params}),
                                        .seed = deposit.unsigned_integer("seed"),
                                        .inputs = {ctx.inputs[0]}});
-    out.attribute("preparation", deposit.text("preparation"));
+    out.attribute("preparation", deposit.choice("preparation", gsr::kPreparations));
     out.attribute("sample", deposit.integer("sample"));
     out.attribute("deposition_steps", deposit.unsigned_integer("deposition_steps"));
     out.attribute("relaxation_steps", result.steps);

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "core/error.hpp"
+#include "core/workflow.hpp"
 #include "dem/checkpoint.hpp"
 #include "equilibrium/criteria.hpp"
 #include "response/response_artifact.hpp"
@@ -99,7 +100,7 @@ int main(int argc, char** argv) {
                                        .parameters = gsr::params::canonical_text(params),
                                        .seed = packing.unsigned_integer("seed"),
                                        .inputs = {ctx.inputs[0]}});
-    out.attribute("preparation", packing.text("preparation"));
+    out.attribute("preparation", packing.choice("preparation", gsr::kPreparations));
     out.attribute("sample", packing.integer("sample"));
     out.attribute("method", params.overload.method);
     out.attribute("direction_deg", params.direction_deg);

@@ -20,7 +20,7 @@ namespace {
 // The theory curves of a fit.h5 as <prep>-fit-<dir>.dat (x/h, joint h sigma_zz, h sigma_xz,
 // vertical-fit h sigma_zz, h sigma_xz) and its rows of the fit table.
 std::string fit_tables(const gsr::artifact::ArtifactReader& in, const std::filesystem::path& out) {
-  const std::string prep = in.text("preparation");
+  const std::string prep = in.choice("preparation", gsr::kPreparations);
   const bool has_vertical = in.attributes().contains("nu_vertical");
   for (const std::string& dir : {std::string("0deg"), std::string("45deg")}) {
     const std::string j = "curves/joint/" + dir + "/";
@@ -79,7 +79,7 @@ int main(int argc, char** argv) {
       const auto x = in.doubles("profile/x_over_h"), zz = in.doubles("profile/h_sigma_zz"),
                  ezz = in.doubles("profile/h_se_zz"), xz = in.doubles("profile/h_sigma_xz"),
                  exz = in.doubles("profile/h_se_xz");
-      const std::string prep = in.text("preparation");
+      const std::string prep = in.choice("preparation", gsr::kPreparations);
       const std::string dir = gsr::direction_tag(in.number("direction_deg"));
       std::string table = "# " + prep + ", load " + dir + ": x/h  h*sigma_zz/F0  se  h*sigma_xz/F0  se\n";
       char line[160];

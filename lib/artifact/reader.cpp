@@ -12,20 +12,37 @@ ErrorContext at(const std::filesystem::path& path, std::string key = {}) {
   return {.file = path.string(), .key = std::move(key)};
 }
 
-std::string read_string_attribute(hid_t attribute) {
-  Handle type(checked(H5Aget_type(attribute), "H5Aget_type"), H5Tclose);
-  const std::size_t size = H5Tget_size(type.get());
+// Attributes of our artifacts are single values, strings of at most this many bytes.
+constexpr std::size_t kMaxAttributeText = 1 << 24;
+
+// An attribute holding more than one value (an array, where the reader expects a scalar)
+// is refused before anything is read into a one-value buffer.
+void require_single_value(hid_t attribute) {
+  Handle space(checked(H5Aget_space(attribute), "H5Aget_space"), H5Sclose);
+  const H5S_class_t cls = H5Sget_simple_extent_type(space.get());
+  const hssize_t points = H5Sget_simple_extent_npoints(space.get());
+  if (cls == H5S_SCALAR || (cls == H5S_SIMPLE && points == 1)) return;
+  throw Error::internal("an attribute holds " + std::to_string(points) + " values where one is expected");
+}
+
+std::string read_string_attribute(hid_t attribute, hid_t type) {
+  if (H5Tis_variable_str(type) != 0) throw Error::internal("a variable-length string attribute (expected fixed-length)");
+  const std::size_t size = H5Tget_size(type);
+  if (size == 0 || size > kMaxAttributeText)
+    throw Error::internal("a string attribute of " + std::to_string(size) + " bytes (at most " +
+                          std::to_string(kMaxAttributeText) + ")");
   std::string value(size, '\0');
-  checked_status(H5Aread(attribute, type.get(), value.data()), "H5Aread");
+  checked_status(H5Aread(attribute, type, value.data()), "H5Aread");
   value.erase(std::find(value.begin(), value.end(), '\0'), value.end());
   return value;
 }
 
 AttributeValue read_attribute(hid_t attribute) {
+  require_single_value(attribute);
   Handle type(checked(H5Aget_type(attribute), "H5Aget_type"), H5Tclose);
   switch (H5Tget_class(type.get())) {
     case H5T_STRING:
-      return read_string_attribute(attribute);
+      return read_string_attribute(attribute, type.get());
     case H5T_INTEGER:
       if (H5Tget_sign(type.get()) == H5T_SGN_NONE) {
         std::uint64_t u = 0;
@@ -56,6 +73,8 @@ std::map<std::string, AttributeValue> read_attributes(hid_t object) {
                      "H5Aopen_by_idx"),
              H5Aclose);
     const ssize_t length = H5Aget_name(a.get(), 0, nullptr);
+    if (length < 0 || static_cast<std::size_t>(length) > kMaxAttributeText)
+      throw Error::internal("an attribute name cannot be read");
     std::string name(static_cast<std::size_t>(length), '\0');
     H5Aget_name(a.get(), name.size() + 1, name.data());
     out[name] = read_attribute(a.get());
@@ -106,7 +125,8 @@ void ArtifactReader::load(const ArtifactType& expected) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path_, ec))
     throw Error::input("no such artifact", at(path_));
-  if (std::filesystem::file_size(path_, ec) == 0) throw Error::input("empty file, not an artifact", at(path_));
+  const std::uint64_t file_size = std::filesystem::file_size(path_, ec);
+  if (ec || file_size == 0) throw Error::input("empty file, not an artifact", at(path_));
   if (H5Fis_hdf5(path_.c_str()) <= 0)
     throw Error::input("not an HDF5 file (no HDF5 signature)", at(path_));
 
@@ -164,11 +184,18 @@ void ArtifactReader::load(const ArtifactType& expected) {
       d.info.type = *element;
       Handle space(checked(H5Dget_space(set.get()), "H5Dget_space"), H5Sclose);
       const int rank = H5Sget_simple_extent_ndims(space.get());
-      std::vector<hsize_t> dims(static_cast<std::size_t>(std::max(rank, 0)));
+      if (rank < 0 || rank > 8) throw Error::internal("a dataspace of rank " + std::to_string(rank));
+      std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
       H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+      // Artifacts are written uncompressed: a dataset larger than the file is declared,
+      // not stored (checked before any allocation, and without overflow).
       std::uint64_t count = 1;
+      const std::uint64_t limit = file_size / element_size(*element);
       for (hsize_t extent : dims) {
         d.info.shape.push_back(extent);
+        if (extent != 0 && count > limit / extent)
+          throw Error::internal("it declares more values than the file of " + std::to_string(file_size) +
+                                " bytes can hold");
         count *= extent;
       }
       d.bytes.resize(count * element_size(*element));
@@ -241,6 +268,14 @@ T attribute_as(const AttributeValue& value, const std::filesystem::path& path, c
 
 std::string ArtifactReader::text(const std::string& name) const {
   return attribute_as<std::string>(attribute(name), path_, name, "text");
+}
+std::string ArtifactReader::choice(const std::string& name, const std::vector<std::string>& allowed) const {
+  std::string value = text(name);
+  if (std::find(allowed.begin(), allowed.end(), value) != allowed.end()) return value;
+  std::string list;
+  for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  throw Error::input("value not allowed", {.file = path_.string(), .key = name, .value = "'" + value + "'",
+                                           .expected = "one of " + list});
 }
 std::int64_t ArtifactReader::integer(const std::string& name) const {
   return attribute_as<std::int64_t>(attribute(name), path_, name, "a signed integer");

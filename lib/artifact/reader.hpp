@@ -48,6 +48,8 @@ class ArtifactReader {
   // Root attributes; missing or of another type is a bad-input error.
   const std::map<std::string, AttributeValue>& attributes() const { return attributes_; }
   std::string text(const std::string& name) const;
+  // A text attribute that must be one of `allowed` (e.g. a preparation, which names files).
+  std::string choice(const std::string& name, const std::vector<std::string>& allowed) const;
   std::int64_t integer(const std::string& name) const;
   std::uint64_t unsigned_integer(const std::string& name) const;
   double number(const std::string& name) const;

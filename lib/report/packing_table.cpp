@@ -5,6 +5,7 @@
 
 #include "artifact/reader.hpp"
 #include "core/error.hpp"
+#include "core/workflow.hpp"
 
 namespace gsr::report {
 namespace {
@@ -57,7 +58,7 @@ std::map<std::string, PreparationSummary> summarize_packings(const std::vector<s
   std::map<std::string, Columns> columns;
   for (const auto& path : packings) {
     const auto in = artifact::ArtifactReader::open(path, {"gsr.packing", 1});
-    Columns& c = columns[in.text("preparation")];
+    Columns& c = columns[in.choice("preparation", gsr::kPreparations)];
     c.phi.push_back(scalar(in, "microstructure/phi_bulk"));
     c.z.push_back(scalar(in, "microstructure/z_all"));
     c.h.push_back(scalar(in, "microstructure/h"));

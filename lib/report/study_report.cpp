@@ -6,6 +6,7 @@
 
 #include "artifact/reader.hpp"
 #include "core/sha256.hpp"
+#include "core/workflow.hpp"
 #include "report/packing_table.hpp"
 
 namespace gsr::report {
@@ -60,7 +61,7 @@ std::string study_report(const StudyInputs& in) {
       p.used = a.unsigned_integer("overloads");
       p.total = a.unsigned_integer("overloads_total");
       const double dir = a.number("direction_deg");
-      profiles[a.text("preparation")][fmt("%g deg", dir)] = p;
+      profiles[a.choice("preparation", gsr::kPreparations)][fmt("%g deg", dir)] = p;
     }
     if (format == "gsr.fit") {
       FitSummary f;
@@ -75,7 +76,7 @@ std::string study_report(const StudyInputs& in) {
       f.se_j = a.number("nu_joint_se_curvature");
       f.boot_j = a.number("nu_joint_se_bootstrap");
       f.chi_j = a.number("chi2_per_dof_joint");
-      fits[a.text("preparation")] = f;
+      fits[a.choice("preparation", gsr::kPreparations)] = f;
     }
   }
 

@@ -217,6 +217,72 @@ TEST_CASE("an altered root attribute is caught by content_sha256") {
   CHECK(open_error(path).find("content_sha256 mismatch") != std::string::npos);
 }
 
+TEST_CASE("attributes that hold arrays and datasets larger than the file are refused before they are read") {
+  TempDir dir;
+  const fs::path path = dir.path / "a.h5";
+  write_sample(path);
+  SUBCASE("an integer array where one integer is expected") {
+    hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    H5Adelete(file, "format_version");
+    const hsize_t n = 7000;
+    hid_t space = H5Screate_simple(1, &n, nullptr);
+    hid_t a = H5Acreate2(file, "format_version", H5T_STD_I64LE, space, H5P_DEFAULT, H5P_DEFAULT);
+    std::vector<std::int64_t> values(n, 3);
+    H5Awrite(a, H5T_NATIVE_INT64, values.data());
+    H5Aclose(a);
+    H5Sclose(space);
+    H5Fclose(file);
+    const std::string message = open_error(path);
+    CHECK(message.find("7000 values where one is expected") != std::string::npos);
+    CHECK(message.find(path.string()) != std::string::npos);
+  }
+  SUBCASE("a string array where one string is expected") {
+    hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    H5Adelete(file, "format");
+    const hsize_t n = 4000;
+    hid_t space = H5Screate_simple(1, &n, nullptr);
+    hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, 16);
+    hid_t a = H5Acreate2(file, "format", type, space, H5P_DEFAULT, H5P_DEFAULT);
+    std::vector<char> text(n * 16, 'x');
+    H5Awrite(a, type, text.data());
+    H5Aclose(a);
+    H5Tclose(type);
+    H5Sclose(space);
+    H5Fclose(file);
+    CHECK(open_error(path).find("4000 values where one is expected") != std::string::npos);
+  }
+  SUBCASE("a dataset of 2^28 values declared in a small file") {
+    hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hsize_t n = hsize_t{1} << 28;
+    hid_t space = H5Screate_simple(1, &n, nullptr);
+    hid_t set = H5Dcreate2(file, "huge", H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dclose(set);
+    H5Sclose(space);
+    H5Fclose(file);
+    const std::string message = open_error(path);
+    CHECK(message.find("declares more values than the file") != std::string::npos);
+    CHECK(message.find("dataset 'huge'") != std::string::npos);
+  }
+}
+
+TEST_CASE("a text attribute that names files must be one of its allowed values") {
+  TempDir dir;
+  const fs::path path = dir.path / "a.h5";
+  ArtifactWriter out(path, kType, {.stage = "test", .parameters = "a: 1\n", .seed = 1});
+  out.attribute("preparation", std::string("../../outside"));
+  out.commit();
+  const ArtifactReader in = ArtifactReader::open(path, kType);
+  try {
+    in.choice("preparation", {"rain-like", "grain-by-grain"});
+    FAIL("an unknown preparation was accepted");
+  } catch (const gsr::Error& e) {
+    CHECK(e.exit_code() == 2);
+    CHECK(std::string(e.what()).find("preparation") != std::string::npos);
+    CHECK(std::string(e.what()).find("'../../outside'") != std::string::npos);
+  }
+}
+
 TEST_CASE("a write interrupted midway leaves no file at the final name and no temporary") {
   TempDir dir;
   const fs::path path = dir.path / "sub" / "out.h5";
