@@ -33,7 +33,7 @@ void require_equilibrium(const gsr::dem::EngineSnapshot& snapshot, const gsr::de
 }  // namespace
 
 int main(int argc, char** argv) {
-  unsigned threads = 1;
+  std::int64_t threads = 1;
   const gsr::stage::Spec spec{
       .name = "overload",
       .summary = "responses of packing.h5 (--in) to a localized force at each load point -> response-<dir>.h5",
@@ -50,7 +50,9 @@ int main(int argc, char** argv) {
     const auto packing = gsr::artifact::ArtifactReader::open(ctx.inputs[0], {"gsr.packing", 1});
     const gsr::dem::EngineParams model = gsr::dem::read_engine_params(packing);
     const gsr::dem::EngineSnapshot snapshot = gsr::dem::read_snapshot(packing);
-    if (threads < 1) throw gsr::Error::input("need at least one thread", {.key = "--threads", .value = "0"});
+    if (threads < 1 || threads > 1024)
+      throw gsr::Error::input("thread count out of range",
+                              {.key = "--threads", .value = std::to_string(threads), .expected = "1 to 1024"});
 
     const auto designated = static_cast<std::size_t>(params.overload.figure7_load_point);
     if (params.overload.figure7_load_point >= params.overload.load_points_per_sample)
@@ -79,7 +81,7 @@ int main(int argc, char** argv) {
 
     const auto start = std::chrono::steady_clock::now();
     std::size_t finished = 0;
-    const auto results = gsr::response::run_overloads(ref, tasks, threads, [&](std::size_t k) {
+    const auto results = gsr::response::run_overloads(ref, tasks, static_cast<unsigned>(threads), [&](std::size_t k) {
       ++finished;
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const auto& a = tasks[k];

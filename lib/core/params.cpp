@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -310,6 +311,9 @@ std::string format_number(double value) {
 }
 
 YAML::Node load_yaml_file(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw Error::input("a directory, not a file", {.file = file.string(), .expected = "a YAML file"});
   std::ifstream in(file);
   if (!in)
     throw Error::input("cannot open file", {.file = file.string(), .expected = "a readable YAML file"});
@@ -318,15 +322,51 @@ YAML::Node load_yaml_file(const std::filesystem::path& file) {
   return load_yaml_text(content.str(), file.string());
 }
 
+namespace {
+
+std::string at_line(const std::string& name, const YAML::Mark& mark) {
+  return mark.is_null() ? name : name + ":" + std::to_string(mark.line + 1);
+}
+
+// yaml-cpp keeps every pair of a mapping but looks keys up by their first occurrence,
+// so a repeated key (or a whole repeated section) would be ignored without a word.
+void refuse_duplicate_keys(const YAML::Node& node, const std::string& name, const std::string& path) {
+  if (node.IsSequence())
+    for (std::size_t i = 0; i < node.size(); ++i)
+      refuse_duplicate_keys(node[i], name, path + "[" + std::to_string(i) + "]");
+  if (!node.IsMap()) return;
+  std::set<std::string> seen;
+  for (const auto& pair : node) {
+    const std::string key = pair.first.IsScalar() ? pair.first.Scalar() : "?";
+    const std::string key_path = path.empty() ? key : path + "." + key;
+    if (!seen.insert(key).second)
+      throw Error::input("duplicate key (a key may appear once in its section)",
+                         {.file = at_line(name, pair.first.Mark()), .key = key_path});
+    refuse_duplicate_keys(pair.second, name, key_path);
+  }
+}
+
+}  // namespace
+
 YAML::Node load_yaml_text(const std::string& text, const std::string& name) {
+  std::vector<YAML::Node> documents;
   try {
-    return YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw Error::input("malformed YAML: " + e.msg,
                        {.file = e.mark.is_null() ? name
                                                  : name + ":" + std::to_string(e.mark.line + 1) + ":" +
                                                        std::to_string(e.mark.column + 1)});
   }
+  if (documents.empty() || documents[0].IsNull())
+    throw Error::input("empty YAML file", {.file = name, .expected = "a mapping of keys (use {} for all defaults)"});
+  if (documents.size() > 1)
+    throw Error::input("more than one YAML document ('---')",
+                       {.file = at_line(name, documents[1].Mark()), .expected = "one document"});
+  if (!documents[0].IsMap())
+    throw Error::input("not a mapping of keys", {.file = at_line(name, documents[0].Mark()), .expected = "key: value lines"});
+  refuse_duplicate_keys(documents[0], name, "");
+  return documents[0];
 }
 
 }  // namespace gsr::params

@@ -22,7 +22,8 @@ Workflow load_workflow(const std::filesystem::path& file) {
                                     std::to_string(w.overload.load_points_per_sample)});
   for (std::size_t i = 0; i < w.load_directions_deg.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
-      if (direction_tag(w.load_directions_deg[i]) == direction_tag(w.load_directions_deg[j]))
+      if (w.load_directions_deg[i] == w.load_directions_deg[j] ||  // -0 == 0
+          direction_tag(w.load_directions_deg[i]) == direction_tag(w.load_directions_deg[j]))
         throw Error::input("duplicate load direction",
                            {.file = name, .key = "load_directions_deg[" + std::to_string(i) + "]",
                             .value = params::format_number(w.load_directions_deg[i]),

@@ -39,7 +39,7 @@ struct BoxParams {
   double expected_solid_fraction = 0.82;
   template <class V>
   void visit(V& v) {
-    v("layer_aspect_ratio", layer_aspect_ratio, params::positive());
+    v("layer_aspect_ratio", layer_aspect_ratio, params::between(0.05, 100.0));
     v("expected_solid_fraction", expected_solid_fraction, params::open_between(0.0, 1.0));
   }
 };
@@ -155,8 +155,8 @@ struct CoarseGrainParams {
   template <class V>
   void visit(V& v) {
     v("window_over_mean_diameter", window_over_mean_diameter, params::positive());
-    v("x_over_h_max", x_over_h_max, params::positive());
-    v("x_over_h_step", x_over_h_step, params::positive());
+    v("x_over_h_max", x_over_h_max, params::open_between(0.0, 100.0));
+    v("x_over_h_step", x_over_h_step, params::between(1e-4, 10.0));  // at most 2e6 profile points
   }
 };
 

@@ -1,5 +1,6 @@
 #include "stage/scaffold.hpp"
 
+#include <filesystem>
 #include <iostream>
 
 #include "core/eigen_blocking.hpp"
@@ -20,6 +21,29 @@ int fail(const Spec& spec, const std::string& message, int code) {
 
 }  // namespace
 
+namespace {
+
+// The output is checked before any work: a name, short enough for its temporary
+// (OUT.tmp), and none of the inputs (a stage never overwrites what it reads).
+void check_output(const Context& context) {
+  const std::filesystem::path& out = context.output;
+  if (out.empty() || out.filename().empty())
+    throw Error::input("empty output name", {.key = "--out", .value = "'" + out.string() + "'", .expected = "a file name"});
+  constexpr std::size_t kNameMax = 255;  // NAME_MAX of Linux file systems
+  if (out.filename().string().size() + 4 > kNameMax)
+    throw Error::input("output name too long", {.key = "--out", .value = out.filename().string(),
+                                                .expected = "at most " + std::to_string(kNameMax - 4) +
+                                                            " characters (the temporary adds .tmp)"});
+  std::error_code ec;
+  const auto target = std::filesystem::weakly_canonical(out, ec);
+  for (const auto& in : context.inputs)
+    if (!ec && std::filesystem::weakly_canonical(in, ec) == target && !ec)
+      throw Error::input("the output is one of the inputs", {.key = "--out", .value = out.string(),
+                                                              .expected = "a file that is not read by the stage"});
+}
+
+}  // namespace
+
 int run(int argc, char** argv, const Spec& spec, const std::function<void(Context&)>& body) {
   po::options_description options("Options");
   // clang-format off
@@ -35,7 +59,10 @@ int run(int argc, char** argv, const Spec& spec, const std::function<void(Contex
 
   Context context{.spec = spec};
   try {
-    po::store(po::command_line_parser(argc, argv).options(options).run(), context.options);
+    const po::parsed_options parsed = po::command_line_parser(argc, argv).options(options).run();
+    const auto stray = po::collect_unrecognized(parsed.options, po::include_positional);
+    if (!stray.empty()) return fail(spec, "unexpected argument '" + stray.front() + "' (see --help)", kExitBadInput);
+    po::store(parsed, context.options);
     po::notify(context.options);
   } catch (const po::error& e) {
     return fail(spec, std::string(e.what()) + " (see --help)", kExitBadInput);
@@ -67,6 +94,7 @@ int run(int argc, char** argv, const Spec& spec, const std::function<void(Contex
                                           : "at least " + std::to_string(spec.min_inputs)});
     if (vm.count("out")) context.output = vm["out"].as<std::string>();
     else if (spec.needs_output) throw Error::input("missing option", {.key = "--out", .expected = "an output file"});
+    if (vm.count("out")) check_output(context);
 
     pin_eigen_blocking();  // the same product blocking on every CPU (core/eigen_blocking.hpp)
     body(context);

@@ -109,3 +109,26 @@ add_test(NAME cli.pipeline.reruns-what-changed
 set_tests_properties(cli.pipeline.reruns-what-changed PROPERTIES TIMEOUT 300)
 add_test(NAME cli.pipeline.sigkill-leaves-nothing
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sigkill_leaves_nothing.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+
+# Hostile command lines and YAML: refused before any work, with the option or key named.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/dup-key.yaml "name: a\ngrains:\n  count: 10\ngrains:\n  count: 20\n")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/two-docs.yaml "name: a\n---\nname: b\n")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/empty.yaml "")
+gsr_cli_test(plan.duplicate-key 2 "dup-key.yaml:4: grains: duplicate key"
+             $<TARGET_FILE:plan> --params ${CMAKE_CURRENT_BINARY_DIR}/dup-key.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run)
+gsr_cli_test(plan.two-documents 2 "two-docs.yaml:3: more than one YAML document"
+             $<TARGET_FILE:plan> --params ${CMAKE_CURRENT_BINARY_DIR}/two-docs.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run)
+gsr_cli_test(plan.empty-file 2 "empty.yaml: empty YAML file"
+             $<TARGET_FILE:plan> --params ${CMAKE_CURRENT_BINARY_DIR}/empty.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run)
+gsr_cli_test(plan.directory 2 "a directory, not a file"
+             $<TARGET_FILE:plan> --params ${CMAKE_CURRENT_BINARY_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run)
+gsr_cli_test(plan.stray-argument 2 "unexpected argument 'stray'"
+             $<TARGET_FILE:plan> --params ${CMAKE_SOURCE_DIR}/workflows/ci.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run stray)
+# (through sh: CTest drops an empty argument)
+gsr_cli_test(artifact-check.empty-out 2 "--out: empty output name"
+             sh -c [["$0" --in "$1" --out '']] $<TARGET_FILE:artifact-check> ${BAD}/unknown-key.yaml)
+string(REPEAT "a" 252 GSR_LONG_NAME)
+gsr_cli_test(artifact-check.out-name-too-long 2 "--out: output name too long"
+             $<TARGET_FILE:artifact-check> --in ${BAD}/unknown-key.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/${GSR_LONG_NAME})
+gsr_cli_test(artifact-check.out-is-input 2 "--out: the output is one of the inputs"
+             $<TARGET_FILE:artifact-check> --in ${BAD}/unknown-key.yaml --out ${BAD}/unknown-key.yaml)
