@@ -132,3 +132,6 @@ gsr_cli_test(artifact-check.out-name-too-long 2 "--out: output name too long"
              $<TARGET_FILE:artifact-check> --in ${BAD}/unknown-key.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/${GSR_LONG_NAME})
 gsr_cli_test(artifact-check.out-is-input 2 "--out: the output is one of the inputs"
              $<TARGET_FILE:artifact-check> --in ${BAD}/unknown-key.yaml --out ${BAD}/unknown-key.yaml)
+add_test(NAME cli.pipeline.one-make-at-a-time
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/one_make_at_a_time.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.pipeline.one-make-at-a-time PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
