@@ -1,6 +1,12 @@
 #include "artifact/reader.hpp"
 
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
 #include <system_error>
 
 #include "core/error.hpp"
@@ -110,7 +116,37 @@ std::vector<std::string> list_datasets(hid_t file) {
 
 }  // namespace
 
+// libhdf5 1.10 can crash (not fail) on some damaged object headers, depending on what
+// earlier reads left in its recycled memory. A forked child, whose memory is an exact copy
+// of ours, reads the file first: it does exactly what we would do, so if it survives, so
+// will we, and if it crashes, the file is refused as bad input instead of killing the stage.
+void ArtifactReader::survive_reading(const std::filesystem::path& path, const ArtifactType& expected) {
+  std::fflush(nullptr);
+  const pid_t child = ::fork();
+  if (child < 0) return;  // no process to spare: read it directly
+  if (child == 0) {
+    const rlimit no_core{0, 0};
+    ::setrlimit(RLIMIT_CORE, &no_core);  // a crash here is expected, not worth a core file
+    int code = 0;
+    try {
+      ArtifactReader probe(path);
+      probe.load(expected);
+    } catch (...) {
+      code = 2;
+    }
+    ::_exit(code);
+  }
+  int status = 0;
+  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFSIGNALED(status))
+    throw Error::input("damaged HDF5 file: the HDF5 library crashes reading it (signal " +
+                           std::to_string(WTERMSIG(status)) + ")",
+                       at(path));
+}
+
 ArtifactReader ArtifactReader::open(const std::filesystem::path& path, const ArtifactType& expected) {
+  survive_reading(path, expected);
   ArtifactReader reader(path);
   reader.load(expected);
   return reader;

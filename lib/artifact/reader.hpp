@@ -61,6 +61,8 @@ class ArtifactReader {
   };
   explicit ArtifactReader(std::filesystem::path path) : path_(std::move(path)) {}
   void load(const ArtifactType& expected);
+  // Reads the file once in a forked copy of this process; a crash there is bad input.
+  static void survive_reading(const std::filesystem::path& path, const ArtifactType& expected);
   const Dataset& dataset(const std::string& name, ElementType type) const;
   const AttributeValue& attribute(const std::string& name) const;
 

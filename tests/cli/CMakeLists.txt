@@ -135,3 +135,8 @@ gsr_cli_test(artifact-check.out-is-input 2 "--out: the output is one of the inpu
 add_test(NAME cli.pipeline.one-make-at-a-time
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/one_make_at_a_time.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.pipeline.one-make-at-a-time PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+# Byte flips in every kind of artifact, read after a good one: refused (exit 2) or
+# harmless (every checksum still holds), never a crash.
+add_test(NAME cli.artifact.flip-sweep
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/flip_sweep.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR} 60)
+set_tests_properties(cli.artifact.flip-sweep PROPERTIES TIMEOUT 600)
