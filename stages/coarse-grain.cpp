@@ -2,6 +2,7 @@
 // preparation and load direction from the response-<dir>.h5 of all its samples (--in ...)
 // -> profile-<dir>.h5, by the paper's window sum (lib/analysis/coarse_grain.hpp). Only
 // the overloads the audit kept in the linear regime enter; the excluded count is recorded.
+#include <algorithm>
 #include <cmath>
 
 #include "analysis/coarse_grain.hpp"
@@ -55,8 +56,15 @@ int main(int argc, char** argv) {
         s.dfy.insert(s.dfy.end(), r.delta_fy.begin() + row, r.delta_fy.begin() + row + r.bottom_grains);
         ++s.overloads;
       }
+      const std::int64_t sample = in.integer("sample");
+      const auto seen = std::find(sample_numbers.begin(), sample_numbers.end(), sample);
+      if (seen != sample_numbers.end())  // a sample given twice would count twice
+        throw gsr::Error::input("two responses of the same sample",
+                                {.file = ctx.inputs[f].string(), .key = "sample", .value = std::to_string(sample),
+                                 .expected = "one response per sample (also in " +
+                                             ctx.inputs[static_cast<std::size_t>(seen - sample_numbers.begin())].string() + ")"});
       samples.push_back(std::move(s));
-      sample_numbers.push_back(in.integer("sample"));
+      sample_numbers.push_back(sample);
       h_sum += r.layer_thickness;
       d_sum += r.mean_diameter;
     }

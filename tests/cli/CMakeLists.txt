@@ -51,6 +51,9 @@ add_test(NAME cli.equilibrate.bad-input
 add_test(NAME cli.overload.bad-input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/overload_bad_input.sh ${CMAKE_BINARY_DIR}/bin
                  ${CMAKE_SOURCE_DIR}/workflows/ci.yaml)
+add_test(NAME cli.coarse-grain.bad-input
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coarse_grain_bad_input.sh ${CMAKE_BINARY_DIR}/bin
+                 ${CMAKE_SOURCE_DIR}/workflows/ci.yaml)
 add_test(NAME cli.overload.threads-identical
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/overload_threads.sh ${CMAKE_BINARY_DIR}/bin
                  ${CMAKE_SOURCE_DIR}/workflows/ci.yaml)
