@@ -19,14 +19,11 @@ int fail(const Spec& spec, const std::string& message, int code) {
   return code;
 }
 
-}  // namespace
-
-namespace {
-
 // The output is checked before any work: a name, short enough for its temporary
 // (OUT.tmp), and none of the inputs (a stage never overwrites what it reads).
 void check_output(const Context& context) {
-  const std::filesystem::path& out = context.output;
+  std::filesystem::path out = context.output;
+  if (out.filename().empty()) out = out.parent_path();  // "runs/ci/" names the folder runs/ci
   if (out.empty() || out.filename().empty())
     throw Error::input("empty output name", {.key = "--out", .value = "'" + out.string() + "'", .expected = "a file name"});
   constexpr std::size_t kNameMax = 255;  // NAME_MAX of Linux file systems
