@@ -5,6 +5,7 @@
 #include <map>
 
 #include "artifact/reader.hpp"
+#include "core/error.hpp"
 #include "core/sha256.hpp"
 #include "core/workflow.hpp"
 #include "report/packing_table.hpp"
@@ -49,6 +50,10 @@ std::string study_report(const StudyInputs& in) {
     const auto a = artifact::ArtifactReader::open_any(path);
     checksums += a.content_sha256() + "  " + std::filesystem::relative(path, in.relative_to).string() + "\n";
     const std::string format = a.format();
+    if (format != "gsr.packing" && format != "gsr.profile" && format != "gsr.fit")
+      throw Error::input("not an input of the report",
+                         {.file = path.string(), .key = "format", .value = "'" + format + "'",
+                          .expected = "gsr.packing, gsr.profile or gsr.fit"});
     if (format == "gsr.packing") packings.push_back(path);
     if (format == "gsr.profile") {
       ProfileSummary p;
@@ -61,7 +66,12 @@ std::string study_report(const StudyInputs& in) {
       p.used = a.unsigned_integer("overloads");
       p.total = a.unsigned_integer("overloads_total");
       const double dir = a.number("direction_deg");
-      profiles[a.choice("preparation", gsr::kPreparations)][fmt("%g deg", dir)] = p;
+      auto& of_prep = profiles[a.choice("preparation", gsr::kPreparations)];
+      if (of_prep.contains(fmt("%g deg", dir)))
+        throw Error::input("a second profile of the same preparation and direction",
+                           {.file = path.string(), .key = "direction_deg", .value = fmt("%g", dir),
+                            .expected = "one profile per preparation and direction"});
+      of_prep[fmt("%g deg", dir)] = p;
     }
     if (format == "gsr.fit") {
       FitSummary f;
@@ -76,9 +86,21 @@ std::string study_report(const StudyInputs& in) {
       f.se_j = a.number("nu_joint_se_curvature");
       f.boot_j = a.number("nu_joint_se_bootstrap");
       f.chi_j = a.number("chi2_per_dof_joint");
-      fits[a.choice("preparation", gsr::kPreparations)] = f;
+      const std::string prep = a.choice("preparation", gsr::kPreparations);
+      if (fits.contains(prep))
+        throw Error::input("a second fit of the same preparation",
+                           {.file = path.string(), .key = "preparation", .value = prep, .expected = "one fit.h5 each"});
+      fits[prep] = f;
     }
   }
+  // Every preparation with profiles has its fit and the other way round: a missing one
+  // would leave rows out of the tables without a word.
+  for (const auto& [prep, unused] : profiles)
+    if (!fits.contains(prep))
+      throw Error::input("profiles without a fit", {.key = "--in", .value = prep, .expected = "its fit.h5 among the inputs"});
+  for (const auto& [prep, unused] : fits)
+    if (!profiles.contains(prep))
+      throw Error::input("a fit without profiles", {.key = "--in", .value = prep, .expected = "its profile-<dir>.h5 among the inputs"});
 
   std::string r = "# Report: workflow `" + in.workflow + "`\n\n";
   r += "Atman et al. 2005, *Sensitivity of the stress response function to packing preparation*, "

@@ -143,3 +143,6 @@ set_tests_properties(cli.pipeline.one-make-at-a-time PROPERTIES TIMEOUT 300 RUN_
 add_test(NAME cli.artifact.flip-sweep
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/flip_sweep.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR} 60)
 set_tests_properties(cli.artifact.flip-sweep PROPERTIES TIMEOUT 600)
+add_test(NAME cli.report.bad-input
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_bad_input.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.report.bad-input PROPERTIES TIMEOUT 300)
