@@ -52,7 +52,6 @@ std::vector<DatasetFingerprint> fingerprints(const ArtifactReader& artifact) {
     }
     out.push_back(f);
   }
-  std::sort(out.begin(), out.end(), [](const auto& p, const auto& q) { return p.name < q.name; });
   return out;
 }
 

@@ -28,9 +28,7 @@ double landing_height(const dem::Engine& engine, double r, double x) {
   return landing_height(s.x[0], s.y[0], s.radius, engine.width(), r, x);
 }
 
-dem::Engine with_disc_added(const dem::Engine& engine, const dem::EngineParams& params, double r,
-                            double x, double y) {
-  dem::EngineSnapshot s = engine.snapshot();
+void add_disc_at_rest(dem::EngineSnapshot& s, const dem::EngineParams& params, double r, double x, double y) {
   const double h = params.dt;
   s.radius.push_back(r);
   s.fixed.push_back(0);
@@ -46,6 +44,12 @@ dem::Engine with_disc_added(const dem::Engine& engine, const dem::EngineParams& 
   // The blow-up guard's energy scale grows with the potential energy brought in.
   const double mass = params.density * dem::pi * r * r;
   s.energy_reference += mass * params.gravity * std::max(y + r, 0.0);
+}
+
+dem::Engine with_disc_added(const dem::Engine& engine, const dem::EngineParams& params, double r,
+                            double x, double y) {
+  dem::EngineSnapshot s = engine.snapshot();
+  add_disc_at_rest(s, params, r, x, y);
   return dem::Engine(s, params);
 }
 

@@ -26,6 +26,11 @@ double landing_height(const std::vector<double>& xs, const std::vector<double>& 
 // The same over the discs of an engine.
 double landing_height(const dem::Engine& engine, double r, double x);
 
+// Appends to s one more mobile disc at rest at (x, y), its neighbour list to be rebuilt at
+// the next step: its q2 is the free-fall acceleration (it touches without overlap, so no
+// contact force yet), and the blow-up guard's energy scale grows by its potential energy.
+void add_disc_at_rest(dem::EngineSnapshot& s, const dem::EngineParams& params, double r, double x, double y);
+
 // A copy of the engine's state with one more mobile disc at rest at (x, y); the neighbour
 // list is rebuilt at the next step. Its q2 is the free-fall acceleration (it touches
 // without overlap, so no contact force yet).

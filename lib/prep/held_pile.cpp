@@ -53,20 +53,18 @@ void HeldPile::take_engine_state() {
   pairs.reserve(pile_.pairs.size() + s.pairs.size());
   for (const dem::ContactRecord& p : pile_.pairs)
     if (!moving[p.i] && !moving[p.j]) pairs.push_back(p);
+  // A pair's damping is that of its two discs as they really are: one the engine made with
+  // a boundary disc got the coefficient of a contact with a fixed grain (the pile's own
+  // pairs have theirs already).
+  const auto mass = [&](std::uint32_t g) { return model_.density * dem::pi * pile_.radius[g] * pile_.radius[g]; };
   for (dem::ContactRecord p : s.pairs) {
     p.i = ids_[p.i];
     p.j = ids_[p.j];
+    p.damping = dem::damping_coefficient(
+        model_.contact, dem::effective_mass(mass(p.i), pile_.fixed[p.i], mass(p.j), pile_.fixed[p.j]));
     pairs.push_back(p);
   }
   std::sort(pairs.begin(), pairs.end(), pair_order);
-  // Every pair's damping is that of its two discs as they really are (a pair the engine
-  // made with a boundary disc got the coefficient of a contact with a fixed grain).
-  for (dem::ContactRecord& p : pairs) {
-    const double m_i = model_.density * dem::pi * pile_.radius[p.i] * pile_.radius[p.i];
-    const double m_j = model_.density * dem::pi * pile_.radius[p.j] * pile_.radius[p.j];
-    p.damping = dem::damping_coefficient(model_.contact,
-                                         dem::effective_mass(m_i, pile_.fixed[p.i], m_j, pile_.fixed[p.j]));
-  }
   pile_.pairs = std::move(pairs);
   pile_.step = s.step;
   pile_.rebuilds = s.rebuilds;
@@ -202,21 +200,8 @@ void HeldPile::start_engine() {
 void HeldPile::add_disc(double r, double x) {
   take_engine_state();
   hold_deep_grains();
-  const double y = landing_height(pile_.x[0], pile_.y[0], pile_.radius, pile_.width, r, x);
-  const double h = model_.dt;
-  pile_.radius.push_back(r);
-  pile_.fixed.push_back(0);
+  add_disc_at_rest(pile_, model_, r, x, landing_height(pile_.x[0], pile_.y[0], pile_.radius, pile_.width, r, x));
   held_.push_back(0);
-  for (auto* d : {&pile_.x, &pile_.y, &pile_.theta})
-    for (auto& order : *d) order.push_back(0.0);
-  pile_.x[0].back() = x;
-  pile_.y[0].back() = y;
-  pile_.y[2].back() = -0.5 * h * h * model_.gravity;  // free fall: a = -g
-  for (auto* v : {&pile_.fx, &pile_.fy, &pile_.torque, &pile_.external_fx, &pile_.external_fy}) v->push_back(0.0);
-  pile_.x_ref.push_back(x);
-  pile_.y_ref.push_back(y);
-  const double mass = model_.density * dem::pi * r * r;
-  pile_.energy_reference += mass * model_.gravity * std::max(y + r, 0.0);
   start_engine();
 }
 
