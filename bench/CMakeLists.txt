@@ -6,11 +6,11 @@ add_executable(dem_settle dem_settle.cpp)
 target_link_libraries(dem_settle PRIVATE gsr_dem gsr_core)
 target_compile_definitions(dem_settle PRIVATE GSR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
-# The stability map of issue 6 (docs/stability.md): derived limits and measured blow-up.
+# The stability map (docs/stability.md): derived limits and measured blow-up.
 add_executable(stability_map stability_map.cpp)
 target_link_libraries(stability_map PRIVATE gsr_dem gsr_core)
 
-# The speed-vs-accuracy chart of issue 6 (docs/speed-accuracy.md).
+# The speed-vs-accuracy chart (docs/speed-accuracy.md).
 add_executable(speed_accuracy speed_accuracy.cpp)
 target_link_libraries(speed_accuracy PRIVATE gsr_response gsr_crosscheck gsr_dem gsr_core)
 

@@ -1,4 +1,4 @@
-// Speed against accuracy of the engine's methods (issue 6; docs/speed-accuracy.md).
+// Speed against accuracy of the engine's methods (docs/speed-accuracy.md).
 //
 // usage: speed_accuracy two-disc              the two-disc collision
 //        speed_accuracy overload PACKING.h5   one overload of an equilibrated packing

@@ -1,4 +1,4 @@
-// The stability map of the engine's integrators (issue 6): the derived limit (w dt)_max of
+// The stability map of the engine's integrators: the derived limit (w dt)_max of
 // a damped linear contact against its damping ratio, and where a real packing blows up as
 // dt grows.
 //

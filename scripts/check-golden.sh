@@ -42,14 +42,14 @@ while read -r want file; do
     function rel(a, b) { d = a - b; if (d < 0) d = -d; m = (a < 0 ? -a : a); n = (b < 0 ? -b : b);
                          if (n > m) m = n; return m > 0 ? d / m : 0 }
     BEGIN { while ((getline line < list) > 0) { split(line, g, " "); sub(/^\.\//, "", g[5]);
-              sha[g[5]] = g[1]; cnt[g[5]] = g[2]; sum[g[5]] = g[3]; mx[g[5]] = g[4] } }
+              order[++n] = g[5]; sha[g[5]] = g[1]; cnt[g[5]] = g[2]; sum[g[5]] = g[3]; mx[g[5]] = g[4] } }
     { key = $5; sub(/^\.\//, "", key); seen[key] = 1
       if (!(key in sha)) { print "  " key ": not in the golden DATASETS"; next }
       if ($1 == sha[key]) next
       if ($2 != cnt[key]) { printf "  %s: %s values, golden %s\n", key, $2, cnt[key]; next }
       printf "  %s (%s values): sum|v| %s vs %s (relative %.2g), max|v| %s vs %s (relative %.2g)\n",
              key, $2, $3, sum[key], rel($3, sum[key]), $4, mx[key], rel($4, mx[key]) }
-    END { for (k in sha) if (index(k, f ":") == 1 && !(k in seen)) print "  " k ": missing" }'
+    END { for (i = 1; i <= n; ++i) if (index(order[i], f ":") == 1 && !(order[i] in seen)) print "  " order[i] ": missing" }'
   if [ -n "$reference" ] && [ -f "$reference/$file" ]; then
     "$check" --in "$file" --against "$reference/$file" | sed 's/^/  /'
   fi

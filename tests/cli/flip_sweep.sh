@@ -5,13 +5,9 @@
 # The artifacts are those of a fresh ci run.
 # usage: flip_sweep.sh SOURCE_DIR BUILD_DIR FLIPS_PER_KIND
 set -u
-src_dir=$1 build=$2 flips=$3
+flips=$3
+source "$(dirname "$0")/ci_run_setup.sh" "$1" "$2"
 check=$build/bin/artifact-check
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-(cd "$src_dir" && make -f Makefile.pipeline --no-print-directory WORKFLOW=ci SKIP_BUILD=1 BUILD="$build" \
-   RUNS="$dir/runs" report -j2 > "$dir/make.log" 2>&1) || { cat "$dir/make.log"; echo "FAIL: the ci run failed"; exit 1; }
-run=$dir/runs/ci
 good=$run/rain-like/s01/deposit.h5
 failed=0
 for kind in rain-like/s01/deposit.h5 rain-like/s01/packing.h5 rain-like/s01/response-0deg.h5 \

@@ -5,13 +5,7 @@
 # reference run it prints the first differing value.
 # usage: golden_detects_changes.sh SOURCE_DIR BUILD_DIR
 set -u
-src=$1 build=$2
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-cd "$src"
-make -f Makefile.pipeline --no-print-directory WORKFLOW=ci SKIP_BUILD=1 BUILD="$build" RUNS="$dir/runs" report -j2 \
-  > "$dir/make.log" 2>&1 || { cat "$dir/make.log"; echo "FAIL: the ci run failed"; exit 1; }
-run=$dir/runs/ci
+source "$(dirname "$0")/ci_run_setup.sh" "$1" "$2"
 check() { scripts/check-golden.sh "$run" "$1" "$build/bin/artifact-check" ${2:-} > "$dir/log" 2>&1; }
 expect_fail() {  # LIST_DIR PATTERN WHAT [REFERENCE]
   if check "$1" "${4:-}"; then cat "$dir/log"; echo "FAIL: $3 passed"; exit 1; fi

@@ -3,13 +3,8 @@
 # where the fit belongs, profiles without their fit, an artifact of another kind.
 # usage: report_bad_input.sh SOURCE_DIR BUILD_DIR
 set -eu
-src=$1 build=$2
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-cd "$src"
-make -f Makefile.pipeline --no-print-directory WORKFLOW=ci SKIP_BUILD=1 BUILD="$build" RUNS="$dir" report -j2 \
-  > "$dir/make.log" 2>&1 || { cat "$dir/make.log"; echo "FAIL: the ci run failed"; exit 1; }
-R=$dir/ci
+source "$(dirname "$0")/ci_run_setup.sh" "$1" "$2"
+R=$run
 expect() {  # CODE PATTERN -- ARGS of report
   local want=$1 pattern=$2; shift 3
   set +e; out=$("$build/bin/report" --params "$R/params/report.yaml" --out "$dir/r.md" "$@" 2>&1); got=$?; set -e
