@@ -4,7 +4,10 @@
 #include <complex>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <sstream>
+#include <tuple>
 
 #include "core/error.hpp"
 
@@ -127,7 +130,9 @@ double spectral_radius(const Eigen::Matrix4d& a) {
   return rho;
 }
 
-double stability_limit(Scheme scheme, VerletVelocity vv, double zeta) {
+namespace {
+
+double compute_stability_limit(Scheme scheme, VerletVelocity vv, double zeta) {
   // Scan upward in steps of 0.01 until the first unstable point, then bisect.
   const double tol = 1e-12;
   auto stable = [&](double wh) {
@@ -146,6 +151,26 @@ double stability_limit(Scheme scheme, VerletVelocity vv, double zeta) {
     (stable(mid) ? lo : hi) = mid;
   }
   return lo;
+}
+
+}  // namespace
+
+double stability_limit(Scheme scheme, VerletVelocity vv, double zeta) {
+  // A pure function of its arguments, and some hundred 4x4 spectral radii: every engine
+  // built checks its time step (a grain-by-grain deposition builds one per grain), so each
+  // limit is computed once per process.
+  if (std::isnan(zeta)) return compute_stability_limit(scheme, vv, zeta);  // no order for NaN keys
+  static std::mutex lock;
+  static std::map<std::tuple<Scheme, VerletVelocity, double>, double> known;
+  const auto key = std::make_tuple(scheme, vv, zeta);
+  {
+    std::lock_guard<std::mutex> g(lock);
+    if (const auto it = known.find(key); it != known.end()) return it->second;
+  }
+  const double limit = compute_stability_limit(scheme, vv, zeta);
+  std::lock_guard<std::mutex> g(lock);
+  known.emplace(key, limit);
+  return limit;
 }
 
 StabilityMargin stability_margin(const ContactParams& p, Scheme scheme, VerletVelocity vv,
