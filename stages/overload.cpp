@@ -54,13 +54,8 @@ int main(int argc, char** argv) {
       throw gsr::Error::input("thread count out of range",
                               {.key = "--threads", .value = std::to_string(threads), .expected = "1 to 1024"});
 
+    gsr::check_overload(params.overload, ctx.params_file.string());
     const auto designated = static_cast<std::size_t>(params.overload.figure7_load_point);
-    if (params.overload.figure7_load_point >= params.overload.load_points_per_sample)
-      throw gsr::Error::input("load point index out of range",
-                              {.file = ctx.params_file.string(), .key = "overload.figure7_load_point",
-                               .value = std::to_string(designated),
-                               .expected = "less than overload.load_points_per_sample = " +
-                                           std::to_string(params.overload.load_points_per_sample)});
     require_equilibrium(snapshot, model, params.equilibrium, file);
     const double polish_tolerance = 1e-10;  // of the mean grain weight, per grain
     const gsr::response::Reference ref = gsr::response::make_reference(snapshot, model, polish_tolerance);
@@ -78,6 +73,15 @@ int main(int argc, char** argv) {
     gsr::response::OverloadSpec half = load;
     half.force = 0.5 * load.force;
     tasks.push_back({points[designated], half});  // the linearity check
+    // The dynamic audit of the static method: the same load points by the dynamic method.
+    std::vector<std::size_t> audited;
+    if (params.overload.dynamic_audit) {
+      audited = gsr::response::audited_load_points(points.size(),
+                                                   static_cast<std::size_t>(params.overload.dynamic_audit->load_points));
+      gsr::response::OverloadSpec dynamic = load;
+      dynamic.method = "dynamic";
+      for (std::size_t k : audited) tasks.push_back({points[k], dynamic});
+    }
 
     const auto start = std::chrono::steady_clock::now();
     std::size_t finished = 0;
@@ -85,14 +89,19 @@ int main(int argc, char** argv) {
       ++finished;
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const auto& a = tasks[k];
-      ctx.log.info("load point " + std::to_string(k < points.size() ? k : designated) + (k < points.size() ? "" : " (F0/2)") +
-                   " done (" + std::to_string(finished) + "/" + std::to_string(tasks.size()) + ", " +
+      const std::string what = k < points.size()    ? std::to_string(k)
+                               : k == points.size() ? std::to_string(designated) + " (F0/2)"
+                                                    : std::to_string(audited[k - points.size() - 1]) + " (dynamic audit)";
+      ctx.log.info("load point " + what + " done (" + std::to_string(finished) + "/" + std::to_string(tasks.size()) + ", " +
                    std::to_string(static_cast<int>(s)) + " s), grain " + std::to_string(a.point.disc));
     });
-    std::vector<gsr::response::OverloadResult> loads(results.begin(), results.end() - 1);
+    const auto first_audit = results.begin() + static_cast<std::ptrdiff_t>(points.size() + 1);
+    std::vector<gsr::response::OverloadResult> loads(results.begin(), first_audit - 1);
+    const gsr::response::OverloadResult& half_result = *(first_audit - 1);
+    const std::vector<gsr::response::OverloadResult> dynamic(first_audit, results.end());
     const gsr::response::LinearityCheck linearity{
         .load_point = static_cast<std::uint32_t>(designated),
-        .relative_difference = gsr::response::linearity_difference(ref, loads[designated], results.back()),
+        .relative_difference = gsr::response::linearity_difference(ref, loads[designated], half_result),
         .tolerance = params.overload.linearity_tolerance};
 
     if (!linearity.holds()) loads[designated].audit.linearity_failed = true;
@@ -112,7 +121,8 @@ int main(int argc, char** argv) {
     out.attribute("width", ref.snapshot.width);
     out.attribute("layer_thickness", packing.doubles("microstructure/h").at(0));
     out.attribute("mean_diameter", packing.doubles("microstructure/d_mean").at(0));
-    gsr::response::write_response(out, ref, loads, results.back(), linearity);
+    gsr::response::write_response(out, ref, loads, half_result, linearity);
+    if (params.overload.dynamic_audit) gsr::response::write_dynamic_audit(out, ref, loads, audited, dynamic);
     out.commit();
 
     std::size_t excluded = 0;
@@ -127,5 +137,13 @@ int main(int argc, char** argv) {
                   loads.size(), excluded, static_cast<unsigned long long>(sliding), linearity.relative_difference,
                   linearity.tolerance);
     ctx.log.info(text);
+    for (std::size_t k = 0; k < audited.size(); ++k) {
+      const auto& a = dynamic[k].audit;
+      std::snprintf(text, sizeof text,
+                    "dynamic audit of load point %zu: differs from the static response by %.2e, %llu sliding contacts, %s",
+                    audited[k], gsr::response::response_difference(ref, loads[audited[k]], dynamic[k]),
+                    static_cast<unsigned long long>(a.sliding_contacts), a.linear() ? "linear" : a.reasons().c_str());
+      ctx.log.info(text);
+    }
   });
 }

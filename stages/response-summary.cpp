@@ -1,5 +1,6 @@
 // response-summary: one line per load point of response-<dir>.h5 files (--in ...): the
-// linear-regime audit, the sum rules and the steps, as a whitespace table on stdout.
+// linear-regime audit, the sum rules and the steps, as a whitespace table on stdout; for a
+// static response with a dynamic audit, one comment line per audited load point.
 #include <cmath>
 #include <cstdio>
 
@@ -71,6 +72,19 @@ int main(int argc, char** argv) {
       std::printf("# %s: linearity check %.3e (tolerance %.3e), %llu of %zu load points left the linear regime\n",
                   name.c_str(), in.number("linearity_relative_difference"), in.number("linearity_tolerance"),
                   (unsigned long long)in.unsigned_integer("nonlinear_count"), linear.size());
+      if (in.has("dynamic_audit/load_point")) {  // static method with its dynamic audit
+        const auto point = in.uint64s("dynamic_audit/load_point");
+        const auto diff = in.doubles("dynamic_audit/relative_difference");
+        const auto d_linear = in.uint8s("dynamic_audit/linear");
+        const auto d_made = in.uint64s("dynamic_audit/contacts_made"), d_broken = in.uint64s("dynamic_audit/contacts_broken");
+        const auto d_slid = in.uint64s("dynamic_audit/sliding_contacts");
+        for (std::size_t k = 0; k < point.size() && k < diff.size() && k < d_linear.size() && k < d_made.size() &&
+                                k < d_broken.size() && k < d_slid.size();
+             ++k)
+          std::printf("# %s: dynamic audit of load point %llu: differs by %.3e, made %llu, broken %llu, sliding %llu, linear %d\n",
+                      name.c_str(), (unsigned long long)point[k], diff[k], (unsigned long long)d_made[k],
+                      (unsigned long long)d_broken[k], (unsigned long long)d_slid[k], int(d_linear[k]));
+      }
     }
   });
 }

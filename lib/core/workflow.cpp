@@ -6,6 +6,24 @@
 
 namespace gsr {
 
+void check_overload(const OverloadParams& o, const std::string& file) {
+  const std::string per_sample = std::to_string(o.load_points_per_sample);
+  if (o.figure7_load_point >= o.load_points_per_sample)
+    throw Error::input("load point index out of range",
+                       {.file = file, .key = "overload.figure7_load_point",
+                        .value = std::to_string(o.figure7_load_point),
+                        .expected = "less than overload.load_points_per_sample = " + per_sample});
+  if (o.dynamic_audit && o.method != "static")
+    throw Error::input("a dynamic audit needs the static method",
+                       {.file = file, .key = "overload.dynamic_audit", .value = "method " + o.method,
+                        .expected = "overload.method: static (the dynamic method audits itself)"});
+  if (o.dynamic_audit && o.dynamic_audit->load_points > o.load_points_per_sample)
+    throw Error::input("more audited load points than load points",
+                       {.file = file, .key = "overload.dynamic_audit.load_points",
+                        .value = std::to_string(o.dynamic_audit->load_points),
+                        .expected = "at most overload.load_points_per_sample = " + per_sample});
+}
+
 Workflow load_workflow(const std::filesystem::path& file) {
   Workflow w = params::from_yaml_file<Workflow>(file);
   const std::string name = file.string();
@@ -14,12 +32,7 @@ Workflow load_workflow(const std::filesystem::path& file) {
                                               .value = params::format_number(w.elastic_fit.nu_min),
                                               .expected = "less than elastic_fit.nu_max = " +
                                                           params::format_number(w.elastic_fit.nu_max)});
-  if (w.overload.figure7_load_point >= w.overload.load_points_per_sample)
-    throw Error::input("load point index out of range",
-                       {.file = name, .key = "overload.figure7_load_point",
-                        .value = std::to_string(w.overload.figure7_load_point),
-                        .expected = "less than overload.load_points_per_sample = " +
-                                    std::to_string(w.overload.load_points_per_sample)});
+  check_overload(w.overload, name);
   for (std::size_t i = 0; i < w.load_directions_deg.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (w.load_directions_deg[i] == w.load_directions_deg[j] ||  // -0 == 0

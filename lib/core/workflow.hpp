@@ -128,6 +128,17 @@ struct EquilibriumParams {
   }
 };
 
+// With the static method: some load points of every response also run by the dynamic
+// method, as the audit of the static one (its difference and the dynamic path's contact
+// changes and sliding are stored beside the static results; the static ones are used).
+struct DynamicAuditParams {
+  std::int64_t load_points = 1;  // per response, spread evenly over its load points
+  template <class V>
+  void visit(V& v) {
+    v("load_points", load_points, params::between(1, 100'000));
+  }
+};
+
 struct OverloadParams {
   double force_over_mean_weight = 0.5;  // F0 in mean grain weights (docs/response.md: why 0.5)
   std::int64_t ramp_steps = 10'000;
@@ -137,6 +148,7 @@ struct OverloadParams {
   // The load point whose contact-force changes are kept (figure 7) and which gets the
   // linearity check; 0 .. load_points_per_sample - 1.
   std::int64_t figure7_load_point = 0;
+  std::optional<DynamicAuditParams> dynamic_audit;  // static method only; absent: no audit runs
   template <class V>
   void visit(V& v) {
     v("force_over_mean_weight", force_over_mean_weight, params::positive());
@@ -145,6 +157,7 @@ struct OverloadParams {
     v("method", method, params::Choices{{"dynamic", "static"}});
     v("linearity_tolerance", linearity_tolerance, params::positive());
     v("figure7_load_point", figure7_load_point, params::between(0, 100'000));
+    v.section("dynamic_audit", dynamic_audit);
   }
 };
 
@@ -224,6 +237,9 @@ struct Workflow {
 
 // Loads and validates a workflow file, including the checks across keys.
 Workflow load_workflow(const std::filesystem::path& file);
+
+// The checks across the overload keys (a bad-input gsr::Error naming `file` and the key).
+void check_overload(const OverloadParams& overload, const std::string& file);
 
 // ---- The parameter set of each stage: exactly what the stage reads, so that a change
 // ---- elsewhere in the workflow does not rerun it. The plan writes each as canonical

@@ -276,4 +276,21 @@ double linearity_difference(const Reference& ref, const OverloadResult& full, co
   return norm > 0.0 ? std::sqrt(diff / norm) : 0.0;
 }
 
+double response_difference(const Reference& ref, const OverloadResult& reference, const OverloadResult& other) {
+  double diff = 0.0, norm = 0.0;
+  for (std::size_t b = 0; b < ref.bottom.size(); ++b) {
+    const double rx = reference.bottom_fx[b] - ref.bottom_fx[b], ry = reference.bottom_fy[b] - ref.bottom_fy[b];
+    const double ox = other.bottom_fx[b] - ref.bottom_fx[b], oy = other.bottom_fy[b] - ref.bottom_fy[b];
+    diff += (ox - rx) * (ox - rx) + (oy - ry) * (oy - ry);
+    norm += rx * rx + ry * ry;
+  }
+  return norm > 0.0 ? std::sqrt(diff / norm) : 0.0;
+}
+
+std::vector<std::size_t> audited_load_points(std::size_t total, std::size_t count) {
+  std::vector<std::size_t> points;
+  for (std::size_t k = 0; k < count && k < total; ++k) points.push_back(k * total / count);
+  return points;
+}
+
 }  // namespace gsr::response

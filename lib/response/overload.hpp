@@ -106,4 +106,11 @@ std::vector<OverloadResult> run_overloads(const Reference& ref, const std::vecto
 // (both components, Euclidean norms).
 double linearity_difference(const Reference& ref, const OverloadResult& full, const OverloadResult& half);
 
+// |d(other) - d(reference)| / |d(reference)| over the bottom force changes d (both
+// components, Euclidean norms): how far two methods' responses to one load point differ.
+double response_difference(const Reference& ref, const OverloadResult& reference, const OverloadResult& other);
+
+// The load points a dynamic audit runs: `count` indices spread evenly over 0 .. total - 1.
+std::vector<std::size_t> audited_load_points(std::size_t total, std::size_t count);
+
 }  // namespace gsr::response

@@ -158,6 +158,23 @@ void write_response(artifact::ArtifactWriter& out, const Reference& ref, const s
   out.attribute("reference_at_coulomb", std::uint64_t(ref.polish.at_coulomb));
 }
 
+void write_dynamic_audit(artifact::ArtifactWriter& out, const Reference& ref, const std::vector<OverloadResult>& loads,
+                         const std::vector<std::size_t>& audited, const std::vector<OverloadResult>& dynamic) {
+  std::vector<std::uint64_t> index(audited.begin(), audited.end());
+  std::vector<double> difference;
+  for (std::size_t k = 0; k < audited.size(); ++k)
+    difference.push_back(response_difference(ref, loads.at(audited[k]), dynamic.at(k)));
+  out.write("dynamic_audit/load_point", index, "1", "load point (index into load_points/) also run by the dynamic method");
+  out.write("dynamic_audit/relative_difference", difference, "1",
+            "|dynamic - static| / |static| over the bottom force changes (both components)");
+  out.write("dynamic_audit/linear", per_load<std::uint8_t>(dynamic, [](auto& r) { return r.audit.linear(); }), "1",
+            "1: the dynamic overload stayed in the linear regime (no contact made or broken, relaxed, polished)");
+  out.write("dynamic_audit/contacts_made", per_load<std::uint64_t>(dynamic, [](auto& r) { return r.audit.contacts_made; }), "1", "contacts made during the dynamic ramp and relaxation");
+  out.write("dynamic_audit/contacts_broken", per_load<std::uint64_t>(dynamic, [](auto& r) { return r.audit.contacts_broken; }), "1", "contacts broken during the dynamic ramp and relaxation");
+  out.write("dynamic_audit/sliding_contacts", per_load<std::uint64_t>(dynamic, [](auto& r) { return r.audit.sliding_contacts; }), "1", "distinct contacts that slid at some step of the dynamic run");
+  out.write("dynamic_audit/relaxation_steps", per_load<std::uint64_t>(dynamic, [](auto& r) { return r.audit.relaxation_steps; }), "1", "steps until the equilibrium tests held");
+}
+
 ResponseData read_response(const artifact::ArtifactReader& in) {
   ResponseData d;
   d.width = in.number("width");

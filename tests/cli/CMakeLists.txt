@@ -26,7 +26,7 @@ gsr_cli_test(plan.version 0 "^plan [^ ]+$" $<TARGET_FILE:plan> --version)
 gsr_cli_test(plan.help 0 "Exit codes: 0 success, 2 bad input, 1 internal failure" $<TARGET_FILE:plan> --help)
 gsr_cli_test(artifact-check.not-hdf5 2 "unknown-key.yaml: not an HDF5 file"
              $<TARGET_FILE:artifact-check> --in ${BAD}/unknown-key.yaml)
-foreach(w ci quick paper)
+foreach(w ci quick paper paper-exact)
   gsr_cli_test(plan.workflow-${w} 0 "wrote .*params/prepare-rain-like.yaml|9 files unchanged"
                $<TARGET_FILE:plan> --log-level debug --params ${CMAKE_SOURCE_DIR}/workflows/${w}.yaml
                --out ${CMAKE_CURRENT_BINARY_DIR}/plan-${w})
@@ -53,6 +53,9 @@ add_test(NAME cli.overload.bad-input
                  ${CMAKE_SOURCE_DIR}/workflows/ci.yaml)
 add_test(NAME cli.coarse-grain.bad-input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/coarse_grain_bad_input.sh ${CMAKE_BINARY_DIR}/bin
+                 ${CMAKE_SOURCE_DIR}/workflows/ci.yaml)
+add_test(NAME cli.overload.dynamic-audit
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/overload_dynamic_audit.sh ${CMAKE_BINARY_DIR}/bin
                  ${CMAKE_SOURCE_DIR}/workflows/ci.yaml)
 add_test(NAME cli.overload.threads-identical
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/overload_threads.sh ${CMAKE_BINARY_DIR}/bin
