@@ -1,5 +1,9 @@
-# The paper's study (Atman et al. 2005, section "Numerical simulations"): 8 samples of
-# N = 3600 discs for each preparation, vertical and 45-degree overloads.
+# The paper's study (Atman et al. 2005, "Numerical simulations") on the fast model: 8 samples
+# of N = 3600 discs per preparation, vertical and 45-degree overloads. The protocol is the
+# paper's in physical time (grains, box, contact law, deposition, equilibrium tests); the
+# dynamics is velocity Verlet at t_c/16 instead of Gear at t_c/50, every response is the
+# static linear solve, and one load point per response also runs the dynamic overload as
+# its audit. `paper-exact` is the paper's procedure; docs/fast-model.md compares the two.
 # Every key is documented in docs/parameters.md; keys left out take the paper's values.
 name: paper
 seed: 2005
@@ -26,8 +30,8 @@ contact:
   damping_ratio: 1.0
 
 integrator:
-  scheme: gear4              # third-order Gear predictor-corrector
-  steps_per_contact_time: 50
+  scheme: velocity-verlet    # the fast model (paper-exact: gear4, 50)
+  steps_per_contact_time: 16
   verlet_skin_over_r_min: 0.4
 
 rain_like:
@@ -35,10 +39,10 @@ rain_like:
   initial_speed: 0.1
 
 grain_by_grain:
-  steps_between_grains: 100
+  steps_between_grains: 32    # 100 steps of t_c/50 = 2 t_c, as in the paper
 
 equilibrium:
-  check_every_steps: 100
+  check_every_steps: 32       # 2 t_c, as the paper's 100 steps of t_c/50
   weight_tolerance: 1.0e-4
   kinetic_energy_per_grain: 1.0e-8
   min_contacts_per_grain: 2
@@ -46,9 +50,11 @@ equilibrium:
 
 overload:
   force_over_mean_weight: 0.5    # measured: F0 >= 1 weight changes contacts in many overloads (docs/response.md)
-  ramp_steps: 10000
+  ramp_steps: 3200             # 200 t_c (dynamic audit)
   load_points_per_sample: 8
-  method: dynamic
+  method: static
+  dynamic_audit:
+    load_points: 1             # per response: load point 0, the figure-7 one
   linearity_tolerance: 0.02
 
 coarse_grain:

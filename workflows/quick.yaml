@@ -1,5 +1,5 @@
-# A real but small run of the whole study (about a minute): 2 samples of N = 900 discs
-# per preparation, same physics as the paper.
+# A real but small run of the whole study on the fast model of `paper` (well under a minute):
+# 2 samples of N = 900 discs per preparation, 4 load points per sample.
 # Every key is documented in docs/parameters.md; keys left out take the paper's values.
 name: quick
 seed: 2005
@@ -26,8 +26,8 @@ contact:
   damping_ratio: 1.0
 
 integrator:
-  scheme: gear4              # third-order Gear predictor-corrector
-  steps_per_contact_time: 50
+  scheme: velocity-verlet    # the fast model (paper-exact: gear4, 50)
+  steps_per_contact_time: 16
   verlet_skin_over_r_min: 0.4
 
 rain_like:
@@ -35,10 +35,10 @@ rain_like:
   initial_speed: 0.1
 
 grain_by_grain:
-  steps_between_grains: 100
+  steps_between_grains: 32    # 100 steps of t_c/50 = 2 t_c, as in the paper
 
 equilibrium:
-  check_every_steps: 100
+  check_every_steps: 32       # 2 t_c, as the paper's 100 steps of t_c/50
   weight_tolerance: 1.0e-4
   kinetic_energy_per_grain: 1.0e-8
   min_contacts_per_grain: 2
@@ -46,9 +46,11 @@ equilibrium:
 
 overload:
   force_over_mean_weight: 0.5    # measured: F0 >= 1 weight changes contacts in many overloads (docs/response.md)
-  ramp_steps: 10000
+  ramp_steps: 3200             # 200 t_c (dynamic audit)
   load_points_per_sample: 4
-  method: dynamic
+  method: static
+  dynamic_audit:
+    load_points: 1             # per response: load point 0, the figure-7 one
   linearity_tolerance: 0.02
 
 coarse_grain:
