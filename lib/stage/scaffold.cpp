@@ -60,7 +60,8 @@ int run(int argc, char** argv, const Spec& spec, const std::function<void(Contex
     const auto stray = po::collect_unrecognized(parsed.options, po::include_positional);
     if (!stray.empty()) return fail(spec, "unexpected argument '" + stray.front() + "' (see --help)", kExitBadInput);
     po::store(parsed, context.options);
-    po::notify(context.options);
+    // --help and --version answer before the checks of required options (notify).
+    if (!context.options.count("help") && !context.options.count("version")) po::notify(context.options);
   } catch (const po::error& e) {
     return fail(spec, std::string(e.what()) + " (see --help)", kExitBadInput);
   }

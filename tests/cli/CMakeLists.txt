@@ -23,6 +23,9 @@ gsr_cli_test(plan.missing-params 2 "--params: missing option"
              $<TARGET_FILE:plan> --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run)
 gsr_cli_test(plan.unknown-option 2 "unrecognised option '--bogus'" $<TARGET_FILE:plan> --bogus)
 gsr_cli_test(plan.version 0 "^plan [^ ]+$" $<TARGET_FILE:plan> --version)
+# prepare has a required option (--sample): --version and --help still answer alone.
+gsr_cli_test(prepare.version 0 "^prepare [^ ]+$" $<TARGET_FILE:prepare> --version)
+gsr_cli_test(prepare.help 0 "--sample arg +sample number" $<TARGET_FILE:prepare> --help)
 gsr_cli_test(plan.help 0 "Exit codes: 0 success, 2 bad input, 1 internal failure" $<TARGET_FILE:plan> --help)
 gsr_cli_test(artifact-check.not-hdf5 2 "unknown-key.yaml: not an HDF5 file"
              $<TARGET_FILE:artifact-check> --in ${BAD}/unknown-key.yaml)
