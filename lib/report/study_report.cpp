@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <vector>
 
 #include "artifact/reader.hpp"
 #include "core/error.hpp"
@@ -22,8 +23,34 @@ std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0, double 
 
 struct ProfileSummary {
   double xz_max = 0.0, xz_max_se = 0.0;  // largest |h sigma_xz / F0| and its error bar
+  double zz0 = 0.0, zz0_se = 0.0;        // h sigma_zz / F0 at the grid point nearest x = 0
+  // x / h of the maximum of sigma_xz (signed), per sample: mean and standard error.
+  double xz_peak = 0.0, xz_peak_se = 0.0;
   std::uint64_t used = 0, total = 0;
 };
+
+// Mean and standard error of the x / h where each sample's sigma_xz profile is largest.
+void peak_positions(const artifact::ArtifactReader& a, ProfileSummary& p) {
+  const auto x = a.doubles("profile/x_over_h"), per = a.doubles("samples/sigma_xz");
+  const std::size_t nx = x.size(), ns = nx == 0 ? 0 : per.size() / nx;
+  if (nx == 0 || ns * nx != per.size())
+    throw Error::input("per-sample profiles do not match the grid",
+                       {.file = a.path().string(), .key = "samples/sigma_xz", .value = std::to_string(per.size()),
+                        .expected = "a multiple of " + std::to_string(nx) + " (profile/x_over_h)"});
+  std::vector<double> peaks;
+  for (std::size_t s = 0; s < ns; ++s) {
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < nx; ++k)
+      if (per[s * nx + k] > per[s * nx + best]) best = k;
+    peaks.push_back(x[best]);
+  }
+  double sum = 0.0;
+  for (double v : peaks) sum += v;
+  p.xz_peak = sum / double(ns);
+  double var = 0.0;
+  for (double v : peaks) var += (v - p.xz_peak) * (v - p.xz_peak);
+  p.xz_peak_se = ns > 1 ? std::sqrt(var / double(ns - 1) / double(ns)) : 0.0;
+}
 
 struct FitSummary {
   bool has_vertical = false;
@@ -63,6 +90,16 @@ std::string study_report(const StudyInputs& in) {
           p.xz_max = std::fabs(xz[k]);
           p.xz_max_se = se[k];
         }
+      const auto x = a.doubles("profile/x_over_h"), zz = a.doubles("profile/h_sigma_zz"),
+                 zz_se = a.doubles("profile/h_se_zz");
+      std::size_t centre = 0;
+      for (std::size_t k = 1; k < x.size(); ++k)
+        if (std::fabs(x[k]) < std::fabs(x[centre])) centre = k;
+      if (centre < zz.size() && centre < zz_se.size()) {
+        p.zz0 = zz[centre];
+        p.zz0_se = zz_se[centre];
+      }
+      peak_positions(a, p);
       p.used = a.unsigned_integer("overloads");
       p.total = a.unsigned_integer("overloads_total");
       const double dir = a.number("direction_deg");
@@ -122,10 +159,14 @@ std::string study_report(const StudyInputs& in) {
          fmt("%.3f +- %.4f +- %.4f, chi2/dof %.2f", f.nu_j, f.se_j, f.boot_j, f.chi_j) + " |\n";
   }
   for (const auto& [prep, dirs] : profiles)
-    for (const auto& [dir, p] : dirs)
+    for (const auto& [dir, p] : dirs) {
+      r += "| h sigma_zz(0) / F0, " + dir + " | " + prep + " | - | " + fmt("%.3f +- %.3f", p.zz0, p.zz0_se) + " |\n";
       r += "| max abs(h sigma_xz / F0), " + dir + " | " + prep + " | - | " +
            fmt("%.3f +- %.3f (%g of %g overloads linear)", p.xz_max, p.xz_max_se, double(p.used), double(p.total)) +
            " |\n";
+      r += "| x / h of the sigma_xz maximum, " + dir + " | " + prep + " | - | " +
+           fmt("%.2f +- %.2f (per-sample maxima)", p.xz_peak, p.xz_peak_se) + " |\n";
+    }
   if (profiles.contains("rain-like") && profiles.contains("grain-by-grain"))
     for (const auto& [dir, rl] : profiles["rain-like"]) {
       if (!profiles["grain-by-grain"].contains(dir)) continue;

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Side by side: the "Paper vs measured" table of two runs' report.md (e.g. the fast model
+# against the exact procedure), with each difference in units of the combined error
+# sqrt(e_a^2 + e_b^2). The error of a row is its standard error over samples; for nu the
+# bootstrap error over samples (the last "+-"), not the curvature error of one fit.
+# usage: scripts/compare-reports.sh REPORT_A REPORT_B   (markdown on stdout; exit 2 on bad input)
+set -euo pipefail
+[ $# = 2 ] || { echo "usage: $0 REPORT_A REPORT_B" >&2; exit 2; }
+for f in "$1" "$2"; do
+  grep -q '^## Paper vs measured' "$f" 2>/dev/null || { echo "$0: $f: no 'Paper vs measured' table (not a report.md?)" >&2; exit 2; }
+done
+table() {  # quantity|preparation|value|error, one line per row of the table
+  awk -F' [|] ' '/^## Paper vs measured/ {on = 1; next} /^## / {on = 0}
+    on && /^\| / && !/^\| quantity/ && !/^\|---/ {
+      q = substr($1, 3); p = $2; m = $4; sub(/ \|$/, "", m)
+      n = split(m, part, / \+- /); v = part[1] + 0; e = part[n]; sub(/[ ,(].*/, "", e)
+      print q "|" p "|" v "|" (e + 0) }' "$1"
+}
+echo "| quantity | preparation | A | B | B - A | combined error | (B - A) / error |"
+echo "|---|---|---|---|---|---|---|"
+join -t'#' <(table "$1" | sed 's/|/#/' | sed 's/|/#/' | awk -F'#' '{print $1 "@" $2 "#" $3}' | sort) \
+           <(table "$2" | sed 's/|/#/' | sed 's/|/#/' | awk -F'#' '{print $1 "@" $2 "#" $3}' | sort) |
+  awk -F'#' '{ split($2, a, "|"); split($3, b, "|"); split($1, k, "@")
+    d = b[1] - a[1]; e = sqrt(a[2] * a[2] + b[2] * b[2])
+    printf "| %s | %s | %.4g +- %.2g | %.4g +- %.2g | %+.4g | %.2g | %s |\n", k[1], k[2], a[1], a[2], b[1], b[2], d, e,
+           (e > 0 ? sprintf("%+.1f", d / e) : "-") }'
