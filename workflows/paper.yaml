@@ -2,8 +2,9 @@
 # of N = 3600 discs per preparation, vertical and 45-degree overloads. The protocol is the
 # paper's in physical time (grains, box, contact law, deposition, equilibrium tests); the
 # dynamics is velocity Verlet at t_c/16 instead of Gear at t_c/50, every response is the
-# static linear solve, and one load point per response also runs the dynamic overload as
-# its audit. `paper-exact` is the paper's procedure; docs/fast-model.md compares the two.
+# static solve (contacts it brings past the Coulomb cap slide), and one load point per
+# response also runs the dynamic overload as its audit. `paper-exact` is the paper's
+# procedure; docs/fast-model.md compares the two.
 # Every key is documented in docs/parameters.md; keys left out take the paper's values.
 name: paper
 seed: 2005
@@ -52,7 +53,7 @@ overload:
   force_over_mean_weight: 0.5    # measured: F0 >= 1 weight changes contacts in many overloads (docs/response.md)
   ramp_steps: 3200             # 200 t_c (dynamic audit)
   load_points_per_sample: 8
-  method: static
+  method: static-sliding
   dynamic_audit:
     load_points: 1             # per response: load point 0, the figure-7 one
   linearity_tolerance: 0.02

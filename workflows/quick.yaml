@@ -48,7 +48,7 @@ overload:
   force_over_mean_weight: 0.5    # measured: F0 >= 1 weight changes contacts in many overloads (docs/response.md)
   ramp_steps: 3200             # 200 t_c (dynamic audit)
   load_points_per_sample: 4
-  method: static
+  method: static-sliding
   dynamic_audit:
     load_points: 1             # per response: load point 0, the figure-7 one
   linearity_tolerance: 0.02

@@ -13,10 +13,10 @@ void check_overload(const OverloadParams& o, const std::string& file) {
                        {.file = file, .key = "overload.figure7_load_point",
                         .value = std::to_string(o.figure7_load_point),
                         .expected = "less than overload.load_points_per_sample = " + per_sample});
-  if (o.dynamic_audit && o.method != "static")
-    throw Error::input("a dynamic audit needs the static method",
+  if (o.dynamic_audit && o.method == "dynamic")
+    throw Error::input("a dynamic audit needs a static method",
                        {.file = file, .key = "overload.dynamic_audit", .value = "method " + o.method,
-                        .expected = "overload.method: static (the dynamic method audits itself)"});
+                        .expected = "overload.method: static or static-sliding (the dynamic method audits itself)"});
   if (o.dynamic_audit && o.dynamic_audit->load_points > o.load_points_per_sample)
     throw Error::input("more audited load points than load points",
                        {.file = file, .key = "overload.dynamic_audit.load_points",

@@ -143,7 +143,7 @@ struct OverloadParams {
   double force_over_mean_weight = 0.5;  // F0 in mean grain weights (docs/response.md: why 0.5)
   std::int64_t ramp_steps = 10'000;
   std::int64_t load_points_per_sample = 8;
-  std::string method = "dynamic";       // or "static" (linear-response solve)
+  std::string method = "dynamic";       // or "static" / "static-sliding" (linear-response solve)
   double linearity_tolerance = 0.02;    // response(F0) vs 2 response(F0/2), relative
   // The load point whose contact-force changes are kept (figure 7) and which gets the
   // linearity check; 0 .. load_points_per_sample - 1.
@@ -154,7 +154,7 @@ struct OverloadParams {
     v("force_over_mean_weight", force_over_mean_weight, params::positive());
     v("ramp_steps", ramp_steps, params::between(1, 1e9));
     v("load_points_per_sample", load_points_per_sample, params::between(1, 100'000));
-    v("method", method, params::Choices{{"dynamic", "static"}});
+    v("method", method, params::Choices{{"dynamic", "static", "static-sliding"}});
     v("linearity_tolerance", linearity_tolerance, params::positive());
     v("figure7_load_point", figure7_load_point, params::between(0, 100'000));
     v.section("dynamic_audit", dynamic_audit);

@@ -155,7 +155,7 @@ OverloadResult run_overload(const Reference& ref, const LoadPoint& point, const 
   ext_fy[point.disc] += out.force_y;
   const double tolerance = spec.polish_tolerance_over_weight * ref.mean_weight;
 
-  if (spec.method == "static") {
+  if (spec.method == "static" || spec.method == "static-sliding") {
     // One back-substitution on the reference factorization, then modified Newton on the
     // same factorization for the geometric nonlinearity.
     const StaticNetwork& net = *ref.network;
@@ -172,6 +172,14 @@ OverloadResult run_overload(const Reference& ref, const LoadPoint& point, const 
     // the cap than in the reference means the overload left the sticking network.
     if (out.audit.polish.at_coulomb > ref.polish.at_coulomb)
       out.audit.new_at_coulomb = out.audit.polish.at_coulomb - ref.polish.at_coulomb;
+    if (spec.method == "static-sliding" && out.audit.new_at_coulomb > 0 && spec.polish) {
+      const int iterations = out.audit.polish.iterations;
+      out.audit.polish = net.polish(s, ext_fx, ext_fy, tolerance, 20, /*reuse=*/true);
+      out.audit.polish.iterations += iterations;
+      out.audit.new_at_coulomb = 0;
+      if (out.audit.polish.at_coulomb > ref.polish.at_coulomb)
+        out.audit.sliding_contacts = out.audit.polish.at_coulomb - ref.polish.at_coulomb;
+    }
     out.contacts = net.contacts();
     record_static(net, s, ext_fx, ext_fy, ref.bottom, out.bottom_fx, out.bottom_fy, out.contact_fn, out.contact_ft);
     return out;

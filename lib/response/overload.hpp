@@ -7,7 +7,13 @@
 //   weight test including F0); then the static polish (static_network.hpp) removes the
 //   out-of-balance forces the tests allow.
 // static: one linear solve K u = F0 on the reference state's contact network, then the
-//   same polish (geometric nonlinearity): no dynamics, so no audit of the path.
+//   same polish (geometric nonlinearity) with every contact's regime (stick, slide) kept:
+//   no dynamics, so no audit of the path; a contact the sticking solution brings past the
+//   Coulomb cap excludes the overload (new_at_coulomb).
+// static-sliding: the same, and then such contacts slide: the polish runs on with free
+//   regimes (a sticking contact beyond the cap slides at it), and they are recorded as
+//   sliding contacts, which do not exclude (as in the dynamic method; a one-step return to
+//   the cap, not the path's gradual slip).
 #pragma once
 
 #include <cstdint>
@@ -43,7 +49,7 @@ Reference make_reference(const dem::EngineSnapshot& packing, const dem::EnginePa
                          double polish_tolerance_over_weight);
 
 struct OverloadSpec {
-  std::string method = "dynamic";  // "dynamic" or "static"
+  std::string method = "dynamic";  // "dynamic", "static" or "static-sliding"
   double force = 0.0;              // F0 (force units)
   double direction_deg = 0.0;      // from the vertical, positive towards +x; F0 (sin, -cos)
   std::int64_t ramp_steps = 10'000;

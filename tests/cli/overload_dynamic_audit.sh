@@ -36,7 +36,7 @@ only_responses < "$dir/audit.lst" > "$dir/audit.resp"
 [ -s "$dir/plain.resp" ] || { echo "FAIL: no response datasets listed"; exit 1; }
 diff "$dir/plain.resp" "$dir/audit.resp" || { echo "FAIL: the audit changed the static responses"; exit 1; }
 # Refused: an audit with the dynamic method, and more audited points than load points.
-expect 2 "overload.dynamic_audit: a dynamic audit needs the static method" -- \
+expect 2 "overload.dynamic_audit: a dynamic audit needs a static method" -- \
   "$bin/overload" --params <(sed 's/method: static/method: dynamic/' "$dir/audit.yaml") --in "$dir/packing.h5" --out "$dir/x.h5"
 expect 2 "overload.dynamic_audit.load_points: more audited load points than load points \(got 4" -- \
   "$bin/overload" --params <(sed 's/    load_points: 2/    load_points: 4/' "$dir/audit.yaml") --in "$dir/packing.h5" --out "$dir/x.h5"

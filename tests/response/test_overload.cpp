@@ -132,6 +132,53 @@ TEST_CASE("The static response is linear in F0 while every contact sticks; a con
   if (strong.audit.new_at_coulomb > 0) CHECK_FALSE(strong.audit.linear());
 }
 
+TEST_CASE("static-sliding lets the contacts past the cap slide, records them, and meets the dynamic response") {
+  const auto& ref = fixture().ref;
+  const auto point = choose_load_points(ref.snapshot, 2)[1];
+  // Where every contact sticks the two static methods are one and the same.
+  const OverloadResult stick = run_overload(ref, point, spec("static", 0.5, 0.0));
+  const OverloadResult stick2 = run_overload(ref, point, spec("static-sliding", 0.5, 0.0));
+  REQUIRE(stick.audit.new_at_coulomb == 0);
+  CHECK(stick2.bottom_fx == stick.bottom_fx);
+  CHECK(stick2.bottom_fy == stick.bottom_fy);
+  CHECK(stick2.audit.sliding_contacts == 0);
+  // At 45 degrees the sticking solution passes the cap at some load point and F0 (static
+  // excludes it); static-sliding then converges to a state with those contacts at the cap.
+  std::size_t cases = 0;
+  for (const auto& p : choose_load_points(ref.snapshot, 2))
+    for (double f0 : {0.5, 1.0}) {
+      const OverloadResult sticking = run_overload(ref, p, spec("static", f0, 45.0));
+      if (sticking.audit.new_at_coulomb == 0) continue;
+      const OverloadResult sliding = run_overload(ref, p, spec("static-sliding", f0, 45.0));
+      const OverloadResult dynamic = run_overload(ref, p, spec("dynamic", f0, 45.0));
+      MESSAGE("grain " << p.disc << ", F0 = " << f0 << " weights, 45 deg: past the cap " << sticking.audit.new_at_coulomb
+              << "; static-sliding: converged " << sliding.audit.polish.converged << ", sliding "
+              << sliding.audit.sliding_contacts << "; dynamic: sliding " << dynamic.audit.sliding_contacts << ", made "
+              << dynamic.audit.contacts_made << ", broken " << dynamic.audit.contacts_broken);
+      CHECK_FALSE(sticking.audit.linear());
+      if (!sliding.audit.polish.converged) {
+        CHECK_FALSE(sliding.audit.linear());
+        continue;
+      }
+      ++cases;
+      CHECK(sliding.audit.new_at_coulomb == 0);
+      CHECK(sliding.audit.sliding_contacts > 0);
+      CHECK(sliding.audit.polish.at_coulomb >= sliding.audit.sliding_contacts);
+      const auto [sx, sy] = summed_change(sliding);
+      CHECK(std::fabs(sx - sliding.force_x) < 1e-8 * std::fabs(sliding.force_x));
+      CHECK(std::fabs(sy - sliding.force_y) < 1e-8 * std::fabs(sliding.force_y));
+      // A step to the cap is not the path's gradual slip, but where the dynamic overload
+      // made and broke no contact it is closer to the dynamic answer than the sticking one.
+      if (dynamic.audit.contacts_made == 0 && dynamic.audit.contacts_broken == 0) {
+        const double to_sliding = response_difference(ref, dynamic, sliding);
+        const double to_sticking = response_difference(ref, dynamic, sticking);
+        MESSAGE("  dynamic vs static-sliding " << to_sliding << ", vs static (sticking) " << to_sticking);
+        CHECK(to_sliding < to_sticking);
+      }
+    }
+  CHECK(cases > 0);
+}
+
 TEST_CASE("Overloads give the same bits on 1 and 2 threads") {
   const auto& ref = fixture().ref;
   std::vector<OverloadTask> tasks;
