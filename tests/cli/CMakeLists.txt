@@ -103,7 +103,13 @@ add_test(NAME golden.ci.environment
                  EIGEN_NUM_THREADS=3 make -f Makefile.pipeline --no-print-directory check-golden WORKFLOW=ci
                  SKIP_BUILD=1 BUILD=${CMAKE_BINARY_DIR} -j1
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(golden.ci golden.ci.no-fma golden.ci.environment PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+# The fast model (quick: velocity Verlet, static-sliding responses, the dynamic audit) is
+# pinned as well, at N = 900.
+add_test(NAME golden.quick
+         COMMAND make -f Makefile.pipeline --no-print-directory check-golden WORKFLOW=quick SKIP_BUILD=1
+                 BUILD=${CMAKE_BINARY_DIR} -j2
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(golden.ci golden.ci.no-fma golden.ci.environment golden.quick PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
 # A missing golden list fails the check.
 add_test(NAME golden.missing-list-fails
          COMMAND ${EXPECT} 2 "no golden/none/CONTENT_SHA256" --
