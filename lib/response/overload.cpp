@@ -173,12 +173,25 @@ OverloadResult run_overload(const Reference& ref, const LoadPoint& point, const 
     if (out.audit.polish.at_coulomb > ref.polish.at_coulomb)
       out.audit.new_at_coulomb = out.audit.polish.at_coulomb - ref.polish.at_coulomb;
     if (spec.method == "static-sliding" && out.audit.new_at_coulomb > 0 && spec.polish) {
-      const int iterations = out.audit.polish.iterations;
-      out.audit.polish = net.polish(s, ext_fx, ext_fy, tolerance, 20, /*reuse=*/true);
-      out.audit.polish.iterations += iterations;
-      out.audit.new_at_coulomb = 0;
-      if (out.audit.polish.at_coulomb > ref.polish.at_coulomb)
-        out.audit.sliding_contacts = out.audit.polish.at_coulomb - ref.polish.at_coulomb;
+      // Let them slide. If the network cannot hold with them sliding (Newton does not
+      // converge, or the stiffness is singular: a grain is left free), the overload keeps
+      // its sticking answer and stays excluded by new_at_coulomb: it rearranges the packing.
+      StaticState sliding = s;
+      PolishResult p;
+      bool held = false;
+      try {
+        p = net.polish(sliding, ext_fx, ext_fy, tolerance, 20, /*reuse=*/true);
+        held = p.converged;
+      } catch (const Error&) {
+        held = false;
+      }
+      if (held) {
+        p.iterations += out.audit.polish.iterations;
+        out.audit.polish = p;
+        s = std::move(sliding);
+        out.audit.new_at_coulomb = 0;
+        if (p.at_coulomb > ref.polish.at_coulomb) out.audit.sliding_contacts = p.at_coulomb - ref.polish.at_coulomb;
+      }
     }
     out.contacts = net.contacts();
     record_static(net, s, ext_fx, ext_fy, ref.bottom, out.bottom_fx, out.bottom_fy, out.contact_fn, out.contact_ft);

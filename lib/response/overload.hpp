@@ -13,7 +13,8 @@
 // static-sliding: the same, and then such contacts slide: the polish runs on with free
 //   regimes (a sticking contact beyond the cap slides at it), and they are recorded as
 //   sliding contacts, which do not exclude (as in the dynamic method; a one-step return to
-//   the cap, not the path's gradual slip).
+//   the cap, not the path's gradual slip). Where the network cannot hold with them sliding
+//   (no convergence, or a grain left free), the sticking answer stays, excluded.
 #pragma once
 
 #include <cstdint>

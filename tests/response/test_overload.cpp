@@ -153,11 +153,12 @@ TEST_CASE("static-sliding lets the contacts past the cap slide, records them, an
       const OverloadResult dynamic = run_overload(ref, p, spec("dynamic", f0, 45.0));
       MESSAGE("grain " << p.disc << ", F0 = " << f0 << " weights, 45 deg: past the cap " << sticking.audit.new_at_coulomb
               << "; static-sliding: converged " << sliding.audit.polish.converged << ", sliding "
-              << sliding.audit.sliding_contacts << "; dynamic: sliding " << dynamic.audit.sliding_contacts << ", made "
+              << sliding.audit.sliding_contacts << ", still past the cap " << sliding.audit.new_at_coulomb << "; dynamic: sliding " << dynamic.audit.sliding_contacts << ", made "
               << dynamic.audit.contacts_made << ", broken " << dynamic.audit.contacts_broken);
       CHECK_FALSE(sticking.audit.linear());
-      if (!sliding.audit.polish.converged) {
-        CHECK_FALSE(sliding.audit.linear());
+      if (sliding.audit.new_at_coulomb > 0) {  // the network does not hold with them sliding:
+        CHECK_FALSE(sliding.audit.linear());   // the sticking answer, excluded
+        CHECK(sliding.bottom_fx == sticking.bottom_fx);
         continue;
       }
       ++cases;
