@@ -1,10 +1,8 @@
 # The paper's study (Atman et al. 2005, "Numerical simulations") on the fast model: 8 samples
-# of N = 3600 discs per preparation, vertical and 45-degree overloads. The protocol is the
-# paper's in physical time (grains, box, contact law, deposition, equilibrium tests); the
-# dynamics is velocity Verlet at t_c/16 instead of Gear at t_c/50, every response is the
-# static solve (contacts it brings past the Coulomb cap slide), and one load point per
-# response also runs the dynamic overload as its audit. `paper-exact` is the paper's
-# procedure; docs/fast-model.md compares the two.
+# of N = 3600 discs per preparation, vertical and 45-degree overloads. The packings are
+# those of `paper-exact` (the same keys, the same bits); every response is the static solve
+# (contacts it brings past the Coulomb cap slide at it), and one load point per response also
+# runs the paper's dynamic overload as its audit. docs/fast-model.md compares the two.
 # Every key is documented in docs/parameters.md; keys left out take the paper's values.
 name: paper
 seed: 2005
@@ -31,8 +29,8 @@ contact:
   damping_ratio: 1.0
 
 integrator:
-  scheme: velocity-verlet    # the fast model (paper-exact: gear4, 50)
-  steps_per_contact_time: 16
+  scheme: gear4              # third-order Gear predictor-corrector
+  steps_per_contact_time: 50
   verlet_skin_over_r_min: 0.4
 
 rain_like:
@@ -40,10 +38,10 @@ rain_like:
   initial_speed: 0.1
 
 grain_by_grain:
-  steps_between_grains: 32    # 100 steps of t_c/50 = 2 t_c, as in the paper
+  steps_between_grains: 100
 
 equilibrium:
-  check_every_steps: 32       # 2 t_c, as the paper's 100 steps of t_c/50
+  check_every_steps: 100
   weight_tolerance: 1.0e-4
   kinetic_energy_per_grain: 1.0e-8
   min_contacts_per_grain: 2
@@ -51,7 +49,7 @@ equilibrium:
 
 overload:
   force_over_mean_weight: 0.5    # measured: F0 >= 1 weight changes contacts in many overloads (docs/response.md)
-  ramp_steps: 3200             # 200 t_c (dynamic audit)
+  ramp_steps: 10000
   load_points_per_sample: 8
   method: static-sliding
   dynamic_audit:

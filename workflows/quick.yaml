@@ -1,5 +1,5 @@
-# A real but small run of the whole study on the fast model of `paper` (well under a minute):
-# 2 samples of N = 900 discs per preparation, 4 load points per sample.
+# A real but small run of the whole study on the model of `paper` (under a minute): 2 samples
+# of N = 900 discs per preparation, 4 load points per sample.
 # Every key is documented in docs/parameters.md; keys left out take the paper's values.
 name: quick
 seed: 2005
@@ -26,8 +26,8 @@ contact:
   damping_ratio: 1.0
 
 integrator:
-  scheme: velocity-verlet    # the fast model (paper-exact: gear4, 50)
-  steps_per_contact_time: 16
+  scheme: gear4              # third-order Gear predictor-corrector
+  steps_per_contact_time: 50
   verlet_skin_over_r_min: 0.4
 
 rain_like:
@@ -35,10 +35,10 @@ rain_like:
   initial_speed: 0.1
 
 grain_by_grain:
-  steps_between_grains: 32    # 100 steps of t_c/50 = 2 t_c, as in the paper
+  steps_between_grains: 100
 
 equilibrium:
-  check_every_steps: 32       # 2 t_c, as the paper's 100 steps of t_c/50
+  check_every_steps: 100
   weight_tolerance: 1.0e-4
   kinetic_energy_per_grain: 1.0e-8
   min_contacts_per_grain: 2
@@ -46,7 +46,7 @@ equilibrium:
 
 overload:
   force_over_mean_weight: 0.5    # measured: F0 >= 1 weight changes contacts in many overloads (docs/response.md)
-  ramp_steps: 3200             # 200 t_c (dynamic audit)
+  ramp_steps: 10000
   load_points_per_sample: 4
   method: static-sliding
   dynamic_audit:

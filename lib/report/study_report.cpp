@@ -150,6 +150,8 @@ std::string study_report(const StudyInputs& in) {
          fmt("%.4f +- %.4f (%g samples)", s.phi.mean, s.phi.error, double(s.samples)) + " |\n";
     r += "| contacts per grain Z | " + prep + " | " + get(kPaperZ, prep) + " | " +
          fmt("%.3f +- %.3f", s.z.mean, s.z.error) + " |\n";
+    r += "| contact anisotropy a2 | " + prep + " | - | " + fmt("%.3f +- %.3f", s.a2.mean, s.a2.error) + " |\n";
+    r += "| contact anisotropy a4 | " + prep + " | - | " + fmt("%.3f +- %.3f", s.a4.mean, s.a4.error) + " |\n";
   }
   for (const auto& [prep, f] : fits) {
     if (f.has_vertical)
