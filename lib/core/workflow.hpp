@@ -128,7 +128,7 @@ struct EquilibriumParams {
   }
 };
 
-// With the static method: some load points of every response also run by the dynamic
+// With a static method: some load points of every response also run by the dynamic
 // method, as the audit of the static one (its difference and the dynamic path's contact
 // changes and sliding are stored beside the static results; the static ones are used).
 struct DynamicAuditParams {
@@ -148,7 +148,7 @@ struct OverloadParams {
   // The load point whose contact-force changes are kept (figure 7) and which gets the
   // linearity check; 0 .. load_points_per_sample - 1.
   std::int64_t figure7_load_point = 0;
-  std::optional<DynamicAuditParams> dynamic_audit;  // static method only; absent: no audit runs
+  std::optional<DynamicAuditParams> dynamic_audit;  // static methods only; absent: no audit runs
   template <class V>
   void visit(V& v) {
     v("force_over_mean_weight", force_over_mean_weight, params::positive());

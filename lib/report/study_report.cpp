@@ -37,6 +37,10 @@ void peak_positions(const artifact::ArtifactReader& a, ProfileSummary& p) {
     throw Error::input("per-sample profiles do not match the grid",
                        {.file = a.path().string(), .key = "samples/sigma_xz", .value = std::to_string(per.size()),
                         .expected = "a multiple of " + std::to_string(nx) + " (profile/x_over_h)"});
+  if (ns == 0) {  // no sample has a linear overload: no position to give
+    p.xz_peak = p.xz_peak_se = std::nan("");
+    return;
+  }
   std::vector<double> peaks;
   for (std::size_t s = 0; s < ns; ++s) {
     std::size_t best = 0;
