@@ -99,16 +99,33 @@ struct HoldParams {
   }
 };
 
+// The time integration of a grain-by-grain deposition when it is not the workflow's: the
+// deposition runs with this scheme and step, and its final state is re-expressed for the
+// workflow's integrator (dem/retime.hpp), which relaxes it (equilibrate) and overloads it.
+struct DepositionIntegratorParams {
+  std::string scheme = "velocity-verlet";
+  std::int64_t steps_per_contact_time = 16;
+  std::int64_t steps_between_grains = 32;  // replaces grain_by_grain.steps_between_grains
+  template <class V>
+  void visit(V& v) {
+    v("scheme", scheme, params::Choices{{"gear4", "velocity-verlet"}});
+    v("steps_per_contact_time", steps_per_contact_time, params::between(1, 1'000'000));
+    v("steps_between_grains", steps_between_grains, params::between(1, 1'000'000'000));
+  }
+};
+
 struct GrainByGrainParams {
   std::int64_t steps_between_grains = 100;
   // A grain that has not settled onto the pile after this many steps stops the run.
   std::int64_t max_steps_per_grain = 1'000'000;
   std::optional<HoldParams> hold;  // absent: every grain integrated at every step
+  std::optional<DepositionIntegratorParams> integrator;  // absent: the workflow's integrator
   template <class V>
   void visit(V& v) {
     v("steps_between_grains", steps_between_grains, params::between(1, 1'000'000'000));
     v("max_steps_per_grain", max_steps_per_grain, params::between(1, 1e12));
     v.section("hold", hold);
+    v.section("integrator", integrator);
   }
 };
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "dem/retime.hpp"
 #include "prep/bottom_line.hpp"
 #include "prep/held_pile.hpp"
 #include "prep/model.hpp"
@@ -68,11 +69,24 @@ GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t samp
   dem::Packing all = start;
   for (double r : radii) all.add(r, 0.0, 0.0, false);
   const dem::EngineParams model = engine_params(g, params.contact, params.integrator, all);
+  // The deposition's own integrator (grain_by_grain.integrator), if it has one.
+  IntegratorParams deposition_integrator = params.integrator;
+  std::int64_t steps_between_grains = gg.steps_between_grains;
+  if (gg.integrator) {
+    deposition_integrator.scheme = gg.integrator->scheme;
+    deposition_integrator.steps_per_contact_time = gg.integrator->steps_per_contact_time;
+    steps_between_grains = gg.integrator->steps_between_grains;
+  }
+  const dem::EngineParams deposition = engine_params(g, params.contact, deposition_integrator, all);
+  // The deposit is handed on in the workflow's integrator.
+  const auto handed_on = [&](dem::EngineSnapshot s) {
+    return gg.integrator ? dem::retimed(std::move(s), model.dt, model.scheme) : s;
+  };
 
   // First grain: on the bottom line; then on the pile.
   const double x0 = position_rng.uniform(0.0, start.width);
   start.add(radii[0], x0, landing_height(start.x, start.y, start.radius, start.width, radii[0], x0), false);
-  dem::Engine engine(start, model);
+  dem::Engine engine(start, deposition);
 
   // Every mobile disc of the engine touches something (held discs are fixed in it).
   const auto all_touch = [](const dem::Engine& e) {
@@ -85,9 +99,9 @@ GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t samp
   const auto settle_onto_pile = [&](dem::Engine& e, std::int64_t placed) {
     std::uint64_t waited = 0;
     do {
-      e.run(static_cast<std::size_t>(gg.steps_between_grains));
-      waited += static_cast<std::uint64_t>(gg.steps_between_grains);
-      disc_steps += e.size() * static_cast<std::uint64_t>(gg.steps_between_grains);
+      e.run(static_cast<std::size_t>(steps_between_grains));
+      waited += static_cast<std::uint64_t>(steps_between_grains);
+      disc_steps += e.size() * static_cast<std::uint64_t>(steps_between_grains);
       if (waited > static_cast<std::uint64_t>(gg.max_steps_per_grain))
         throw Error::internal("grain-by-grain: some grain still has no contact " + std::to_string(waited) +
                                   " steps after grain " + std::to_string(placed) + " was placed",
@@ -97,7 +111,7 @@ GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t samp
   };
 
   if (gg.hold) {  // buried grains held at rest (held_pile.hpp)
-    HeldPile pile(engine.snapshot(), *gg.hold, model, 2.0 * g.r_min * g.r_max_over_r_min);
+    HeldPile pile(engine.snapshot(), *gg.hold, deposition, 2.0 * g.r_min * g.r_max_over_r_min);
     for (std::int64_t k = 1; k < g.count; ++k) {
       settle_onto_pile(pile.engine(), k);
       if (progress) progress(k, pile.engine().step_count());
@@ -109,7 +123,7 @@ GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t samp
     const std::size_t held = pile.held_count();
     dem::EngineSnapshot all = pile.release();
     const std::uint64_t steps = all.step;
-    return {std::move(all), model, steps, disc_steps, held};
+    return {handed_on(std::move(all)), model, steps, disc_steps, held};
   }
 
   for (std::int64_t k = 1; k < g.count; ++k) {
@@ -117,11 +131,11 @@ GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t samp
     if (progress) progress(k, engine.step_count());
     const double r = radii[static_cast<std::size_t>(k)];
     const double x = position_rng.uniform(0.0, start.width);
-    engine = with_disc_added(engine, model, r, x, landing_height(engine, r, x));
+    engine = with_disc_added(engine, deposition, r, x, landing_height(engine, r, x));
   }
   settle_onto_pile(engine, g.count);
   if (progress) progress(g.count, engine.step_count());
-  return {engine.snapshot(), model, engine.step_count(), disc_steps, 0};
+  return {handed_on(engine.snapshot()), model, engine.step_count(), disc_steps, 0};
 }
 
 }  // namespace gsr::prep

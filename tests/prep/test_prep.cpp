@@ -207,3 +207,29 @@ TEST_CASE("relaxation: a small rain-like packing reaches the five tests; a tiny 
   CHECK(sample.kinetic_energy_per_grain < t.kinetic_energy_per_grain);
   MESSAGE("60-grain rain-like packing: equilibrium after " << result.steps << " steps");
 }
+
+TEST_CASE("grain-by-grain with its own integrator: deposited by Verlet, handed on in the workflow's Gear") {
+  PrepareParams params = small("grain-by-grain", 40);
+  params.grain_by_grain->integrator = DepositionIntegratorParams{};  // velocity Verlet, t_c/16, 32 steps
+  const auto result = prep::grain_by_grain(params, 1);
+  const auto gear = prep::grain_by_grain(small("grain-by-grain", 40), 1);
+  // The model handed on is the workflow's: Gear at t_c/50.
+  CHECK(result.params.scheme == dem::Scheme::gear4);
+  CHECK(result.params.dt == gear.params.dt);
+  // The deposition ran at t_c/16: its steps count 32 at a time, a third of Gear's for the
+  // same physical waits.
+  CHECK(result.steps % 32 == 0);
+  CHECK(result.steps < gear.steps / 2);
+  // The state continues in the workflow's integrator: the velocities are the same physical
+  // ones (q1 = h v rescaled to the new h), no third derivative is invented, and every
+  // grain touches.
+  dem::Engine engine(result.snapshot, result.params);
+  for (std::size_t i = 0; i < result.snapshot.radius.size(); ++i) CHECK(result.snapshot.x[3][i] == 0.0);
+  engine.run(100);
+  const auto z = engine.contacts_per_disc();
+  for (std::size_t i = 0; i < z.size(); ++i)
+    if (!engine.state().fixed[i]) CHECK(z[i] >= 1);
+  // Same seed, same bits.
+  const auto again = prep::grain_by_grain(params, 1);
+  CHECK(again.snapshot.x[1] == result.snapshot.x[1]);
+}
