@@ -6,19 +6,17 @@ set(BAD ${CMAKE_SOURCE_DIR}/tests/data/workflows)
 function(gsr_cli_test name code pattern)
   add_test(NAME cli.${name} COMMAND ${EXPECT} ${code} ${pattern} -- ${ARGN})
 endfunction()
+# plan refuses a workflow file (exit 2, the message matching pattern), writing nothing.
+function(gsr_plan_refuses name pattern params)
+  gsr_cli_test(plan.${name} 2 ${pattern} $<TARGET_FILE:plan> --params ${params} --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run)
+endfunction()
 
-gsr_cli_test(plan.unknown-key 2 "unknown-key.yaml:4: contact.mu_typo: unknown key.*did you mean 'mu'"
-             $<TARGET_FILE:plan> --params ${BAD}/unknown-key.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run)
-gsr_cli_test(plan.negative-count 2 "negative-count.yaml:3: grains.count: value out of range \\(got -3600"
-             $<TARGET_FILE:plan> --params ${BAD}/negative-count.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run)
-gsr_cli_test(plan.negative-tolerance 2 "equilibrium.weight_tolerance: value out of range"
-             $<TARGET_FILE:plan> --params ${BAD}/negative-tolerance.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run)
-gsr_cli_test(plan.malformed-yaml 2 "malformed.yaml:[0-9]+:[0-9]+: malformed YAML"
-             $<TARGET_FILE:plan> --params ${BAD}/malformed.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run)
-gsr_cli_test(plan.missing-file 2 "no-such-file.yaml: cannot open file"
-             $<TARGET_FILE:plan> --params ${BAD}/no-such-file.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run)
-gsr_cli_test(plan.unsafe-name 2 "name: value not allowed"
-             $<TARGET_FILE:plan> --params ${BAD}/unsafe-name.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run)
+gsr_plan_refuses(unknown-key "unknown-key.yaml:4: contact.mu_typo: unknown key.*did you mean 'mu'" ${BAD}/unknown-key.yaml)
+gsr_plan_refuses(negative-count "negative-count.yaml:3: grains.count: value out of range \\(got -3600" ${BAD}/negative-count.yaml)
+gsr_plan_refuses(negative-tolerance "equilibrium.weight_tolerance: value out of range" ${BAD}/negative-tolerance.yaml)
+gsr_plan_refuses(malformed-yaml "malformed.yaml:[0-9]+:[0-9]+: malformed YAML" ${BAD}/malformed.yaml)
+gsr_plan_refuses(missing-file "no-such-file.yaml: cannot open file" ${BAD}/no-such-file.yaml)
+gsr_plan_refuses(unsafe-name "name: value not allowed" ${BAD}/unsafe-name.yaml)
 gsr_cli_test(plan.missing-params 2 "--params: missing option"
              $<TARGET_FILE:plan> --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run)
 gsr_cli_test(plan.unknown-option 2 "unrecognised option '--bogus'" $<TARGET_FILE:plan> --bogus)
@@ -129,14 +127,10 @@ add_test(NAME cli.pipeline.sigkill-leaves-nothing
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/dup-key.yaml "name: a\ngrains:\n  count: 10\ngrains:\n  count: 20\n")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/two-docs.yaml "name: a\n---\nname: b\n")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/empty.yaml "")
-gsr_cli_test(plan.duplicate-key 2 "dup-key.yaml:4: grains: duplicate key"
-             $<TARGET_FILE:plan> --params ${CMAKE_CURRENT_BINARY_DIR}/dup-key.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run)
-gsr_cli_test(plan.two-documents 2 "two-docs.yaml:3: more than one YAML document"
-             $<TARGET_FILE:plan> --params ${CMAKE_CURRENT_BINARY_DIR}/two-docs.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run)
-gsr_cli_test(plan.empty-file 2 "empty.yaml: empty YAML file"
-             $<TARGET_FILE:plan> --params ${CMAKE_CURRENT_BINARY_DIR}/empty.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run)
-gsr_cli_test(plan.directory 2 "a directory, not a file"
-             $<TARGET_FILE:plan> --params ${CMAKE_CURRENT_BINARY_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run)
+gsr_plan_refuses(duplicate-key "dup-key.yaml:4: grains: duplicate key" ${CMAKE_CURRENT_BINARY_DIR}/dup-key.yaml)
+gsr_plan_refuses(two-documents "two-docs.yaml:3: more than one YAML document" ${CMAKE_CURRENT_BINARY_DIR}/two-docs.yaml)
+gsr_plan_refuses(empty-file "empty.yaml: empty YAML file" ${CMAKE_CURRENT_BINARY_DIR}/empty.yaml)
+gsr_plan_refuses(directory "a directory, not a file" ${CMAKE_CURRENT_BINARY_DIR})
 gsr_cli_test(plan.stray-argument 2 "unexpected argument 'stray'"
              $<TARGET_FILE:plan> --params ${CMAKE_SOURCE_DIR}/workflows/ci.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/bad-run stray)
 # (through sh: CTest drops an empty argument)
