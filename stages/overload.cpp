@@ -99,6 +99,9 @@ int main(int argc, char** argv) {
     std::vector<gsr::response::OverloadResult> loads(results.begin(), first_audit - 1);
     const gsr::response::OverloadResult& half_result = *(first_audit - 1);
     const std::vector<gsr::response::OverloadResult> dynamic(first_audit, results.end());
+    std::vector<double> audit_difference;
+    for (std::size_t k = 0; k < audited.size(); ++k)
+      audit_difference.push_back(gsr::response::response_difference(ref, loads[audited[k]], dynamic[k]));
     const gsr::response::LinearityCheck linearity{
         .load_point = static_cast<std::uint32_t>(designated),
         .relative_difference = gsr::response::linearity_difference(ref, loads[designated], half_result),
@@ -122,7 +125,7 @@ int main(int argc, char** argv) {
     out.attribute("layer_thickness", packing.doubles("microstructure/h").at(0));
     out.attribute("mean_diameter", packing.doubles("microstructure/d_mean").at(0));
     gsr::response::write_response(out, ref, loads, half_result, linearity);
-    if (params.overload.dynamic_audit) gsr::response::write_dynamic_audit(out, ref, loads, audited, dynamic);
+    if (params.overload.dynamic_audit) gsr::response::write_dynamic_audit(out, audited, audit_difference, dynamic);
     out.commit();
 
     std::size_t excluded = 0;
@@ -141,7 +144,7 @@ int main(int argc, char** argv) {
       const auto& a = dynamic[k].audit;
       std::snprintf(text, sizeof text,
                     "dynamic audit of load point %zu: differs from the static response by %.2e, %llu sliding contacts, %s",
-                    audited[k], gsr::response::response_difference(ref, loads[audited[k]], dynamic[k]),
+                    audited[k], audit_difference[k],
                     static_cast<unsigned long long>(a.sliding_contacts), a.linear() ? "linear" : a.reasons().c_str());
       ctx.log.info(text);
     }

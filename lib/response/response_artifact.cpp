@@ -17,6 +17,12 @@ std::vector<T> per_load(const std::vector<OverloadResult>& loads, F f) {
   return v;
 }
 
+// One audit field of every result, as the dataset's type.
+template <class T, class M>
+std::vector<T> audit_field(const std::vector<OverloadResult>& results, M Audit::*field) {
+  return per_load<T>(results, [field](const OverloadResult& r) { return r.audit.*field; });
+}
+
 // Contact forces of the figure-7 load point before and after, matched by pair (i, j): a contact
 // present on one side only has zero force on the other.
 void write_contact_changes(artifact::ArtifactWriter& out, const Reference& ref, const OverloadResult& r) {
@@ -94,15 +100,15 @@ void write_response(artifact::ArtifactWriter& out, const Reference& ref, const s
   out.write("load_points/force_y", per_load<double>(loads, [](auto& r) { return r.force_y; }), "force", "applied F0, y");
   out.write("load_points/linear", per_load<std::uint8_t>(loads, [](auto& r) { return r.audit.linear(); }), "1",
             "1: stayed in the linear regime (used downstream); 0: excluded");
-  out.write("load_points/contacts_made", per_load<std::uint64_t>(loads, [](auto& r) { return r.audit.contacts_made; }), "1", "contacts made during ramp and relaxation");
-  out.write("load_points/contacts_broken", per_load<std::uint64_t>(loads, [](auto& r) { return r.audit.contacts_broken; }), "1", "contacts broken during ramp and relaxation");
-  out.write("load_points/network_gained", per_load<std::uint64_t>(loads, [](auto& r) { return r.audit.network_gained; }), "1", "contacts of the final network not in the reference one");
-  out.write("load_points/network_lost", per_load<std::uint64_t>(loads, [](auto& r) { return r.audit.network_lost; }), "1", "contacts of the reference network not in the final one");
-  out.write("load_points/largest_changed_force", per_load<double>(loads, [](auto& r) { return r.audit.largest_changed_force; }), "force", "largest normal force of a gained (after) or lost (before) contact");
-  out.write("load_points/sliding_contacts", per_load<std::uint64_t>(loads, [](auto& r) { return r.audit.sliding_contacts; }), "1", "distinct contacts that slid at some step");
-  out.write("load_points/sliding_contact_steps", per_load<std::uint64_t>(loads, [](auto& r) { return r.audit.sliding_contact_steps; }), "1", "sliding contacts summed over steps");
-  out.write("load_points/ramp_steps", per_load<std::uint64_t>(loads, [](auto& r) { return r.audit.ramp_steps; }), "1", "steps of the linear ramp of F0");
-  out.write("load_points/relaxation_steps", per_load<std::uint64_t>(loads, [](auto& r) { return r.audit.relaxation_steps; }), "1", "steps until the equilibrium tests held");
+  out.write("load_points/contacts_made", audit_field<std::uint64_t>(loads, &Audit::contacts_made), "1", "contacts made during ramp and relaxation");
+  out.write("load_points/contacts_broken", audit_field<std::uint64_t>(loads, &Audit::contacts_broken), "1", "contacts broken during ramp and relaxation");
+  out.write("load_points/network_gained", audit_field<std::uint64_t>(loads, &Audit::network_gained), "1", "contacts of the final network not in the reference one");
+  out.write("load_points/network_lost", audit_field<std::uint64_t>(loads, &Audit::network_lost), "1", "contacts of the reference network not in the final one");
+  out.write("load_points/largest_changed_force", audit_field<double>(loads, &Audit::largest_changed_force), "force", "largest normal force of a gained (after) or lost (before) contact");
+  out.write("load_points/sliding_contacts", audit_field<std::uint64_t>(loads, &Audit::sliding_contacts), "1", "distinct contacts that slid at some step");
+  out.write("load_points/sliding_contact_steps", audit_field<std::uint64_t>(loads, &Audit::sliding_contact_steps), "1", "sliding contacts summed over steps");
+  out.write("load_points/ramp_steps", audit_field<std::uint64_t>(loads, &Audit::ramp_steps), "1", "steps of the linear ramp of F0");
+  out.write("load_points/relaxation_steps", audit_field<std::uint64_t>(loads, &Audit::relaxation_steps), "1", "steps until the equilibrium tests held");
   out.write("load_points/polish_iterations", per_load<std::uint64_t>(loads, [](auto& r) { return r.audit.polish.iterations; }), "1", "Newton iterations of the static polish");
   out.write("load_points/polish_opened", per_load<std::uint64_t>(loads, [](auto& r) { return r.audit.polish.opened; }), "1", "network contacts open at the static state");
   out.write("load_points/polish_at_coulomb", per_load<std::uint64_t>(loads, [](auto& r) { return r.audit.polish.at_coulomb; }), "1", "network contacts at the Coulomb cap (sliding) at the static state");
@@ -158,21 +164,18 @@ void write_response(artifact::ArtifactWriter& out, const Reference& ref, const s
   out.attribute("reference_at_coulomb", std::uint64_t(ref.polish.at_coulomb));
 }
 
-void write_dynamic_audit(artifact::ArtifactWriter& out, const Reference& ref, const std::vector<OverloadResult>& loads,
-                         const std::vector<std::size_t>& audited, const std::vector<OverloadResult>& dynamic) {
+void write_dynamic_audit(artifact::ArtifactWriter& out, const std::vector<std::size_t>& audited,
+                         const std::vector<double>& difference, const std::vector<OverloadResult>& dynamic) {
   std::vector<std::uint64_t> index(audited.begin(), audited.end());
-  std::vector<double> difference;
-  for (std::size_t k = 0; k < audited.size(); ++k)
-    difference.push_back(response_difference(ref, loads.at(audited[k]), dynamic.at(k)));
   out.write("dynamic_audit/load_point", index, "1", "load point (index into load_points/) also run by the dynamic method");
   out.write("dynamic_audit/relative_difference", difference, "1",
             "|dynamic - static| / |static| over the bottom force changes (both components)");
   out.write("dynamic_audit/linear", per_load<std::uint8_t>(dynamic, [](auto& r) { return r.audit.linear(); }), "1",
             "1: the dynamic overload stayed in the linear regime (no contact made or broken, relaxed, polished)");
-  out.write("dynamic_audit/contacts_made", per_load<std::uint64_t>(dynamic, [](auto& r) { return r.audit.contacts_made; }), "1", "contacts made during the dynamic ramp and relaxation");
-  out.write("dynamic_audit/contacts_broken", per_load<std::uint64_t>(dynamic, [](auto& r) { return r.audit.contacts_broken; }), "1", "contacts broken during the dynamic ramp and relaxation");
-  out.write("dynamic_audit/sliding_contacts", per_load<std::uint64_t>(dynamic, [](auto& r) { return r.audit.sliding_contacts; }), "1", "distinct contacts that slid at some step of the dynamic run");
-  out.write("dynamic_audit/relaxation_steps", per_load<std::uint64_t>(dynamic, [](auto& r) { return r.audit.relaxation_steps; }), "1", "steps until the equilibrium tests held");
+  out.write("dynamic_audit/contacts_made", audit_field<std::uint64_t>(dynamic, &Audit::contacts_made), "1", "contacts made during the dynamic ramp and relaxation");
+  out.write("dynamic_audit/contacts_broken", audit_field<std::uint64_t>(dynamic, &Audit::contacts_broken), "1", "contacts broken during the dynamic ramp and relaxation");
+  out.write("dynamic_audit/sliding_contacts", audit_field<std::uint64_t>(dynamic, &Audit::sliding_contacts), "1", "distinct contacts that slid at some step of the dynamic run");
+  out.write("dynamic_audit/relaxation_steps", audit_field<std::uint64_t>(dynamic, &Audit::relaxation_steps), "1", "steps until the equilibrium tests held");
 }
 
 ResponseData read_response(const artifact::ArtifactReader& in) {

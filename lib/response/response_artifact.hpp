@@ -28,10 +28,11 @@ struct LinearityCheck {
 void write_response(artifact::ArtifactWriter& out, const Reference& ref, const std::vector<OverloadResult>& loads,
                     const OverloadResult& half, const LinearityCheck& linearity);
 
-// The dynamic audit of a static response: load points loads[audited[k]] also run by the
-// dynamic method (dynamic[k]); datasets dynamic_audit/*.
-void write_dynamic_audit(artifact::ArtifactWriter& out, const Reference& ref, const std::vector<OverloadResult>& loads,
-                         const std::vector<std::size_t>& audited, const std::vector<OverloadResult>& dynamic);
+// The dynamic audit of a static response: load point audited[k] also run by the dynamic
+// method (dynamic[k]), which differs from the static response by difference[k]
+// (response_difference); datasets dynamic_audit/*.
+void write_dynamic_audit(artifact::ArtifactWriter& out, const std::vector<std::size_t>& audited,
+                         const std::vector<double>& difference, const std::vector<OverloadResult>& dynamic);
 
 // What coarse-graining reads back.
 struct ResponseData {
