@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <system_error>
 
+#include "artifact/invariants.hpp"
 #include "core/error.hpp"
 
 namespace gsr::artifact {
@@ -263,6 +264,7 @@ void ArtifactReader::load(const ArtifactType& expected) {
   if (content_digest(digests, attributes_) != stored_content)
     throw Error::input("content_sha256 mismatch: root attributes or the list of datasets were altered",
                        at(path_, attr::content_sha256));
+  check_invariants(*this);
 }
 
 std::vector<std::string> ArtifactReader::dataset_names() const {
