@@ -6,8 +6,9 @@
 set -euo pipefail
 packages=(cmake g++ make pkg-config libeigen3-dev libsundials-dev libhdf5-dev hdf5-tools
           libyaml-cpp-dev libboost-program-options-dev doctest-dev libssl-dev libsleef-dev
-          gnuplot-nox qemu-user "$@")
-# qemu-user: the tests run the static solve on other emulated CPUs (tests/response/emulate_machine.sh).
+          gnuplot-nox qemu-user strace "$@")
+# qemu-user: the tests run the static solve on other emulated CPUs (tests/response/emulate_machine.sh);
+# strace: a test traces every stage to show it writes nothing outside its outputs.
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
