@@ -16,7 +16,15 @@ hid_t memory_type_of(ElementType type) {
   return H5T_NATIVE_DOUBLE;
 }
 
-void silence_hdf5_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+void silence_hdf5_errors() {
+  // No library shutdown at exit (it must be said before the first HDF5 call): after a
+  // failed write (a full disk) libhdf5 1.10 keeps the file open, and its shutdown tries to
+  // flush and close it again and crashes. A file still open at exit is never an artifact:
+  // artifacts appear only by the rename after a successful close.
+  static const bool no_shutdown = [] { return H5dont_atexit() >= 0; }();
+  (void)no_shutdown;
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
 
 std::string hdf5_error_text() {
   std::vector<std::string> messages;
@@ -29,6 +37,15 @@ std::string hdf5_error_text() {
       },
       &messages);
   H5Eclear2(H5E_DEFAULT);
+  // A failed system call (a full disk, a lost mount) is reported by its own message, not
+  // by the dozen layers of HDF5 it went through (with a time stamp and buffer addresses).
+  for (const auto& m : messages) {
+    const std::string key = "error message = '";
+    const auto at = m.find(key);
+    if (at == std::string::npos) continue;
+    const auto end = m.find('\'', at + key.size());
+    if (end != std::string::npos) return "system error: " + m.substr(at + key.size(), end - at - key.size());
+  }
   std::string text;
   for (const auto& m : messages) {
     if (text.find(m) != std::string::npos) continue;

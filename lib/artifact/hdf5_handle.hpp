@@ -47,7 +47,9 @@ hid_t memory_type_of(ElementType type);
 // Stops HDF5 printing its error stack to stderr: errors become gsr::Error messages.
 void silence_hdf5_errors();
 
-// The innermost messages of the current HDF5 error stack, joined ("truncated file: ...").
+// The innermost messages of the current HDF5 error stack, joined ("truncated file: ..."),
+// or the system's message when a system call failed ("system error: No space left on
+// device").
 std::string hdf5_error_text();
 
 // Checks an HDF5 return value (negative = failure); throws gsr::Error::internal with

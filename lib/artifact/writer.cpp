@@ -176,10 +176,14 @@ std::string ArtifactWriter::commit() {
   if (committed_) throw Error::internal("artifact committed twice");
   const std::string content = content_digest(dataset_digests_, attributes_);
   attributes_[attr::content_sha256] = content;
-  for (const auto& [name, value] : attributes_) write_attribute(file_.get(), name, value);
-  checked_status(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), "H5Fflush");
-  const hid_t file = file_.release();  // closed here so that a failing close is reported
-  checked_status(H5Fclose(file), "H5Fclose");
+  try {
+    for (const auto& [name, value] : attributes_) write_attribute(file_.get(), name, value);
+    checked_status(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), "H5Fflush");
+    const hid_t file = file_.release();  // closed here so that a failing close is reported
+    checked_status(H5Fclose(file), "H5Fclose");
+  } catch (const Error& e) {  // the destructor removes the temporary file
+    throw Error::internal("cannot write the artifact: " + e.message(), {.file = temp_path_.string()});
+  }
   std::error_code ec;
   std::filesystem::rename(temp_path_, final_path_, ec);
   if (ec) {

@@ -1,5 +1,6 @@
 #include "stage/scaffold.hpp"
 
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
@@ -96,6 +97,11 @@ int run(int argc, char** argv, const Spec& spec, const std::function<void(Contex
 
     pin_eigen_blocking();  // the same product blocking on every CPU (core/eigen_blocking.hpp)
     body(context);
+    // A table printed to a file on a full disk fails only here, at the flush: without this
+    // check the stage would exit 0 and make would keep the truncated table.
+    std::cout.flush();
+    if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout))
+      throw Error::internal("cannot write the standard output (disk full?)", {.key = "standard output"});
     return 0;
   } catch (const Error& e) {
     return fail(spec, e.what(), e.exit_code());
