@@ -5,6 +5,7 @@ add_library(gsr_dem STATIC
   contact_law.cpp
   neighbor_list.cpp
   integrator.cpp
+  vector_width.cpp
   timestep.cpp
   engine.cpp
   lammps_data.cpp

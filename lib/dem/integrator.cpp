@@ -30,129 +30,74 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "dem/vector_width.hpp"
 
 namespace gsr::dem {
 
-Integrator::Integrator(Scheme scheme, VerletVelocity vv, double h)
-    : scheme_(scheme), vv_(vv), h_(h), inv_h_(1.0 / h), half_h2_(0.5 * h * h) {
-  if (!(h > 0.0))
-    throw Error::input("time step must be positive", {"", "dt", std::to_string(h), "> 0"});
-}
-
-// The loops below have no branch on the fixed flag, so that the compiler can vectorise
-// them (element-wise IEEE operations: same bits). Fixed discs stay put because their
-// q1 = q2 = q3 = 0 (the predictor adds exact zeros) and their correction is multiplied by
-// mobile[i] = 0. The loops are free functions of plain restrict pointers: GCC vectorises
-// them; as member code it did not.
+// The loops themselves are in integrator_loops.inc, compiled once per vector width; the
+// integrator calls those of the width vector_width.hpp chooses (every width: same bits).
 namespace {
 
-// The schemes on one element, shared by the separate loops and the joined ones (so that
-// correct_predict does exactly what correct followed by predict does).
-inline double gear_misfit(double f, double im, double mobile, double q2, double half_h2,
-                          double a_const) {
-  return mobile * (half_h2 * (f * im + a_const) - q2);
-}
-inline void gear_correct(double& q0, double& q1, double& q2, double& q3, double d) {
-  q0 += Integrator::c0 * d;
-  q1 += Integrator::c1 * d;
-  q2 += d;  // c2 = 1
-  q3 += Integrator::c3 * d;
-}
-inline void gear_predict(double& q0, double& q1, double& q2, double q3) {
-  const double a = q1, b = q2;
-  q0 += a + b + q3;
-  q1 = a + 2.0 * b + 3.0 * q3;
-  q2 = b + 3.0 * q3;
-}
-inline double verlet_q2(double f, double im, double mobile, double half_h2, double a_const) {
-  return mobile * (half_h2 * (f * im + a_const));
-}
+// Gear corrector coefficients, as in Integrator (the loops cannot see its members).
+constexpr double kC0 = Integrator::c0, kC1 = Integrator::c1, kC3 = Integrator::c3;
 
-void predict_gear(double* __restrict q0, double* __restrict q1, double* __restrict q2,
-                  const double* __restrict q3, double* __restrict v, double inv_h,
-                  std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) {
-    double x = q0[i], a = q1[i], b = q2[i];
-    gear_predict(x, a, b, q3[i]);
-    q0[i] = x;
-    q1[i] = a;
-    q2[i] = b;
-    v[i] = a * inv_h;
+namespace baseline {
+#include "dem/integrator_loops.inc"
+}  // namespace baseline
+
+#pragma GCC push_options
+#pragma GCC target("avx2")
+namespace avx2 {
+#include "dem/integrator_loops.inc"
+}  // namespace avx2
+#pragma GCC pop_options
+
+#pragma GCC push_options
+#pragma GCC target("avx512f")
+namespace avx512 {
+#include "dem/integrator_loops.inc"
+}  // namespace avx512
+#pragma GCC pop_options
+
+}  // namespace
+
+// One width's loops.
+struct IntegratorLoops {
+  decltype(&baseline::predict_gear) predict_gear;
+  decltype(&baseline::predict_verlet) predict_verlet;
+  decltype(&baseline::correct_gear) correct_gear;
+  decltype(&baseline::correct_verlet) correct_verlet;
+  decltype(&baseline::correct_predict_gear) correct_predict_gear;
+  decltype(&baseline::correct_predict_verlet) correct_predict_verlet;
+};
+
+namespace {
+
+#define GSR_LOOP_TABLE(ns)                                                                            \
+  IntegratorLoops{ns::predict_gear, ns::predict_verlet, ns::correct_gear, ns::correct_verlet,        \
+                  ns::correct_predict_gear, ns::correct_predict_verlet}
+const IntegratorLoops kBaseline = GSR_LOOP_TABLE(baseline);
+const IntegratorLoops kAvx2 = GSR_LOOP_TABLE(avx2);
+const IntegratorLoops kAvx512 = GSR_LOOP_TABLE(avx512);
+#undef GSR_LOOP_TABLE
+
+const IntegratorLoops& loops_of(VectorWidth w) {
+  switch (w) {
+    case VectorWidth::avx2: return kAvx2;
+    case VectorWidth::avx512: return kAvx512;
+    case VectorWidth::baseline: break;
   }
-}
-
-void predict_verlet(double* __restrict q0, const double* __restrict q1,
-                    const double* __restrict q2, double* __restrict v, double k, double inv_h,
-                    std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) {
-    q0[i] += q1[i] + q2[i];
-    v[i] = (q1[i] + k * q2[i]) * inv_h;
-  }
-}
-
-void correct_gear(double* __restrict q0, double* __restrict q1, double* __restrict q2,
-                  double* __restrict q3, const double* __restrict f, const double* __restrict im,
-                  const double* __restrict mobile, double half_h2, double a_const, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) {
-    const double d = gear_misfit(f[i], im[i], mobile[i], q2[i], half_h2, a_const);
-    double x = q0[i], a = q1[i], b = q2[i], e = q3[i];
-    gear_correct(x, a, b, e, d);
-    q0[i] = x;
-    q1[i] = a;
-    q2[i] = b;
-    q3[i] = e;
-  }
-}
-
-void correct_verlet(double* __restrict q1, double* __restrict q2, const double* __restrict f,
-                    const double* __restrict im, const double* __restrict mobile, double half_h2,
-                    double a_const, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) {
-    const double q2_new = verlet_q2(f[i], im[i], mobile[i], half_h2, a_const);
-    q1[i] += q2[i] + q2_new;
-    q2[i] = q2_new;
-  }
-}
-
-// Gear joined in two passes: the misfits, then corrector and predictor per element (one
-// loop for both was slower: one long chain of dependent operations per element).
-void misfit_gear(double* __restrict d, const double* __restrict q2, const double* __restrict f,
-                 const double* __restrict im, const double* __restrict mobile, double half_h2,
-                 double a_const, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) d[i] = gear_misfit(f[i], im[i], mobile[i], q2[i], half_h2, a_const);
-}
-
-void correct_predict_gear(double* __restrict q0, double* __restrict q1, double* __restrict q2,
-                          double* __restrict q3, double* __restrict v, const double* __restrict d,
-                          double inv_h, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) {
-    double x = q0[i], a = q1[i], b = q2[i], e = q3[i];
-    gear_correct(x, a, b, e, d[i]);
-    gear_predict(x, a, b, e);
-    q0[i] = x;
-    q1[i] = a;
-    q2[i] = b;
-    q3[i] = e;
-    v[i] = a * inv_h;
-  }
-}
-
-void correct_predict_verlet(double* __restrict q0, double* __restrict q1, double* __restrict q2,
-                            double* __restrict v, const double* __restrict f,
-                            const double* __restrict im, const double* __restrict mobile,
-                            double half_h2, double a_const, double k, double inv_h,
-                            std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) {
-    const double q2_new = verlet_q2(f[i], im[i], mobile[i], half_h2, a_const);
-    const double q1_new = q1[i] + (q2[i] + q2_new);
-    q0[i] += q1_new + q2_new;
-    q1[i] = q1_new;
-    q2[i] = q2_new;
-    v[i] = (q1_new + k * q2_new) * inv_h;
-  }
+  return kBaseline;
 }
 
 }  // namespace
+
+Integrator::Integrator(Scheme scheme, VerletVelocity vv, double h)
+    : scheme_(scheme), vv_(vv), h_(h), inv_h_(1.0 / h), half_h2_(0.5 * h * h),
+      loops_(&loops_of(chosen_vector_width())) {
+  if (!(h > 0.0))
+    throw Error::input("time step must be positive", {"", "dt", std::to_string(h), "> 0"});
+}
 
 double Integrator::verlet_k() const { return vv_ == VerletVelocity::extrapolated ? 2.0 : 1.0; }
 
@@ -160,30 +105,29 @@ void Integrator::predict(Coordinate c, double* v, const std::uint8_t* fixed,
                          std::size_t n) const {
   (void)fixed;  // fixed discs have q1 = q2 = q3 = 0: they stay, with v = 0
   if (scheme_ == Scheme::gear4)
-    predict_gear(c.q0, c.q1, c.q2, c.q3, v, inv_h_, n);
+    loops_->predict_gear(c.q0, c.q1, c.q2, c.q3, v, inv_h_, n);
   else
-    predict_verlet(c.q0, c.q1, c.q2, v, verlet_k(), inv_h_, n);
+    loops_->predict_verlet(c.q0, c.q1, c.q2, v, verlet_k(), inv_h_, n);
 }
 
 void Integrator::correct_predict(Coordinate c, double* v, const double* force,
                                  const double* inv_m, double a_const, const double* mobile,
-                                 std::size_t n) {
+                                 std::size_t n) const {
   if (scheme_ == Scheme::gear4) {
-    misfit_.resize(n);
-    misfit_gear(misfit_.data(), c.q2, force, inv_m, mobile, half_h2_, a_const, n);
-    correct_predict_gear(c.q0, c.q1, c.q2, c.q3, v, misfit_.data(), inv_h_, n);
+    loops_->correct_predict_gear(c.q0, c.q1, c.q2, c.q3, v, force, inv_m, mobile, half_h2_, a_const,
+                                 inv_h_, n);
     return;
   }
-  correct_predict_verlet(c.q0, c.q1, c.q2, v, force, inv_m, mobile, half_h2_, a_const,
-                         verlet_k(), inv_h_, n);
+  loops_->correct_predict_verlet(c.q0, c.q1, c.q2, v, force, inv_m, mobile, half_h2_, a_const,
+                                 verlet_k(), inv_h_, n);
 }
 
 void Integrator::correct(Coordinate c, const double* force, const double* inv_m,
                          double a_const, const double* mobile, std::size_t n) const {
   if (scheme_ == Scheme::gear4)
-    correct_gear(c.q0, c.q1, c.q2, c.q3, force, inv_m, mobile, half_h2_, a_const, n);
+    loops_->correct_gear(c.q0, c.q1, c.q2, c.q3, force, inv_m, mobile, half_h2_, a_const, n);
   else
-    correct_verlet(c.q1, c.q2, force, inv_m, mobile, half_h2_, a_const, n);
+    loops_->correct_verlet(c.q1, c.q2, force, inv_m, mobile, half_h2_, a_const, n);
 }
 
 void Integrator::start_second(Coordinate c, const double* force, const double* inv_m,

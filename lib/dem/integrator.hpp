@@ -7,11 +7,12 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <vector>
 
 namespace gsr::dem {
 
 enum class Scheme { gear4, velocity_verlet };
+
+struct IntegratorLoops;  // the loops of one vector width (integrator.cpp)
 
 // Velocity fed to the (velocity-dependent) forces by velocity Verlet.
 enum class VerletVelocity {
@@ -46,11 +47,10 @@ class Integrator {
                const double* mobile, std::size_t n) const;
 
   // correct() of this step and predict() of the next in one call: the same operations on
-  // every element, hence the same bits. Gear in two passes (the misfits D, then the
-  // corrector and predictor together): each q_k is stored once instead of twice, and the
-  // chains of dependent operations stay short.
+  // every element, hence the same bits, in one pass over memory: each q_k is loaded and
+  // stored once instead of twice.
   void correct_predict(Coordinate c, double* v, const double* force, const double* inv_m,
-                       double a_const, const double* mobile, std::size_t n);
+                       double a_const, const double* mobile, std::size_t n) const;
 
   // Start-up, from q0 and q1 (= h v) set by the caller:
   // (a) q2 = h^2 a(t0) / 2 from the force at t0;
@@ -71,7 +71,7 @@ class Integrator {
   Scheme scheme_;
   VerletVelocity vv_;
   double h_, inv_h_, half_h2_;
-  std::vector<double> misfit_;  // correct_predict's D, one coordinate at a time
+  const IntegratorLoops* loops_;  // of the vector width chosen at construction
   double verlet_k() const;      // velocity estimate (q1 + k q2) / h of velocity Verlet
 };
 

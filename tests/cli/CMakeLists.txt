@@ -95,13 +95,14 @@ add_test(NAME golden.ci.no-fma
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(golden.ci.no-fma PROPERTIES SKIP_RETURN_CODE 77)
 # Once more in an environment unlike the blessing one: another locale, time zone, freshly
-# allocated memory filled with a pattern, thread-count variables of OpenMP and Eigen.
+# allocated memory filled with a pattern, thread-count variables of OpenMP and Eigen, and
+# the integrator's SSE2 loops (golden.ci runs the widest this CPU has).
 add_test(NAME golden.ci.environment
          COMMAND env LANG=C.UTF-8 LC_ALL=C.UTF-8 TZ=Pacific/Chatham MALLOC_PERTURB_=165 OMP_NUM_THREADS=3
-                 EIGEN_NUM_THREADS=3 make -f Makefile.pipeline --no-print-directory check-golden WORKFLOW=ci
+                 EIGEN_NUM_THREADS=3 GSR_VECTOR_WIDTH=baseline make -f Makefile.pipeline --no-print-directory check-golden WORKFLOW=ci
                  SKIP_BUILD=1 BUILD=${CMAKE_BINARY_DIR} -j1
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-# The fast model (quick: velocity Verlet, static-sliding responses, the dynamic audit) is
+# The fast model (quick: the paper workflow at N = 900, static-sliding responses, the dynamic audit) is
 # pinned as well, at N = 900.
 add_test(NAME golden.quick
          COMMAND make -f Makefile.pipeline --no-print-directory check-golden WORKFLOW=quick SKIP_BUILD=1
@@ -149,6 +150,21 @@ set_tests_properties(cli.pipeline.one-make-at-a-time PROPERTIES TIMEOUT 300 RUN_
 add_test(NAME cli.artifact.flip-sweep
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/flip_sweep.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR} 60)
 set_tests_properties(cli.artifact.flip-sweep PROPERTIES TIMEOUT 600)
+# Artifacts whose values were edited and checksums recomputed: refused by their consumers.
+add_executable(reseal_artifact reseal_artifact.cpp)
+target_link_libraries(reseal_artifact PRIVATE gsr_artifact)
+add_test(NAME cli.artifact.resealed-values
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resealed_artifacts.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                 $<TARGET_FILE:reseal_artifact>)
+set_tests_properties(cli.artifact.resealed-values PROPERTIES TIMEOUT 300)
+# The whole ci study with every stage under strace: nothing written outside its outputs.
+add_test(NAME cli.pipeline.writes-only-outputs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/writes_only_out.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.pipeline.writes-only-outputs PROPERTIES TIMEOUT 600)
+# A full disk: every kind of output fails cleanly (root only: it mounts a tmpfs).
+add_test(NAME cli.pipeline.disk-full
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_full.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.pipeline.disk-full PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
 add_test(NAME cli.report.bad-input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_bad_input.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.report.bad-input PROPERTIES TIMEOUT 300)

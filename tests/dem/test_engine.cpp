@@ -1,10 +1,12 @@
 // Engine: a settled packing carries its weight, exact continuation through a snapshot,
-// blow-up detection, the LAMMPS data reader, external forces bit for bit, the skin test.
+// blow-up detection, the LAMMPS data reader, external forces bit for bit, the skin test,
+// the same bits at every vector width.
 #include <doctest/doctest.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "core/error.hpp"
@@ -12,6 +14,7 @@
 #include "dem/lammps_data.hpp"
 #include "dem/retime.hpp"
 #include "dem/timestep.hpp"
+#include "dem/vector_width.hpp"
 #include "helpers.hpp"
 
 using namespace gsr::dem;
@@ -79,6 +82,37 @@ TEST_CASE("Exact continuation: N steps = N/2 + snapshot + restore + N/2, bit for
     first.run(n - n / 2 + 1);
     CHECK_FALSE(test::same_state(straight.snapshot(), first.snapshot()));
   }
+}
+
+TEST_CASE("Every vector width of the integrator gives the same bits") {
+  // 120 discs dropped with random velocities onto the bottom line, 6000 steps: the
+  // integrator runs under each width this CPU has (GSR_VECTOR_WIDTH), the states must be
+  // identical. On a CPU without AVX2 there is only the baseline to compare.
+  const Packing p = test::grid_packing(120, 16.0, 2.02, 2.1, 1.0, 11);
+  const auto widths = supported_vector_widths();
+  std::printf("vector widths on this CPU:");
+  for (VectorWidth w : widths) std::printf(" %s", vector_width_name(w));
+  std::printf("\n");
+  for (Scheme s : {Scheme::gear4, Scheme::velocity_verlet}) {
+    CAPTURE(int(s));
+    EngineParams e = test::paper_params(p);
+    e.scheme = s;
+    std::vector<EngineSnapshot> states;
+    for (VectorWidth w : widths) {
+      setenv("GSR_VECTOR_WIDTH", vector_width_name(w), 1);
+      Engine engine(p, e);
+      engine.run(6000);
+      states.push_back(engine.snapshot());
+    }
+    unsetenv("GSR_VECTOR_WIDTH");
+    for (std::size_t k = 1; k < states.size(); ++k) {
+      CAPTURE(vector_width_name(widths[k]));
+      CHECK(test::same_state(states[0], states[k]));
+    }
+  }
+  setenv("GSR_VECTOR_WIDTH", "avx1024", 1);
+  CHECK_THROWS_WITH_AS(Engine(p, test::paper_params(p)), doctest::Contains("GSR_VECTOR_WIDTH"), gsr::Error);
+  unsetenv("GSR_VECTOR_WIDTH");
 }
 
 TEST_CASE("Restoring a snapshot with other parameters is refused") {
