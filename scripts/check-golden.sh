@@ -27,7 +27,7 @@ failed=0
 if ! out=$(sha256sum --quiet --strict -c "$golden/FILES_SHA256" 2>&1); then echo "$out"; failed=1; fi
 
 # Every file the run made must be pinned by one of the lists.
-find . -type f ! -name '*.tmp' ! -name '*.png' | LC_ALL=C sort > "$made"
+find . -type f ! -name '*.tmp' ! -name '*.png' ! -path './logs/*' | LC_ALL=C sort > "$made"
 awk '{print $2}' "$golden/FILES_SHA256" "$golden/CONTENT_SHA256" | LC_ALL=C sort > "$pinned"
 LC_ALL=C comm -23 "$made" "$pinned" | sed 's/^/not in the golden lists: /' | grep . && failed=1
 

@@ -6,9 +6,10 @@
 set -euo pipefail
 packages=(cmake g++ make pkg-config libeigen3-dev libsundials-dev libhdf5-dev hdf5-tools
           libyaml-cpp-dev libboost-program-options-dev doctest-dev libssl-dev libsleef-dev
-          gnuplot-nox qemu-user strace "$@")
+          gnuplot-nox qemu-user strace slurm-wlm munge "$@")
 # qemu-user: the tests run the static solve on other emulated CPUs (tests/response/emulate_machine.sh);
-# strace: a test traces every stage to show it writes nothing outside its outputs.
+# strace: a test traces every stage to show it writes nothing outside its outputs;
+# slurm-wlm, munge: a test runs the pipeline on a local SLURM cluster (scripts/local-slurm.sh).
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -29,3 +29,9 @@ add_subdirectory(dem)
 add_subdirectory(prep)
 add_subdirectory(response)
 add_subdirectory(crosscheck)
+
+# The pipeline on a local one-node SLURM cluster (make test-slurm; root, which CI is):
+# the ci study with every stage a job against golden/ci, and a cancelled job. Skipped
+# (77) where the cluster cannot be started.
+add_test(NAME slurm.ci-study COMMAND ${CMAKE_SOURCE_DIR}/tests/slurm/test_slurm.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(slurm.ci-study PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)

@@ -27,7 +27,7 @@ gsr_cli_test(prepare.help 0 "--sample arg +sample number" $<TARGET_FILE:prepare>
 gsr_cli_test(plan.help 0 "Exit codes: 0 success, 2 bad input, 1 internal failure" $<TARGET_FILE:plan> --help)
 gsr_cli_test(artifact-check.not-hdf5 2 "unknown-key.yaml: not an HDF5 file"
              $<TARGET_FILE:artifact-check> --in ${BAD}/unknown-key.yaml)
-foreach(w ci quick paper paper-exact)
+foreach(w ci quick paper paper-exact ensemble-900)
   gsr_cli_test(plan.workflow-${w} 0 "wrote .*params/prepare-rain-like.yaml|9 files unchanged"
                $<TARGET_FILE:plan> --log-level debug --params ${CMAKE_SOURCE_DIR}/workflows/${w}.yaml
                --out ${CMAKE_CURRENT_BINARY_DIR}/plan-${w})
