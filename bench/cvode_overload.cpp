@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "stage/tool_help.hpp"
 #include "core/error.hpp"
 #include "crosscheck/packing_cvode.hpp"
 #include "crosscheck/packing_engine.hpp"
@@ -90,7 +91,19 @@ struct Row {
 
 }  // namespace
 
+const char* const kUsage = R"(cvode_overload: accuracy and cost of Gear and velocity Verlet against CVODE on one
+overload of a packing (docs/crosscheck.md).
+
+usage: cvode_overload --packing FILE [--load-point 0] [--load-points 2] [--force 0.5]
+                      [--ramp 100] [--window 1000] [--sample 2] [--repeats 3]
+  --packing     an equilibrated packing.h5 (a ci one takes about a minute)
+  --force       F0 in mean grain weights; --ramp, --window in contact times t_c
+Prints one CSV row per method setting on standard output; writes no file.
+Example: cvode_overload --packing runs/ci/rain-like/s01/packing.h5
+)";
+
 int main(int argc, char** argv) {
+  if (gsr::stage::answered_help_or_version(argc, argv, kUsage)) return 0;
   try {
     const Options o = parse(argc, argv);
     const auto packing = artifact::ArtifactReader::open(o.packing, {"gsr.packing", 1});

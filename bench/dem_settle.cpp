@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "stage/tool_help.hpp"
 #include "core/error.hpp"
 #include "dem/engine.hpp"
 #include "dem/lammps_data.hpp"
@@ -95,7 +96,19 @@ Analysis analyze(const std::vector<Disc>& rows, double xlo, double W) {
 
 }  // namespace
 
+const char* const kUsage = R"(dem_settle: deposition to rest with the LAMMPS deck's law, then the bulk solid fraction
+and contact number as ../shared/bench/lammps/analyze.py defines them.
+
+usage: dem_settle [DATA_FILE] [DUMP_OUT] [gear|vv_half|analyze]
+  DATA_FILE  default ../shared/bench/lammps/data/rl_N3600_s1.data
+  DUMP_OUT   optional: a LAMMPS-style dump of the settled packing, for analyze.py
+  analyze    no steps: analyse the packing as loaded (e.g. settled_N3600.data)
+Prints the steps taken, phi_bulk and Z. Writes only DUMP_OUT, if given.
+Example: dem_settle ../shared/bench/lammps/data/rl_N900_s1.data
+)";
+
 int main(int argc, char** argv) {
+  if (gsr::stage::answered_help_or_version(argc, argv, kUsage)) return 0;
   using namespace gsr::dem;
   const std::string path = argc > 1 ? argv[1]
                                     : std::string(GSR_SOURCE_DIR) +

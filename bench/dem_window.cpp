@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "stage/tool_help.hpp"
 #include "core/error.hpp"
 #include "dem/engine.hpp"
 #include "dem/lammps_data.hpp"
@@ -53,7 +54,21 @@ std::uint64_t state_digest(const gsr::dem::EngineSnapshot& s) {
 
 }  // namespace
 
+const char* const kUsage = R"(dem_window: one timed window of the engine, the counterpart of a LAMMPS window of
+../shared/bench/lammps/run_bench.sh (same data file, same law, same steps).
+
+usage: dem_window DATA_FILE fall0|fall1|dense NRUN [gear|vv_half]
+  DATA_FILE  a LAMMPS data file (rl_N*_s1.data for fall0/fall1, settled_N*.data for dense)
+  fall0      time steps 0..NRUN after loading the rain-like start
+  fall1      run NRUN steps untimed, then time steps NRUN..2 NRUN
+  dense      time NRUN steps from the settled packing
+  gear       the engine's Gear scheme (default); vv_half: velocity Verlet as LAMMPS
+Prints: gsr_ns_per_particle_step N=<mobile> phase=<phase> value=<ns>. Writes no file.
+Example: dem_window ../shared/bench/lammps/data/rl_N3600_s1.data fall1 20000
+)";
+
 int main(int argc, char** argv) {
+  if (gsr::stage::answered_help_or_version(argc, argv, kUsage)) return 0;
   using namespace gsr::dem;
   if (argc < 4) {
     std::fprintf(stderr, "usage: dem_window DATA_FILE fall0|fall1|dense NRUN [gear|vv_half]\n");

@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "stage/tool_help.hpp"
 #include "artifact/reader.hpp"
 #include "core/error.hpp"
 #include "crosscheck/head_on_exact.hpp"
@@ -245,7 +246,17 @@ int overload(const std::string& file) {
 
 }  // namespace
 
+const char* const kUsage = R"(speed_accuracy: error against CPU cost of the engine's methods (docs/speed-accuracy.md).
+
+usage: speed_accuracy two-disc | speed_accuracy overload PACKING.h5
+  two-disc   head-on and oblique two-disc collisions against their references
+  overload   one overload of an equilibrated packing (packing.h5) by every method
+Prints CSV on standard output: scene,method,setting,error,cpu_seconds,evaluations,note.
+Writes no file. Example: speed_accuracy overload runs/ci/rain-like/s01/packing.h5
+)";
+
 int main(int argc, char** argv) {
+  if (gsr::stage::answered_help_or_version(argc, argv, kUsage)) return 0;
   const std::string mode = argc > 1 ? argv[1] : "";
   try {
     if (mode == "two-disc" && argc == 2) return two_disc();

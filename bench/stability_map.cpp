@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "stage/tool_help.hpp"
 #include "artifact/reader.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
@@ -142,7 +143,19 @@ int measure_packing(const std::string& file, std::size_t steps, const std::vecto
 
 }  // namespace
 
+const char* const kUsage = R"(stability_map: the integrators' derived stability limits and where packings blow up
+(docs/stability.md).
+
+usage: stability_map limits | stability_map packing FILE [STEPS [ZETAS]]
+  limits     CSV: damping ratio, limit of Gear, velocity Verlet (two velocity estimates)
+  packing    CSV: measured blow-up per scheme and damping ratio of packing.h5 FILE;
+             STEPS per run (default 20000), ZETAS a comma list (default 0 .. 1.5)
+Prints CSV on standard output; writes no file.
+Example: stability_map packing runs/ci/rain-like/s01/packing.h5 5000 0,1
+)";
+
 int main(int argc, char** argv) {
+  if (gsr::stage::answered_help_or_version(argc, argv, kUsage)) return 0;
   const std::string mode = argc > 1 ? argv[1] : "";
   try {
     if (mode == "limits" && argc == 2) return print_limits();

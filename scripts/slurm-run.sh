@@ -29,7 +29,7 @@ done
 run_dir=$(dirname "$logs")
 name=$(realpath -m --relative-to="$run_dir" -- "$target")
 [ "$name" != . ] || name=$stage  # plan: its target is the run folder
-log=$logs/$name.log
+log=${GSR_STAGE_LOG:-$logs/$name.log}  # scripts/stage-run.sh names it the same way
 mkdir -p "$(dirname "$log")"
 
 job=gsr-$stage-${name//\//-}

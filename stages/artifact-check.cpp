@@ -67,7 +67,8 @@ int main(int argc, char** argv) {
                         "print each dataset's checksum, count, sum |v| and max |v|")(
             "against", gsr::stage::po::value(&against),
             "reference artifact: print the first differing value of every dataset that differs (exit 1 if any)");
-      }};
+      },
+      .example = "artifact-check --in runs/quick/rain-like/s01/packing.h5 --datasets"};
   int status = 0;
   const int code = gsr::stage::run(argc, argv, spec, [&](gsr::stage::Context& ctx) {
     if (!against.empty() && ctx.inputs.size() != 1)

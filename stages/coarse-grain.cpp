@@ -20,7 +20,9 @@ int main(int argc, char** argv) {
                               .add_options = [&](auto& o) {
                                 o.add_options()("all-overloads", gsr::stage::po::bool_switch(&all_overloads),
                                                 "diagnostic: keep the overloads flagged non-linear too");
-                              }};
+                              },
+      .example = "coarse-grain --params runs/quick/params/coarse-grain.yaml"
+                  " --in runs/quick/rain-like/s0*/response-0deg.h5 --out runs/quick/rain-like/profile-0deg.h5"};
   return gsr::stage::run(argc, argv, spec, [&](gsr::stage::Context& ctx) {
     const auto params = ctx.load_params<gsr::CoarseGrainStageParams>().coarse_grain;
     std::vector<gsr::analysis::SampleResponses> samples;

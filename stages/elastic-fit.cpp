@@ -141,7 +141,9 @@ int main(int argc, char** argv) {
             "window", po::value(&pr.window), "coarse-graining window l, same units as h (--predict)")(
             "period", po::value(&pr.period), "horizontal period W (0: infinite layer) (--predict)")(
             "x", po::value(&pr.x)->multitoken(), "x/h values (--predict; default -3..3 by 0.05)");
-      }};
+      },
+      .example = "elastic-fit --params runs/quick/params/elastic-fit.yaml"
+                  " --in runs/quick/rain-like/profile-*.h5 --out runs/quick/rain-like/fit.h5"};
   return gsr::stage::run(argc, argv, spec, [&](gsr::stage::Context& ctx) {
     if (pr.on) {
       predict(pr);

@@ -2,6 +2,8 @@
 // writes the static packing -- its full state and its microstructure -- to packing.h5.
 // Reaching equilibrium.max_steps first is a failure: no artifact, and the message says
 // which tests still fail and by how much.
+#include <cstdio>
+
 #include "core/workflow.hpp"
 #include "equilibrium/microstructure_output.hpp"
 #include "core/error.hpp"
@@ -15,7 +17,9 @@ int main(int argc, char** argv) {
                               .summary = "relax deposit.h5 (--in) to static equilibrium -> packing.h5",
                               .inputs_help = "deposit.h5 written by prepare",
                               .min_inputs = 1,
-                              .max_inputs = 1};
+                              .max_inputs = 1,
+      .example = "equilibrate --params runs/quick/params/equilibrate.yaml"
+                  " --in runs/quick/rain-like/s01/deposit.h5 --out runs/quick/rain-like/s01/packing.h5"};
   return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {
     const auto params = ctx.load_params<gsr::EquilibrateParams>().equilibrium;
     const auto deposit = gsr::artifact::ArtifactReader::open(ctx.inputs[0], {"gsr.deposit", 1});
@@ -23,12 +27,16 @@ int main(int argc, char** argv) {
     gsr::dem::Engine engine(gsr::dem::read_snapshot(deposit), model);
     const auto thresholds = gsr::equilibrium::thresholds_for(params, engine);
 
-    gsr::stage::Progress progress("equilibrate " + ctx.inputs[0].parent_path().filename().string(),
-                                  static_cast<std::uint64_t>(params.max_steps));
+    // No ETA: the relaxation ends when the five tests hold, which no count of steps
+    // foretells (max_steps is only the limit); the line shows which tests still fail.
+    gsr::stage::Progress progress("equilibrate " + ctx.inputs[0].parent_path().filename().string() + " steps", 0);
     const auto result = gsr::equilibrium::relax(
         engine, static_cast<std::uint64_t>(params.check_every_steps), static_cast<std::uint64_t>(params.max_steps),
         thresholds, [&](std::uint64_t steps, const std::string& status) {
-          progress.update(steps, progress.due() ? "t = " + gsr::params::format_number(engine.time()) + ", " + status
+          char time[32];
+          std::snprintf(time, sizeof time, "t = %.4g", engine.time());
+          progress.update(steps, progress.due() ? std::string(time) + " (limit " + std::to_string(params.max_steps) +
+                                                      " steps), " + status
                                                 : std::string());
         });
     progress.finish(gsr::equilibrium::summary(result.last));

@@ -43,7 +43,9 @@ int main(int argc, char** argv) {
       .add_options = [&](auto& o) {
         o.add_options()("threads", gsr::stage::po::value(&threads)->default_value(1),
                         "load points run at once (the artifact does not depend on it)");
-      }};
+      },
+      .example = "overload --params runs/quick/params/overload-0deg.yaml"
+                  " --in runs/quick/rain-like/s01/packing.h5 --out runs/quick/rain-like/s01/response-0deg.h5"};
   return gsr::stage::run(argc, argv, spec, [&](gsr::stage::Context& ctx) {
     const auto params = ctx.load_params<gsr::OverloadStageParams>();
     const std::string file = ctx.inputs[0].string();

@@ -13,7 +13,9 @@ int main(int argc, char** argv) {
                               .summary = "table and angle distributions over packing.h5 files",
                               .inputs_help = "packing.h5 files",
                               .min_inputs = 1,
-                              .needs_params = false};
+                              .needs_params = false,
+      .example = "packing-summary --in runs/quick/*/s0*/packing.h5"
+                  " --out runs/quick/summary > runs/quick/packings.md"};
   return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {
     const auto summaries = gsr::report::summarize_packings(ctx.inputs);
     std::cout << gsr::report::markdown_table(summaries);

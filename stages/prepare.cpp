@@ -18,7 +18,9 @@ int main(int argc, char** argv) {
       .max_inputs = 0,
       .add_options = [&](auto& o) {
         o.add_options()("sample", gsr::stage::po::value(&sample)->required(), "sample number (1, 2, ...)");
-      }};
+      },
+      .example = "prepare --params runs/quick/params/prepare-grain-by-grain.yaml --sample 1"
+                  " --out runs/quick/grain-by-grain/s01/deposit.h5"};
   return gsr::stage::run(argc, argv, spec, [&](gsr::stage::Context& ctx) {
     const auto params = ctx.load_params<gsr::PrepareParams>();
     if (sample < 1) throw gsr::Error::input("sample numbers start at 1", {.key = "--sample", .value = std::to_string(sample)});
@@ -33,8 +35,11 @@ int main(int argc, char** argv) {
     } else {
       if (!params.grain_by_grain)
         throw gsr::Error::input("missing section", {.file = ctx.params_file.string(), .key = "grain_by_grain"});
+      // Every grain of the pile is integrated at every step: the k-th grain costs about k
+      // (work ~ k^2); held buried grains make the cost per grain about constant.
+      const double work_exponent = params.grain_by_grain->hold ? 1.0 : 2.0;
       gsr::stage::Progress progress("prepare " + gsr::sample_tag(sample) + " grain-by-grain",
-                                    static_cast<std::uint64_t>(params.grains.count));
+                                    static_cast<std::uint64_t>(params.grains.count), work_exponent);
       auto result = gsr::prep::grain_by_grain(params, sample, [&](std::int64_t placed, std::uint64_t step) {
         progress.update(static_cast<std::uint64_t>(placed), "step " + std::to_string(step));
       });

@@ -59,7 +59,9 @@ int main(int argc, char** argv) {
                               .summary = "gnuplot tables and a summary of profile-<dir>.h5 files",
                               .inputs_help = "profile-<dir>.h5 files",
                               .min_inputs = 1,
-                              .needs_params = false};
+                              .needs_params = false,
+      .example = "profile-table --in runs/quick/*/profile-*.h5"
+                  " --out runs/quick/profiles > runs/quick/profiles.md"};
   return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {
     std::cout << "| preparation | load | overloads used | excluded | h | l | max h sigma_zz/F0 | max |h sigma_xz/F0| |\n"
                  "|---|---|---|---|---|---|---|---|\n";

@@ -17,7 +17,10 @@ int main(int argc, char** argv) {
                               .add_options = [&](auto& o) {
                                 o.add_options()("params-dir", gsr::stage::po::value(&params_dir),
                                                 "folder of the workflow's parameter files, listed with their SHA-256");
-                              }};
+                              },
+      .example = "report --params runs/quick/params/report.yaml"
+                  " --in runs/quick/*/s0*/packing.h5 runs/quick/*/profile-*.h5 runs/quick/*/fit.h5"
+                  " --params-dir runs/quick/params --out runs/quick/report.md"};
   return gsr::stage::run(argc, argv, spec, [&](gsr::stage::Context& ctx) {
     const auto params = ctx.load_params<gsr::ReportStageParams>();
     gsr::report::StudyInputs in{.workflow = params.workflow, .artifacts = ctx.inputs,

@@ -42,7 +42,8 @@ int main(int argc, char** argv) {
                                 o.add_options()("figure7", gsr::stage::po::value(&figure7),
                                                 "also write the contact-force changes of the first input "
                                                 "(its figure-7 load point) to this gnuplot table");
-                              }};
+                              },
+      .example = "response-summary --in runs/quick/*/s0*/response-*.h5"};
   return gsr::stage::run(argc, argv, spec, [&](gsr::stage::Context& ctx) {
     if (!figure7.empty())
       write_figure7(gsr::artifact::ArtifactReader::open(ctx.inputs[0], gsr::response::kResponseType), figure7);

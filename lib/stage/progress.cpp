@@ -21,9 +21,10 @@ std::string duration_text(double seconds) {
 
 }  // namespace
 
-Progress::Progress(std::string label, std::uint64_t total, bool enabled)
+Progress::Progress(std::string label, std::uint64_t total, double work_exponent, bool enabled)
     : label_(std::move(label)),
       total_(total),
+      work_exponent_(work_exponent),
       enabled_(enabled),
       terminal_(isatty(STDERR_FILENO) == 1),
       start_(std::chrono::steady_clock::now()),
@@ -34,7 +35,7 @@ Progress::~Progress() {
 }
 
 std::string Progress::format(const std::string& label, std::uint64_t done, std::uint64_t total,
-                             double elapsed, const std::string& status, bool bar) {
+                             double elapsed, const std::string& status, bool bar, double work_exponent) {
   const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
   std::string text = label + " ";
   char buffer[96];
@@ -45,10 +46,12 @@ std::string Progress::format(const std::string& label, std::uint64_t done, std::
       const int filled = static_cast<int>(fraction * width);
       text += "[" + std::string(filled, '#') + std::string(width - filled, '.') + "] ";
     }
+    const double left = done > 0 && elapsed > 0
+                            ? elapsed * (std::pow(static_cast<double>(total) / static_cast<double>(done), work_exponent) - 1.0)
+                            : NAN;
     std::snprintf(buffer, sizeof buffer, "%llu/%llu (%.1f%%) %.4g/s ETA %s",
                   static_cast<unsigned long long>(done), static_cast<unsigned long long>(total),
-                  100.0 * fraction, rate,
-                  duration_text(rate > 0 ? static_cast<double>(total - std::min(done, total)) / rate : NAN).c_str());
+                  100.0 * fraction, rate, duration_text(left < 0.0 ? 0.0 : left).c_str());
   } else {
     std::snprintf(buffer, sizeof buffer, "%llu %.4g/s elapsed %s", static_cast<unsigned long long>(done),
                   rate, duration_text(elapsed).c_str());
@@ -61,7 +64,7 @@ std::string Progress::format(const std::string& label, std::uint64_t done, std::
 void Progress::print(std::uint64_t done, const std::string& status, bool final) {
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const std::string text = format(label_, done, total_, elapsed, status, terminal_);
+  const std::string text = format(label_, done, total_, elapsed, status, terminal_, work_exponent_);
   if (terminal_) std::cerr << "\r\033[K" << text << (final ? "\n" : "") << std::flush;
   else std::cerr << text << '\n';
 }

@@ -11,8 +11,10 @@ namespace gsr::stage {
 
 class Progress {
  public:
-  // `total` = 0: unknown (no ETA, e.g. "until equilibrium").
-  Progress(std::string label, std::uint64_t total, bool enabled = true);
+  // `total` = 0: unknown (no ETA, e.g. "until equilibrium"). `work_exponent` p: the work
+  // done up to item k grows like k^p, so the ETA is elapsed * ((total / done)^p - 1):
+  // 1 for items of equal cost, 2 for a grain-by-grain pile, whose k-th grain costs about k.
+  Progress(std::string label, std::uint64_t total, double work_exponent = 1.0, bool enabled = true);
   ~Progress();
 
   // Cheap to call every step: prints only when a refresh is due.
@@ -24,12 +26,14 @@ class Progress {
 
   // The text of one report, for tests: "label 40/100 (40.0%) 12.5/s ETA 5s status".
   static std::string format(const std::string& label, std::uint64_t done, std::uint64_t total,
-                            double elapsed_seconds, const std::string& status, bool bar);
+                            double elapsed_seconds, const std::string& status, bool bar,
+                            double work_exponent = 1.0);
 
  private:
   void print(std::uint64_t done, const std::string& status, bool final);
   std::string label_;
   std::uint64_t total_;
+  double work_exponent_;
   bool enabled_;
   bool terminal_;
   bool finished_ = false;

@@ -48,9 +48,11 @@ int run(int argc, char** argv, const Spec& spec, const std::function<void(Contex
   options.add_options()
       ("help,h", "print this help and exit")
       ("version", "print the program version and exit")
-      ("params,p", po::value<std::string>(), "stage parameter file (YAML, written by the plan)")
-      ("in,i", po::value<std::vector<std::string>>()->multitoken(), spec.inputs_help.c_str())
-      ("out,o", po::value<std::string>(), "output artifact (written to OUT.tmp, then renamed)")
+      ("params,p", po::value<std::string>(), spec.params_help.c_str());
+  if (spec.max_inputs > 0)
+    options.add_options()("in,i", po::value<std::vector<std::string>>()->multitoken(), spec.inputs_help.c_str());
+  options.add_options()
+      ("out,o", po::value<std::string>(), spec.output_help.c_str())
       ("log-level", po::value<std::string>()->default_value("info"), "error, warn, info or debug");
   // clang-format on
   if (spec.add_options) spec.add_options(options);
@@ -71,7 +73,8 @@ int run(int argc, char** argv, const Spec& spec, const std::function<void(Contex
     std::cout << spec.name << ": " << spec.summary << "\n\nusage: " << spec.name
               << (spec.needs_params ? " --params FILE" : "") << (spec.max_inputs > 0 ? " --in FILE..." : "")
               << (spec.needs_output ? " --out FILE" : "") << " [options]\n\n"
-              << options << "\nExit codes: 0 success, 2 bad input, 1 internal failure.\n";
+              << options << (spec.example.empty() ? "" : "\nExample:\n  " + spec.example + "\n")
+              << "\nExit codes: 0 success, 2 bad input, 1 internal failure.\n";
     return 0;
   }
   if (vm.count("version")) {

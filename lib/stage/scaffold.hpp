@@ -36,6 +36,9 @@ struct Spec {
   bool needs_output = true;
   // Stage-specific options, added to the standard ones.
   std::function<void(po::options_description&)> add_options;
+  std::string params_help = "stage parameter file (YAML, written by the plan)";
+  std::string output_help = "output artifact (written to OUT.tmp, then renamed)";
+  std::string example;  // one command line for --help
 };
 
 struct Context {

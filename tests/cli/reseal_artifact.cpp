@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "stage/tool_help.hpp"
 #include "artifact/reader.hpp"
 #include "artifact/writer.hpp"
 #include "core/error.hpp"
@@ -27,7 +28,16 @@ void copy_dataset(gsr::artifact::ArtifactWriter& out, const std::string& name, s
 
 }  // namespace
 
+const char* const kUsage = R"(reseal_artifact: a test fixture. Copies artifact IN to OUT with one value changed and
+every checksum recomputed, to test the readers' invariants.
+
+usage: reseal_artifact IN OUT NAME INDEX VALUE
+  NAME   a dataset (element INDEX is set) or a root attribute (INDEX is ignored)
+  VALUE  a number ("nan", "inf" accepted) or, for a text attribute, the text
+)";
+
 int main(int argc, char** argv) {
+  if (gsr::stage::answered_help_or_version(argc, argv, kUsage)) return 0;
   if (argc != 6) {
     std::cerr << "usage: reseal_artifact IN OUT NAME INDEX VALUE\n";
     return 2;

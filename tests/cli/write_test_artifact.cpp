@@ -5,9 +5,18 @@
 #include <iostream>
 #include <vector>
 
+#include "stage/tool_help.hpp"
 #include "artifact/writer.hpp"
 
+const char* const kUsage = R"(write_test_artifact: a test fixture. Writes a small artifact (format gsr.test, one
+dataset 'state/x' of 512 values) to OUT and prints the file offset of that dataset's raw
+data, so that a shell test can damage it.
+
+usage: write_test_artifact OUT
+)";
+
 int main(int argc, char** argv) {
+  if (gsr::stage::answered_help_or_version(argc, argv, kUsage)) return 0;
   if (argc != 2) return 2;
   {
     gsr::artifact::ArtifactWriter out(argv[1], {"gsr.test", 1}, {.stage = "fixture"});

@@ -12,6 +12,9 @@ TEST_CASE("progress text: count, percentage, rate, ETA and status") {
   CHECK(bar.find("[############............]") != std::string::npos);
   CHECK(Progress::format("x", 100, 0, 125.0, "", false) == "x 100 0.8/s elapsed 2m05s");
   CHECK(Progress::format("x", 0, 10, 0.0, "", false).find("ETA ?") != std::string::npos);
+  // A pile whose k-th grain costs k: a quarter of the grains is 1/16 of the work.
+  CHECK(Progress::format("p", 250, 1000, 10.0, "", false, 2.0) == "p 250/1000 (25.0%) 25/s ETA 2m30s");
+  CHECK(Progress::format("p", 1000, 1000, 10.0, "", false, 2.0).find("ETA 0s") != std::string::npos);
 }
 
 TEST_CASE("log levels parse, and an unknown one is bad input") {

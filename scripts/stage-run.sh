@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Every stage command of the DAG goes through this (Makefile.pipeline): it keeps the
+# stage's log and tells make's output where the run stands.
+#   - the stage's standard error (log lines, progress) is copied to
+#     RUN_DIR/logs/<target>.log (with CLUSTER=slurm the job writes it there itself);
+#     standard output passes through (make redirects the tables printed there);
+#   - when the stage ends, one line on standard error: "[k/n] stage target: 12.3 s", k counted in
+#     RUN_DIR/logs/.done-$GSR_DAG_ID, n = GSR_STAGES_TOTAL (the top-level make target
+#     counts them beforehand and removes the counter afterwards).
+# The target is the value of --out (or --figure7); plan's is the run folder.
+# usage: scripts/stage-run.sh RUN_DIR COMMAND ARGS...   (COMMAND may be RUN='s prefix)
+set -u
+run_dir=$1
+shift
+target= prev= stage=
+for a in "$@"; do
+  case $prev in --out | --figure7) target=$a ;; esac
+  case $a in */bin/*) [ -n "$stage" ] || stage=$(basename "$a") ;; esac
+  prev=$a
+done
+[ -n "$stage" ] || stage=$(basename "$1")
+name=$(realpath -m --relative-to="$run_dir" -- "${target:-$run_dir}")
+[ "$name" != . ] || name=$stage
+log=$run_dir/logs/$name.log
+mkdir -p "$(dirname "$log")"
+export GSR_STAGE_LOG=$log
+start=$(date +%s.%N)
+if [ -n "${GSR_SLURM_RESOURCES:-}" ]; then
+  "$@"  # scripts/slurm-run.sh: the job's standard error goes to GSR_STAGE_LOG
+  code=$?
+else
+  # standard error through tee (into the log and on), standard output straight on (fd 3)
+  { "$@" 2>&1 1>&3 3>&- | tee "$log" >&2; } 3>&1
+  code=${PIPESTATUS[0]}
+fi
+seconds=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN {printf "%.1f", b - a}')
+counter=$run_dir/logs/.done-${GSR_DAG_ID:-0}
+echo "$name" >> "$counter"
+k=$(wc -l < "$counter")
+status="$seconds s"
+[ "$code" = 0 ] || status="FAILED (exit $code) after $seconds s, log $log"
+echo "[$k/${GSR_STAGES_TOTAL:-?}] $stage $name: $status" >&2  # not stdout: make redirects tables from there
+exit "$code"

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# A dry run of a workflow edit (make -f Makefile.pipeline what-changed WORKFLOW=W): plans
+# the workflow file into a temporary folder, compares its parameter files with those of
+# runs/W/params key by key, and lists the stage commands make would run for TARGET if
+# the run were made now -- without writing anything in runs/W.
+# usage: scripts/what-changed.sh WORKFLOW RUNS BIN_DIR TARGET MAKE_ARGS...
+#   (the run folder is RUNS/WORKFLOW; MAKE_ARGS are passed to the make -n that lists stages)
+set -euo pipefail
+workflow=$1 runs=$2 bin=$3 target=$4
+shift 4
+run_dir=$runs/$workflow
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+"$bin/plan" --params "workflows/$workflow.yaml" --out "$tmp/$workflow" --log-level warn
+new_plan=$tmp/$workflow
+mk_n() { make -f Makefile.pipeline --no-print-directory -n WORKFLOW="$workflow" "$@" "dag-$target" 2>/dev/null || true; }
+
+# Each key of a canonical parameter file as "section.key: value", one per line.
+flat() {
+  awk '/^ *#/ || !NF {next}
+       { match($0, /^ */); level = RLENGTH / 2
+         key = $0; sub(/^ */, "", key); value = key; sub(/:.*/, "", key)
+         sub(/^[^:]*: ?/, "", value)
+         path[level] = key; full = path[0]; for (i = 1; i <= level; ++i) full = full "." path[i]
+         if (value != "") print full ": " value }' "$1" | LC_ALL=C sort
+}
+
+changed=() fresh=
+if [ ! -f "$run_dir/plan.mk" ]; then
+  echo "what-changed: $run_dir has no run yet: every stage of '$target' would run"
+  fresh=1
+else
+  for new in "$new_plan"/params/*.yaml; do
+    name=$(basename "$new")
+    old=$run_dir/params/$name
+    if [ ! -f "$old" ]; then
+      echo "new parameter file: $name"
+      fresh=1
+      continue
+    fi
+    cmp -s "$old" "$new" && continue
+    changed+=("$old")
+    echo "$name:"
+    LC_ALL=C join -t '|' -a 1 -a 2 -e '(absent)' -o 0,1.2,2.2 \
+      <(flat "$old" | sed 's/: /|/') <(flat "$new" | sed 's/: /|/') |
+      awk -F'|' '$2 != $3 {printf "  %s: %s -> %s\n", $1, $2, $3}'
+  done
+  cmp -s "$run_dir/plan.mk" "$new_plan/plan.mk" || echo "the DAG itself changes (samples, preparations or directions)"
+  [ ${#changed[@]} -gt 0 ] || ! cmp -s "$run_dir/plan.mk" "$new_plan/plan.mk" ||
+    echo "no parameter changes; stages out of date for other reasons (missing files, newer executables):"
+fi
+if [ -n "$fresh" ]; then
+  listing=$(mk_n RUNS="$tmp" "$@")  # the plan made in the temporary folder, nothing done there
+else
+  what_if=()
+  for f in "${changed[@]}"; do what_if+=("-W" "$f"); done
+  listing=$(mk_n RUNS="$runs" PLAN_MK="$new_plan/plan.mk" "${what_if[@]}" "$@")
+fi
+commands=$(grep -E "$bin/[a-z-]+ " <<<"$listing" |
+  sed -E "s#.*$bin/([a-z-]+) .*--(out|figure7) ([^ ]+).*#\1 \3#" || true)
+if [ -z "$commands" ]; then
+  echo "make would run no stage for '$target'"
+  exit 0
+fi
+echo "make would run $(wc -l <<<"$commands") stage commands for '$target':"
+awk '{n[$1]++} END {for (s in n) printf "  %-17s %d\n", s, n[s]}' <<<"$commands" | LC_ALL=C sort
+echo "(one line each: make -f Makefile.pipeline what-changed ... VERBOSE=1)"
+[ -z "${VERBOSE:-}" ] || sed 's/^/    /' <<<"$commands"
