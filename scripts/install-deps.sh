@@ -6,10 +6,11 @@
 set -euo pipefail
 packages=(cmake g++ make pkg-config libeigen3-dev libsundials-dev libhdf5-dev hdf5-tools
           libyaml-cpp-dev libboost-program-options-dev doctest-dev libssl-dev libsleef-dev
-          gnuplot-nox qemu-user strace slurm-wlm munge "$@")
+          gnuplot-nox qemu-user strace slurm-wlm munge python3 "$@")
 # qemu-user: the tests run the static solve on other emulated CPUs (tests/response/emulate_machine.sh);
 # strace: a test traces every stage to show it writes nothing outside its outputs;
-# slurm-wlm, munge: a test runs the pipeline on a local SLURM cluster (scripts/local-slurm.sh).
+# slurm-wlm, munge: a test runs the pipeline on a local SLURM cluster (scripts/local-slurm.sh);
+# python3: a test runs the Python example of docs/export.md.
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

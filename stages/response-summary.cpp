@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/det_math.hpp"
+#include "core/error.hpp"
 #include "core/files.hpp"
+#include "dem/state.hpp"
 #include "response/response_artifact.hpp"
 #include "stage/scaffold.hpp"
 
@@ -12,19 +15,41 @@ namespace {
 
 // The figure-7 data of one response artifact as a gnuplot table: one line per contact,
 // x_i y_i dx dy (segment from centre i to centre j) and the change of its normal force.
+// Figure 7's table: block 0, one line per contact of the designated load point (x_i y_i
+// dx dy change/F0), x shifted periodically so that the load grain sits at the middle of
+// the width (as in the paper's figure); block 1, the arrow of the applied force F0 (tail
+// 4 mean diameters away, head on the load grain).
 void write_figure7(const gsr::artifact::ArtifactReader& in, const std::filesystem::path& file) {
   const std::string source = in.path().parent_path().filename().string() + "/" + in.path().filename().string();
   const auto xi = in.doubles("figure7/x_i"), yi = in.doubles("figure7/y_i"), xj = in.doubles("figure7/x_j"),
              yj = in.doubles("figure7/y_j"), fn0 = in.doubles("figure7/f_n_before"),
              fn1 = in.doubles("figure7/f_n_after");
-  const double f0 = in.number("force");
-  std::string text = "# x_i y_i dx dy (f_n after - before)/F0   -- figure 7 data of " + source + "\n";
+  const double f0 = in.number("force"), width = in.number("width");
+  const auto point = in.unsigned_integer("figure7_load_point");
+  const auto load_x = in.doubles("load_points/x"), load_y = in.doubles("load_points/y");
+  if (point >= load_x.size() || point >= load_y.size())
+    throw gsr::Error::input("no such load point", {.file = in.path().string(), .key = "figure7_load_point",
+                                                   .value = std::to_string(point),
+                                                   .expected = "below " + std::to_string(load_x.size())});
+  const double shift = 0.5 * width - load_x[point];
+  const auto centred = [&](double x) {
+    const double u = x + shift;
+    return u - width * std::floor(u / width);
+  };
+  std::string text = "# x_i y_i dx dy (f_n after - before)/F0   -- figure 7 data of " + source +
+                     ", the load grain moved to x = W/2\n";
   char line[200];
   for (std::size_t k = 0; k < xi.size(); ++k) {
-    std::snprintf(line, sizeof line, "%.6g %.6g %.6g %.6g %.6g\n", xi[k], yi[k], xj[k] - xi[k], yj[k] - yi[k],
+    std::snprintf(line, sizeof line, "%.6g %.6g %.6g %.6g %.6g\n", centred(xi[k]), yi[k], xj[k] - xi[k], yj[k] - yi[k],
                   (fn1[k] - fn0[k]) / f0);
     text += line;
   }
+  const double angle = in.number("direction_deg") * (gsr::dem::pi / 180.0);
+  const double length = 4.0 * in.number("mean_diameter");
+  const double dx = length * gsr::det::sin(angle), dy = -length * gsr::det::cos(angle);
+  std::snprintf(line, sizeof line, "\n\n# the applied force F0: tail x y, dx dy\n%.6g %.6g %.6g %.6g\n",
+                centred(load_x[point]) - dx, load_y[point] - dy, dx, dy);
+  text += line;
   gsr::write_text_if_changed(file, text);
 }
 

@@ -1,8 +1,10 @@
 #include "report/study_report.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "artifact/reader.hpp"
@@ -59,6 +61,7 @@ void peak_positions(const artifact::ArtifactReader& a, ProfileSummary& p) {
 struct FitSummary {
   bool has_vertical = false;
   double nu_v = 0, se_v = 0, boot_v = 0, chi_v = 0, nu_j = 0, se_j = 0, boot_j = 0, chi_j = 0;
+  bool bound_v = false, bound_j = false;  // the fit sits on a bound of its range of nu
 };
 
 const std::map<std::string, std::string> kPaperPhi = {{"rain-like", "0.820(2)"}, {"grain-by-grain", "0.812(4)"}};
@@ -68,6 +71,30 @@ const std::map<std::string, std::string> kPaperNu = {{"rain-like", "0.28(2)"}, {
 std::string get(const std::map<std::string, std::string>& m, const std::string& k) {
   const auto it = m.find(k);
   return it == m.end() ? "-" : it->second;
+}
+
+// The agreement column: the measured mean m +- e against the paper's value, "0.820(2)"
+// (error in the last digits) or "about 1.1" (no error): the difference in units of the
+// combined error, "yes" within 2 of them. "-" where the paper gives no number.
+std::string agreement(const std::string& paper, double m, double e) {
+  double value = 0.0, error = 0.0;
+  bool approximate = false;
+  if (paper.rfind("about ", 0) == 0) {
+    value = std::strtod(paper.c_str() + 6, nullptr);
+    approximate = true;
+  } else {
+    const auto open = paper.find('('), close = paper.find(')');
+    if (open == std::string::npos || close == std::string::npos || close < open) return "-";
+    const std::string digits = paper.substr(0, open);
+    value = std::strtod(digits.c_str(), nullptr);
+    const auto point = digits.find('.');
+    const int decimals = point == std::string::npos ? 0 : static_cast<int>(digits.size() - point - 1);
+    error = std::strtod(paper.substr(open + 1, close - open - 1).c_str(), nullptr) * std::pow(10.0, -decimals);
+  }
+  const double combined = std::sqrt(error * error + e * e);
+  if (!(combined > 0.0) || !std::isfinite(m)) return "-";
+  const double z = std::round(10.0 * (m - value) / combined) / 10.0;  // decided as printed
+  return fmt(std::fabs(z) <= 2.0 ? "yes (%+.1f)" : "no (%+.1f)", z) + (approximate ? ", the paper gives no error" : "");
 }
 
 }  // namespace
@@ -122,11 +149,13 @@ std::string study_report(const StudyInputs& in) {
         f.se_v = a.number("nu_vertical_se_curvature");
         f.boot_v = a.number("nu_vertical_se_bootstrap");
         f.chi_v = a.number("chi2_per_dof_vertical");
+        f.bound_v = a.integer("nu_vertical_at_bound") != 0;
       }
       f.nu_j = a.number("nu_joint");
       f.se_j = a.number("nu_joint_se_curvature");
       f.boot_j = a.number("nu_joint_se_bootstrap");
       f.chi_j = a.number("chi2_per_dof_joint");
+      f.bound_j = a.integer("nu_joint_at_bound") != 0;
       const std::string prep = a.choice("preparation", gsr::kPreparations);
       if (fits.contains(prep))
         throw Error::input("a second fit of the same preparation",
@@ -147,31 +176,55 @@ std::string study_report(const StudyInputs& in) {
   r += "Atman et al. 2005, *Sensitivity of the stress response function to packing preparation*, "
        "reproduced. Numbers are mean +- standard error over samples unless said otherwise; nu is the "
        "plane-strain Poisson ratio of the fit (curvature error, bootstrap error over samples).\n\n";
-  r += "## Paper vs measured\n\n| quantity | preparation | paper | measured |\n|---|---|---|---|\n";
+  r += "## Paper vs measured\n\nThe agreement column: the difference from the paper in units of the combined "
+       "error (the paper's and ours), \"yes\" within 2.\n\n"
+       "| quantity | preparation | paper | measured | agreement |\n|---|---|---|---|---|\n";
+  std::vector<std::string> warnings;
+  const auto row = [&](const std::string& quantity, const std::string& prep, const std::string& paper,
+                       const std::string& measured, double m, double e) {
+    r += "| " + quantity + " | " + prep + " | " + paper + " | " + measured + " | " +
+         (paper == "-" ? std::string("-") : agreement(paper, m, e)) + " |\n";
+  };
   const auto summaries = summarize_packings(packings);
   for (const auto& [prep, s] : summaries) {
-    r += "| solid fraction (bulk) | " + prep + " | " + get(kPaperPhi, prep) + " | " +
-         fmt("%.4f +- %.4f (%g samples)", s.phi.mean, s.phi.error, double(s.samples)) + " |\n";
-    r += "| contacts per grain Z | " + prep + " | " + get(kPaperZ, prep) + " | " +
-         fmt("%.3f +- %.3f", s.z.mean, s.z.error) + " |\n";
-    r += "| contact anisotropy a2 | " + prep + " | - | " + fmt("%.3f +- %.3f", s.a2.mean, s.a2.error) + " |\n";
-    r += "| contact anisotropy a4 | " + prep + " | - | " + fmt("%.3f +- %.3f", s.a4.mean, s.a4.error) + " |\n";
+    row("solid fraction (bulk)", prep, get(kPaperPhi, prep),
+        fmt("%.4f +- %.4f (%g samples)", s.phi.mean, s.phi.error, double(s.samples)), s.phi.mean, s.phi.error);
+    row("contacts per grain Z", prep, get(kPaperZ, prep), fmt("%.3f +- %.3f", s.z.mean, s.z.error), s.z.mean,
+        s.z.error);
+    row("contact anisotropy a2", prep, "-", fmt("%.3f +- %.3f", s.a2.mean, s.a2.error), 0, 0);
+    row("contact anisotropy a4", prep, "-", fmt("%.3f +- %.3f", s.a4.mean, s.a4.error), 0, 0);
+    if (s.samples < 3)
+      warnings.push_back(prep + ": " + std::to_string(s.samples) +
+                         " samples; the standard errors over samples are not reliable with fewer than 3");
   }
   for (const auto& [prep, f] : fits) {
     if (f.has_vertical)
-      r += "| nu, vertical load | " + prep + " | " + get(kPaperNu, prep) + " | " +
-           fmt("%.3f +- %.4f +- %.4f, chi2/dof %.2f", f.nu_v, f.se_v, f.boot_v, f.chi_v) + " |\n";
-    r += "| nu, 0 and 45 deg jointly | " + prep + " | - | " +
-         fmt("%.3f +- %.4f +- %.4f, chi2/dof %.2f", f.nu_j, f.se_j, f.boot_j, f.chi_j) + " |\n";
+      row("nu, vertical load", prep, get(kPaperNu, prep),
+          fmt("%.3f +- %.4f +- %.4f, chi2/dof %.2f", f.nu_v, f.se_v, f.boot_v, f.chi_v), f.nu_v, f.boot_v);
+    row("nu, 0 and 45 deg jointly", prep, "-",
+        fmt("%.3f +- %.4f +- %.4f, chi2/dof %.2f", f.nu_j, f.se_j, f.boot_j, f.chi_j), 0, 0);
+    const auto check_fit = [&](const std::string& which, double chi, bool bound) {
+      if (bound)
+        warnings.push_back(prep + ", nu " + which + ": the fit sits on a bound of elastic_fit.nu_min .. nu_max; "
+                           "the best nu may lie outside the range");
+      if (chi > 3.0)
+        warnings.push_back(prep + ", nu " + which + ": chi2/dof = " + fmt("%.3g", chi) +
+                           ": isotropic elasticity misses the profiles by more than their error bars");
+    };
+    if (f.has_vertical) check_fit("vertical", f.chi_v, f.bound_v);
+    check_fit("joint", f.chi_j, f.bound_j);
   }
   for (const auto& [prep, dirs] : profiles)
     for (const auto& [dir, p] : dirs) {
-      r += "| h sigma_zz(0) / F0, " + dir + " | " + prep + " | - | " + fmt("%.3f +- %.3f", p.zz0, p.zz0_se) + " |\n";
-      r += "| max abs(h sigma_xz / F0), " + dir + " | " + prep + " | - | " +
-           fmt("%.3f +- %.3f (%g of %g overloads linear)", p.xz_max, p.xz_max_se, double(p.used), double(p.total)) +
-           " |\n";
-      r += "| x / h of the sigma_xz maximum, " + dir + " | " + prep + " | - | " +
-           fmt("%.2f +- %.2f (per-sample maxima)", p.xz_peak, p.xz_peak_se) + " |\n";
+      row("h sigma_zz(0) / F0, " + dir, prep, "-", fmt("%.3f +- %.3f", p.zz0, p.zz0_se), 0, 0);
+      row("max abs(h sigma_xz / F0), " + dir, prep, "-",
+          fmt("%.3f +- %.3f (%g of %g overloads linear)", p.xz_max, p.xz_max_se, double(p.used), double(p.total)), 0,
+          0);
+      row("x / h of the sigma_xz maximum, " + dir, prep, "-",
+          fmt("%.2f +- %.2f (per-sample maxima)", p.xz_peak, p.xz_peak_se), 0, 0);
+      if (p.total > 0 && 2 * p.used < p.total)
+        warnings.push_back(prep + ", " + dir + ": only " + std::to_string(p.used) + " of " + std::to_string(p.total) +
+                           " overloads stayed linear; the profile rests on a minority of the load points");
     }
   if (profiles.contains("rain-like") && profiles.contains("grain-by-grain"))
     for (const auto& [dir, rl] : profiles["rain-like"]) {
@@ -182,17 +235,23 @@ std::string study_report(const StudyInputs& in) {
       // everywhere, and this number reaches report.md.
       const double a = gg.xz_max_se / gg.xz_max, b = rl.xz_max_se / rl.xz_max;
       const double err = ratio * std::sqrt(a * a + b * b);
-      r += "| sigma_xz maxima GG / RL, " + dir + " | both | about 1.1 | " + fmt("%.3f +- %.3f", ratio, err) + " |\n";
+      row("sigma_xz maxima GG / RL, " + dir, "both", "about 1.1", fmt("%.3f +- %.3f", ratio, err), ratio, err);
     }
+  r += "\n## Warnings\n\n";
+  if (warnings.empty()) r += "None: every fit lies inside its range with chi2/dof at most 3, every error bar rests on "
+                             "at least 3 samples, and most overloads stayed linear.\n";
+  for (const auto& w : warnings) r += "- " + w + "\n";
   r += "\n## Figures\n\n"
-       "- `figure6.svg`: contact-normal and contact-force angle distributions (polar), RL and GG.\n"
-       "- `figure7.svg`: change of the contact forces in response to one overload (black: increase, red: "
-       "decrease; width by size).\n"
-       "- `figure8.svg`, `figure9.svg`: h sigma_zz / F0 and h sigma_xz / F0 against x / h, RL and GG, vertical and "
-       "45-degree loads.\n"
-       "- `figure10.svg`, `figure11.svg`: RL and GG profiles with isotropic elasticity at the fitted nu.\n"
-       "- Tables: `packings.md` (microstructure), `profiles.md`, `fits.md`, `responses.txt` (audit of the "
-       "figure-7 sample).\n";
+       "Figure 6: contact-normal (black) and contact-force (grey) angle distributions, RL and GG.\n\n"
+       "![figure 6](figure6.png)\n\n"
+       "Figure 7: change of the contact forces in response to one overload (black: increase, red: decrease; "
+       "width by size).\n\n![figure 7](figure7.png)\n\n"
+       "Figures 8 and 9: h sigma_zz / F0 and h sigma_xz / F0 against x / h, RL and GG, vertical and 45-degree "
+       "loads.\n\n![figure 8](figure8.png)\n\n![figure 9](figure9.png)\n\n"
+       "Figures 10 and 11: RL and GG profiles with isotropic elasticity at the fitted nu.\n\n"
+       "![figure 10](figure10.png)\n\n![figure 11](figure11.png)\n\n"
+       "Tables: `packings.md` (microstructure), `profiles.md`, `fits.md`, `responses.txt` (audit of the "
+       "figure-7 sample); SVG versions of every figure beside the PNGs.\n";
   r += "\n## Parameter files\n\n";
   for (const auto& p : in.parameter_files)
     r += "- `" + std::filesystem::relative(p, in.relative_to).string() + "` sha256 " + sha256_file_hex(p) + "\n";

@@ -165,6 +165,9 @@ set_tests_properties(cli.pipeline.writes-only-outputs PROPERTIES TIMEOUT 600)
 add_test(NAME cli.pipeline.disk-full
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_full.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.pipeline.disk-full PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+# export's CSV read by the Python example of docs/export.md.
+add_test(NAME cli.export.python-example
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/export_python.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 add_test(NAME cli.report.bad-input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_bad_input.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.report.bad-input PROPERTIES TIMEOUT 300)
