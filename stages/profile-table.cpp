@@ -18,7 +18,8 @@
 namespace {
 
 // The theory curves of a fit.h5 as <prep>-fit-<dir>.dat (x/h, joint h sigma_zz, h sigma_xz,
-// vertical-fit h sigma_zz, h sigma_xz) and its rows of the fit table.
+// vertical-fit h sigma_zz, h sigma_xz, then nu of the joint and the vertical fit) and its
+// rows of the fit table.
 std::string fit_tables(const gsr::artifact::ArtifactReader& in, const std::filesystem::path& out) {
   const std::string prep = in.choice("preparation", gsr::kPreparations);
   const bool has_vertical = in.attributes().contains("nu_vertical");
@@ -31,10 +32,14 @@ std::string fit_tables(const gsr::artifact::ArtifactReader& in, const std::files
       vzz = in.doubles("curves/vertical/" + dir + "/h_sigma_zz");
       vxz = in.doubles("curves/vertical/" + dir + "/h_sigma_xz");
     }
-    std::string table = "# " + prep + ", load " + dir + ": x/h  joint-fit h*sigma_zz/F0, h*sigma_xz/F0  vertical-fit zz, xz\n";
+    // The fitted nu ride along in two constant columns, for the figures' legends.
+    const double nu_joint = in.number("nu_joint"), nu_vertical = has_vertical ? in.number("nu_vertical") : NAN;
+    std::string table = "# " + prep + ", load " + dir +
+                        ": x/h  joint-fit h*sigma_zz/F0, h*sigma_xz/F0  vertical-fit zz, xz  nu joint, vertical\n";
     char line[200];
     for (std::size_t k = 0; k < x.size(); ++k) {
-      std::snprintf(line, sizeof line, "%.6g %.6g %.6g %.6g %.6g\n", x[k], zz[k], xz[k], vzz[k], vxz[k]);
+      std::snprintf(line, sizeof line, "%.6g %.6g %.6g %.6g %.6g %.4g %.4g\n", x[k], zz[k], xz[k], vzz[k], vxz[k],
+                    nu_joint, nu_vertical);
       table += line;
     }
     gsr::write_text_if_changed(out / (prep + "-fit-" + dir + ".dat"), table);
