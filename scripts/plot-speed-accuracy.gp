@@ -37,11 +37,16 @@ do for [fmt in "svg png"] {
   set xlabel "CPU seconds per overload"
   set ylabel "relative error of the bottom response"
   set title "overload to rest, ci packing (vs static, polished)"
-  plot ovl using 5:(pick("overload", "gear4")) with linespoints pt 7 title "Gear4 t_c/50...200, raw", \
-       ovl using 5:(pick("overload", "gear4+polish")) with linespoints pt 6 title "Gear4 + polish", \
-       ovl using 5:(pick("overload", "vv_half")) with linespoints pt 5 title "Verlet half-step t_c/10...200, raw", \
-       ovl using 5:(pick("overload", "vv_half+polish")) with linespoints pt 4 title "Verlet half-step + polish", \
-       ovl using 5:(pick("overload", "static")) with points pt 13 ps 1.5 title "static, one solve"
+  # The accuracy the study needs: far below the profiles' 5 % standard error over samples.
+  set arrow 1 from graph 0, first 1e-3 to graph 1, first 1e-3 nohead dt 2 lw 1.5 lc rgb "#606060"
+  set label 1 "target 10^{-3} (profiles: 5 % errors)" at graph 0.98, first 1.5e-3 right font ",9" tc rgb "#606060"
+  plot ovl using 5:(pick("overload", "gear4")) with linespoints pt 7 ps 1.2 lc rgb "#1f4fa0" title "Gear4 t_c/50...200, raw", \
+       ovl using 5:(pick("overload", "gear4+polish")) with linespoints pt 6 ps 1.6 lc rgb "#1f4fa0" dt 2 title "Gear4 + polish", \
+       ovl using 5:(pick("overload", "vv_half")) with linespoints pt 5 ps 1.2 lc rgb "#c03020" title "Verlet half-step t_c/10...200, raw", \
+       ovl using 5:(pick("overload", "vv_half+polish")) with linespoints pt 4 ps 1.6 lc rgb "#c03020" dt 2 title "Verlet half-step + polish", \
+       ovl using 5:(pick("overload", "static")) with points pt 13 ps 2.5 lc rgb "black" title "static, one solve"
+  unset arrow 1
+  unset label 1
   set title "overload, fixed 1000 t_c window (vs CVODE 1e-12)"
   if (have_cvode) {
     plot cvo using 5:(cpick("gear4")) with linespoints pt 7 title "Gear4", \
