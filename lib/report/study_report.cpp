@@ -203,7 +203,10 @@ std::string study_report(const StudyInputs& in) {
           fmt("%.3f +- %.4f +- %.4f, chi2/dof %.2f", f.nu_v, f.se_v, f.boot_v, f.chi_v), f.nu_v, f.boot_v);
     row("nu, 0 and 45 deg jointly", prep, "-",
         fmt("%.3f +- %.4f +- %.4f, chi2/dof %.2f", f.nu_j, f.se_j, f.boot_j, f.chi_j), 0, 0);
-    const auto check_fit = [&](const std::string& which, double chi, bool bound) {
+    const auto check_fit = [&](const std::string& which, double chi, bool bound, double bootstrap) {
+      if (std::isnan(bootstrap))
+        warnings.push_back(prep + ", nu " + which + ": no bootstrap error (nan): the directions' profiles rest on "
+                           "different samples (a sample without a linear overload in one direction)");
       if (bound)
         warnings.push_back(prep + ", nu " + which + ": the fit sits on a bound of elastic_fit.nu_min .. nu_max; "
                            "the best nu may lie outside the range");
@@ -211,8 +214,8 @@ std::string study_report(const StudyInputs& in) {
         warnings.push_back(prep + ", nu " + which + ": chi2/dof = " + fmt("%.3g", chi) +
                            ": isotropic elasticity misses the profiles by more than their error bars");
     };
-    if (f.has_vertical) check_fit("vertical", f.chi_v, f.bound_v);
-    check_fit("joint", f.chi_j, f.bound_j);
+    if (f.has_vertical) check_fit("vertical", f.chi_v, f.bound_v, f.boot_v);
+    check_fit("joint", f.chi_j, f.bound_j, f.boot_j);
   }
   for (const auto& [prep, dirs] : profiles)
     for (const auto& [dir, p] : dirs) {
