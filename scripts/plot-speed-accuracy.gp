@@ -23,6 +23,8 @@ do for [fmt in "svg png"] {
   if (fmt eq "svg") { set terminal svg size 1100,850 background rgb "white" font "Helvetica,12" }
   else { set terminal pngcairo size 1100,850 font "Helvetica,11" }
   set output out.".".fmt
+  set key default
+  set key bottom left font ",9"
   set multiplot layout 2,2
   set xlabel "force evaluations"
   set ylabel "max velocity error / u0"
@@ -40,6 +42,7 @@ do for [fmt in "svg png"] {
   # The accuracy the study needs: far below the profiles' 5 % standard error over samples.
   set arrow 1 from graph 0, first 1e-3 to graph 1, first 1e-3 nohead dt 2 lw 1.5 lc rgb "#606060"
   set label 1 "target 10^{-3} (profiles: 5 % errors)" at graph 0.98, first 1.5e-3 right font ",9" tc rgb "#606060"
+  set key at graph 0.98, graph 0.6 right center Left reverse  # the empty band between the raw and the polished runs
   plot ovl using 5:(pick("overload", "gear4")) with linespoints pt 7 ps 1.2 lc rgb "#1f4fa0" title "Gear4 t_c/50...200, raw", \
        ovl using 5:(pick("overload", "gear4+polish")) with linespoints pt 6 ps 1.6 lc rgb "#1f4fa0" dt 2 title "Gear4 + polish", \
        ovl using 5:(pick("overload", "vv_half")) with linespoints pt 5 ps 1.2 lc rgb "#c03020" title "Verlet half-step t_c/10...200, raw", \
@@ -47,6 +50,8 @@ do for [fmt in "svg png"] {
        ovl using 5:(pick("overload", "static")) with points pt 13 ps 2.5 lc rgb "black" title "static, one solve"
   unset arrow 1
   unset label 1
+  set key default
+  set key bottom left font ",9"
   set title "overload, fixed 1000 t_c window (vs CVODE 1e-12)"
   if (have_cvode) {
     plot cvo using 5:(cpick("gear4")) with linespoints pt 7 title "Gear4", \
