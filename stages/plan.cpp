@@ -17,7 +17,11 @@ int main(int argc, char** argv) {
   return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {
     const gsr::Workflow workflow = gsr::load_workflow(ctx.params_file);
     const auto result = gsr::pipeline::write_plan(workflow, ctx.output);
-    for (const auto& path : result.written) ctx.log.info("wrote " + path.string());
+    for (std::size_t k = 0; k < result.written.size(); ++k) {
+      std::string changed;
+      for (const std::string& c : result.changes[k]) changed += (changed.empty() ? " (" : "; ") + c;
+      ctx.log.info("wrote " + result.written[k].string() + (changed.empty() ? "" : changed + ")"));
+    }
     ctx.log.debug(std::to_string(result.unchanged.size()) + " files unchanged");
   });
 }

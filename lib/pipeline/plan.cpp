@@ -1,6 +1,10 @@
 #include "pipeline/plan.hpp"
 
+#include <fstream>
+#include <sstream>
+
 #include "core/files.hpp"
+#include "pipeline/key_changes.hpp"
 
 namespace gsr::pipeline {
 
@@ -23,7 +27,19 @@ std::string plan_makefile(const Workflow& w) {
 PlanResult write_plan(const Workflow& workflow, const std::filesystem::path& run_dir) {
   PlanResult result;
   const auto record = [&](const std::filesystem::path& path, const std::string& content) {
-    (write_text_if_changed(path, content) ? result.written : result.unchanged).push_back(path);
+    std::string before;
+    if (std::ifstream in{path, std::ios::binary}) {
+      std::ostringstream text;
+      text << in.rdbuf();
+      before = text.str();
+    }
+    if (!write_text_if_changed(path, content)) {
+      result.unchanged.push_back(path);
+      return;
+    }
+    result.written.push_back(path);
+    const bool yaml = path.extension() == ".yaml";  // plan.mk is make syntax: no keys to name
+    result.changes.push_back(before.empty() || !yaml ? std::vector<std::string>{} : key_changes(before, content));
   };
   for (const StageParamFile& file : stage_param_files(workflow))
     record(run_dir / "params" / (file.stem + ".yaml"), file.text);

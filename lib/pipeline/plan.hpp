@@ -13,6 +13,8 @@ namespace gsr::pipeline {
 struct PlanResult {
   std::vector<std::filesystem::path> written;    // files whose content changed
   std::vector<std::filesystem::path> unchanged;  // files left untouched
+  // per file of `written` that existed before: its keys that changed (key_changes.hpp)
+  std::vector<std::vector<std::string>> changes;
 };
 
 // The make fragment listing the workflow's samples, preparations and directions.
