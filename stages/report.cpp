@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
         if (e.path().extension() == ".yaml") in.parameter_files.push_back(e.path());
       std::sort(in.parameter_files.begin(), in.parameter_files.end());
     }
-    gsr::write_text_if_changed(ctx.output, gsr::report::study_report(in));
+    gsr::write_text(ctx.output, gsr::report::study_report(in));
     ctx.log.info("wrote " + ctx.output.string());
   });
 }

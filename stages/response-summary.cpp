@@ -50,7 +50,7 @@ void write_figure7(const gsr::artifact::ArtifactReader& in, const std::filesyste
   std::snprintf(line, sizeof line, "\n\n# the applied force F0: tail x y, dx dy\n%.6g %.6g %.6g %.6g\n",
                 centred(load_x[point]) - dx, load_y[point] - dy, dx, dy);
   text += line;
-  gsr::write_text_if_changed(file, text);
+  gsr::write_text(file, text);
 }
 
 }  // namespace
