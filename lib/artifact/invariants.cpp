@@ -1,6 +1,5 @@
 #include "artifact/invariants.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <string>
 #include <string_view>
@@ -9,6 +8,7 @@
 
 #include "artifact/reader.hpp"
 #include "core/error.hpp"
+#include "core/params.hpp"
 
 namespace gsr::artifact {
 namespace {
@@ -73,15 +73,23 @@ const std::vector<Rule> kEngineRules = {
     {"model/", Bound::finite},
 };
 
-std::vector<Rule> with_engine(std::vector<Rule> rules) {
-  rules.insert(rules.begin(), kEngineRules.begin(), kEngineRules.end());
-  return rules;
+// The attributes of the loaded layer that responses and profiles both carry.
+const std::vector<Rule> kLayerRules = {
+    {"width", Bound::positive},
+    {"layer_thickness", Bound::positive},
+    {"mean_diameter", Bound::positive},
+    {"direction_deg", Bound::angle},
+};
+
+std::vector<Rule> joined(const std::vector<Rule>& common, std::vector<Rule> own) {
+  own.insert(own.begin(), common.begin(), common.end());
+  return own;
 }
 
 const std::vector<Rule>& rules_of(const std::string& format) {
   static const std::vector<Rule> none;
-  static const std::vector<Rule> deposit = with_engine({});
-  static const std::vector<Rule> packing = with_engine({
+  static const std::vector<Rule> deposit = kEngineRules;
+  static const std::vector<Rule> packing = joined(kEngineRules, {
       {"microstructure/h", Bound::positive},
       {"microstructure/d_mean", Bound::positive},
       {"microstructure/phi_bulk", Bound::fraction, true},  // NaN: a layer too thin for a bulk slab
@@ -89,14 +97,10 @@ const std::vector<Rule>& rules_of(const std::string& format) {
       {"microstructure/contact_angle_density", Bound::nonnegative},
       {"microstructure/force_angle_density", Bound::nonnegative},
   });
-  static const std::vector<Rule> response = {
-      {"width", Bound::positive},
-      {"layer_thickness", Bound::positive},
-      {"mean_diameter", Bound::positive},
+  static const std::vector<Rule> response = joined(kLayerRules, {
       {"force", Bound::positive},
       {"force_over_mean_weight", Bound::positive},
       {"mean_grain_weight", Bound::positive},
-      {"direction_deg", Bound::angle},
       {"linearity_tolerance", Bound::nonnegative},
       {"bottom/", Bound::finite},
       {"response/", Bound::finite},
@@ -105,13 +109,9 @@ const std::vector<Rule>& rules_of(const std::string& format) {
       {"load_points/x", Bound::finite},
       {"load_points/y", Bound::finite},
       {"load_points/linear", Bound::flag},
-  };
-  static const std::vector<Rule> profile = {
-      {"width", Bound::positive},
-      {"layer_thickness", Bound::positive},
-      {"mean_diameter", Bound::positive},
+  });
+  static const std::vector<Rule> profile = joined(kLayerRules, {
       {"window", Bound::positive},
-      {"direction_deg", Bound::angle},
       {"profile/", Bound::finite},
       {"samples/", Bound::finite},
       {"profile/h_se_zz", Bound::nonnegative},
@@ -120,7 +120,7 @@ const std::vector<Rule>& rules_of(const std::string& format) {
       {"profile/se_samples_xz", Bound::nonnegative},
       {"profile/se_overloads_zz", Bound::nonnegative},
       {"profile/se_overloads_xz", Bound::nonnegative},
-  };
+  });
   static const std::vector<Rule> fit = {
       {"nu_vertical", Bound::poisson},
       {"nu_joint", Bound::poisson},
@@ -148,15 +148,9 @@ const std::vector<Rule>& rules_of(const std::string& format) {
   return none;
 }
 
-std::string number_text(double v) {  // the shortest text that reads back as v
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
 void check_value(const ArtifactReader& a, const Rule& r, const std::string& where, double v) {
   if (holds(r.bound, v) || (r.nan_allowed && std::isnan(v))) return;
-  throw Error::input("value out of range", {.file = a.path().string(), .key = where, .value = number_text(v),
+  throw Error::input("value out of range", {.file = a.path().string(), .key = where, .value = params::format_number(v),
                                             .expected = expected_text(r.bound)});
 }
 

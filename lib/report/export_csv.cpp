@@ -1,18 +1,14 @@
 #include "report/export_csv.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 #include "core/error.hpp"
+#include "core/params.hpp"
 
 namespace gsr::report {
 namespace {
 
-std::string number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
+std::string number(double v) { return params::format_number(v); }
 
 }  // namespace
 

@@ -1,8 +1,8 @@
 // Plain CSV of what the artifacts hold, for plotting and analysis in any tool
 // (stages/export.cpp, docs/export.md): the grains and the contacts with their forces of a
 // deposit or packing, and a profile's windowed bottom stresses. Plain physical variables
-// (positions in [0, W), velocities), not the engine's scaled derivatives; numbers with 17
-// significant digits, so that they read back as the same doubles.
+// (positions in [0, W), velocities), not the engine's scaled derivatives; each number in
+// the shortest text that reads back as the same double (params::format_number).
 #pragma once
 
 #include <string>
