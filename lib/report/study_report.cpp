@@ -88,8 +88,9 @@ std::string agreement(const std::string& paper, double m, double e) {
     const std::string digits = paper.substr(0, open);
     value = std::strtod(digits.c_str(), nullptr);
     const auto point = digits.find('.');
-    const int decimals = point == std::string::npos ? 0 : static_cast<int>(digits.size() - point - 1);
-    error = std::strtod(paper.substr(open + 1, close - open - 1).c_str(), nullptr) * std::pow(10.0, -decimals);
+    const std::size_t decimals = point == std::string::npos ? 0 : digits.size() - point - 1;
+    // "0.820(2)": 2e-3, read as text (strtod rounds correctly; no libm pow on a number of the report)
+    error = std::strtod((paper.substr(open + 1, close - open - 1) + "e-" + std::to_string(decimals)).c_str(), nullptr);
   }
   const double combined = std::sqrt(error * error + e * e);
   if (!(combined > 0.0) || !std::isfinite(m)) return "-";
