@@ -50,7 +50,8 @@ int main(int argc, char** argv) {
       // What the deposition cost: the discs the engine integrated, on average per step.
       ctx.log.info("grain-by-grain: " + std::to_string(steps) + " steps, " +
                    std::to_string(steps ? result.disc_steps / steps : 0) +
-                   " discs per step on average, " + std::to_string(result.held_at_end) + " grains held at the end");
+                   " discs per step on average, " + std::to_string(result.held_at_end) + " grains held at the end, " +
+                   std::to_string(result.releases) + " releases of held grains before it");
     }
     const std::uint64_t seed = gsr::derive_seed(static_cast<std::uint64_t>(params.seed),
                                                 {params.preparation, gsr::sample_tag(sample)});

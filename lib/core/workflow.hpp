@@ -91,11 +91,16 @@ struct HoldParams {
   double depth_over_d_max = 4.0;
   double rest_speed = 1e-3;          // in units of sqrt(g d_max)
   double boundary_over_d_max = 1.0;
+  // A held grain is set free again when the force on it (torque / R counted as a force)
+  // has changed by more than this fraction of its weight since it was held; 0 keeps every
+  // held grain held until the deposition ends.
+  double release_force_change = 0.0;
   template <class V>
   void visit(V& v) {
     v("depth_over_d_max", depth_over_d_max, params::between(1.0, 1e6));
     v("rest_speed", rest_speed, params::positive());
     v("boundary_over_d_max", boundary_over_d_max, params::between(0.5, 1e6));
+    v("release_force_change", release_force_change, params::between(0.0, 1e6));
   }
 };
 

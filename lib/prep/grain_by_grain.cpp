@@ -121,9 +121,10 @@ GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t samp
     settle_onto_pile(pile.engine(), g.count);
     if (progress) progress(g.count, pile.engine().step_count());
     const std::size_t held = pile.held_count();
+    const std::uint64_t releases = pile.releases();
     dem::EngineSnapshot all = pile.release();
     const std::uint64_t steps = all.step;
-    return {handed_on(std::move(all)), model, steps, disc_steps, held};
+    return {handed_on(std::move(all)), model, steps, disc_steps, held, releases};
   }
 
   for (std::int64_t k = 1; k < g.count; ++k) {
@@ -135,7 +136,7 @@ GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t samp
   }
   settle_onto_pile(engine, g.count);
   if (progress) progress(g.count, engine.step_count());
-  return {handed_on(engine.snapshot()), model, engine.step_count(), disc_steps, 0};
+  return {handed_on(engine.snapshot()), model, engine.step_count(), disc_steps, 0, 0};
 }
 
 }  // namespace gsr::prep

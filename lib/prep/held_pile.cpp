@@ -100,8 +100,67 @@ void HeldPile::hold_deep_grains() {
     if (surface - (pile_.y[0][g] + pile_.radius[g]) <= depth) continue;
     const double speed = std::sqrt(pile_.x[1][g] * pile_.x[1][g] + pile_.y[1][g] * pile_.y[1][g]);
     if (speed >= rest || std::fabs(pile_.theta[1][g]) * pile_.radius[g] >= rest) continue;
-    held_[g] = 1;
+    held_[g] = 2;  // newly held: its reference force is taken below
     for (int k = 1; k < 4; ++k) pile_.x[k][g] = pile_.y[k][g] = pile_.theta[k][g] = 0.0;
+  }
+}
+
+void HeldPile::net_forces() {
+  const std::size_t n = pile_.radius.size();
+  const double h = pile_.dt, width = pile_.width;
+  for (auto& f : force_) f.assign(n, 0.0);
+  std::vector<double> torque(n, 0.0);
+  const auto mass = [&](std::uint32_t g) { return model_.density * dem::pi * pile_.radius[g] * pile_.radius[g]; };
+  for (std::uint32_t g = 0; g < n; ++g) force_[1][g] = -mass(g) * model_.gravity;
+  for (const dem::ContactRecord& pair : pile_.pairs) {
+    if (!pair.touching) continue;
+    const std::uint32_t i = pair.i, j = pair.j;
+    double dx = pile_.x[0][j] - pile_.x[0][i];
+    dx -= width * std::floor(dx / width + 0.5);  // held pairs may predate a wrap: minimum image
+    const double dy = pile_.y[0][j] - pile_.y[0][i];
+    const double dist = std::sqrt(dx * dx + dy * dy);
+    const double delta = pile_.radius[i] + pile_.radius[j] - dist;
+    if (delta < 0.0) continue;
+    dem::ContactRecord copy = pair;  // the law is evaluated, the history left as it is
+    const dem::ContactForce f = dem::evaluate_contact(
+        model_.contact, dx / dist, dy / dist, delta, pile_.radius[i], pile_.radius[j],
+        (pile_.x[1][j] - pile_.x[1][i]) / h, (pile_.y[1][j] - pile_.y[1][i]) / h, pile_.theta[1][i] / h,
+        pile_.theta[1][j] / h, 0.0, copy);
+    force_[0][i] -= f.fx;
+    force_[1][i] -= f.fy;
+    force_[0][j] += f.fx;
+    force_[1][j] += f.fy;
+    torque[i] += f.torque_i;
+    torque[j] += f.torque_j;
+  }
+  for (std::size_t g = 0; g < n; ++g) force_[2][g] = torque[g] / pile_.radius[g];
+}
+
+void HeldPile::release_reloaded_grains() {
+  const std::size_t n = pile_.radius.size();
+  for (auto& f : held_force_) f.resize(n, 0.0);
+  const bool releasing = hold_.release_force_change > 0.0;
+  if (releasing) net_forces();
+  const double h = pile_.dt;
+  for (std::size_t g = 0; g < n; ++g) {
+    if (held_[g] == 2) {  // newly held: the load it is held under
+      held_[g] = 1;
+      if (releasing)
+        for (int c = 0; c < 3; ++c) held_force_[c][g] = force_[c][g];
+      continue;
+    }
+    if (!held_[g] || !releasing) continue;
+    const double mass = model_.density * dem::pi * pile_.radius[g] * pile_.radius[g];
+    const double limit = hold_.release_force_change * mass * model_.gravity;
+    double change2 = 0.0;
+    for (int c = 0; c < 3; ++c) change2 += (force_[c][g] - held_force_[c][g]) * (force_[c][g] - held_force_[c][g]);
+    if (change2 <= limit * limit) continue;
+    held_[g] = 0;
+    ++releases_;
+    // It starts from rest under the force it now feels (q[2] = h^2 a / 2).
+    pile_.x[2][g] = 0.5 * h * h * force_[0][g] / mass;
+    pile_.y[2][g] = 0.5 * h * h * force_[1][g] / mass;
+    pile_.theta[2][g] = 0.5 * h * h * force_[2][g] * pile_.radius[g] / (0.5 * mass * pile_.radius[g] * pile_.radius[g]);
   }
 }
 
@@ -200,6 +259,7 @@ void HeldPile::start_engine() {
 void HeldPile::add_disc(double r, double x) {
   take_engine_state();
   hold_deep_grains();
+  release_reloaded_grains();
   add_disc_at_rest(pile_, model_, r, x, landing_height(pile_.x[0], pile_.y[0], pile_.radius, pile_.width, r, x));
   held_.push_back(0);
   start_engine();

@@ -5,7 +5,10 @@
 // engine simulates only part of it: the bottom line, the *active* grains (not held) and
 // the *boundary*: held grains within reach of an active one, as fixed discs. A grain is
 // held when it lies deep below the local free surface and is at rest (HoldParams); its
-// velocity and higher derivatives are then set to zero and it stays held until the end.
+// velocity and higher derivatives are then set to zero. It stays held until the end, or,
+// with HoldParams::release_force_change, until the load on it changes: the weight of the
+// grains placed later reaches it through its contacts with moving grains, and it is set
+// free to follow that load (checked at every placement).
 // Held grains away from the boundary are not in the engine at all; their contacts with
 // each other keep their springs, untouched. release() gives the whole pile with every
 // grain mobile again, to be relaxed by equilibrate like any deposit.
@@ -16,6 +19,7 @@
 //   EngineSnapshot all = pile.release();
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -42,11 +46,14 @@ class HeldPile {
   dem::EngineSnapshot release();
 
   std::size_t held_count() const;
+  std::uint64_t releases() const { return releases_; }  // held grains set free before the end
   std::size_t engine_size() const { return ids_.size(); }
 
  private:
   void take_engine_state();      // engine -> pile_
   void hold_deep_grains();       // marks held_, zeroes their derivatives
+  void net_forces();             // force_ <- contact forces + weight of every disc of pile_
+  void release_reloaded_grains();  // frees held grains whose force changed (then held_force_)
   void start_engine();           // pile_ -> engine_ over bottom + boundary + active
 
   HoldParams hold_;
@@ -55,6 +62,9 @@ class HeldPile {
   dem::EngineSnapshot pile_;            // every disc, every pair (contact history)
   std::vector<std::uint8_t> held_;      // per disc of pile_
   std::vector<std::uint32_t> ids_;      // engine index -> pile_ index (ascending)
+  std::array<std::vector<double>, 3> force_;       // fx, fy, torque / R of every disc
+  std::array<std::vector<double>, 3> held_force_;  // the same when the disc was held
+  std::uint64_t releases_ = 0;
   std::unique_ptr<dem::Engine> engine_;
 };
 
