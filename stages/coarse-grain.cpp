@@ -117,6 +117,8 @@ int main(int argc, char** argv) {
     out.write("profile/h_se_xz", scaled(p.se_samples_xz), "1", "h x standard error over samples");
     std::vector<double> per_zz, per_xz;
     std::vector<std::uint64_t> counts(p.sample_overloads.begin(), p.sample_overloads.end());
+    std::vector<std::int64_t> kept_samples;
+    for (std::size_t index : p.sample_index) kept_samples.push_back(sample_numbers[index]);
     for (std::size_t s = 0; s < p.sample_zz.size(); ++s) {
       per_zz.insert(per_zz.end(), p.sample_zz[s].begin(), p.sample_zz[s].end());
       per_xz.insert(per_xz.end(), p.sample_xz[s].begin(), p.sample_xz[s].end());
@@ -125,6 +127,7 @@ int main(int argc, char** argv) {
     out.write<double>("samples/sigma_zz", per_zz, shape, "1/length", "[sample, x] per-sample mean sigma_zz / F0");
     out.write<double>("samples/sigma_xz", per_xz, shape, "1/length", "[sample, x] per-sample mean sigma_xz / F0");
     out.write("samples/overloads", counts, "1", "linear overloads of each sample (samples without any are left out)");
+    out.write("samples/sample", kept_samples, "1", "sample number of each row");
     out.commit();
     ctx.log.info(preparation + " " + gsr::params::format_number(direction) + " deg: " + std::to_string(p.overloads) +
                  " overloads (" + std::to_string(excluded) + " excluded), h " + gsr::params::format_number(h) +

@@ -4,15 +4,20 @@
 // uncertainty (chi^2 curvature and bootstrap over samples) and chi^2 per degree of
 // freedom, and the theory curves at the fitted nu. lib/analysis/elastic_fit.hpp.
 //
-// --predict: no fit; the theory's bottom profiles for --nu --theta --h --window --period
-// as CSV on stdout (x_over_h,h_sigma_zz,h_sigma_xz; x/h from -3 to 3 by 0.05 unless --x).
+// --predict: no fit; the theory's bottom profiles for --theta --h --window --period and
+// the medium (--model isotropic --nu, or --model orthotropic --c11 --c13 --c33 --c55) as
+// CSV on stdout (x_over_h,h_sigma_zz,h_sigma_xz; x/h from -3 to 3 by 0.05 unless --x).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
+#include <string>
+#include <utility>
 
 #include "analysis/elastic_fit.hpp"
 #include "analysis/elastic_layer.hpp"
+#include "analysis/orthotropic_layer.hpp"
 #include "artifact/reader.hpp"
 #include "artifact/writer.hpp"
 #include "core/error.hpp"
@@ -24,18 +29,44 @@ namespace {
 
 struct Predict {
   bool on = false;
+  std::string model = "isotropic";
   double nu = 0.25, theta = 0.0, h = 1.0, window = 0.0, period = 0.0;
+  std::optional<double> c11, c13, c33, c55;
   std::vector<double> x;
 };
 
 void predict(const Predict& p) {
+  if (!(std::fabs(p.theta) <= 90.0))
+    throw gsr::Error::input("load angle out of range",
+                            {.key = "--theta", .value = gsr::params::format_number(p.theta), .expected = "degrees in [-90, 90]"});
   std::vector<double> x_over_h = p.x;
   if (x_over_h.empty())
     for (int k = -60; k <= 60; ++k) x_over_h.push_back(0.05 * k);
   std::vector<double> x;
   for (double v : x_over_h) x.push_back(v * p.h);
-  const auto s = gsr::analysis::bottom_stress({p.nu, p.h}, p.theta * (3.14159265358979323846 / 180.0), 1.0, x,
-                                              p.window, p.period);
+  const double theta_rad = p.theta * (3.14159265358979323846 / 180.0);
+  std::vector<gsr::analysis::BottomStress> s;
+  if (p.model == "isotropic") {
+    if (p.c11 || p.c13 || p.c33 || p.c55)
+      throw gsr::Error::input("elastic constants given to the isotropic model",
+                              {.key = "--model", .value = p.model, .expected = "--model orthotropic with --c11 --c13 --c33 --c55, or --nu alone"});
+    s = gsr::analysis::bottom_stress(gsr::analysis::ElasticLayer{p.nu, p.h}, theta_rad, 1.0, x, p.window, p.period);
+  } else if (p.model == "orthotropic") {
+    for (const auto& [key, value] : {std::pair{"--c11", p.c11}, {"--c13", p.c13}, {"--c33", p.c33}, {"--c55", p.c55}})
+      if (!value) throw gsr::Error::input("missing option", {.key = key, .expected = "an elastic constant of the orthotropic model"});
+    const gsr::analysis::OrthotropicConstants c{*p.c11, *p.c13, *p.c33, *p.c55};
+    if (!(c.c11 > 0.0 && c.c33 > 0.0 && c.c55 > 0.0 && c.c11 * c.c33 > c.c13 * c.c13))
+      throw gsr::Error::input("elastic constants not positive definite",
+                              {.key = "--c11 --c13 --c33 --c55",
+                               .value = gsr::params::format_number(c.c11) + " " + gsr::params::format_number(c.c13) + " " +
+                                        gsr::params::format_number(c.c33) + " " + gsr::params::format_number(c.c55),
+                               .expected = "C11 > 0, C33 > 0, C55 > 0 and C11 C33 > C13^2"});
+    if (!(p.period > 0.0))
+      throw gsr::Error::input("the orthotropic layer is periodic", {.key = "--period", .value = gsr::params::format_number(p.period), .expected = "a period W > 0"});
+    s = gsr::analysis::bottom_stress(gsr::analysis::OrthotropicLayer{c, p.h}, theta_rad, 1.0, x, p.window, p.period);
+  } else {
+    throw gsr::Error::input("unknown elastic model", {.key = "--model", .value = p.model, .expected = "isotropic or orthotropic"});
+  }
   std::printf("x_over_h,h_sigma_zz,h_sigma_xz\n");
   for (std::size_t k = 0; k < x.size(); ++k)
     std::printf("%.6g,%.17g,%.17g\n", x_over_h[k], p.h * s[k].sigma_zz, p.h * s[k].sigma_xz);
@@ -45,6 +76,7 @@ struct Input {
   gsr::analysis::MeasuredProfile profile;
   std::vector<std::vector<double>> sample_zz, sample_xz;
   std::vector<double> sample_weight;  // overloads per sample
+  std::vector<std::int64_t> sample_number;  // of each row
   std::string errors;                 // "samples" or "overloads": what the error bars are
   std::string preparation;
 };
@@ -73,6 +105,11 @@ Input read_profile(const std::filesystem::path& path) {
   }
   const auto zz = in.doubles("samples/sigma_zz"), xz = in.doubles("samples/sigma_xz");
   const auto counts = in.uint64s("samples/overloads");
+  r.sample_number = in.int64s("samples/sample");
+  if (r.sample_number.size() != counts.size())
+    throw gsr::Error::input("datasets of different lengths", {.file = path.string(), .key = "samples/sample",
+                                                              .value = std::to_string(r.sample_number.size()),
+                                                              .expected = std::to_string(counts.size()) + " (as samples/overloads)"});
   const std::size_t g = p.x.size();
   for (std::size_t s = 0; s < counts.size(); ++s) {
     r.sample_zz.emplace_back(zz.begin() + s * g, zz.begin() + (s + 1) * g);
@@ -83,36 +120,47 @@ Input read_profile(const std::filesystem::path& path) {
 }
 
 // Fit on resampled samples (with replacement, the same draw for every direction: the
-// directions of one sample share its packing), errors kept; the spread of nu.
+// directions of one sample share its packing; a sample without a linear overload in a
+// direction adds nothing there), errors kept; the spread of nu.
 double bootstrap_se(const std::vector<Input>& inputs, double nu_min, double nu_max, std::int64_t resamples,
                     gsr::RandomStream& rng) {
   if (resamples < 2) return 0.0;
-  const std::size_t samples = inputs[0].sample_weight.size();
-  for (const Input& in : inputs)
-    if (in.sample_weight.size() != samples) return std::nan("");  // samples differ between directions
+  std::vector<std::int64_t> samples;  // every sample number of any direction, ascending
+  for (const Input& in : inputs) samples.insert(samples.end(), in.sample_number.begin(), in.sample_number.end());
+  std::sort(samples.begin(), samples.end());
+  samples.erase(std::unique(samples.begin(), samples.end()), samples.end());
   double sum = 0.0, sum2 = 0.0;
-  std::vector<std::size_t> pick(samples);
+  std::vector<std::int64_t> pick(samples.size());
   for (std::int64_t b = 0; b < resamples; ++b) {
-    for (auto& k : pick) k = rng.uniform_index(samples);
     std::vector<gsr::analysis::MeasuredProfile> data;
-    for (const Input& in : inputs) {
-      gsr::analysis::MeasuredProfile p = in.profile;
-      const std::size_t g = p.x.size();
-      std::fill(p.zz.begin(), p.zz.end(), 0.0);
-      std::fill(p.xz.begin(), p.xz.end(), 0.0);
-      double w = 0.0;
-      for (std::size_t k : pick) {
-        w += in.sample_weight[k];
-        for (std::size_t i = 0; i < g; ++i) {
-          p.zz[i] += in.sample_weight[k] * in.sample_zz[k][i];
-          p.xz[i] += in.sample_weight[k] * in.sample_xz[k][i];
+    // A draw must leave every direction some overload (redrawn otherwise).
+    for (int attempt = 0; data.size() != inputs.size(); ++attempt) {
+      if (attempt == 1000) return std::nan("");
+      data.clear();
+      for (auto& k : pick) k = samples[rng.uniform_index(samples.size())];
+      for (const Input& in : inputs) {
+        gsr::analysis::MeasuredProfile p = in.profile;
+        const std::size_t g = p.x.size();
+        std::fill(p.zz.begin(), p.zz.end(), 0.0);
+        std::fill(p.xz.begin(), p.xz.end(), 0.0);
+        double w = 0.0;
+        for (std::int64_t number : pick) {
+          const auto row = std::find(in.sample_number.begin(), in.sample_number.end(), number);
+          if (row == in.sample_number.end()) continue;
+          const auto k = static_cast<std::size_t>(row - in.sample_number.begin());
+          w += in.sample_weight[k];
+          for (std::size_t i = 0; i < g; ++i) {
+            p.zz[i] += in.sample_weight[k] * in.sample_zz[k][i];
+            p.xz[i] += in.sample_weight[k] * in.sample_xz[k][i];
+          }
         }
+        if (w == 0.0) break;
+        for (std::size_t i = 0; i < g; ++i) {
+          p.zz[i] /= w;
+          p.xz[i] /= w;
+        }
+        data.push_back(std::move(p));
       }
-      for (std::size_t i = 0; i < g; ++i) {
-        p.zz[i] /= w;
-        p.xz[i] /= w;
-      }
-      data.push_back(std::move(p));
     }
     const double nu = gsr::analysis::fit_nu(data, nu_min, nu_max).nu;
     sum += nu;
@@ -135,7 +183,12 @@ int main(int argc, char** argv) {
       .add_options = [&](auto& o) {
         namespace po = gsr::stage::po;
         o.add_options()("predict", po::bool_switch(&pr.on), "print the theory as CSV instead of fitting")(
-            "nu", po::value(&pr.nu), "plane-strain Poisson ratio (--predict)")(
+            "model", po::value(&pr.model), "isotropic (--nu, the default) or orthotropic (--c11 --c13 --c33 --c55) (--predict)")(
+            "nu", po::value(&pr.nu), "plane-strain Poisson ratio (--predict, isotropic)")(
+            "c11", po::value<double>()->notifier([&](double v) { pr.c11 = v; }), "stiffness xx-xx (--predict, orthotropic; only ratios matter)")(
+            "c13", po::value<double>()->notifier([&](double v) { pr.c13 = v; }), "stiffness xx-zz (--predict, orthotropic)")(
+            "c33", po::value<double>()->notifier([&](double v) { pr.c33 = v; }), "stiffness zz-zz, z vertical (--predict, orthotropic)")(
+            "c55", po::value<double>()->notifier([&](double v) { pr.c55 = v; }), "shear stiffness (--predict, orthotropic)")(
             "theta", po::value(&pr.theta), "load angle from the vertical, degrees (--predict)")(
             "h", po::value(&pr.h), "layer thickness (--predict)")(
             "window", po::value(&pr.window), "coarse-graining window l, same units as h (--predict)")(

@@ -61,7 +61,8 @@ Profile coarse_grain(const std::vector<SampleResponses>& samples, double window,
   p.x = grid;
   std::vector<std::vector<double>> all_zz, all_xz;
   std::vector<double> zz, xz;
-  for (const SampleResponses& s : samples) {
+  for (std::size_t index = 0; index < samples.size(); ++index) {
+    const SampleResponses& s = samples[index];
     if (s.overloads == 0) continue;
     std::vector<std::vector<double>> own_zz, own_xz;
     for (std::size_t o = 0; o < s.overloads; ++o) {
@@ -79,6 +80,7 @@ Profile coarse_grain(const std::vector<SampleResponses>& samples, double window,
     mean_and_se(own_xz, mean, se);
     p.sample_xz.push_back(mean);
     p.sample_overloads.push_back(s.overloads);
+    p.sample_index.push_back(index);
   }
   p.overloads = all_zz.size();
   mean_and_se(all_zz, p.sigma_zz, p.se_overloads_zz);

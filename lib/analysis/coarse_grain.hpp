@@ -29,6 +29,7 @@ struct Profile {
   std::vector<double> se_samples_zz, se_samples_xz;      // over the per-sample means
   std::vector<std::vector<double>> sample_zz, sample_xz; // per-sample means
   std::vector<std::size_t> sample_overloads;
+  std::vector<std::size_t> sample_index;  // of each per-sample mean: its place in the input (samples without overloads are left out)
   std::size_t overloads = 0;
 };
 

@@ -1,5 +1,6 @@
 // Elastic layer on a clamped bottom: see elastic_layer.hpp and docs/elastic-theory.md.
 #include "analysis/elastic_layer.hpp"
+#include "analysis/fourier_series.hpp"
 
 #include <sleef.h>
 
@@ -13,25 +14,20 @@
 namespace gsr::analysis {
 namespace {
 
-constexpr double kPi = 3.141592653589793238462643383279502884;
+using fourier::kMaxModes;
+using fourier::kPi;
+using fourier::kTMax;
+using fourier::Mode;
+using fourier::periodic_sum;
+using fourier::sinc;
+using fourier::sl_cos;
+using fourier::sl_sin;
 
-// Kernels are summed up to q * L_decay = kTMax, where L_decay is h (bottom) or z
-// (interior): beyond it every mode is below exp(-50) * 100 ~ 2e-20 of the load.
-constexpr double kTMax = 50.0;
 // Above this t = q h, exp(-t) is 0 in double precision and the kernels are exactly 0.
 constexpr double kTUnderflow = 800.0;
-constexpr double kMaxModes = 1e8;
 
 double sl_exp(double a) { return Sleef_expd1_u10purec(a); }
 double sl_expm1(double a) { return Sleef_expm1d1_u10purec(a); }
-double sl_sin(double a) { return Sleef_sind1_u10purec(a); }
-double sl_cos(double a) { return Sleef_cosd1_u10purec(a); }
-
-// sin(y)/y, the Fourier factor of the window average over a length l, y = q l / 2.
-double sinc(double y) {
-  if (std::fabs(y) < 1e-4) return 1.0 - y * y / 6.0;  // next term y^4/120 < 1e-18
-  return sl_sin(y) / y;
-}
 
 // 16-point Gauss-Legendre rule on [-1, 1] (positive half; nodes symmetric).
 constexpr std::array<std::array<double, 2>, 8> kGauss16 = {{
@@ -62,52 +58,6 @@ bool is_infinite_period(double period) {
   if (std::isnan(period) || period < 0.0)
     throw gsr::Error::input("elastic layer: period must be >= 0 (0 or inf: infinite layer)");
   return period == 0.0 || std::isinf(period);
-}
-
-// One Fourier mode of N output fields: field_k(x) += c[k] cos(qx) + s[k] sin(qx),
-// for a unit-amplitude cos(qx) component of the load (load components already included).
-template <std::size_t N>
-struct Mode {
-  std::array<double, N> c{};
-  std::array<double, N> s{};
-};
-
-// Periodic synthesis:
-//   f(x) = f0 / W + (2/W) sum_{n=1}^{nmax} w(q_n) [c_n cos(q_n x) + s_n sin(q_n x)],
-// q_n = 2 pi n / W; modes(q) gives (c, s); w is the window factor.
-template <std::size_t N, class Modes>
-std::vector<std::array<double, N>> periodic_sum(Modes&& modes, const std::array<double, N>& f0,
-                                                std::span<const double> xs, double period,
-                                                double decay_length, double window) {
-  const double nmax_real = std::ceil(kTMax * period / (2.0 * kPi * decay_length));
-  if (!(nmax_real <= kMaxModes))
-    throw gsr::Error::input("elastic layer: period / thickness too large (too many modes)");
-  const auto nmax = static_cast<std::size_t>(nmax_real);
-  std::vector<Mode<N>> table(nmax + 1);
-  for (std::size_t n = 1; n <= nmax; ++n) {
-    const double q = 2.0 * kPi * static_cast<double>(n) / period;
-    Mode<N> m = modes(q);
-    const double w = sinc(0.5 * q * window);
-    for (std::size_t k = 0; k < N; ++k) {
-      table[n].c[k] = w * m.c[k];
-      table[n].s[k] = w * m.s[k];
-    }
-  }
-  std::vector<std::array<double, N>> out(xs.size());
-  for (std::size_t i = 0; i < xs.size(); ++i) {
-    const double xi = xs[i] / period;
-    std::array<double, N> acc{};
-    for (std::size_t n = 1; n <= nmax; ++n) {
-      double r = static_cast<double>(n) * xi;
-      r -= std::nearbyint(r);  // exact: phase reduced to [-1/2, 1/2] periods
-      const double a = 2.0 * kPi * r;
-      const double ca = sl_cos(a);
-      const double sa = sl_sin(a);
-      for (std::size_t k = 0; k < N; ++k) acc[k] += table[n].c[k] * ca + table[n].s[k] * sa;
-    }
-    for (std::size_t k = 0; k < N; ++k) out[i][k] = f0[k] / period + 2.0 * acc[k] / period;
-  }
-  return out;
 }
 
 // Infinite layer:
