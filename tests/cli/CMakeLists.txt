@@ -171,3 +171,23 @@ add_test(NAME cli.export.python-example
 add_test(NAME cli.report.bad-input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_bad_input.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.report.bad-input PROPERTIES TIMEOUT 300)
+
+# elastic-fit --predict: the orthotropic model with isotropic constants (C11 = C33 = 3,
+# C13 = C55 = 1: lambda = mu, nu = 0.25) prints the isotropic profile's numbers; bad
+# constants, a missing constant, a period of 0 and |theta| > 90 are refused with exit 2.
+gsr_cli_test(elastic-fit.predict-orthotropic 0 "0.5,0.554645840742811"
+             $<TARGET_FILE:elastic-fit> --predict --model orthotropic --c11 3 --c13 1 --c33 3 --c55 1
+             --theta 30 --h 1 --window 0.4 --period 4.3 --x 0 0.5)
+gsr_cli_test(elastic-fit.predict-isotropic 0 "0.5,0.554645840742811"
+             $<TARGET_FILE:elastic-fit> --predict --nu 0.25 --theta 30 --h 1 --window 0.4 --period 4.3 --x 0 0.5)
+gsr_cli_test(elastic-fit.predict-not-positive-definite 2
+             "--c11 --c13 --c33 --c55: elastic constants not positive definite \\(got 1 2 1 1, expected C11 > 0"
+             $<TARGET_FILE:elastic-fit> --predict --model orthotropic --c11 1 --c13 2 --c33 1 --c55 1 --period 4)
+gsr_cli_test(elastic-fit.predict-missing-constant 2 "--c13: missing option"
+             $<TARGET_FILE:elastic-fit> --predict --model orthotropic --c11 1 --period 4)
+gsr_cli_test(elastic-fit.predict-orthotropic-period 2 "--period: the orthotropic layer is periodic"
+             $<TARGET_FILE:elastic-fit> --predict --model orthotropic --c11 1 --c13 0 --c33 1 --c55 1)
+gsr_cli_test(elastic-fit.predict-theta-range 2 "--theta: load angle out of range \\(got 95"
+             $<TARGET_FILE:elastic-fit> --predict --theta 95)
+gsr_cli_test(elastic-fit.predict-unknown-model 2 "--model: unknown elastic model \\(got cubic"
+             $<TARGET_FILE:elastic-fit> --predict --model cubic)
