@@ -1,17 +1,20 @@
 #!/usr/bin/env bash
-# Cost of one packing against its size: the exact procedure (workflows/paper-exact.yaml,
-# whose packings `paper` shares) against the velocity-Verlet candidate of docs/fast-model.md
-# ("verlet16": the same workflow with velocity Verlet at t_c/16 and the paper's intervals
-# kept in physical time, 32 steps). For each N, sample 1 of each preparation, prepare +
-# equilibrate, CPU seconds (user + sys) and peak memory of each stage, then the exponent b
-# of CPU ~ N^b between consecutive sizes. The two models run side by side (exact, then
-# candidate, for each N and preparation), one stage at a time, so their ratio is measured on
-# the same machine in the same minutes.
-# usage: bench/model_cost.sh [N ...]   (default 900 3600; env BIN, default <repo>/build/bin)
+# Cost of one packing against its size: the exact procedure (workflows/paper-exact.yaml)
+# against the fast model (workflows/paper.yaml, docs/fast-model.md), or any other pair of
+# workflows (env MODELS="A B", files workflows/A.yaml and workflows/B.yaml). For each N,
+# sample 1 of each preparation, prepare + equilibrate, CPU seconds (user + sys) and peak
+# memory of each stage, then the exponent b of CPU ~ N^b between consecutive sizes. The two
+# models run side by side (one, then the other, for each N and preparation), one stage at a
+# time, so their ratio is measured on the same machine in the same minutes.
+# usage: bench/model_cost.sh [N ...]   (default 900 3600; env BIN, default <repo>/build/bin;
+#        PREPARATIONS, default "grain-by-grain rain-like")
 set -euo pipefail
 repo=$(cd "$(dirname "$0")/.." && pwd)
 BIN=${BIN:-$repo/build/bin}
 sizes=("$@"); [ ${#sizes[@]} -gt 0 ] || sizes=(900 3600)
+read -r -a models <<< "${MODELS:-paper-exact paper}"
+[ ${#models[@]} = 2 ] || { echo "MODELS: expected two workflow names, got '${MODELS:-}'" >&2; exit 2; }
+read -r -a preparations <<< "${PREPARATIONS:-grain-by-grain rain-like}"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 echo "# $(date -u +%F) $("$BIN/prepare" --version); $(lscpu | sed -n 's/^Model name: *//p'), $(nproc) cores," \
@@ -23,15 +26,12 @@ timed() {  # timed LABEL command...: appends "LABEL cpu_s peak_kB" to $tmp/times
   echo "$label $(awk -v u="$user" -v s="$sys" 'BEGIN { printf "%.2f", u + s }') $peak" >> "$tmp/times"
 }
 for n in "${sizes[@]}"; do
-  sed "s/^  count: .*/  count: $n/" "$repo/workflows/paper-exact.yaml" > "$tmp/paper-exact-$n.yaml"
-  sed -e 's/^  scheme: .*/  scheme: velocity-verlet/' -e 's/^  steps_per_contact_time: .*/  steps_per_contact_time: 16/' \
-      -e 's/^  steps_between_grains: .*/  steps_between_grains: 32/' -e 's/^  check_every_steps: .*/  check_every_steps: 32/' \
-      "$tmp/paper-exact-$n.yaml" > "$tmp/verlet16-$n.yaml"
-  for model in paper-exact verlet16; do
+  for model in "${models[@]}"; do
+    sed "s/^  count: .*/  count: $n/" "$repo/workflows/$model.yaml" > "$tmp/$model-$n.yaml"
     "$BIN/plan" --log-level warn --params "$tmp/$model-$n.yaml" --out "$tmp/$model-$n"
   done
-  for prep in grain-by-grain rain-like; do
-    for model in paper-exact verlet16; do
+  for prep in "${preparations[@]}"; do
+    for model in "${models[@]}"; do
       p=$tmp/$model-$n/params
       timed "$model $prep $n prepare" "$BIN/prepare" --params "$p/prepare-$prep.yaml" --sample 1 --out "$tmp/d.h5"
       timed "$model $prep $n equilibrate" "$BIN/equilibrate" --params "$p/equilibrate.yaml" --in "$tmp/d.h5" --out "$tmp/p.h5"
@@ -45,6 +45,6 @@ awk '{ key = $1 " " $2 " " $3; cpu[key, $4] = $5; if ($6 > peak[key]) peak[key] 
   sort -n | awk '{ printf "%-12s %-15s %7d %12.1f %14.1f %10.0f\n", $2, $3, $4, $5, $6, $7 }' | tee "$tmp/table"
 echo "# exponent b of (prepare + equilibrate) CPU ~ N^b between consecutive sizes:"
 awk '{ c = $4 + $5; key = $1 " " $2; if (key in last) printf "#   %-12s %-15s N %d -> %d: b = %.2f\n", $1, $2, lastn[key], $3, log(c / last[key]) / log($3 / lastn[key]); last[key] = c; lastn[key] = $3 }' "$tmp/table"
-echo "# verlet16 / exact CPU, per size and preparation:"
-awk '{ c[$1, $2, $3] = $4 + $5; seen[$2 " " $3] = 1 }
-     END { for (k in seen) { split(k, a, " "); printf "#   %-15s N %6d: %.2f\n", a[1], a[2], c["verlet16", a[1], a[2]] / c["paper-exact", a[1], a[2]] } }' "$tmp/table" | sort
+echo "# ${models[1]} / ${models[0]} CPU, per size and preparation:"
+awk -v a0="${models[0]}" -v a1="${models[1]}" '{ c[$1, $2, $3] = $4 + $5; seen[$2 " " $3] = 1 }
+     END { for (k in seen) { split(k, a, " "); printf "#   %-15s N %6d: %.2f\n", a[1], a[2], c[a1, a[1], a[2]] / c[a0, a[1], a[2]] } }' "$tmp/table" | sort
