@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Cost of one packing against its size: the exact procedure (workflows/paper-exact.yaml)
 # against the fast model (workflows/paper.yaml, docs/fast-model.md), or any other pair of
-# workflows (env MODELS="A B", files workflows/A.yaml and workflows/B.yaml). For each N,
-# sample 1 of each preparation, prepare + equilibrate, CPU seconds (user + sys) and peak
-# memory of each stage, then the exponent b of CPU ~ N^b between consecutive sizes. The two
+# workflows (env MODELS="A B", files workflows/A.yaml and workflows/B.yaml; or one, MODELS=A).
+# For each N, sample 1 of each preparation, prepare + equilibrate, CPU seconds (user + sys)
+# and peak memory of each stage, then the exponent b of CPU ~ N^b between consecutive
+# sizes. The two
 # models run side by side (one, then the other, for each N and preparation), one stage at a
 # time, so their ratio is measured on the same machine in the same minutes.
 # usage: bench/model_cost.sh [N ...]   (default 900 3600; env BIN, default <repo>/build/bin;
@@ -13,7 +14,7 @@ repo=$(cd "$(dirname "$0")/.." && pwd)
 BIN=${BIN:-$repo/build/bin}
 sizes=("$@"); [ ${#sizes[@]} -gt 0 ] || sizes=(900 3600)
 read -r -a models <<< "${MODELS:-paper-exact paper}"
-[ ${#models[@]} = 2 ] || { echo "MODELS: expected two workflow names, got '${MODELS:-}'" >&2; exit 2; }
+[ ${#models[@]} = 1 ] || [ ${#models[@]} = 2 ] || { echo "MODELS: expected one or two workflow names, got '${MODELS:-}'" >&2; exit 2; }
 read -r -a preparations <<< "${PREPARATIONS:-grain-by-grain rain-like}"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -45,6 +46,7 @@ awk '{ key = $1 " " $2 " " $3; cpu[key, $4] = $5; if ($6 > peak[key]) peak[key] 
   sort -n | awk '{ printf "%-12s %-15s %7d %12.1f %14.1f %10.0f\n", $2, $3, $4, $5, $6, $7 }' | tee "$tmp/table"
 echo "# exponent b of (prepare + equilibrate) CPU ~ N^b between consecutive sizes:"
 awk '{ c = $4 + $5; key = $1 " " $2; if (key in last) printf "#   %-12s %-15s N %d -> %d: b = %.2f\n", $1, $2, lastn[key], $3, log(c / last[key]) / log($3 / lastn[key]); last[key] = c; lastn[key] = $3 }' "$tmp/table"
+[ ${#models[@]} = 2 ] || exit 0
 echo "# ${models[1]} / ${models[0]} CPU, per size and preparation:"
 awk -v a0="${models[0]}" -v a1="${models[1]}" '{ c[$1, $2, $3] = $4 + $5; seen[$2 " " $3] = 1 }
      END { for (k in seen) { split(k, a, " "); printf "#   %-15s N %6d: %.2f\n", a[1], a[2], c[a1, a[1], a[2]] / c[a0, a[1], a[2]] } }' "$tmp/table" | sort
