@@ -1,13 +1,16 @@
-// elastic-fit: the isotropic-elasticity fit of one preparation's response profiles
-// (--in profile-<dir>.h5 ...) -> fit.h5: the plane-strain Poisson ratio nu from the
-// vertical-load profile alone and from all directions jointly, each with its
-// uncertainty (chi^2 curvature and bootstrap over samples) and chi^2 per degree of
-// freedom, and the theory curves at the fitted nu. lib/analysis/elastic_fit.hpp.
+// elastic-fit: the elasticity fits of one preparation's response profiles
+// (--in profile-<dir>.h5 ...) -> fit.h5: the plane-strain Poisson ratio nu of isotropic
+// elasticity from the vertical-load profile alone and from all directions jointly, each
+// with its uncertainty (chi^2 curvature and bootstrap over samples) and chi^2 per degree
+// of freedom; the three stiffness ratios of orthotropic elasticity from all directions
+// jointly (bootstrap errors, chi^2 per degree of freedom); the theory curves of each fit.
+// lib/analysis/elastic_fit.hpp, orthotropic_fit.hpp.
 //
 // --predict: no fit; the theory's bottom profiles for --theta --h --window --period and
 // the medium (--model isotropic --nu, or --model orthotropic --c11 --c13 --c33 --c55) as
 // CSV on stdout (x_over_h,h_sigma_zz,h_sigma_xz; x/h from -3 to 3 by 0.05 unless --x).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -17,6 +20,7 @@
 
 #include "analysis/elastic_fit.hpp"
 #include "analysis/elastic_layer.hpp"
+#include "analysis/orthotropic_fit.hpp"
 #include "analysis/orthotropic_layer.hpp"
 #include "artifact/reader.hpp"
 #include "artifact/writer.hpp"
@@ -119,55 +123,77 @@ Input read_profile(const std::filesystem::path& path) {
   return r;
 }
 
-// Fit on resampled samples (with replacement, the same draw for every direction: the
-// directions of one sample share its packing; a sample without a linear overload in a
-// direction adds nothing there), errors kept; the spread of nu.
-double bootstrap_se(const std::vector<Input>& inputs, double nu_min, double nu_max, std::int64_t resamples,
-                    gsr::RandomStream& rng) {
-  if (resamples < 2) return 0.0;
-  std::vector<std::int64_t> samples;  // every sample number of any direction, ascending
+// Every sample number of any direction, ascending.
+std::vector<std::int64_t> sample_numbers(const std::vector<Input>& inputs) {
+  std::vector<std::int64_t> samples;
   for (const Input& in : inputs) samples.insert(samples.end(), in.sample_number.begin(), in.sample_number.end());
   std::sort(samples.begin(), samples.end());
   samples.erase(std::unique(samples.begin(), samples.end()), samples.end());
-  double sum = 0.0, sum2 = 0.0;
+  return samples;
+}
+
+// The profiles of every direction averaged over the drawn samples (the same draw for every
+// direction: the directions of one sample share its packing; a sample without a linear
+// overload in a direction adds nothing there), errors kept; empty if a direction got none.
+std::vector<gsr::analysis::MeasuredProfile> resampled(const std::vector<Input>& inputs,
+                                                      const std::vector<std::int64_t>& pick) {
+  std::vector<gsr::analysis::MeasuredProfile> data;
+  for (const Input& in : inputs) {
+    gsr::analysis::MeasuredProfile p = in.profile;
+    const std::size_t g = p.x.size();
+    std::fill(p.zz.begin(), p.zz.end(), 0.0);
+    std::fill(p.xz.begin(), p.xz.end(), 0.0);
+    double w = 0.0;
+    for (std::int64_t number : pick) {
+      const auto row = std::find(in.sample_number.begin(), in.sample_number.end(), number);
+      if (row == in.sample_number.end()) continue;
+      const auto k = static_cast<std::size_t>(row - in.sample_number.begin());
+      w += in.sample_weight[k];
+      for (std::size_t i = 0; i < g; ++i) {
+        p.zz[i] += in.sample_weight[k] * in.sample_zz[k][i];
+        p.xz[i] += in.sample_weight[k] * in.sample_xz[k][i];
+      }
+    }
+    if (w == 0.0) return {};
+    for (std::size_t i = 0; i < g; ++i) {
+      p.zz[i] /= w;
+      p.xz[i] /= w;
+    }
+    data.push_back(std::move(p));
+  }
+  return data;
+}
+
+// Bootstrap over samples: fit(data) -> numbers, for `resamples` draws with replacement
+// (a draw that leaves a direction without overloads is drawn again); the standard
+// deviation of each number over the draws (NaN if no draw can be made).
+template <class Fit>
+std::vector<double> bootstrap_se(const std::vector<Input>& inputs, std::int64_t resamples, gsr::RandomStream& rng,
+                                 std::size_t numbers, Fit&& fit) {
+  if (resamples < 2) return std::vector<double>(numbers, 0.0);
+  const std::vector<std::int64_t> samples = sample_numbers(inputs);
+  std::vector<double> sum(numbers, 0.0), sum2(numbers, 0.0);
   std::vector<std::int64_t> pick(samples.size());
   for (std::int64_t b = 0; b < resamples; ++b) {
     std::vector<gsr::analysis::MeasuredProfile> data;
-    // A draw must leave every direction some overload (redrawn otherwise).
-    for (int attempt = 0; data.size() != inputs.size(); ++attempt) {
-      if (attempt == 1000) return std::nan("");
-      data.clear();
+    for (int attempt = 0; data.empty(); ++attempt) {
+      if (attempt == 1000) return std::vector<double>(numbers, std::nan(""));
       for (auto& k : pick) k = samples[rng.uniform_index(samples.size())];
-      for (const Input& in : inputs) {
-        gsr::analysis::MeasuredProfile p = in.profile;
-        const std::size_t g = p.x.size();
-        std::fill(p.zz.begin(), p.zz.end(), 0.0);
-        std::fill(p.xz.begin(), p.xz.end(), 0.0);
-        double w = 0.0;
-        for (std::int64_t number : pick) {
-          const auto row = std::find(in.sample_number.begin(), in.sample_number.end(), number);
-          if (row == in.sample_number.end()) continue;
-          const auto k = static_cast<std::size_t>(row - in.sample_number.begin());
-          w += in.sample_weight[k];
-          for (std::size_t i = 0; i < g; ++i) {
-            p.zz[i] += in.sample_weight[k] * in.sample_zz[k][i];
-            p.xz[i] += in.sample_weight[k] * in.sample_xz[k][i];
-          }
-        }
-        if (w == 0.0) break;
-        for (std::size_t i = 0; i < g; ++i) {
-          p.zz[i] /= w;
-          p.xz[i] /= w;
-        }
-        data.push_back(std::move(p));
-      }
+      data = resampled(inputs, pick);
     }
-    const double nu = gsr::analysis::fit_nu(data, nu_min, nu_max).nu;
-    sum += nu;
-    sum2 += nu * nu;
+    const std::vector<double> v = fit(data);
+    for (std::size_t k = 0; k < numbers; ++k) {
+      sum[k] += v[k];
+      sum2[k] += v[k] * v[k];
+    }
   }
-  const double n = static_cast<double>(resamples), mean = sum / n;
-  return std::sqrt(std::max(0.0, (sum2 / n - mean * mean) * n / (n - 1.0)));
+  const double n = static_cast<double>(resamples);
+  std::vector<double> se(numbers);
+  for (std::size_t k = 0; k < numbers; ++k) {
+    const double mean = sum[k] / n;
+    se[k] = std::sqrt(std::max(0.0, (sum2[k] / n - mean * mean) * n / (n - 1.0)));
+  }
+  return se;
 }
 
 }  // namespace
@@ -227,6 +253,7 @@ int main(int argc, char** argv) {
     for (const Input& in : inputs)
       out.attribute("errors_" + gsr::direction_tag(in.profile.theta_deg), in.errors);
     std::string summary = preparation + ":";
+    double nu_joint = 0.0;
     auto run_fit = [&](const std::string& name, const std::vector<Input>& chosen) {
       std::vector<gsr::analysis::MeasuredProfile> data;
       for (const Input& in : chosen) data.push_back(in.profile);
@@ -236,7 +263,10 @@ int main(int argc, char** argv) {
                                 {.file = ctx.inputs[0].string(), .key = "profile/se_samples_zz",
                                  .expected = "at least two overloads in the linear regime"});
       gsr::RandomStream rng(gsr::derive_seed(static_cast<std::uint64_t>(params.seed), {preparation, name, "bootstrap"}));
-      const double se_boot = bootstrap_se(chosen, fp.nu_min, fp.nu_max, fp.bootstrap_resamples, rng);
+      const double se_boot = bootstrap_se(chosen, fp.bootstrap_resamples, rng, 1, [&](const auto& data) {
+        return std::vector<double>{gsr::analysis::fit_nu(data, fp.nu_min, fp.nu_max).nu};
+      })[0];
+      if (name == "joint") nu_joint = fit.nu;
       out.attribute("nu_" + name, fit.nu);
       out.attribute("nu_2d_" + name, gsr::analysis::nu_2d_from_nu(fit.nu));
       out.attribute("nu_" + name + "_se_curvature", fit.se_curvature);
@@ -269,6 +299,51 @@ int main(int argc, char** argv) {
       if (in.profile.theta_deg == 0.0) vertical.push_back(in);
     if (!vertical.empty()) run_fit("vertical", vertical);
     run_fit("joint", inputs);
+
+    // Orthotropic elasticity (vertical axis) jointly over every direction, from the
+    // isotropic joint optimum: the three stiffness ratios, their bootstrap errors over
+    // samples, chi^2 per degree of freedom, and the theory curves.
+    {
+      std::vector<gsr::analysis::MeasuredProfile> data;
+      for (const Input& in : inputs) data.push_back(in.profile);
+      gsr::analysis::OrthotropicConstants start = gsr::analysis::isotropic_constants(nu_joint);
+      start = {start.c11 / start.c33, start.c13 / start.c33, 1.0, start.c55 / start.c33};
+      const auto fit = gsr::analysis::fit_orthotropic(data, start);
+      gsr::RandomStream rng(gsr::derive_seed(static_cast<std::uint64_t>(params.seed), {preparation, "orthotropic", "bootstrap"}));
+      const std::vector<double> se = bootstrap_se(inputs, fp.bootstrap_resamples, rng, 3, [&](const auto& resample) {
+        const auto f = gsr::analysis::fit_orthotropic(resample, fit.c);
+        return std::vector<double>{f.c.c11, f.c.c13, f.c.c55};
+      });
+      const std::array<std::pair<const char*, double>, 3> ratios{
+          {{"c11", fit.c.c11}, {"c13", fit.c.c13}, {"c55", fit.c.c55}}};
+      for (std::size_t k = 0; k < ratios.size(); ++k) {
+        const std::string key = std::string("orthotropic_") + ratios[k].first + "_over_c33";
+        out.attribute(key, ratios[k].second);
+        out.attribute(key + "_se_bootstrap", se[k]);
+      }
+      out.attribute("chi2_orthotropic", fit.chi2);
+      out.attribute("chi2_per_dof_orthotropic", fit.chi2_per_dof);
+      out.attribute("points_orthotropic", std::uint64_t{fit.points});
+      out.attribute("orthotropic_converged", std::int64_t{fit.converged ? 1 : 0});
+      gsr::analysis::OrthotropicProfiles theory(data);
+      for (std::size_t k = 0; k < data.size(); ++k) {
+        std::vector<double> zz, xz;
+        theory.evaluate(k, fit.c, zz, xz);
+        for (double& v : zz) v *= data[k].h;
+        for (double& v : xz) v *= data[k].h;
+        const std::string dir = "curves/orthotropic/" + gsr::direction_tag(data[k].theta_deg);
+        std::vector<double> x_over_h(data[k].x);
+        for (double& v : x_over_h) v /= data[k].h;
+        out.write(dir + "/x_over_h", x_over_h, "1", "x / h of the profile's grid");
+        out.write(dir + "/h_sigma_zz", zz, "1", "orthotropic theory h sigma_zz / F0 on the profile's x grid");
+        out.write(dir + "/h_sigma_xz", xz, "1", "orthotropic theory h sigma_xz / F0 on the profile's x grid");
+      }
+      char line[240];
+      std::snprintf(line, sizeof line,
+                    " orthotropic C11/C33 = %.3f +- %.3f, C13/C33 = %.3f +- %.3f, C55/C33 = %.3f +- %.3f, chi2/dof %.2f;",
+                    fit.c.c11, se[0], fit.c.c13, se[1], fit.c.c55, se[2], fit.chi2_per_dof);
+      summary += line;
+    }
     out.commit();
     ctx.log.info(summary);
   });

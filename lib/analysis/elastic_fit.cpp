@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "analysis/elastic_layer.hpp"
+#include "analysis/fourier_series.hpp"
 #include "core/error.hpp"
 
 namespace gsr::analysis {
@@ -19,11 +20,53 @@ void theory_profile(const MeasuredProfile& p, double nu, std::vector<double>& zz
   }
 }
 
-ChiSquare chi_square(const std::vector<MeasuredProfile>& data, double nu) {
+namespace {
+
+// The isotropic theory of a set of periodic profiles for many nu in a row (a fit): each
+// grid's trigonometric table is computed once; the numbers are bottom_stress's.
+class IsotropicProfiles {
+ public:
+  explicit IsotropicProfiles(const std::vector<MeasuredProfile>& data) : data_(data) {
+    for (const MeasuredProfile& p : data) grids_.emplace_back(p.x, p.period);
+  }
+  void evaluate(std::size_t k, double nu, std::vector<double>& zz, std::vector<double>& xz) {
+    const MeasuredProfile& p = data_[k];
+    if (!(p.period > 0.0 && std::isfinite(p.period))) {  // not periodic: the general path
+      theory_profile(p, nu, zz, xz);
+      return;
+    }
+    const double theta = p.theta_deg * (3.14159265358979323846 / 180.0);
+    const double Fz = 1.0 * fourier::sl_cos(theta), Fx = 1.0 * fourier::sl_sin(theta);
+    const double h = p.h;
+    const std::size_t nmax = fourier::mode_count(p.period, h);
+    auto modes = [nu, h, Fz, Fx](double q) {
+      const BottomKernels kn = bottom_kernels(nu, q * h);
+      fourier::Mode<2> m;
+      m.c = {Fz * kn.zz_v, Fx * kn.xz_h};
+      m.s = {Fx * kn.zz_h, Fz * kn.xz_v};
+      return m;
+    };
+    const auto f = grids_[k].synthesize<2>(fourier::windowed_modes<2>(modes, p.period, nmax, p.window), {Fz, Fx});
+    zz.resize(f.size());
+    xz.resize(f.size());
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      zz[i] = f[i][0];
+      xz[i] = f[i][1];
+    }
+  }
+  ChiSquare chi_square(double nu);
+
+ private:
+  const std::vector<MeasuredProfile>& data_;
+  std::vector<fourier::PeriodicGrid> grids_;
+};
+
+ChiSquare IsotropicProfiles::chi_square(double nu) {
   ChiSquare c;
   std::vector<double> zz, xz;
-  for (const MeasuredProfile& p : data) {
-    theory_profile(p, nu, zz, xz);
+  for (std::size_t j = 0; j < data_.size(); ++j) {
+    const MeasuredProfile& p = data_[j];
+    evaluate(j, nu, zz, xz);
     for (std::size_t k = 0; k < p.x.size(); ++k) {
       if (p.se_zz[k] > 0.0) {
         const double r = (p.zz[k] - zz[k]) / p.se_zz[k];
@@ -40,12 +83,17 @@ ChiSquare chi_square(const std::vector<MeasuredProfile>& data, double nu) {
   return c;
 }
 
+}  // namespace
+
+ChiSquare chi_square(const std::vector<MeasuredProfile>& data, double nu) { return IsotropicProfiles(data).chi_square(nu); }
+
 NuFit fit_nu(const std::vector<MeasuredProfile>& data, double nu_min, double nu_max) {
   if (!(nu_min < nu_max) || nu_min <= -1.0 || nu_max > 0.5)
     throw Error::input("bad fit interval for nu", {.key = "elastic_fit.nu_min, nu_max",
                                                   .expected = "-1 < nu_min < nu_max <= 0.5"});
   NuFit f;
-  auto chi2 = [&](double nu) { return chi_square(data, nu).value; };
+  IsotropicProfiles model(data);
+  auto chi2 = [&](double nu) { return model.chi_square(nu).value; };
   const auto steps = static_cast<int>(std::ceil((nu_max - nu_min) / 0.01 - 1e-9));
   std::size_t best = 0;
   for (int k = 0; k <= steps; ++k) {
@@ -74,7 +122,7 @@ NuFit fit_nu(const std::vector<MeasuredProfile>& data, double nu_min, double nu_
     }
   }
   f.nu = 0.5 * (a + b);
-  const ChiSquare at = chi_square(data, f.nu);
+  const ChiSquare at = model.chi_square(f.nu);
   f.chi2 = at.value;
   f.points = at.points;
   f.chi2_per_dof = at.points > 1 ? at.value / static_cast<double>(at.points - 1) : 0.0;

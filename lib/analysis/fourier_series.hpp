@@ -41,17 +41,18 @@ struct Mode {
   std::array<double, N> s{};
 };
 
-// Periodic synthesis:
-//   f(x) = f0 / W + (2/W) sum_{n=1}^{nmax} w(q_n) [c_n cos(q_n x) + s_n sin(q_n x)],
-// q_n = 2 pi n / W; modes(q) gives (c, s); w is the window factor.
-template <std::size_t N, class Modes>
-std::vector<std::array<double, N>> periodic_sum(Modes&& modes, const std::array<double, N>& f0,
-                                                std::span<const double> xs, double period,
-                                                double decay_length, double window) {
+// The number of modes of a periodic series whose modes fall off like exp(-q decay_length).
+inline std::size_t mode_count(double period, double decay_length) {
   const double nmax_real = std::ceil(kTMax * period / (2.0 * kPi * decay_length));
   if (!(nmax_real <= kMaxModes))
     throw gsr::Error::input("elastic layer: period / thickness too large (too many modes)");
-  const auto nmax = static_cast<std::size_t>(nmax_real);
+  return static_cast<std::size_t>(nmax_real);
+}
+
+// The windowed amplitudes w(q_n) (c_n, s_n) of the modes n = 1 .. nmax (index 0 unused);
+// modes(q) gives (c, s), w is the window factor.
+template <std::size_t N, class Modes>
+std::vector<Mode<N>> windowed_modes(Modes&& modes, double period, std::size_t nmax, double window) {
   std::vector<Mode<N>> table(nmax + 1);
   for (std::size_t n = 1; n <= nmax; ++n) {
     const double q = 2.0 * kPi * static_cast<double>(n) / period;
@@ -62,21 +63,77 @@ std::vector<std::array<double, N>> periodic_sum(Modes&& modes, const std::array<
       table[n].s[k] = w * m.s[k];
     }
   }
+  return table;
+}
+
+// cos(q_n x) and sin(q_n x) of the phase 2 pi n x / W reduced to [-1/2, 1/2] periods (exact).
+inline void mode_phase(double x_over_period, std::size_t n, double& ca, double& sa) {
+  double r = static_cast<double>(n) * x_over_period;
+  r -= std::nearbyint(r);
+  const double a = 2.0 * kPi * r;
+  ca = sl_cos(a);
+  sa = sl_sin(a);
+}
+
+// Periodic synthesis:
+//   f(x) = f0 / W + (2/W) sum_{n=1}^{nmax} w(q_n) [c_n cos(q_n x) + s_n sin(q_n x)],
+// q_n = 2 pi n / W; modes(q) gives (c, s); w is the window factor.
+template <std::size_t N, class Modes>
+std::vector<std::array<double, N>> periodic_sum(Modes&& modes, const std::array<double, N>& f0,
+                                                std::span<const double> xs, double period,
+                                                double decay_length, double window) {
+  const std::size_t nmax = mode_count(period, decay_length);
+  const std::vector<Mode<N>> table = windowed_modes<N>(modes, period, nmax, window);
   std::vector<std::array<double, N>> out(xs.size());
   for (std::size_t i = 0; i < xs.size(); ++i) {
     const double xi = xs[i] / period;
     std::array<double, N> acc{};
     for (std::size_t n = 1; n <= nmax; ++n) {
-      double r = static_cast<double>(n) * xi;
-      r -= std::nearbyint(r);  // exact: phase reduced to [-1/2, 1/2] periods
-      const double a = 2.0 * kPi * r;
-      const double ca = sl_cos(a);
-      const double sa = sl_sin(a);
+      double ca, sa;
+      mode_phase(xi, n, ca, sa);
       for (std::size_t k = 0; k < N; ++k) acc[k] += table[n].c[k] * ca + table[n].s[k] * sa;
     }
     for (std::size_t k = 0; k < N; ++k) out[i][k] = f0[k] / period + 2.0 * acc[k] / period;
   }
   return out;
 }
+
+// The same synthesis on one fixed grid for many mode tables (a fit): the cos and sin of
+// every mode at every x are computed once. Gives periodic_sum's numbers, bit for bit.
+class PeriodicGrid {
+ public:
+  PeriodicGrid(std::span<const double> xs, double period) : xs_(xs.begin(), xs.end()), period_(period) {}
+
+  template <std::size_t N>
+  std::vector<std::array<double, N>> synthesize(const std::vector<Mode<N>>& table, const std::array<double, N>& f0) {
+    const std::size_t nmax = table.size() - 1, nx = xs_.size();
+    extend(nmax);
+    std::vector<std::array<double, N>> out(nx);
+    for (std::size_t i = 0; i < nx; ++i) {
+      std::array<double, N> acc{};
+      for (std::size_t n = 1; n <= nmax; ++n) {
+        const double ca = cos_[(n - 1) * nx + i], sa = sin_[(n - 1) * nx + i];
+        for (std::size_t k = 0; k < N; ++k) acc[k] += table[n].c[k] * ca + table[n].s[k] * sa;
+      }
+      for (std::size_t k = 0; k < N; ++k) out[i][k] = f0[k] / period_ + 2.0 * acc[k] / period_;
+    }
+    return out;
+  }
+
+ private:
+  void extend(std::size_t modes) {
+    const std::size_t nx = xs_.size();
+    if (modes <= modes_) return;
+    cos_.resize(modes * nx);
+    sin_.resize(modes * nx);
+    for (std::size_t n = modes_ + 1; n <= modes; ++n)
+      for (std::size_t i = 0; i < nx; ++i) mode_phase(xs_[i] / period_, n, cos_[(n - 1) * nx + i], sin_[(n - 1) * nx + i]);
+    modes_ = modes;
+  }
+  std::vector<double> xs_;
+  double period_;
+  std::vector<double> cos_, sin_;  // [mode n - 1][x]
+  std::size_t modes_ = 0;
+};
 
 }  // namespace gsr::analysis::fourier

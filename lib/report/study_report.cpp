@@ -62,6 +62,9 @@ struct FitSummary {
   bool has_vertical = false;
   double nu_v = 0, se_v = 0, boot_v = 0, chi_v = 0, nu_j = 0, se_j = 0, boot_j = 0, chi_j = 0;
   bool bound_v = false, bound_j = false;  // the fit sits on a bound of its range of nu
+  // Orthotropic elasticity, all directions jointly: C11, C13, C55 over C33, bootstrap errors.
+  double c11 = 0, c13 = 0, c55 = 0, c11_se = 0, c13_se = 0, c55_se = 0, chi_o = 0;
+  bool converged_o = true;
 };
 
 const std::map<std::string, std::string> kPaperPhi = {{"rain-like", "0.820(2)"}, {"grain-by-grain", "0.812(4)"}};
@@ -157,6 +160,14 @@ std::string study_report(const StudyInputs& in) {
       f.boot_j = a.number("nu_joint_se_bootstrap");
       f.chi_j = a.number("chi2_per_dof_joint");
       f.bound_j = a.integer("nu_joint_at_bound") != 0;
+      f.c11 = a.number("orthotropic_c11_over_c33");
+      f.c13 = a.number("orthotropic_c13_over_c33");
+      f.c55 = a.number("orthotropic_c55_over_c33");
+      f.c11_se = a.number("orthotropic_c11_over_c33_se_bootstrap");
+      f.c13_se = a.number("orthotropic_c13_over_c33_se_bootstrap");
+      f.c55_se = a.number("orthotropic_c55_over_c33_se_bootstrap");
+      f.chi_o = a.number("chi2_per_dof_orthotropic");
+      f.converged_o = a.integer("orthotropic_converged") != 0;
       const std::string prep = a.choice("preparation", gsr::kPreparations);
       if (fits.contains(prep))
         throw Error::input("a second fit of the same preparation",
@@ -217,6 +228,12 @@ std::string study_report(const StudyInputs& in) {
     };
     if (f.has_vertical) check_fit("vertical", f.chi_v, f.bound_v, f.boot_v);
     check_fit("joint", f.chi_j, f.bound_j, f.boot_j);
+    row("orthotropic C11 / C33, all directions", prep, "-", fmt("%.3f +- %.3f", f.c11, f.c11_se), 0, 0);
+    row("orthotropic C13 / C33, all directions", prep, "-", fmt("%.3f +- %.3f", f.c13, f.c13_se), 0, 0);
+    row("orthotropic C55 / C33, all directions", prep, "-",
+        fmt("%.3f +- %.3f, chi2/dof %.2f", f.c55, f.c55_se, f.chi_o), 0, 0);
+    if (!f.converged_o)
+      warnings.push_back(prep + ", orthotropic fit: the simplex did not converge within its budget");
   }
   for (const auto& [prep, dirs] : profiles)
     for (const auto& [dir, p] : dirs) {
@@ -241,6 +258,26 @@ std::string study_report(const StudyInputs& in) {
       const double err = ratio * std::sqrt(a * a + b * b);
       row("sigma_xz maxima GG / RL, " + dir, "both", "about 1.1", fmt("%.3f +- %.3f", ratio, err), ratio, err);
     }
+  if (!fits.empty()) {
+    // Does anisotropy explain a poor isotropic fit? The same data, one model with one
+    // parameter and one with three, beside the fabric of the same packings.
+    r += "\n## Isotropic against orthotropic elasticity\n\nBoth fitted to the profiles of every load direction "
+         "jointly (chi2 over both components; degrees of freedom: points minus 1 and minus 3). The orthotropic "
+         "medium has a vertical axis, C11 (xx), C13, C33 (zz), C55 (shear); C11 = C33 and C55 = (C11 - C13) / 2 "
+         "is isotropic. a2, a4: the contact-angle anisotropy of the same packings.\n\n"
+         "| preparation | chi2/dof isotropic | chi2/dof orthotropic | C11 / C33 | C13 / C33 | C55 / C33 | "
+         "(C11 - C13) / 2 C55 | a2 | a4 |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& [prep, f] : fits) {
+      const auto s = summaries.find(prep);
+      const std::string fabric = s == summaries.end() ? "- | -"
+                                                      : fmt("%.3f +- %.3f | %.3f +- %.3f", s->second.a2.mean,
+                                                            s->second.a2.error, s->second.a4.mean, s->second.a4.error);
+      r += "| " + prep + " | " + fmt("%.2f", f.chi_j) + " | " + fmt("%.2f", f.chi_o) + " | " +
+           fmt("%.3f +- %.3f", f.c11, f.c11_se) + " | " + fmt("%.3f +- %.3f", f.c13, f.c13_se) + " | " +
+           fmt("%.3f +- %.3f", f.c55, f.c55_se) + " | " + fmt("%.3f", (f.c11 - f.c13) / (2.0 * f.c55)) + " | " +
+           fabric + " |\n";
+    }
+  }
   r += "\n## Warnings\n\n";
   if (warnings.empty()) r += "None: every fit lies inside its range with chi2/dof at most 3, every error bar rests on "
                              "at least 3 samples, and most overloads stayed linear.\n";
