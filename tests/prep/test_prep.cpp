@@ -184,6 +184,39 @@ TEST_CASE("grain-by-grain with buried grains held: the engine follows the surfac
   CHECK(again.steps == held.steps);
 }
 
+TEST_CASE("grain-by-grain with the load-following release: held grains set free as the load reaches them") {
+  PrepareParams params = small("grain-by-grain", 200);
+  params.box.layer_aspect_ratio = 1.0;  // a tall pile: about ten largest diameters
+  params.grain_by_grain->hold = HoldParams{.depth_over_d_max = 2.0};
+  const auto held = prep::grain_by_grain(params, 1);
+  params.grain_by_grain->hold->release_force_change = 1.0;
+  const auto released = prep::grain_by_grain(params, 1);
+  MESSAGE("releases " << released.releases << ", held at the end " << released.held_at_end << " (without release "
+                      << held.held_at_end << "); disc-steps " << released.disc_steps << " vs " << held.disc_steps);
+  CHECK(held.releases == 0);
+  CHECK(released.releases > 0);
+  CHECK(released.held_at_end > 0);
+  CHECK(released.disc_steps > held.disc_steps);  // the released grains are integrated again
+  // A threshold no load change reaches holds exactly as no release does: the same bits.
+  params.grain_by_grain->hold->release_force_change = 1e6;
+  const auto never = prep::grain_by_grain(params, 1);
+  CHECK(never.releases == 0);
+  CHECK(never.snapshot.x[0] == held.snapshot.x[0]);
+  CHECK(never.steps == held.steps);
+  // The released pile is whole: every grain touching after a short run, and the same
+  // seed gives the same bits.
+  dem::Engine engine(released.snapshot, released.params);
+  engine.run(1000);
+  const auto z = engine.contacts_per_disc();
+  for (std::size_t i = 0; i < z.size(); ++i)
+    if (!engine.state().fixed[i]) CHECK(z[i] >= 1);
+  params.grain_by_grain->hold->release_force_change = 1.0;
+  const auto again = prep::grain_by_grain(params, 1);
+  CHECK(again.snapshot.x[0] == released.snapshot.x[0]);
+  CHECK(again.snapshot.pairs.size() == released.snapshot.pairs.size());
+  CHECK(again.releases == released.releases);
+}
+
 TEST_CASE("relaxation: a small rain-like packing reaches the five tests; a tiny budget does not") {
   const PrepareParams params = small("rain-like", 60);
   const dem::Packing start = prep::rain_like_start(params, 1);
