@@ -59,7 +59,7 @@ void predict(const Predict& p) {
     for (const auto& [key, value] : {std::pair{"--c11", p.c11}, {"--c13", p.c13}, {"--c33", p.c33}, {"--c55", p.c55}})
       if (!value) throw gsr::Error::input("missing option", {.key = key, .expected = "an elastic constant of the orthotropic model"});
     const gsr::analysis::OrthotropicConstants c{*p.c11, *p.c13, *p.c33, *p.c55};
-    if (!(c.c11 > 0.0 && c.c33 > 0.0 && c.c55 > 0.0 && c.c11 * c.c33 > c.c13 * c.c13))
+    if (!gsr::analysis::is_positive_definite(c))
       throw gsr::Error::input("elastic constants not positive definite",
                               {.key = "--c11 --c13 --c33 --c55",
                                .value = gsr::params::format_number(c.c11) + " " + gsr::params::format_number(c.c13) + " " +
@@ -306,9 +306,7 @@ int main(int argc, char** argv) {
     {
       std::vector<gsr::analysis::MeasuredProfile> data;
       for (const Input& in : inputs) data.push_back(in.profile);
-      gsr::analysis::OrthotropicConstants start = gsr::analysis::isotropic_constants(nu_joint);
-      start = {start.c11 / start.c33, start.c13 / start.c33, 1.0, start.c55 / start.c33};
-      const auto fit = gsr::analysis::fit_orthotropic(data, start);
+      const auto fit = gsr::analysis::fit_orthotropic(data, gsr::analysis::isotropic_constants(nu_joint));
       gsr::RandomStream rng(gsr::derive_seed(static_cast<std::uint64_t>(params.seed), {preparation, "orthotropic", "bootstrap"}));
       const std::vector<double> se = bootstrap_se(inputs, fp.bootstrap_resamples, rng, 3, [&](const auto& resample) {
         const auto f = gsr::analysis::fit_orthotropic(resample, fit.c);

@@ -46,13 +46,7 @@ class IsotropicProfiles {
       m.s = {Fx * kn.zz_h, Fz * kn.xz_v};
       return m;
     };
-    const auto f = grids_[k].synthesize<2>(fourier::windowed_modes<2>(modes, p.period, nmax, p.window), {Fz, Fx});
-    zz.resize(f.size());
-    xz.resize(f.size());
-    for (std::size_t i = 0; i < f.size(); ++i) {
-      zz[i] = f[i][0];
-      xz[i] = f[i][1];
-    }
+    grids_[k].synthesize_profile(fourier::windowed_modes<2>(modes, p.period, nmax, p.window), Fz, Fx, zz, xz);
   }
   ChiSquare chi_square(double nu);
 
@@ -67,23 +61,28 @@ ChiSquare IsotropicProfiles::chi_square(double nu) {
   for (std::size_t j = 0; j < data_.size(); ++j) {
     const MeasuredProfile& p = data_[j];
     evaluate(j, nu, zz, xz);
-    for (std::size_t k = 0; k < p.x.size(); ++k) {
-      if (p.se_zz[k] > 0.0) {
-        const double r = (p.zz[k] - zz[k]) / p.se_zz[k];
-        c.value += r * r;
-        ++c.points;
-      }
-      if (p.se_xz[k] > 0.0) {
-        const double r = (p.xz[k] - xz[k]) / p.se_xz[k];
-        c.value += r * r;
-        ++c.points;
-      }
-    }
+    add_residuals(p, zz, xz, c);
   }
   return c;
 }
 
 }  // namespace
+
+void add_residuals(const MeasuredProfile& p, const std::vector<double>& zz, const std::vector<double>& xz,
+                   ChiSquare& chi) {
+  for (std::size_t k = 0; k < p.x.size(); ++k) {
+    if (p.se_zz[k] > 0.0) {
+      const double r = (p.zz[k] - zz[k]) / p.se_zz[k];
+      chi.value += r * r;
+      ++chi.points;
+    }
+    if (p.se_xz[k] > 0.0) {
+      const double r = (p.xz[k] - xz[k]) / p.se_xz[k];
+      chi.value += r * r;
+      ++chi.points;
+    }
+  }
+}
 
 ChiSquare chi_square(const std::vector<MeasuredProfile>& data, double nu) { return IsotropicProfiles(data).chi_square(nu); }
 

@@ -23,6 +23,10 @@ struct ChiSquare {
   std::size_t points = 0;
 };
 ChiSquare chi_square(const std::vector<MeasuredProfile>& data, double nu);
+// Adds profile p's squared residuals against a theory (zz, xz) on its grid, each divided
+// by its standard error; points with a zero error are left out. Every fit's chi^2.
+void add_residuals(const MeasuredProfile& p, const std::vector<double>& zz, const std::vector<double>& xz,
+                   ChiSquare& chi);
 
 // Theory at nu on a profile's own grid: (zz, xz) normalised by F0.
 void theory_profile(const MeasuredProfile& p, double nu, std::vector<double>& zz, std::vector<double>& xz);

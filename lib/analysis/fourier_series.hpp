@@ -120,6 +120,18 @@ class PeriodicGrid {
     return out;
   }
 
+  // A bottom profile: the two fields (sigma_zz, sigma_xz) of a load (Fz, Fx), unpacked.
+  void synthesize_profile(const std::vector<Mode<2>>& table, double Fz, double Fx, std::vector<double>& zz,
+                          std::vector<double>& xz) {
+    const auto f = synthesize<2>(table, {Fz, Fx});
+    zz.resize(f.size());
+    xz.resize(f.size());
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      zz[i] = f[i][0];
+      xz[i] = f[i][1];
+    }
+  }
+
  private:
   void extend(std::size_t modes) {
     const std::size_t nx = xs_.size();

@@ -61,33 +61,15 @@ void OrthotropicProfiles::evaluate(std::size_t k, const OrthotropicConstants& c,
     mode.s = {Fx * kn.zz_h, Fz * kn.xz_v};
     return mode;
   };
-  const auto f = grids_[k].synthesize<2>(fourier::windowed_modes<2>(modes, W, nmax, p.window), {Fz, Fx});
-  zz.resize(f.size());
-  xz.resize(f.size());
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    zz[i] = f[i][0];
-    xz[i] = f[i][1];
-  }
+  grids_[k].synthesize_profile(fourier::windowed_modes<2>(modes, W, nmax, p.window), Fz, Fx, zz, xz);
 }
 
 ChiSquare OrthotropicProfiles::chi_square(const OrthotropicConstants& c) {
   ChiSquare chi;
   std::vector<double> zz, xz;
   for (std::size_t k = 0; k < data_.size(); ++k) {
-    const MeasuredProfile& p = data_[k];
     evaluate(k, c, zz, xz);
-    for (std::size_t i = 0; i < p.x.size(); ++i) {
-      if (p.se_zz[i] > 0.0) {
-        const double r = (p.zz[i] - zz[i]) / p.se_zz[i];
-        chi.value += r * r;
-        ++chi.points;
-      }
-      if (p.se_xz[i] > 0.0) {
-        const double r = (p.xz[i] - xz[i]) / p.se_xz[i];
-        chi.value += r * r;
-        ++chi.points;
-      }
-    }
+    add_residuals(data_[k], zz, xz, chi);
   }
   return chi;
 }

@@ -44,8 +44,9 @@ struct OrthotropicFit {
   bool converged = false;     // the simplex shrank below its tolerance within the budget
 };
 
-// Nelder-Mead from `start` in the variables (ln C11, ln C55, artanh(C13 / sqrt(C11 C33)))
-// with C33 = 1, which keep every trial constant positive definite.
+// Nelder-Mead from `start` (any scale: it is divided by its C33) in the variables
+// (ln C11, ln C55, artanh(C13 / sqrt(C11 C33))) with C33 = 1, which keep every trial
+// constant positive definite.
 OrthotropicFit fit_orthotropic(const std::vector<MeasuredProfile>& data, const OrthotropicConstants& start);
 
 }  // namespace gsr::analysis

@@ -92,12 +92,16 @@ BottomKernels kernels_from_transfer(const Mat2& q) { return {q.d, q.b, -q.c, q.a
 
 }  // namespace
 
+bool is_positive_definite(const OrthotropicConstants& c) {
+  return c.c11 > 0.0 && c.c33 > 0.0 && c.c55 > 0.0 && c.c11 * c.c33 > c.c13 * c.c13;
+}
+
 void check_positive_definite(const OrthotropicConstants& c) {
   const std::string got = "C11 = " + std::to_string(c.c11) + ", C13 = " + std::to_string(c.c13) +
                           ", C33 = " + std::to_string(c.c33) + ", C55 = " + std::to_string(c.c55);
   if (!(std::isfinite(c.c11) && std::isfinite(c.c13) && std::isfinite(c.c33) && std::isfinite(c.c55)))
     throw gsr::Error::input("orthotropic layer: elastic constants must be finite (" + got + ")");
-  if (!(c.c11 > 0.0 && c.c33 > 0.0 && c.c55 > 0.0 && c.c11 * c.c33 > c.c13 * c.c13))
+  if (!is_positive_definite(c))
     throw gsr::Error::input("orthotropic layer: elastic constants not positive definite (" + got +
                             "; expected C11 > 0, C33 > 0, C55 > 0 and C11 C33 > C13^2)");
 }

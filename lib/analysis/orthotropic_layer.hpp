@@ -30,8 +30,10 @@ struct OrthotropicLayer {
   double h;  // thickness, > 0
 };
 
-// Throws gsr::Error::input unless the constants are finite and the strain energy is
-// positive definite: C11 > 0, C33 > 0, C55 > 0 and C11 C33 > C13^2.
+// Whether the strain energy is positive definite: C11 > 0, C33 > 0, C55 > 0 and
+// C11 C33 > C13^2 (false for any NaN).
+bool is_positive_definite(const OrthotropicConstants& c);
+// Throws gsr::Error::input unless the constants are finite and positive definite.
 void check_positive_definite(const OrthotropicConstants& c);
 
 // The plane-strain constants of an isotropic medium of Poisson ratio nu, with mu = 1.

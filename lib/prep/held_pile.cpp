@@ -25,6 +25,10 @@ HeldPile::HeldPile(const dem::EngineSnapshot& start, const HoldParams& hold, con
   start_engine();
 }
 
+double HeldPile::disc_mass(std::size_t g) const {
+  return model_.density * dem::pi * pile_.radius[g] * pile_.radius[g];
+}
+
 std::size_t HeldPile::held_count() const {
   return static_cast<std::size_t>(std::count(held_.begin(), held_.end(), std::uint8_t{1}));
 }
@@ -56,7 +60,7 @@ void HeldPile::take_engine_state() {
   // A pair's damping is that of its two discs as they really are: one the engine made with
   // a boundary disc got the coefficient of a contact with a fixed grain (the pile's own
   // pairs have theirs already).
-  const auto mass = [&](std::uint32_t g) { return model_.density * dem::pi * pile_.radius[g] * pile_.radius[g]; };
+  const auto mass = [&](std::uint32_t g) { return disc_mass(g); };
   for (dem::ContactRecord p : s.pairs) {
     p.i = ids_[p.i];
     p.j = ids_[p.j];
@@ -74,7 +78,8 @@ void HeldPile::take_engine_state() {
   pile_.sliding = s.sliding;
 }
 
-void HeldPile::hold_deep_grains() {
+std::vector<std::uint32_t> HeldPile::hold_deep_grains() {
+  std::vector<std::uint32_t> newly_held;
   const std::size_t n = pile_.radius.size();
   const double width = pile_.width;
   // The free surface: the highest disc top over bins one largest diameter wide.
@@ -100,9 +105,11 @@ void HeldPile::hold_deep_grains() {
     if (surface - (pile_.y[0][g] + pile_.radius[g]) <= depth) continue;
     const double speed = std::sqrt(pile_.x[1][g] * pile_.x[1][g] + pile_.y[1][g] * pile_.y[1][g]);
     if (speed >= rest || std::fabs(pile_.theta[1][g]) * pile_.radius[g] >= rest) continue;
-    held_[g] = 2;  // newly held: its reference force is taken below
+    held_[g] = 1;
+    newly_held.push_back(static_cast<std::uint32_t>(g));
     for (int k = 1; k < 4; ++k) pile_.x[k][g] = pile_.y[k][g] = pile_.theta[k][g] = 0.0;
   }
+  return newly_held;
 }
 
 void HeldPile::net_forces() {
@@ -110,8 +117,7 @@ void HeldPile::net_forces() {
   const double h = pile_.dt, width = pile_.width;
   for (auto& f : force_) f.assign(n, 0.0);
   std::vector<double> torque(n, 0.0);
-  const auto mass = [&](std::uint32_t g) { return model_.density * dem::pi * pile_.radius[g] * pile_.radius[g]; };
-  for (std::uint32_t g = 0; g < n; ++g) force_[1][g] = -mass(g) * model_.gravity;
+  for (std::uint32_t g = 0; g < n; ++g) force_[1][g] = -disc_mass(g) * model_.gravity;
   for (const dem::ContactRecord& pair : pile_.pairs) {
     if (!pair.touching) continue;
     const std::uint32_t i = pair.i, j = pair.j;
@@ -136,21 +142,20 @@ void HeldPile::net_forces() {
   for (std::size_t g = 0; g < n; ++g) force_[2][g] = torque[g] / pile_.radius[g];
 }
 
-void HeldPile::release_reloaded_grains() {
+void HeldPile::release_reloaded_grains(const std::vector<std::uint32_t>& newly_held) {
+  if (!(hold_.release_force_change > 0.0)) return;
   const std::size_t n = pile_.radius.size();
   for (auto& f : held_force_) f.resize(n, 0.0);
-  const bool releasing = hold_.release_force_change > 0.0;
-  if (releasing) net_forces();
+  net_forces();
+  std::vector<std::uint8_t> is_new(n, 0);
+  for (std::uint32_t g : newly_held) {  // the load it is held under
+    is_new[g] = 1;
+    for (int c = 0; c < 3; ++c) held_force_[c][g] = force_[c][g];
+  }
   const double h = pile_.dt;
   for (std::size_t g = 0; g < n; ++g) {
-    if (held_[g] == 2) {  // newly held: the load it is held under
-      held_[g] = 1;
-      if (releasing)
-        for (int c = 0; c < 3; ++c) held_force_[c][g] = force_[c][g];
-      continue;
-    }
-    if (!held_[g] || !releasing) continue;
-    const double mass = model_.density * dem::pi * pile_.radius[g] * pile_.radius[g];
+    if (!held_[g] || is_new[g]) continue;
+    const double mass = disc_mass(g);
     const double limit = hold_.release_force_change * mass * model_.gravity;
     double change2 = 0.0;
     for (int c = 0; c < 3; ++c) change2 += (force_[c][g] - held_force_[c][g]) * (force_[c][g] - held_force_[c][g]);
@@ -258,8 +263,7 @@ void HeldPile::start_engine() {
 
 void HeldPile::add_disc(double r, double x) {
   take_engine_state();
-  hold_deep_grains();
-  release_reloaded_grains();
+  release_reloaded_grains(hold_deep_grains());
   add_disc_at_rest(pile_, model_, r, x, landing_height(pile_.x[0], pile_.y[0], pile_.radius, pile_.width, r, x));
   held_.push_back(0);
   start_engine();

@@ -51,9 +51,12 @@ class HeldPile {
 
  private:
   void take_engine_state();      // engine -> pile_
-  void hold_deep_grains();       // marks held_, zeroes their derivatives
+  std::vector<std::uint32_t> hold_deep_grains();  // marks held_, zeroes their derivatives; the new ones
   void net_forces();             // force_ <- contact forces + weight of every disc of pile_
-  void release_reloaded_grains();  // frees held grains whose force changed (then held_force_)
+  // Records the force the newly held grains are held under and frees the other held
+  // grains whose force has changed beyond HoldParams::release_force_change.
+  void release_reloaded_grains(const std::vector<std::uint32_t>& newly_held);
+  double disc_mass(std::size_t g) const;
   void start_engine();           // pile_ -> engine_ over bottom + boundary + active
 
   HoldParams hold_;

@@ -58,8 +58,7 @@ TEST_CASE("Orthotropic fit: its theory is bottom_stress's, bit for bit") {
 TEST_CASE("Orthotropic fit recovers the constants of noise-free profiles") {
   for (const OrthotropicConstants truth : {OrthotropicConstants{2.0, 0.4, 1.0, 0.35}, OrthotropicConstants{0.6, 0.2, 1.0, 0.5}}) {
     const auto data = synthetic(truth);
-    const OrthotropicConstants start = isotropic_constants(0.3);
-    const auto fit = fit_orthotropic(data, {start.c11 / start.c33, start.c13 / start.c33, 1.0, start.c55 / start.c33});
+    const auto fit = fit_orthotropic(data, isotropic_constants(0.3));  // the fit divides by C33
     INFO("C11 = " << truth.c11 << ": fitted " << fit.c.c11 << " " << fit.c.c13 << " " << fit.c.c55 << ", chi2 "
                   << fit.chi2 << ", " << fit.evaluations << " evaluations");
     CHECK(fit.converged);
