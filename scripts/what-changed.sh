@@ -4,14 +4,15 @@
 # runs/W/params key by key, and lists the stage commands make would run for TARGET if
 # the run were made now -- without writing anything in runs/W.
 # usage: scripts/what-changed.sh WORKFLOW RUNS BIN_DIR TARGET MAKE_ARGS...
-#   (the run folder is RUNS/WORKFLOW; MAKE_ARGS are passed to the make -n that lists stages)
+#   (the run folder is RUNS/WORKFLOW; MAKE_ARGS are passed to the make -n that lists stages;
+#   the workflow file is $WORKFLOW_FILE, by default workflows/WORKFLOW.yaml)
 set -euo pipefail
 workflow=$1 runs=$2 bin=$3 target=$4
 shift 4
 run_dir=$runs/$workflow
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-"$bin/plan" --params "workflows/$workflow.yaml" --out "$tmp/$workflow" --log-level warn
+"$bin/plan" --params "${WORKFLOW_FILE:-workflows/$workflow.yaml}" --out "$tmp/$workflow" --log-level warn
 new_plan=$tmp/$workflow
 mk_n() { make -f Makefile.pipeline --no-print-directory -n WORKFLOW="$workflow" "$@" "dag-$target" 2>/dev/null || true; }
 

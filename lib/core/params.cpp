@@ -83,6 +83,8 @@ std::string Range::describe() const {
 }
 
 bool Choices::allows(const std::string& s) const {
+  if (any_path)
+    return !s.empty() && std::none_of(s.begin(), s.end(), [](char c) { return std::iscntrl(static_cast<unsigned char>(c)); });
   if (values.empty()) {
     if (s.empty()) return false;
     for (char c : s)
@@ -94,6 +96,7 @@ bool Choices::allows(const std::string& s) const {
 }
 
 std::string Choices::describe() const {
+  if (any_path) return "a file path";
   if (values.empty()) return "a name of letters, digits, '.', '_' or '-'";
   std::string text = "one of";
   for (std::size_t i = 0; i < values.size(); ++i) text += (i ? ", " : " ") + values[i];

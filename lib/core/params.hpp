@@ -51,13 +51,15 @@ inline Range open_between(double low, double high) {
 
 // Allowed values for a string: a fixed list, or (empty list) a safe name: letters,
 // digits, '.', '_' and '-' only, so it can become part of a file name or a make target
-// without quoting.
+// without quoting; or (file_path) any file path of printable characters, kept as text.
 struct Choices {
   std::vector<std::string> values;
+  bool any_path = false;
   bool allows(const std::string& s) const;
   std::string describe() const;
 };
 inline Choices safe_name() { return {}; }
+inline Choices file_path() { return {.values = {}, .any_path = true}; }
 
 class YamlLoader {
  public:

@@ -27,6 +27,7 @@ void check_overload(const OverloadParams& o, const std::string& file) {
 Workflow load_workflow(const std::filesystem::path& file) {
   Workflow w = params::from_yaml_file<Workflow>(file);
   const std::string name = file.string();
+  w.file = file.generic_string();
   if (w.elastic_fit.nu_min >= w.elastic_fit.nu_max)
     throw Error::input("empty fit interval", {.file = name, .key = "elastic_fit.nu_min",
                                               .value = params::format_number(w.elastic_fit.nu_min),
@@ -44,7 +45,7 @@ Workflow load_workflow(const std::filesystem::path& file) {
   return w;
 }
 
-std::vector<StageParamFile> stage_param_files(const Workflow& w) {
+std::vector<StageParamFile> stage_param_files(const Workflow& w, const std::string& run) {
   std::vector<StageParamFile> files;
   for (const std::string& prep : w.preparations) {
     PrepareParams p{.seed = w.seed, .preparation = prep, .grains = w.grains, .box = w.box,
@@ -65,7 +66,7 @@ std::vector<StageParamFile> stage_param_files(const Workflow& w) {
   files.push_back({"elastic-fit", params::canonical_text(ElasticFitStageParams{
                                       .seed = w.seed, .elastic_fit = w.elastic_fit})});
   files.push_back({"report", params::canonical_text(ReportStageParams{
-                                 .workflow = w.name, .preparations = w.preparations,
+                                 .workflow = w.name, .workflow_file = w.file, .run = run, .preparations = w.preparations,
                                  .load_directions_deg = w.load_directions_deg, .report = w.report})});
   return files;
 }

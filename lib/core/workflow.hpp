@@ -220,6 +220,7 @@ struct ReportParams {
 // The whole workflow file.
 struct Workflow {
   std::string name = "paper";
+  std::string file;  // the file it was read from, as given (not a key)
   std::int64_t seed = 2005;  // master seed: every stream derives from it (core/rng.hpp)
   std::int64_t samples = 8;
   std::vector<std::string> preparations = kPreparations;
@@ -331,13 +332,17 @@ struct ElasticFitStageParams {
 };
 
 struct ReportStageParams {
-  std::string workflow;
+  std::string workflow;       // the workflow's name key
+  std::string workflow_file;  // the file the plan read, as it was given
+  std::string run;            // the run folder's name (runs/<run>)
   std::vector<std::string> preparations;
   std::vector<double> load_directions_deg;
   ReportParams report;
   template <class V>
   void visit(V& v) {
     v("workflow", workflow, params::safe_name());
+    v("workflow_file", workflow_file, params::file_path());
+    v("run", run, params::file_path());
     v("preparations", preparations, params::Choices{kPreparations});
     v("load_directions_deg", load_directions_deg, params::open_between(-90.0, 90.0));
     v.section("report", report);
@@ -349,8 +354,9 @@ struct StageParamFile {
   std::string stem;
   std::string text;
 };
-// Every stage parameter file the workflow implies, in a fixed order.
-std::vector<StageParamFile> stage_param_files(const Workflow& workflow);
+// Every stage parameter file the workflow implies, in a fixed order, for the run folder
+// named `run`.
+std::vector<StageParamFile> stage_param_files(const Workflow& workflow, const std::string& run);
 
 // Sample folder name: 1 -> "s01", 12 -> "s12", 123 -> "s123".
 std::string sample_tag(std::int64_t sample);

@@ -41,7 +41,9 @@ PlanResult write_plan(const Workflow& workflow, const std::filesystem::path& run
     const bool yaml = path.extension() == ".yaml";  // plan.mk is make syntax: no keys to name
     result.changes.push_back(before.empty() || !yaml ? std::vector<std::string>{} : key_changes(before, content));
   };
-  for (const StageParamFile& file : stage_param_files(workflow))
+  const std::filesystem::path folder = run_dir.lexically_normal();
+  const std::string run = (folder.has_filename() ? folder : folder.parent_path()).filename().string();
+  for (const StageParamFile& file : stage_param_files(workflow, run))
     record(run_dir / "params" / (file.stem + ".yaml"), file.text);
   record(run_dir / "plan.mk", plan_makefile(workflow));
   return result;

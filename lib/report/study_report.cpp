@@ -101,6 +101,22 @@ std::string agreement(const std::string& paper, double m, double e) {
   return fmt(std::fabs(z) <= 2.0 ? "yes (%+.1f)" : "no (%+.1f)", z) + (approximate ? ", the paper gives no error" : "");
 }
 
+// The title names what the reader ran: the workflow, or the run folder when its name or
+// its file is not the workflow's own (a WORKFLOW_FILE given to make, a renamed copy).
+std::string title(const StudyInputs& in) {
+  const std::string run = in.run.empty() ? in.workflow : in.run;
+  const std::string own_file = "workflows/" + run + ".yaml";
+  const bool own = run == in.workflow &&
+                   (in.workflow_file.empty() || in.workflow_file == own_file ||
+                    (in.workflow_file.size() > own_file.size() &&
+                     in.workflow_file.ends_with("/" + own_file)));
+  std::string t = own ? "# Report: workflow `" + run + "`\n\n" : "# Report: run `" + run + "`\n\n";
+  if (!in.workflow_file.empty())
+    t += "Workflow file `" + in.workflow_file + "`" +
+         (own ? "" : " (its name key: `" + in.workflow + "`)") + ", run folder `" + run + "`.\n\n";
+  return t;
+}
+
 }  // namespace
 
 std::string study_report(const StudyInputs& in) {
@@ -184,7 +200,7 @@ std::string study_report(const StudyInputs& in) {
     if (!profiles.contains(prep))
       throw Error::input("a fit without profiles", {.key = "--in", .value = prep, .expected = "its profile-<dir>.h5 among the inputs"});
 
-  std::string r = "# Report: workflow `" + in.workflow + "`\n\n";
+  std::string r = title(in);
   r += "Atman et al. 2005, *Sensitivity of the stress response function to packing preparation*, "
        "reproduced. Numbers are mean +- standard error over samples unless said otherwise; nu is the "
        "plane-strain Poisson ratio of the fit (curvature error, bootstrap error over samples).\n\n";

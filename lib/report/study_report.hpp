@@ -11,7 +11,9 @@
 namespace gsr::report {
 
 struct StudyInputs {
-  std::string workflow;
+  std::string workflow;       // the workflow's name key
+  std::string workflow_file;  // the file the plan read ("" if unknown)
+  std::string run;            // the run folder's name ("" if unknown)
   std::vector<std::filesystem::path> artifacts;    // packing.h5, profile-*.h5, fit.h5 (any order)
   std::vector<std::filesystem::path> parameter_files;
   std::filesystem::path relative_to;               // paths in the report are relative to this

@@ -139,7 +139,7 @@ TEST_CASE("malformed YAML reports the line") {
 
 TEST_CASE("stage parameter files carry only what the stage reads") {
   const gsr::Workflow w = parse(base);
-  const auto files = gsr::stage_param_files(w);
+  const auto files = gsr::stage_param_files(w, "test");
   const auto find = [&](const std::string& stem) {
     for (const auto& f : files)
       if (f.stem == stem) return f.text;
@@ -153,7 +153,7 @@ TEST_CASE("stage parameter files carry only what the stage reads") {
   // A coarse-graining change touches only the coarse-grain file.
   gsr::Workflow changed = w;
   changed.coarse_grain.window_over_mean_diameter = 5.0;
-  const auto changed_files = gsr::stage_param_files(changed);
+  const auto changed_files = gsr::stage_param_files(changed, "test");
   REQUIRE(changed_files.size() == files.size());
   for (std::size_t i = 0; i < files.size(); ++i)
     CHECK((files[i].text != changed_files[i].text) == (files[i].stem == "coarse-grain"));
@@ -161,6 +161,20 @@ TEST_CASE("stage parameter files carry only what the stage reads") {
   const std::string prep = find("prepare-rain-like");
   const auto reread = gsr::params::from_yaml<gsr::PrepareParams>(gsr::params::load_yaml_text(prep, "p"), "p");
   CHECK(gsr::params::canonical_text(reread) == prep);
+}
+
+TEST_CASE("the report's parameter file names the workflow file and the run folder") {
+  gsr::Workflow w = parse(base);
+  w.file = "my runs/w \"1\".yaml";  // spaces and quotes survive the round trip
+  for (const auto& f : gsr::stage_param_files(w, "run-2")) {
+    if (f.stem != "report") continue;
+    const auto r = gsr::params::from_yaml<gsr::ReportStageParams>(gsr::params::load_yaml_text(f.text, "r"), "r");
+    CHECK(r.workflow_file == w.file);
+    CHECK(r.run == "run-2");
+    CHECK(r.workflow == w.name);
+    return;
+  }
+  FAIL("no report parameter file");
 }
 
 TEST_CASE("shipped workflows load and have the paper's parameters") {
