@@ -2,10 +2,13 @@
 # (points with error bars: h sigma_zz / F0 black circles, h sigma_xz / F0 grey squares)
 # and isotropic elasticity at the fitted nu (solid: joint fit of both directions; dashed,
 # vertical panel: fit of the vertical load alone), nu in the legend below the panels.
-# Left: vertical F0; right: 45 degrees.
-# usage: gnuplot -e "dir='runs/W/fits'; prep='rain-like'; out='runs/W/figure10'" scripts/plot-figure10.gp
+# One panel per load direction (dirs, the workflow's direction tags; the paper's: vertical
+# on the left, 45 degrees on the right).
+# usage: gnuplot -e "dir='runs/W/fits'; prep='rain-like'; out='runs/W/figure10'; dirs='0deg 45deg'" scripts/plot-figure10.gp
 if (!exists("prep")) prep = "rain-like"
 if (!exists("out")) out = dir."/figure10"
+if (!exists("dirs")) dirs = "0deg 45deg"
+load "scripts/plot-directions.gp"
 set xrange [-2:2]
 set xlabel "x / h"
 set ylabel "h {/Symbol s} / F_0"
@@ -13,12 +16,12 @@ set grid lc rgb "#e0e0e0"
 set key outside bottom center horizontal Left reverse samplen 1.5 font ",11"
 set xzeroaxis lt 1 lc rgb "#a0a0a0"
 do for [fmt in "svg png"] {
-  if (fmt eq "svg") { set terminal svg size 1000,480 font "Helvetica,14" background rgb "white" }
-  else { set terminal pngcairo size 1000,480 font "Helvetica,12" }
+  if (fmt eq "svg") { set terminal svg size panels_width,480 font "Helvetica,14" background rgb "white" }
+  else { set terminal pngcairo size panels_width,480 font "Helvetica,12" }
   set output out.".".fmt
-  set multiplot layout 1,2 title prep
-  do for [d in "0deg 45deg"] {
-    set title (d eq "0deg" ? "vertical F_0" : "F_0 at 45{/Symbol \260}")
+  set multiplot layout 1,panels title prep
+  do for [d in dirs] {
+    set title direction_title(d)
     data = dir."/".prep."-".d.".dat"
     fit = dir."/".prep."-fit-".d.".dat"
     stats fit using 6 nooutput

@@ -23,9 +23,14 @@ namespace {
 std::string fit_tables(const gsr::artifact::ArtifactReader& in, const std::filesystem::path& out) {
   const std::string prep = in.choice("preparation", gsr::kPreparations);
   const bool has_vertical = in.attributes().contains("nu_vertical");
-  for (const std::string& dir : {std::string("0deg"), std::string("45deg")}) {
-    const std::string j = "curves/joint/" + dir + "/";
-    if (!in.has(j + "x_over_h")) continue;
+  // Every load direction of the fit: curves/joint/<dir>/x_over_h.
+  std::vector<std::string> dirs;
+  const std::string head = "curves/joint/", tail = "/x_over_h";
+  for (const std::string& name : in.dataset_names())
+    if (name.starts_with(head) && name.ends_with(tail) && name.size() > head.size() + tail.size())
+      dirs.push_back(name.substr(head.size(), name.size() - head.size() - tail.size()));
+  for (const std::string& dir : dirs) {
+    const std::string j = head + dir + "/";
     const auto x = in.doubles(j + "x_over_h"), zz = in.doubles(j + "h_sigma_zz"), xz = in.doubles(j + "h_sigma_xz");
     std::vector<double> vzz(x.size(), NAN), vxz(x.size(), NAN);
     if (has_vertical) {

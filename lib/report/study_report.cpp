@@ -1,5 +1,6 @@
 #include "report/study_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
@@ -101,6 +102,24 @@ std::string agreement(const std::string& paper, double m, double e) {
   return fmt(std::fabs(z) <= 2.0 ? "yes (%+.1f)" : "no (%+.1f)", z) + (approximate ? ", the paper gives no error" : "");
 }
 
+// The load directions are keyed "45 deg", "-30 deg" (the report's row labels).
+std::string tag_degrees(const std::string& key) { return key.substr(0, key.find(' ')); }
+
+// Direction keys in the order of their angles (-30 before 0 before 45).
+struct ByAngle {
+  bool operator()(const std::string& a, const std::string& b) const {
+    return std::strtod(a.c_str(), nullptr) < std::strtod(b.c_str(), nullptr);
+  }
+};
+
+// "0 and 45", "0, 30 and 60": the directions of `keys` in words.
+std::string degrees_list(const std::vector<std::string>& keys) {
+  std::string text;
+  for (std::size_t k = 0; k < keys.size(); ++k)
+    text += (k == 0 ? "" : k + 1 == keys.size() ? " and " : ", ") + tag_degrees(keys[k]);
+  return text;
+}
+
 // The title names what the reader ran: the workflow, or the run folder when its name or
 // its file is not the workflow's own (a WORKFLOW_FILE given to make, a renamed copy).
 std::string title(const StudyInputs& in) {
@@ -121,7 +140,7 @@ std::string title(const StudyInputs& in) {
 
 std::string study_report(const StudyInputs& in) {
   std::vector<std::filesystem::path> packings;
-  std::map<std::string, std::map<std::string, ProfileSummary>> profiles;  // prep -> dir -> summary
+  std::map<std::string, std::map<std::string, ProfileSummary, ByAngle>> profiles;  // prep -> dir -> summary
   std::map<std::string, FitSummary> fits;
   std::string checksums;
   for (const auto& path : in.artifacts) {
@@ -229,7 +248,10 @@ std::string study_report(const StudyInputs& in) {
     if (f.has_vertical)
       row("nu, vertical load", prep, get(kPaperNu, prep),
           fmt("%.3f +- %.4f +- %.4f, chi2/dof %.2f", f.nu_v, f.se_v, f.boot_v, f.chi_v), f.nu_v, f.boot_v);
-    row("nu, 0 and 45 deg jointly", prep, "-",
+    std::vector<std::string> fitted;  // the directions of this preparation's profiles
+    if (profiles.contains(prep))
+      for (const auto& [dir, unused] : profiles[prep]) fitted.push_back(dir);
+    row("nu, " + degrees_list(fitted) + " deg jointly", prep, "-",
         fmt("%.3f +- %.4f +- %.4f, chi2/dof %.2f", f.nu_j, f.se_j, f.boot_j, f.chi_j), 0, 0);
     const auto check_fit = [&](const std::string& which, double chi, bool bound, double bootstrap) {
       if (std::isnan(bootstrap))
@@ -272,7 +294,10 @@ std::string study_report(const StudyInputs& in) {
       // everywhere, and this number reaches report.md.
       const double a = gg.xz_max_se / gg.xz_max, b = rl.xz_max_se / rl.xz_max;
       const double err = ratio * std::sqrt(a * a + b * b);
-      row("sigma_xz maxima GG / RL, " + dir, "both", "about 1.1", fmt("%.3f +- %.3f", ratio, err), ratio, err);
+      // The paper's "typically 10 % larger" is about its two directions only.
+      const bool papers = dir == "0 deg" || dir == "45 deg";
+      row("sigma_xz maxima GG / RL, " + dir, "both", papers ? "about 1.1" : "-", fmt("%.3f +- %.3f", ratio, err),
+          ratio, err);
     }
   if (!fits.empty()) {
     // Does anisotropy explain a poor isotropic fit? The same data, one model with one
@@ -294,6 +319,11 @@ std::string study_report(const StudyInputs& in) {
            fabric + " |\n";
     }
   }
+  std::vector<std::string> all_dirs;  // every direction with a profile
+  for (const auto& [prep, dirs] : profiles)
+    for (const auto& [dir, unused] : dirs)
+      if (std::find(all_dirs.begin(), all_dirs.end(), dir) == all_dirs.end()) all_dirs.push_back(dir);
+  std::sort(all_dirs.begin(), all_dirs.end(), ByAngle{});
   r += "\n## Warnings\n\n";
   if (warnings.empty()) r += "None: every fit lies inside its range with chi2/dof at most 3, every error bar rests on "
                              "at least 3 samples, and most overloads stayed linear.\n";
@@ -303,8 +333,10 @@ std::string study_report(const StudyInputs& in) {
        "![figure 6](figure6.png)\n\n"
        "Figure 7: change of the contact forces in response to one overload (black: increase, red: decrease; "
        "width by size).\n\n![figure 7](figure7.png)\n\n"
-       "Figures 8 and 9: h sigma_zz / F0 and h sigma_xz / F0 against x / h, RL and GG, vertical and 45-degree "
-       "loads.\n\n![figure 8](figure8.png)\n\n![figure 9](figure9.png)\n\n"
+       "Figures 8 and 9: h sigma_zz / F0 and h sigma_xz / F0 against x / h, RL and GG, " +
+       (all_dirs == std::vector<std::string>{"0 deg", "45 deg"} ? std::string("vertical and 45-degree loads")
+                                                            : "loads at " + degrees_list(all_dirs) + " degrees") +
+       ".\n\n![figure 8](figure8.png)\n\n![figure 9](figure9.png)\n\n"
        "Figures 10 and 11: RL and GG profiles with isotropic elasticity at the fitted nu.\n\n"
        "![figure 10](figure10.png)\n\n![figure 11](figure11.png)\n\n"
        "Tables: `packings.md` (microstructure), `profiles.md`, `fits.md`, `responses.txt` (audit of the "

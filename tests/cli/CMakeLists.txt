@@ -158,6 +158,10 @@ add_test(NAME cli.artifact.resealed-values
                  $<TARGET_FILE:reseal_artifact>)
 set_tests_properties(cli.artifact.resealed-values PROPERTIES TIMEOUT 300)
 # The whole ci study with every stage under strace: nothing written outside its outputs.
+# Any list of load directions runs end to end (three, one negative, no 45 degrees).
+add_test(NAME cli.pipeline.any-directions
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/any_directions.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.pipeline.any-directions PROPERTIES TIMEOUT 600)
 add_test(NAME cli.pipeline.writes-only-outputs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/writes_only_out.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.pipeline.writes-only-outputs PROPERTIES TIMEOUT 600)

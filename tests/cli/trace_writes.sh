@@ -2,7 +2,7 @@
 # A RUN= prefix for the pipeline's stage commands (tests/cli/writes_only_out.sh): runs the
 # stage under strace and fails (exit 3) if it created, opened for writing, renamed, linked
 # or removed any path other than its outputs: the value of --out (a file, its .tmp, or
-# anything inside it when it is a folder) and of --figure7, and the folders on the way to
+# anything inside it when it is a folder) and of --figure7 and --html, and the folders on the way to
 # them. Only calls that succeeded count. Each traced command is listed in
 # TRACE_DIR/commands.
 # usage: trace_writes.sh TRACE_DIR COMMAND ARGS...
@@ -18,7 +18,7 @@ code=$?
 outs=()
 prev=
 for a in "$@"; do
-  case $prev in --out | --figure7) outs+=("$(realpath -m -- "$a")") ;; esac
+  case $prev in --out | --figure7 | --html) outs+=("$(realpath -m -- "$a")") ;; esac
   prev=$a
 done
 allowed() {  # PATH CALL
