@@ -294,13 +294,16 @@ void CanonicalWriter::operator()(std::string_view key, const bool& value) {
 void CanonicalWriter::operator()(std::string_view key, const std::string& value, const Choices&) {
   line(key, quote(value));
 }
+// An empty list is an absent key: a list read from a file is never empty.
 void CanonicalWriter::operator()(std::string_view key, const std::vector<double>& value, Range) {
+  if (value.empty()) return;
   std::string list = "[";
   for (std::size_t i = 0; i < value.size(); ++i) list += (i ? ", " : "") + format_number(value[i]);
   line(key, list + "]");
 }
 void CanonicalWriter::operator()(std::string_view key, const std::vector<std::string>& value,
                                  const Choices&) {
+  if (value.empty()) return;
   std::string list = "[";
   for (std::size_t i = 0; i < value.size(); ++i) list += (i ? ", " : "") + quote(value[i]);
   line(key, list + "]");

@@ -34,14 +34,24 @@ Workflow load_workflow(const std::filesystem::path& file) {
                                               .expected = "less than elastic_fit.nu_max = " +
                                                           params::format_number(w.elastic_fit.nu_max)});
   check_overload(w.overload, name);
-  for (std::size_t i = 0; i < w.load_directions_deg.size(); ++i)
-    for (std::size_t j = 0; j < i; ++j)
-      if (w.load_directions_deg[i] == w.load_directions_deg[j] ||  // -0 == 0
-          direction_tag(w.load_directions_deg[i]) == direction_tag(w.load_directions_deg[j]))
-        throw Error::input("duplicate load direction",
-                           {.file = name, .key = "load_directions_deg[" + std::to_string(i) + "]",
-                            .value = params::format_number(w.load_directions_deg[i]),
-                            .expected = "distinct directions"});
+  if (w.overload.dynamic_audit)
+    for (std::size_t i = 0; i < w.overload.dynamic_audit->directions_deg.size(); ++i) {
+      const double d = w.overload.dynamic_audit->directions_deg[i];
+      if (std::find(w.load_directions_deg.begin(), w.load_directions_deg.end(), d) == w.load_directions_deg.end())
+        throw Error::input("an audited direction that is not a load direction",
+                           {.file = name, .key = "overload.dynamic_audit.directions_deg[" + std::to_string(i) + "]",
+                            .value = params::format_number(d), .expected = "one of load_directions_deg"});
+    }
+  const auto check_distinct = [&](const std::vector<double>& list, const std::string& key) {
+    for (std::size_t i = 0; i < list.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (list[i] == list[j] || direction_tag(list[i]) == direction_tag(list[j]))  // -0 == 0
+          throw Error::input("duplicate load direction",
+                             {.file = name, .key = key + "[" + std::to_string(i) + "]",
+                              .value = params::format_number(list[i]), .expected = "distinct directions"});
+  };
+  check_distinct(w.load_directions_deg, "load_directions_deg");
+  check_distinct(w.sweep_directions_deg, "sweep_directions_deg");
   return w;
 }
 
@@ -55,12 +65,35 @@ std::vector<StageParamFile> stage_param_files(const Workflow& w, const std::stri
     files.push_back({"prepare-" + prep, params::canonical_text(p)});
   }
   files.push_back({"equilibrate", params::canonical_text(EquilibrateParams{.equilibrium = w.equilibrium})});
-  for (double direction : w.load_directions_deg)
+  for (double direction : w.load_directions_deg) {
+    OverloadParams overload = w.overload;
+    if (overload.dynamic_audit) {  // audited here, or not at all (dynamic_audit.directions_deg)
+      const auto& audited = overload.dynamic_audit->directions_deg;
+      if (!audited.empty() && std::find(audited.begin(), audited.end(), direction) == audited.end())
+        overload.dynamic_audit.reset();
+      else
+        overload.dynamic_audit->directions_deg.clear();
+    }
     files.push_back({"overload-" + direction_tag(direction),
                      params::canonical_text(OverloadStageParams{.seed = w.seed,
                                                                 .direction_deg = direction,
                                                                 .equilibrium = w.equilibrium,
-                                                                .overload = w.overload})});
+                                                                .overload = overload})});
+  }
+  // The sweep's other directions: the workflow's method, no dynamic audit (the load
+  // directions' audits cross-check the method).
+  for (double direction : sweep_directions(w)) {
+    if (std::any_of(w.load_directions_deg.begin(), w.load_directions_deg.end(),
+                    [&](double d) { return direction_tag(d) == direction_tag(direction); }))
+      continue;
+    OverloadParams overload = w.overload;
+    overload.dynamic_audit.reset();
+    files.push_back({"overload-" + direction_tag(direction),
+                     params::canonical_text(OverloadStageParams{.seed = w.seed,
+                                                                .direction_deg = direction,
+                                                                .equilibrium = w.equilibrium,
+                                                                .overload = overload})});
+  }
   files.push_back({"coarse-grain",
                    params::canonical_text(CoarseGrainStageParams{.coarse_grain = w.coarse_grain})});
   files.push_back({"elastic-fit", params::canonical_text(ElasticFitStageParams{
@@ -69,6 +102,16 @@ std::vector<StageParamFile> stage_param_files(const Workflow& w, const std::stri
                                  .workflow = w.name, .workflow_file = w.file, .run = run, .preparations = w.preparations,
                                  .load_directions_deg = w.load_directions_deg, .report = w.report})});
   return files;
+}
+
+std::vector<double> sweep_directions(const Workflow& w) {
+  std::vector<double> all;
+  for (const auto* list : {&w.load_directions_deg, &w.sweep_directions_deg})
+    for (double d : *list)
+      if (std::none_of(all.begin(), all.end(), [&](double a) { return direction_tag(a) == direction_tag(d); }))
+        all.push_back(d);
+  std::sort(all.begin(), all.end());
+  return all;
 }
 
 std::string sample_tag(std::int64_t sample) {

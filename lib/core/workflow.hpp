@@ -155,9 +155,13 @@ struct EquilibriumParams {
 // changes and sliding are stored beside the static results; the static ones are used).
 struct DynamicAuditParams {
   std::int64_t load_points = 1;  // per response, spread evenly over its load points
+  // The load directions whose responses are audited; empty (the key absent): every one.
+  // A workflow-level choice: the plan leaves the audit out of the other directions' files.
+  std::vector<double> directions_deg;
   template <class V>
   void visit(V& v) {
     v("load_points", load_points, params::between(1, 100'000));
+    v("directions_deg", directions_deg, params::open_between(-90.0, 90.0));
   }
 };
 
@@ -225,6 +229,8 @@ struct Workflow {
   std::int64_t samples = 8;
   std::vector<std::string> preparations = kPreparations;
   std::vector<double> load_directions_deg = {0.0, 45.0};  // from the vertical
+  // The load-angle sweep of `make angles`, from the same packings (with the load directions).
+  std::vector<double> sweep_directions_deg = {-75.0, -60.0, -45.0, -30.0, -15.0, 0.0, 15.0, 30.0, 45.0, 60.0, 75.0};
   GrainsParams grains;
   BoxParams box;
   ContactParams contact;
@@ -244,6 +250,7 @@ struct Workflow {
     v("samples", samples, params::between(1, 10'000));
     v("preparations", preparations, params::Choices{kPreparations});
     v("load_directions_deg", load_directions_deg, params::open_between(-90.0, 90.0));
+    v("sweep_directions_deg", sweep_directions_deg, params::open_between(-90.0, 90.0));
     v.section("grains", grains);
     v.section("box", box);
     v.section("contact", contact);
@@ -363,5 +370,9 @@ std::string sample_tag(std::int64_t sample);
 
 // Short name of a load direction for file names: 0 -> "0deg", 45 -> "45deg", 22.5 -> "22.5deg".
 std::string direction_tag(double degrees);
+
+// The directions of the load-angle sweep: the load directions and the sweep's, once each,
+// in the order of their angles.
+std::vector<double> sweep_directions(const Workflow& workflow);
 
 }  // namespace gsr

@@ -20,6 +20,8 @@ std::string plan_makefile(const Workflow& w) {
   for (std::int64_t s = 1; s <= w.samples; ++s) text.append(" ").append(sample_tag(s));
   text += "\nPLAN_DIRECTIONS :=";
   for (double d : w.load_directions_deg) text.append(" ").append(direction_tag(d));
+  text += "\nPLAN_SWEEP_DIRECTIONS :=";
+  for (double d : sweep_directions(w)) text.append(" ").append(direction_tag(d));
   text += "\n";
   return text;
 }

@@ -1,0 +1,267 @@
+// angle-table: the load-angle sweep (make angles) as tables. --in: the sweep's
+// profile-<dir>.h5 of every preparation, their fit-sweep.h5 (both elasticity fits over all
+// directions) and, for the superposition test, the response-<dir>.h5 of every sample.
+// Writes into --out (a folder): <prep>-<dir>.dat (the profile: x/h, h sigma_zz/F0, se,
+// h sigma_xz/F0, se), <prep>-fit-<dir>.dat (x/h, isotropic zz, xz, orthotropic zz, xz) and
+// <prep>-peaks.dat (one row per direction, columns named in its header); prints angles.md.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+#include "artifact/reader.hpp"
+#include "core/det_math.hpp"
+#include "core/error.hpp"
+#include "core/files.hpp"
+#include "core/params.hpp"
+#include "core/workflow.hpp"
+#include "report/angle_table.hpp"
+#include "response/response_artifact.hpp"
+#include "stage/scaffold.hpp"
+
+namespace {
+
+using gsr::report::Peak;
+using gsr::report::ProfilePeaks;
+
+struct Direction {
+  ProfilePeaks measured, isotropic, orthotropic;
+  std::uint64_t overloads = 0, total = 0;
+};
+
+struct Fit {
+  double nu = NAN, nu_se = NAN, chi_iso = NAN, c11 = NAN, c13 = NAN, c55 = NAN, c11_se = NAN, c13_se = NAN,
+         c55_se = NAN, chi_ortho = NAN;
+  std::size_t directions = 0;
+};
+
+struct Response {
+  gsr::response::ResponseData data;
+  std::vector<std::uint64_t> discs;  // load_points/disc
+  double tolerance = 0.0;
+};
+
+std::string fmt(const char* f, double a, double b = 0.0) {
+  char s[96];
+  std::snprintf(s, sizeof s, f, a, b);
+  return s;
+}
+std::string value_se(double v, double se) { return std::isnan(se) ? fmt("%.3f", v) : fmt("%.3f +- %.3f", v, se); }
+std::string position_se(double v, double se) { return std::isnan(se) ? fmt("%.2f", v) : fmt("%.2f +- %.2f", v, se); }
+
+// The theory curves of a fit for one direction: zz and xz, or empty when absent.
+ProfilePeaks theory(const gsr::artifact::ArtifactReader& fit, const std::string& model, const std::string& dir,
+                    std::vector<double>& x, std::vector<double>& zz, std::vector<double>& xz) {
+  const std::string g = "curves/" + model + "/" + dir + "/";
+  if (!fit.has(g + "x_over_h")) {
+    x.clear(), zz.clear(), xz.clear();
+    return gsr::report::curve_peaks({}, {}, {});
+  }
+  x = fit.doubles(g + "x_over_h"), zz = fit.doubles(g + "h_sigma_zz"), xz = fit.doubles(g + "h_sigma_xz");
+  return gsr::report::curve_peaks(x, zz, xz);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const gsr::stage::Spec spec{
+      .name = "angle-table",
+      .summary = "tables of the load-angle sweep: peaks against theta, both elasticity fits, superposition test",
+      .inputs_help = "profile-<dir>.h5, fit-sweep.h5 and response-<dir>.h5 files of the sweep",
+      .min_inputs = 1,
+      .needs_params = false,
+      .output_help = "folder for the gnuplot tables",
+      .example = "angle-table --in runs/ci/*/profile-*.h5 runs/ci/*/fit-sweep.h5 runs/ci/*/s*/response-*.h5"
+                 " --out runs/ci/angles > runs/ci/angles.md"};
+  return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {
+    std::map<std::string, std::map<double, Direction>> sweep;  // prep -> theta -> peaks
+    std::map<std::string, Fit> fits;
+    std::map<std::string, std::map<std::int64_t, std::map<double, Response>>> responses;  // prep -> sample -> theta
+    std::vector<const gsr::artifact::ArtifactReader*> fit_files;
+    std::vector<gsr::artifact::ArtifactReader> readers;
+    readers.reserve(ctx.inputs.size());
+    for (const auto& path : ctx.inputs) readers.push_back(gsr::artifact::ArtifactReader::open_any(path));
+
+    for (const auto& in : readers) {
+      const std::string format = in.format();
+      const std::string prep = in.choice("preparation", gsr::kPreparations);
+      if (format == "gsr.profile") {
+        const auto x = in.doubles("profile/x_over_h"), zz = in.doubles("profile/h_sigma_zz"),
+                   zz_se = in.doubles("profile/h_se_zz"), xz = in.doubles("profile/h_sigma_xz"),
+                   xz_se = in.doubles("profile/h_se_xz");
+        const double theta = in.number("direction_deg");
+        Direction& d = sweep[prep][theta];
+        d.measured = gsr::report::measured_peaks(x, zz, zz_se, xz, xz_se, in.doubles("samples/sigma_zz"),
+                                                 in.doubles("samples/sigma_xz"));
+        d.overloads = in.unsigned_integer("overloads");
+        d.total = in.unsigned_integer("overloads_total");
+        std::string table = "# " + prep + ", load " + gsr::direction_tag(theta) + ": x/h  h*sigma_zz/F0  se  h*sigma_xz/F0  se\n";
+        char line[160];
+        for (std::size_t k = 0; k < x.size(); ++k) {
+          std::snprintf(line, sizeof line, "%.6g %.6g %.6g %.6g %.6g\n", x[k], zz[k], zz_se[k], xz[k], xz_se[k]);
+          table += line;
+        }
+        gsr::write_text_if_changed(ctx.output / (prep + "-" + gsr::direction_tag(theta) + ".dat"), table);
+      } else if (format == "gsr.fit") {
+        if (fits.contains(prep))
+          throw gsr::Error::input("two fits of one preparation", {.file = in.path().string(), .key = "preparation",
+                                                                  .value = prep, .expected = "one fit-sweep.h5 each"});
+        fit_files.push_back(&in);
+        Fit& f = fits[prep];
+        f.nu = in.number("nu_joint");
+        f.nu_se = in.number("nu_joint_se_bootstrap");
+        f.chi_iso = in.number("chi2_per_dof_joint");
+        f.c11 = in.number("orthotropic_c11_over_c33");
+        f.c13 = in.number("orthotropic_c13_over_c33");
+        f.c55 = in.number("orthotropic_c55_over_c33");
+        f.c11_se = in.number("orthotropic_c11_over_c33_se_bootstrap");
+        f.c13_se = in.number("orthotropic_c13_over_c33_se_bootstrap");
+        f.c55_se = in.number("orthotropic_c55_over_c33_se_bootstrap");
+        f.chi_ortho = in.number("chi2_per_dof_orthotropic");
+      } else if (format == gsr::response::kResponseType.format) {
+        Response r{gsr::response::read_response(in), in.uint64s("load_points/disc"), in.number("linearity_tolerance")};
+        const double theta = r.data.direction_deg;
+        responses[prep][in.integer("sample")][theta] = std::move(r);
+      } else {
+        throw gsr::Error::input("not an input of angle-table", {.file = in.path().string(), .key = "format",
+                                                                .value = format,
+                                                                .expected = "gsr.profile, gsr.fit or gsr.response"});
+      }
+    }
+
+    // The fits' curves and peaks, per direction of the profiles.
+    for (const auto* fit : fit_files) {
+      const std::string prep = fit->choice("preparation", gsr::kPreparations);
+      for (auto& [theta, d] : sweep[prep]) {
+        const std::string dir = gsr::direction_tag(theta);
+        std::vector<double> x, izz, ixz, ox, ozz, oxz;
+        d.isotropic = theory(*fit, "joint", dir, x, izz, ixz);
+        d.orthotropic = theory(*fit, "orthotropic", dir, ox, ozz, oxz);
+        if (x.empty()) continue;
+        ++fits[prep].directions;
+        std::string table = "# " + prep + ", load " + dir + ": x/h  isotropic h*sigma_zz/F0, h*sigma_xz/F0  orthotropic zz, xz\n";
+        char line[200];
+        for (std::size_t k = 0; k < x.size(); ++k) {
+          std::snprintf(line, sizeof line, "%.6g %.6g %.6g %.6g %.6g\n", x[k], izz[k], ixz[k],
+                        ozz.empty() ? NAN : ozz[k], oxz.empty() ? NAN : oxz[k]);
+          table += line;
+        }
+        gsr::write_text_if_changed(ctx.output / (prep + "-fit-" + dir + ".dat"), table);
+      }
+    }
+
+    std::cout << "# Load-angle sweep\n\nThe response to one localized force F0 at theta degrees from the vertical "
+                 "(positive: with a +x component), from the packings of the workflow's study. Heights: h sigma / F0 of "
+                 "the mean profile, +- its standard error there; positions: x / h, mean +- standard error of each "
+                 "sample's own extremum. iso, ortho: isotropic and orthotropic elasticity fitted to every direction "
+                 "of the sweep at once (fit-sweep.h5).\n";
+    for (auto& [prep, by_theta] : sweep) {
+      std::string peaks = "# " + prep + ": theta  measured [value se x x_se] for zz_max, xz_max, xz_min;"
+                          "  isotropic [value x] for the same three;  orthotropic [value x] for the same three\n";
+      const auto m = [](const Peak& p) { return fmt("%.6g %.6g ", p.value, p.value_se) + fmt("%.6g %.6g ", p.x, p.x_se); };
+      const auto t = [](const Peak& p) { return fmt("%.6g %.6g ", p.value, p.x); };
+      for (const auto& [theta, d] : by_theta) {
+        peaks += gsr::params::format_number(theta) + " " + m(d.measured.zz_max) + m(d.measured.xz_max) +
+                 m(d.measured.xz_min) + t(d.isotropic.zz_max) + t(d.isotropic.xz_max) + t(d.isotropic.xz_min) +
+                 t(d.orthotropic.zz_max) + t(d.orthotropic.xz_max) + t(d.orthotropic.xz_min);
+        peaks.back() = '\n';
+      }
+      gsr::write_text_if_changed(ctx.output / (prep + "-peaks.dat"), peaks);
+
+      std::cout << "\n## " << prep << "\n\n";
+      if (fits.contains(prep)) {
+        const Fit& f = fits[prep];
+        std::cout << "Both fits over the " << f.directions << " directions: isotropic nu = "
+                  << value_se(f.nu, f.nu_se) << ", chi2/dof " << fmt("%.2f", f.chi_iso)
+                  << "; orthotropic C11/C33 = " << value_se(f.c11, f.c11_se) << ", C13/C33 = " << value_se(f.c13, f.c13_se)
+                  << ", C55/C33 = " << value_se(f.c55, f.c55_se) << ", chi2/dof " << fmt("%.2f", f.chi_ortho) << ".\n\n";
+      }
+      std::cout << "| theta | overloads linear | h sigma_zz max | iso | ortho | h sigma_xz max | iso | ortho | "
+                   "h sigma_xz min | iso | ortho |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+      for (const auto& [theta, d] : by_theta)
+        std::cout << "| " << gsr::params::format_number(theta) << " | " << d.overloads << " of " << d.total << " | "
+                  << value_se(d.measured.zz_max.value, d.measured.zz_max.value_se) << " | "
+                  << fmt("%.3f", d.isotropic.zz_max.value) << " | " << fmt("%.3f", d.orthotropic.zz_max.value) << " | "
+                  << value_se(d.measured.xz_max.value, d.measured.xz_max.value_se) << " | "
+                  << fmt("%.3f", d.isotropic.xz_max.value) << " | " << fmt("%.3f", d.orthotropic.xz_max.value) << " | "
+                  << value_se(d.measured.xz_min.value, d.measured.xz_min.value_se) << " | "
+                  << fmt("%.3f", d.isotropic.xz_min.value) << " | " << fmt("%.3f", d.orthotropic.xz_min.value) << " |\n";
+      std::cout << "\nPositions x / h:\n\n| theta | sigma_zz max | iso | ortho | sigma_xz max | iso | ortho | "
+                   "sigma_xz min | iso | ortho |\n|---|---|---|---|---|---|---|---|---|---|\n";
+      for (const auto& [theta, d] : by_theta)
+        std::cout << "| " << gsr::params::format_number(theta) << " | "
+                  << position_se(d.measured.zz_max.x, d.measured.zz_max.x_se) << " | " << fmt("%.2f", d.isotropic.zz_max.x)
+                  << " | " << fmt("%.2f", d.orthotropic.zz_max.x) << " | "
+                  << position_se(d.measured.xz_max.x, d.measured.xz_max.x_se) << " | " << fmt("%.2f", d.isotropic.xz_max.x)
+                  << " | " << fmt("%.2f", d.orthotropic.xz_max.x) << " | "
+                  << position_se(d.measured.xz_min.x, d.measured.xz_min.x_se) << " | " << fmt("%.2f", d.isotropic.xz_min.x)
+                  << " | " << fmt("%.2f", d.orthotropic.xz_min.x) << " |\n";
+    }
+
+    // Superposition, per load point: R(+theta) + R(-theta) = 2 cos(theta) R(0) when the
+    // response is linear in the force (no contact made, broken or sliding because of it).
+    if (!responses.empty())
+      std::cout << "\n## Superposition of +theta and -theta\n\nPer load point, the residual max |R(+theta) + R(-theta) - "
+                   "2 cos(theta) R(0)| / max |R(0)| over the bottom grains' force changes; zero for a linear response. "
+                   "Flagged: residual above the workflow's linearity tolerance. \"linear\": the load points that the "
+                   "overload audit found linear in all three directions.\n\n"
+                   "| preparation | theta | load points | flagged | median residual | largest | linear | flagged of linear |\n"
+                   "|---|---|---|---|---|---|---|---|\n";
+    std::string flagged_list;
+    for (const auto& [prep, by_sample] : responses) {
+      std::map<double, std::vector<std::pair<double, bool>>> residuals;  // theta -> (residual, linear)
+      std::size_t listed = 0;
+      for (const auto& [sample, by_theta] : by_sample) {
+        const auto vertical = by_theta.find(0.0);
+        if (vertical == by_theta.end()) continue;
+        for (const auto& [theta, plus] : by_theta) {
+          if (!(theta > 0.0)) continue;
+          const auto minus = by_theta.find(-theta);
+          if (minus == by_theta.end()) continue;
+          const auto& v = vertical->second;
+          if (plus.discs != v.discs || minus->second.discs != v.discs)
+            throw gsr::Error::input("responses of one sample at different load points",
+                                    {.key = "load_points/disc", .value = prep + " sample " + std::to_string(sample),
+                                     .expected = "the same load points in every direction"});
+          const double c = gsr::det::cos(theta * (gsr::det::pi / 180.0));
+          const std::size_t nb = v.data.bottom_grains;
+          for (std::size_t p = 0; p < v.data.load_points; ++p) {
+            const auto row = [&](const std::vector<double>& a) {
+              return std::vector<double>(a.begin() + p * nb, a.begin() + (p + 1) * nb);
+            };
+            const double r = gsr::report::superposition_residual(
+                row(plus.data.delta_fx), row(plus.data.delta_fy), row(minus->second.data.delta_fx),
+                row(minus->second.data.delta_fy), row(v.data.delta_fx), row(v.data.delta_fy), c);
+            const bool linear = plus.data.linear[p] && minus->second.data.linear[p] && v.data.linear[p];
+            residuals[theta].push_back({r, linear});
+            if (!(r <= v.tolerance) && listed < 12) {
+              ++listed;
+              flagged_list += "- " + prep + ", sample " + std::to_string(sample) + ", load point " + std::to_string(p) +
+                              ", theta +-" + gsr::params::format_number(theta) + ": residual " + fmt("%.3g", r) +
+                              (linear ? " (each direction passed the overload audit)" : "") + "\n";
+            }
+          }
+        }
+      }
+      const double tolerance = by_sample.begin()->second.begin()->second.tolerance;
+      for (auto& [theta, list] : residuals) {
+        std::vector<double> all;
+        std::size_t flagged = 0, linear = 0, flagged_linear = 0;
+        for (const auto& [r, lin] : list) {
+          all.push_back(r);
+          const bool bad = !(r <= tolerance);
+          flagged += bad;
+          linear += lin;
+          flagged_linear += bad && lin;
+        }
+        std::sort(all.begin(), all.end());
+        const double median = all.size() % 2 ? all[all.size() / 2] : 0.5 * (all[all.size() / 2 - 1] + all[all.size() / 2]);
+        std::cout << "| " << prep << " | " << gsr::params::format_number(theta) << " | " << all.size() << " | " << flagged
+                  << " | " << fmt("%.3g", median) << " | " << fmt("%.3g", all.back()) << " | " << linear << " | "
+                  << flagged_linear << " |\n";
+      }
+    }
+    if (!flagged_list.empty()) std::cout << "\nFlagged load points (at most 12 per preparation):\n\n" << flagged_list;
+  });
+}
