@@ -7,6 +7,9 @@ seed: 2005
 samples: 64
 preparations: [rain-like, grain-by-grain]
 load_directions_deg: [0, 45]
+# make angles: the sweep of this ensemble is its two load directions (`make angles WORKFLOW=paper`
+# sweeps -75..75 degrees).
+sweep_directions_deg: [0, 45]
 
 grains:
   count: 900

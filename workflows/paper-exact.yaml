@@ -8,6 +8,9 @@ seed: 2005
 samples: 8
 preparations: [rain-like, grain-by-grain]
 load_directions_deg: [0, 45]
+# make angles: the exact procedure's overloads are dynamic (2.7 s each): its sweep is the paper's two
+# directions; `make angles WORKFLOW=paper` sweeps -75..75 degrees on the fast model.
+sweep_directions_deg: [0, 45]
 
 grains:
   count: 3600
