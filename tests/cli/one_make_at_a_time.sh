@@ -9,11 +9,11 @@ trap 'rm -rf "$dir"' EXIT
 cd "$src"
 mk() { make -f Makefile.pipeline --no-print-directory WORKFLOW=ci SKIP_BUILD=1 BUILD="$build" RUNS="$dir" "$@"; }
 mk plan > /dev/null 2>&1 || { echo "FAIL: plan"; exit 1; }
-mk report > "$dir/first.log" 2>&1 &
+mk study > "$dir/first.log" 2>&1 &
 first=$!
 for _ in $(seq 100); do [ -s "$dir/first.log" ] && break; sleep 0.05; done
 sleep 0.5
-mk report > "$dir/second.log" 2>&1
+mk study > "$dir/second.log" 2>&1
 rc=$?
 wait $first || { cat "$dir/first.log"; echo "FAIL: the first make failed"; exit 1; }
 [ $rc -ne 0 ] || { cat "$dir/second.log"; echo "FAIL: the second make ran beside the first"; exit 1; }

@@ -33,7 +33,7 @@ sinfo
 echo "== the ci study, every stage a SLURM job (make -j2)"
 mk() { make -f Makefile.pipeline --no-print-directory SKIP_BUILD=1 BUILD="$build" CLUSTER=slurm "$@"; }
 t0=$(date +%s)
-mk WORKFLOW=ci RUNS="$dir/runs" report -j2 > "$dir/make.log" 2>&1 || { tail -20 "$dir/make.log"; fail "the ci study failed under SLURM"; }
+mk WORKFLOW=ci RUNS="$dir/runs" study -j2 > "$dir/make.log" 2>&1 || { tail -20 "$dir/make.log"; fail "the ci study failed under SLURM"; }
 echo "done in $(( $(date +%s) - t0 )) s; the jobs SLURM ran (first line of each job's log):"
 find "$dir/runs/ci/logs" -name '*.log' -exec head -n 1 {} \; | sort -k3,3n | sed 's/^/  /'
 jobs=$(find "$dir/runs/ci/logs" -name '*.log' | wc -l)
