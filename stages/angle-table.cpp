@@ -201,14 +201,7 @@ int main(int argc, char** argv) {
 
     // Superposition, per load point: R(+theta) + R(-theta) = 2 cos(theta) R(0) when the
     // response is linear in the force (no contact made, broken or sliding because of it).
-    if (!responses.empty())
-      std::cout << "\n## Superposition of +theta and -theta\n\nPer load point, the residual max |R(+theta) + R(-theta) - "
-                   "2 cos(theta) R(0)| / max |R(0)| over the bottom grains' force changes; zero for a linear response. "
-                   "Flagged: residual above the workflow's linearity tolerance. \"linear\": the load points that the "
-                   "overload audit found linear in all three directions.\n\n"
-                   "| preparation | theta | load points | flagged | median residual | largest | linear | flagged of linear |\n"
-                   "|---|---|---|---|---|---|---|---|\n";
-    std::string flagged_list;
+    std::string rows, flagged_list;
     for (const auto& [prep, by_sample] : responses) {
       std::map<double, std::vector<std::pair<double, bool>>> residuals;  // theta -> (residual, linear)
       std::size_t listed = 0;
@@ -257,11 +250,23 @@ int main(int argc, char** argv) {
         }
         std::sort(all.begin(), all.end());
         const double median = all.size() % 2 ? all[all.size() / 2] : 0.5 * (all[all.size() / 2 - 1] + all[all.size() / 2]);
-        std::cout << "| " << prep << " | " << gsr::params::format_number(theta) << " | " << all.size() << " | " << flagged
-                  << " | " << fmt("%.3g", median) << " | " << fmt("%.3g", all.back()) << " | " << linear << " | "
-                  << flagged_linear << " |\n";
+        rows += "| " + prep + " | " + gsr::params::format_number(theta) + " | " + std::to_string(all.size()) + " | " +
+                std::to_string(flagged) + " | " + fmt("%.3g", median) + " | " + fmt("%.3g", all.back()) + " | " +
+                std::to_string(linear) + " | " + std::to_string(flagged_linear) + " |\n";
       }
     }
+    std::cout << "\n## Superposition of +theta and -theta\n\n";
+    if (rows.empty()) {
+      std::cout << "No direction of the sweep has its mirror image -theta and the vertical beside it: no test.\n";
+      return;
+    }
+    std::cout << "Per load point, the residual max |R(+theta) + R(-theta) - 2 cos(theta) R(0)| / max |R(0)| over the "
+                 "bottom grains' force changes; zero for a linear response. Flagged: residual above the workflow's "
+                 "linearity tolerance. \"linear\": the load points that the overload audit found linear in all three "
+                 "directions.\n\n"
+                 "| preparation | theta | load points | flagged | median residual | largest | linear | flagged of linear |\n"
+                 "|---|---|---|---|---|---|---|---|\n"
+              << rows;
     if (!flagged_list.empty()) std::cout << "\nFlagged load points (at most 12 per preparation):\n\n" << flagged_list;
   });
 }
