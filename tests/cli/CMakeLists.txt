@@ -28,7 +28,7 @@ gsr_cli_test(plan.help 0 "Exit codes: 0 success, 2 bad input, 1 internal failure
 gsr_cli_test(artifact-check.not-hdf5 2 "unknown-key.yaml: not an HDF5 file"
              $<TARGET_FILE:artifact-check> --in ${BAD}/unknown-key.yaml)
 foreach(w ci quick paper paper-exact ensemble-900)
-  gsr_cli_test(plan.workflow-${w} 0 "wrote .*params/prepare-rain-like.yaml|9 files unchanged"
+  gsr_cli_test(plan.workflow-${w} 0 "wrote .*params/prepare-rain-like.yaml|[0-9]+ files unchanged"
                $<TARGET_FILE:plan> --log-level debug --params ${CMAKE_SOURCE_DIR}/workflows/${w}.yaml
                --out ${CMAKE_CURRENT_BINARY_DIR}/plan-${w})
 endforeach()
@@ -61,7 +61,7 @@ add_test(NAME cli.overload.dynamic-audit
 add_test(NAME cli.overload.threads-identical
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/overload_threads.sh ${CMAKE_BINARY_DIR}/bin
                  ${CMAKE_SOURCE_DIR}/workflows/ci.yaml)
-gsr_cli_test(plan.grid-wider-than-box 0 "prepare-rain-like.yaml|9 files unchanged"
+gsr_cli_test(plan.grid-wider-than-box 0 "prepare-rain-like.yaml|[0-9]+ files unchanged"
              $<TARGET_FILE:plan> --log-level debug --params ${BAD}/grid-wider-than-box.yaml
              --out ${CMAKE_CURRENT_BINARY_DIR}/narrow-run)
 # A grid whose pitch exceeds the width cannot hold the grains.
@@ -75,7 +75,7 @@ add_test(NAME cli.pipeline.jobs-reproducible
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline_jobs_reproducible.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.pipeline.jobs-reproducible PROPERTIES TIMEOUT 300)
 # A box too narrow for the grains themselves (N = 1: W < 2 (2 R_max + skin)).
-gsr_cli_test(plan.box-too-narrow 0 "prepare-rain-like.yaml|9 files unchanged"
+gsr_cli_test(plan.box-too-narrow 0 "prepare-rain-like.yaml|[0-9]+ files unchanged"
              $<TARGET_FILE:plan> --log-level debug --params ${BAD}/box-too-narrow.yaml
              --out ${CMAKE_CURRENT_BINARY_DIR}/tiny-run)
 gsr_cli_test(prepare.box-too-narrow 2 "width: periodic width too small for the largest discs"

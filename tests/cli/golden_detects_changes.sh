@@ -21,7 +21,7 @@ echo "0000000000000000000000000000000000000000000000000000000000000000  ./rain-l
 expect_fail "$dir/g" "s09/packing.h5: FAILED \(missing\)" "a listed artifact that the run does not make"
 
 fresh
-sed -i '1s/^./x/' "$dir/g/CONTENT_SHA256"
+sed -i '\|  \./grain-by-grain/fit\.h5$|s/^./x/' "$dir/g/CONTENT_SHA256"
 awk 'index($5, "grain-by-grain/fit.h5:scan/joint/nu") && !done { $1 = "0" substr($1, 2); $3 = $3 * 1.001; done = 1 } { print }' \
   golden/ci/DATASETS > "$dir/g/DATASETS"
 expect_fail "$dir/g" "grain-by-grain/fit.h5: content differs" "a changed artifact content"
