@@ -291,7 +291,9 @@ void CanonicalWriter::operator()(std::string_view key, const std::int64_t& value
 void CanonicalWriter::operator()(std::string_view key, const bool& value) {
   line(key, value ? "true" : "false");
 }
+// An empty string is an absent key: a string read from a file is never empty.
 void CanonicalWriter::operator()(std::string_view key, const std::string& value, const Choices&) {
+  if (value.empty()) return;
   line(key, quote(value));
 }
 // An empty list is an absent key: a list read from a file is never empty.

@@ -125,10 +125,13 @@ struct GrainByGrainParams {
   std::int64_t max_steps_per_grain = 1'000'000;
   std::optional<HoldParams> hold;  // absent: every grain integrated at every step
   std::optional<DepositionIntegratorParams> integrator;  // absent: the workflow's integrator
+  // Where each grain goes (prep/placement.hpp): "" (the key absent) is "drop".
+  std::string placement;
   template <class V>
   void visit(V& v) {
     v("steps_between_grains", steps_between_grains, params::between(1, 1'000'000'000));
     v("max_steps_per_grain", max_steps_per_grain, params::between(1, 1e12));
+    v("placement", placement, params::Choices{{"drop", "surface-contact"}});
     v.section("hold", hold);
     v.section("integrator", integrator);
   }

@@ -8,6 +8,7 @@
 #include "prep/bottom_line.hpp"
 #include "prep/held_pile.hpp"
 #include "prep/model.hpp"
+#include "prep/placement.hpp"
 
 namespace gsr::prep {
 
@@ -83,9 +84,16 @@ GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t samp
     return gg.integrator ? dem::retimed(std::move(s), model.dt, model.scheme) : s;
   };
 
+  // Where each grain goes (grain_by_grain.placement, prep/placement.hpp).
+  const bool on_surface_grain = gg.placement == "surface-contact";
+  const auto spot_for = [&](double r) {
+    return [&, r](const PileView& pile) {
+      return on_surface_grain ? surface_contact_spot(pile, r, g.r_min, position_rng) : drop_spot(pile, r, position_rng);
+    };
+  };
   // First grain: on the bottom line; then on the pile.
-  const double x0 = position_rng.uniform(0.0, start.width);
-  start.add(radii[0], x0, landing_height(start.x, start.y, start.radius, start.width, radii[0], x0), false);
+  const Spot first = spot_for(radii[0])({start.x, start.y, start.radius, start.width});
+  start.add(radii[0], first.x, first.y, false);
   dem::Engine engine(start, deposition);
 
   // Every mobile disc of the engine touches something (held discs are fixed in it).
@@ -115,8 +123,7 @@ GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t samp
     for (std::int64_t k = 1; k < g.count; ++k) {
       settle_onto_pile(pile.engine(), k);
       if (progress) progress(k, pile.engine().step_count());
-      const double x = position_rng.uniform(0.0, start.width);
-      pile.add_disc(radii[static_cast<std::size_t>(k)], x);
+      pile.add_disc(radii[static_cast<std::size_t>(k)], spot_for(radii[static_cast<std::size_t>(k)]));
     }
     settle_onto_pile(pile.engine(), g.count);
     if (progress) progress(g.count, pile.engine().step_count());
@@ -131,8 +138,9 @@ GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t samp
     settle_onto_pile(engine, k);
     if (progress) progress(k, engine.step_count());
     const double r = radii[static_cast<std::size_t>(k)];
-    const double x = position_rng.uniform(0.0, start.width);
-    engine = with_disc_added(engine, deposition, r, x, landing_height(engine, r, x));
+    const dem::ParticleState& now = engine.state();
+    const Spot spot = spot_for(r)({now.x[0], now.y[0], now.radius, engine.width()});
+    engine = with_disc_added(engine, deposition, r, spot.x, spot.y);
   }
   settle_onto_pile(engine, g.count);
   if (progress) progress(g.count, engine.step_count());

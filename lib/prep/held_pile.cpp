@@ -261,10 +261,11 @@ void HeldPile::start_engine() {
   engine_ = std::make_unique<dem::Engine>(s, model_);
 }
 
-void HeldPile::add_disc(double r, double x) {
+void HeldPile::add_disc(double r, const std::function<Spot(const PileView&)>& place) {
   take_engine_state();
   release_reloaded_grains(hold_deep_grains());
-  add_disc_at_rest(pile_, model_, r, x, landing_height(pile_.x[0], pile_.y[0], pile_.radius, pile_.width, r, x));
+  const Spot spot = place({pile_.x[0], pile_.y[0], pile_.radius, pile_.width});
+  add_disc_at_rest(pile_, model_, r, spot.x, spot.y);
   held_.push_back(0);
   start_engine();
 }

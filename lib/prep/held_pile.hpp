@@ -14,18 +14,20 @@
 // grain mobile again, to be relaxed by equilibrate like any deposit.
 //
 //   HeldPile pile(first_engine_state, hold, model, d_max);
-//   pile.add_disc(r, x);          // holds what is deep and at rest, places the new grain
+//   pile.add_disc(r, place);      // holds what is deep and at rest, places the new grain
 //   pile.engine().run(steps);     // the active part only
 //   EngineSnapshot all = pile.release();
 #pragma once
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
 #include "core/workflow.hpp"
 #include "dem/engine.hpp"
+#include "prep/placement.hpp"
 
 namespace gsr::prep {
 
@@ -37,9 +39,9 @@ class HeldPile {
   const dem::Engine& engine() const { return *engine_; }
 
   // Takes the engine's state into the pile, holds the grains now deep and at rest, and
-  // restarts the engine on the new active part with one more grain of radius r at
-  // horizontal position x, at rest at its landing height on the whole pile.
-  void add_disc(double r, double x);
+  // restarts the engine on the new active part with one more grain, at rest where
+  // `place` puts it on the whole pile.
+  void add_disc(double r, const std::function<Spot(const PileView&)>& place);
 
   // The whole pile, every grain mobile (held ones at rest), in placement order; the last
   // call (the engine is not restarted).

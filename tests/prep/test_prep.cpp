@@ -2,12 +2,14 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "core/error.hpp"
 #include "equilibrium/relax.hpp"
 #include "prep/bottom_line.hpp"
 #include "prep/grain_by_grain.hpp"
 #include "prep/model.hpp"
+#include "prep/placement.hpp"
 #include "prep/rain_like.hpp"
 
 using namespace gsr;
@@ -120,6 +122,52 @@ TEST_CASE("landing height: a disc dropped over another lands on top of it") {
   CHECK(prep::landing_height(engine, 0.5, 5.6) == doctest::Approx(std::sqrt(2.25 - 0.36)));
   // Periodic: over x = 0.3, the disc at 19.9 is 0.4 away through the boundary.
   CHECK(prep::landing_height(engine, 0.5, 0.3) == doctest::Approx(std::sqrt(1.0 - 0.16)));
+}
+
+TEST_CASE("placement: the outer surface and a spot touching one of its grains") {
+  // Three discs on a line and one on top of the middle one: seen from above are the two
+  // outer ones and the top one, not the middle one it covers.
+  const std::vector<double> x = {2.0, 4.0, 6.0, 4.0}, y = {0.0, 0.0, 0.0, 1.9}, r = {1.0, 1.0, 1.0, 1.0};
+  const prep::PileView pile{x, y, r, 8.0};
+  CHECK(prep::outer_surface(pile, 0.5) == std::vector<std::uint32_t>{0, 2, 3});
+  RandomStream rng(11);
+  for (int k = 0; k < 50; ++k) {
+    const prep::Spot s = prep::surface_contact_spot(pile, 0.5, 0.5, rng);
+    CHECK(s.x >= 0.0);
+    CHECK(s.x < 8.0);
+    double closest = 1e300;  // touches one surface grain (distance R + r), overlaps none
+    std::size_t touched = 99;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      double dx = s.x - x[i];
+      dx -= 8.0 * std::floor(dx / 8.0 + 0.5);
+      const double gap = std::sqrt(dx * dx + (s.y - y[i]) * (s.y - y[i])) - 1.5;
+      if (gap < closest) closest = gap, touched = i;
+    }
+    CHECK(closest == doctest::Approx(0.0).epsilon(1e-12));
+    CHECK(closest > -1e-12);
+    CHECK(touched != 1);
+    CHECK(s.y >= y[touched]);  // on the upper half of the grain it touches
+  }
+  // The drop rule lands on the highest grain under x, as landing_height says.
+  RandomStream a(3), b(3);
+  const prep::Spot d = prep::drop_spot(pile, 0.5, a);
+  const double x0 = b.uniform(0.0, 8.0);
+  CHECK(d.x == x0);
+  CHECK(d.y == prep::landing_height(x, y, r, 8.0, 0.5, x0));
+}
+
+TEST_CASE("grain-by-grain with the surface-contact placement: a whole pile, reproducible, not the drop's") {
+  PrepareParams params = small("grain-by-grain", 40);
+  params.grain_by_grain->placement = "surface-contact";
+  const auto result = prep::grain_by_grain(params, 1);
+  const dem::Engine engine(result.snapshot, result.params);
+  const auto z = engine.contacts_per_disc();
+  for (std::size_t i = 0; i < z.size(); ++i)
+    if (!engine.state().fixed[i]) CHECK(z[i] >= 1);
+  const auto again = prep::grain_by_grain(params, 1);
+  CHECK(again.snapshot.x[0] == result.snapshot.x[0]);
+  params.grain_by_grain->placement.clear();
+  CHECK(prep::grain_by_grain(params, 1).snapshot.x[0] != result.snapshot.x[0]);
 }
 
 TEST_CASE("grain-by-grain deposition of a small pile: every grain touches, none overlaps much") {
