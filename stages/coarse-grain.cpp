@@ -4,6 +4,7 @@
 // the overloads the audit kept in the linear regime enter; the excluded count is recorded.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "analysis/coarse_grain.hpp"
 #include "core/error.hpp"
@@ -129,8 +130,9 @@ int main(int argc, char** argv) {
     out.write("samples/overloads", counts, "1", "linear overloads of each sample (samples without any are left out)");
     out.write("samples/sample", kept_samples, "1", "sample number of each row");
     out.commit();
+    char lengths[64];  // for the reader: 4 digits (the artifact has every digit)
+    std::snprintf(lengths, sizeof lengths, "h %.4g, l %.4g", h, window);
     ctx.log.info(preparation + " " + gsr::params::format_number(direction) + " deg: " + std::to_string(p.overloads) +
-                 " overloads (" + std::to_string(excluded) + " excluded), h " + gsr::params::format_number(h) +
-                 ", l " + gsr::params::format_number(window));
+                 " overloads (" + std::to_string(excluded) + " excluded), " + lengths);
   });
 }

@@ -66,6 +66,13 @@ std::vector<StageParamFile> stage_param_files(const Workflow& w, const std::stri
     files.push_back({"prepare-" + prep, params::canonical_text(p)});
   }
   files.push_back({"equilibrate", params::canonical_text(EquilibrateParams{.equilibrium = w.equilibrium})});
+  const auto overload_file = [&](double direction, const OverloadParams& overload) {
+    files.push_back({"overload-" + direction_tag(direction),
+                     params::canonical_text(OverloadStageParams{.seed = w.seed,
+                                                                .direction_deg = direction,
+                                                                .equilibrium = w.equilibrium,
+                                                                .overload = overload})});
+  };
   for (double direction : w.load_directions_deg) {
     OverloadParams overload = w.overload;
     if (overload.dynamic_audit) {  // audited here, or not at all (dynamic_audit.directions_deg)
@@ -75,11 +82,7 @@ std::vector<StageParamFile> stage_param_files(const Workflow& w, const std::stri
       else
         overload.dynamic_audit->directions_deg.clear();
     }
-    files.push_back({"overload-" + direction_tag(direction),
-                     params::canonical_text(OverloadStageParams{.seed = w.seed,
-                                                                .direction_deg = direction,
-                                                                .equilibrium = w.equilibrium,
-                                                                .overload = overload})});
+    overload_file(direction, overload);
   }
   // The sweep's other directions: the workflow's method, no dynamic audit (the load
   // directions' audits cross-check the method).
@@ -89,11 +92,7 @@ std::vector<StageParamFile> stage_param_files(const Workflow& w, const std::stri
       continue;
     OverloadParams overload = w.overload;
     overload.dynamic_audit.reset();
-    files.push_back({"overload-" + direction_tag(direction),
-                     params::canonical_text(OverloadStageParams{.seed = w.seed,
-                                                                .direction_deg = direction,
-                                                                .equilibrium = w.equilibrium,
-                                                                .overload = overload})});
+    overload_file(direction, overload);
   }
   files.push_back({"coarse-grain",
                    params::canonical_text(CoarseGrainStageParams{.coarse_grain = w.coarse_grain})});
