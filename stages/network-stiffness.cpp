@@ -1,0 +1,150 @@
+// network-stiffness: the plane-strain stiffness of each packing measured on its contact
+// network (response/network_stiffness.hpp), with nothing fitted. --in: packing.h5 files
+// (any preparations) and, optionally, profile-<dir>.h5 files of the same preparations.
+// Prints a Markdown table per packing and, per preparation, the ratios C11/C33, C13/C33,
+// C55/C33 (mean +- standard error over samples) that orthotropic elasticity takes
+// (docs/elastic-theory.md, section 11), and the chi2 per point of the profiles that
+// orthotropic elasticity predicts with those ratios against the measured ones.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+
+#include "analysis/orthotropic_fit.hpp"
+#include "artifact/reader.hpp"
+#include "core/error.hpp"
+#include "core/workflow.hpp"
+#include "dem/checkpoint.hpp"
+#include "response/network_stiffness.hpp"
+#include "stage/scaffold.hpp"
+
+namespace {
+
+double mean(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m += x;
+  return m / double(v.size());
+}
+
+// A profile artifact as the fits read it (elastic-fit's read_profile: the errors between
+// samples).
+gsr::analysis::MeasuredProfile measured_profile(const gsr::artifact::ArtifactReader& in) {
+  gsr::analysis::MeasuredProfile p;
+  p.theta_deg = in.number("direction_deg");
+  p.h = in.number("layer_thickness");
+  p.window = in.number("window");
+  p.period = in.number("width");
+  p.x = in.doubles("profile/x");
+  p.zz = in.doubles("profile/sigma_zz");
+  p.xz = in.doubles("profile/sigma_xz");
+  p.se_zz = in.doubles("profile/se_samples_zz");
+  p.se_xz = in.doubles("profile/se_samples_xz");
+  return p;
+}
+
+std::string mean_se(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m += x;
+  m /= double(v.size());
+  double ss = 0.0;
+  for (double x : v) ss += (x - m) * (x - m);
+  char s[64];
+  if (v.size() > 1) std::snprintf(s, sizeof s, "%.3f +- %.3f", m, std::sqrt(ss / double(v.size() - 1) / double(v.size())));
+  else std::snprintf(s, sizeof s, "%.3f", m);
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const gsr::stage::Spec spec{.name = "network-stiffness",
+                              .summary = "the stiffness of each packing measured on its contact network",
+                              .inputs_help = "packing.h5 files",
+                              .min_inputs = 1,
+                              .needs_params = false,
+                              .needs_output = false,
+                              .example = "network-stiffness --in runs/paper/*/s0*/packing.h5"};
+  return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {
+    std::map<std::string, std::vector<std::vector<double>>> ratios;  // prep -> [C11, C13, C55, C31] / C33
+    std::map<std::string, std::vector<gsr::analysis::MeasuredProfile>> profiles;
+    std::cout << "| sample | C33 / P | C11/C33 | C13/C33 | C31/C33 | C55/C33 | free grains | measured contacts | "
+                 "polish iterations | at Coulomb | opened |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& path : ctx.inputs) {
+      const auto in = gsr::artifact::ArtifactReader::open_any(path);
+      if (in.format() == "gsr.profile") {
+        profiles[in.choice("preparation", gsr::kPreparations)].push_back(measured_profile(in));
+        continue;
+      }
+      if (in.format() != "gsr.packing")
+        throw gsr::Error::input("not an input of network-stiffness", {.file = path.string(), .key = "format",
+                                                                      .value = in.format(),
+                                                                      .expected = "gsr.packing or gsr.profile"});
+      const gsr::dem::EngineParams model = gsr::dem::read_engine_params(in);
+      const gsr::dem::EngineSnapshot snapshot = gsr::dem::read_snapshot(in);
+      const std::string prep = in.choice("preparation", gsr::kPreparations);
+      const std::string name = prep + " " + gsr::sample_tag(in.integer("sample"));  // not the path: the table is pinned
+      gsr::response::NetworkStiffness k;
+      try {
+        k = gsr::response::network_stiffness(snapshot, model);
+      } catch (const gsr::Error& e) {  // a layer too thin for the clamps: said, not fatal
+        if (e.exit_code() != 2) throw;
+        std::cout << "| " << name << " | not measured: " << e.what() << " |\n";
+        continue;
+      }
+      double weight = 0.0;  // P = weight of the layer per unit width: the pressure scale
+      for (std::size_t i = 0; i < snapshot.radius.size(); ++i)
+        if (!snapshot.fixed[i]) weight += model.density * M_PI * snapshot.radius[i] * snapshot.radius[i] * model.gravity;
+      const double p = weight / snapshot.width;
+      ratios[prep].push_back({k.c11 / k.c33, k.c13 / k.c33, k.c55 / k.c33, k.c31 / k.c33});
+      char row[400];
+      std::snprintf(row, sizeof row, "| %s | %.1f | %.3f | %.3f | %.3f | %.3f | %zu | %zu | %d | %zu | %zu |\n",
+                    name.c_str(), k.c33 / p, k.c11 / k.c33, k.c13 / k.c33, k.c31 / k.c33, k.c55 / k.c33,
+                    k.free_grains, k.measured_contacts, k.max_iterations, k.max_at_coulomb, k.max_opened);
+      std::cout << row << std::flush;
+      if (!k.converged) ctx.log.warn(path.string() + ": a polish did not reach its tolerance");
+    }
+    if (ratios.empty()) {
+      std::cout << "\nNo packing measured.\n";
+      return;
+    }
+    std::cout << "\n| preparation | samples | C11/C33 | C13/C33 | C31/C33 | C55/C33 |\n|---|---|---|---|---|---|\n";
+    for (const auto& [prep, rows] : ratios) {
+      std::vector<double> c11, c13, c55, c31;
+      for (const auto& r : rows) c11.push_back(r[0]), c13.push_back(r[1]), c55.push_back(r[2]), c31.push_back(r[3]);
+      std::cout << "| " << prep << " | " << rows.size() << " | " << mean_se(c11) << " | " << mean_se(c13) << " | "
+                << mean_se(c31) << " | " << mean_se(c55) << " |\n";
+    }
+    // The profiles orthotropic elasticity predicts with the measured ratios, nothing fitted.
+    bool header = false;
+    for (auto& [prep, data] : profiles) {
+      if (!ratios.contains(prep)) continue;
+      std::vector<double> c11, c13, c55;
+      for (const auto& r : ratios[prep]) c11.push_back(r[0]), c13.push_back(r[1]), c55.push_back(r[2]);
+      const gsr::analysis::OrthotropicConstants c{mean(c11), mean(c13), 1.0, mean(c55)};
+      if (!header)
+        std::cout << "\nOrthotropic elasticity with the measured ratios (mean over samples), nothing fitted, against "
+                     "the measured profiles: chi2 per point (both components, each point weighted by its standard "
+                     "error over samples).\n\n| preparation | direction | points | chi2 / point |\n|---|---|---|---|\n";
+      header = true;
+      std::sort(data.begin(), data.end(), [](const auto& a, const auto& b) { return a.theta_deg < b.theta_deg; });
+      gsr::analysis::OrthotropicProfiles theory(data);
+      gsr::analysis::ChiSquare all;
+      std::vector<double> zz, xz;
+      for (std::size_t d = 0; d < data.size(); ++d) {
+        theory.evaluate(d, c, zz, xz);
+        gsr::analysis::ChiSquare one;
+        gsr::analysis::add_residuals(data[d], zz, xz, one);
+        all.value += one.value;
+        all.points += one.points;
+        char row[160];
+        std::snprintf(row, sizeof row, "| %s | %s | %zu | %.2f |\n", prep.c_str(), gsr::direction_tag(data[d].theta_deg).c_str(),
+                      one.points, one.value / double(one.points));
+        std::cout << row;
+      }
+      char row[160];
+      std::snprintf(row, sizeof row, "| %s | all | %zu | %.2f |\n", prep.c_str(), all.points, all.value / double(all.points));
+      std::cout << row;
+    }
+  });
+}
