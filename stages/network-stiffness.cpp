@@ -60,7 +60,7 @@ std::string mean_se(const std::vector<double>& v) {
 int main(int argc, char** argv) {
   const gsr::stage::Spec spec{.name = "network-stiffness",
                               .summary = "the stiffness of each packing measured on its contact network",
-                              .inputs_help = "packing.h5 files",
+                              .inputs_help = "packing.h5 files, and profile-<dir>.h5 files for the predictions",
                               .min_inputs = 1,
                               .needs_params = false,
                               .needs_output = false,
@@ -68,6 +68,8 @@ int main(int argc, char** argv) {
   return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {
     std::map<std::string, std::vector<std::vector<double>>> ratios;  // prep -> [C11, C13, C55, C31] / C33
     std::map<std::string, std::vector<gsr::analysis::MeasuredProfile>> profiles;
+    std::string by_depth;  // rows of the lower and upper halves
+    std::map<std::string, std::map<std::string, std::vector<std::vector<double>>>> halves;  // prep -> half -> ratios
     std::cout << "| sample | C33 / P | C11/C33 | C13/C33 | C31/C33 | C55/C33 | free grains | measured contacts | "
                  "polish iterations | at Coulomb | opened |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& path : ctx.inputs) {
@@ -94,9 +96,23 @@ int main(int argc, char** argv) {
       }
       double weight = 0.0;  // P = weight of the layer per unit width: the pressure scale
       for (std::size_t i = 0; i < snapshot.radius.size(); ++i)
-        if (!snapshot.fixed[i]) weight += model.density * M_PI * snapshot.radius[i] * snapshot.radius[i] * model.gravity;
+        if (!snapshot.fixed[i]) weight += model.density * gsr::dem::pi * snapshot.radius[i] * snapshot.radius[i] * model.gravity;
       const double p = weight / snapshot.width;
       ratios[prep].push_back({k.c11 / k.c33, k.c13 / k.c33, k.c55 / k.c33, k.c31 / k.c33});
+      for (const bool upper : {false, true}) {
+        const std::string which = upper ? "upper half" : "lower half";
+        try {
+          const auto h = gsr::response::network_stiffness_of_half(snapshot, model, upper);
+          halves[prep][which].push_back({h.c33 / p, h.c11 / h.c33, h.c13 / h.c33, h.c55 / h.c33});
+          char line[200];
+          std::snprintf(line, sizeof line, "| %s | %s | %.1f | %.3f | %.3f | %.3f |\n", name.c_str(), which.c_str(),
+                        h.c33 / p, h.c11 / h.c33, h.c13 / h.c33, h.c55 / h.c33);
+          by_depth += line;
+        } catch (const gsr::Error& e) {
+          if (e.exit_code() != 2) throw;
+          by_depth += "| " + name + " | " + which + " | not measured: " + e.what() + " |\n";
+        }
+      }
       char row[400];
       std::snprintf(row, sizeof row, "| %s | %.1f | %.3f | %.3f | %.3f | %.3f | %zu | %zu | %d | %zu | %zu |\n",
                     name.c_str(), k.c33 / p, k.c11 / k.c33, k.c13 / k.c33, k.c31 / k.c33, k.c55 / k.c33,
@@ -115,6 +131,19 @@ int main(int argc, char** argv) {
       std::cout << "| " << prep << " | " << rows.size() << " | " << mean_se(c11) << " | " << mean_se(c13) << " | "
                 << mean_se(c31) << " | " << mean_se(c55) << " |\n";
     }
+    // Whether the stiffness varies with depth: each half of the layer alone.
+    std::cout << "\nEach half of the layer alone (grain centres below or above the middle, the other half fixed):\n\n"
+                 "| sample | half | C33 / P | C11/C33 | C13/C33 | C55/C33 |\n|---|---|---|---|---|---|\n"
+              << by_depth << "\n| preparation | half | samples | C33 / P | C11/C33 | C13/C33 | C55/C33 |\n"
+                 "|---|---|---|---|---|---|---|\n";
+    for (const auto& [prep, by_half] : halves)
+      for (const auto& [which, rows] : by_half) {
+        std::vector<double> col[4];
+        for (const auto& r : rows)
+          for (int q = 0; q < 4; ++q) col[q].push_back(r[q]);
+        std::cout << "| " << prep << " | " << which << " | " << rows.size() << " | " << mean_se(col[0]) << " | "
+                  << mean_se(col[1]) << " | " << mean_se(col[2]) << " | " << mean_se(col[3]) << " |\n";
+      }
     // The profiles orthotropic elasticity predicts with the measured ratios, nothing fitted.
     bool header = false;
     for (auto& [prep, data] : profiles) {

@@ -126,4 +126,16 @@ NetworkStiffness network_stiffness(const dem::EngineSnapshot& packing, const dem
   return out;
 }
 
+NetworkStiffness network_stiffness_of_half(const dem::EngineSnapshot& packing, const dem::EngineParams& model,
+                                           bool upper, const StiffnessOptions& options) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (std::size_t i = 0; i < packing.radius.size(); ++i)
+    if (!packing.fixed[i]) lo = std::min(lo, packing.y[0][i]), hi = std::max(hi, packing.y[0][i]);
+  const double middle = 0.5 * (lo + hi);
+  dem::EngineSnapshot half = packing;
+  for (std::size_t i = 0; i < half.radius.size(); ++i)
+    if (upper ? half.y[0][i] < middle : half.y[0][i] > middle) half.fixed[i] = 1;
+  return network_stiffness(half, model, options);
+}
+
 }  // namespace gsr::response

@@ -42,4 +42,10 @@ struct NetworkStiffness {
 NetworkStiffness network_stiffness(const dem::EngineSnapshot& packing, const dem::EngineParams& model,
                                    const StiffnessOptions& options = {});
 
+// The same for the lower or the upper half of the layer alone (grain centres below or
+// above the middle of the mobile grains' centres), the other half held fixed: whether the
+// stiffness varies with depth.
+NetworkStiffness network_stiffness_of_half(const dem::EngineSnapshot& packing, const dem::EngineParams& model,
+                                           bool upper, const StiffnessOptions& options = {});
+
 }  // namespace gsr::response
