@@ -3,7 +3,8 @@
 // directions) and, for the superposition test, the response-<dir>.h5 of every sample.
 // Writes into --out (a folder): <prep>-<dir>.dat (the profile: x/h, h sigma_zz/F0, se,
 // h sigma_xz/F0, se), <prep>-fit-<dir>.dat (x/h, isotropic zz, xz, orthotropic zz, xz) and
-// <prep>-peaks.dat (one row per direction, columns named in its header); prints angles.md.
+// <prep>-peaks.dat (one row per direction, columns named in its header), once every input
+// has been read and checked; prints angles.md.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -79,6 +80,11 @@ int main(int argc, char** argv) {
     std::map<std::string, Fit> fits;
     std::map<std::string, std::map<std::int64_t, std::map<double, Response>>> responses;  // prep -> sample -> theta
     std::vector<const gsr::artifact::ArtifactReader*> fit_files;
+    // The gnuplot tables, written only once every input has been read and checked.
+    std::map<std::string, std::string> tables;
+    const auto write_tables = [&] {
+      for (const auto& [name, text] : tables) gsr::write_text_if_changed(ctx.output / name, text);
+    };
     std::vector<gsr::artifact::ArtifactReader> readers;
     readers.reserve(ctx.inputs.size());
     for (const auto& path : ctx.inputs) readers.push_back(gsr::artifact::ArtifactReader::open_any(path));
@@ -102,7 +108,7 @@ int main(int argc, char** argv) {
           std::snprintf(line, sizeof line, "%.6g %.6g %.6g %.6g %.6g\n", x[k], zz[k], zz_se[k], xz[k], xz_se[k]);
           table += line;
         }
-        gsr::write_text_if_changed(ctx.output / (prep + "-" + gsr::direction_tag(theta) + ".dat"), table);
+        tables[prep + "-" + gsr::direction_tag(theta) + ".dat"] = table;
       } else if (format == "gsr.fit") {
         if (fits.contains(prep))
           throw gsr::Error::input("two fits of one preparation", {.file = in.path().string(), .key = "preparation",
@@ -147,7 +153,7 @@ int main(int argc, char** argv) {
                         ozz.empty() ? NAN : ozz[k], oxz.empty() ? NAN : oxz[k]);
           table += line;
         }
-        gsr::write_text_if_changed(ctx.output / (prep + "-fit-" + dir + ".dat"), table);
+        tables[prep + "-fit-" + dir + ".dat"] = table;
       }
     }
 
@@ -167,7 +173,7 @@ int main(int argc, char** argv) {
                  t(d.orthotropic.zz_max) + t(d.orthotropic.xz_max) + t(d.orthotropic.xz_min);
         peaks.back() = '\n';
       }
-      gsr::write_text_if_changed(ctx.output / (prep + "-peaks.dat"), peaks);
+      tables[prep + "-peaks.dat"] = peaks;
 
       std::cout << "\n## " << prep << "\n\n";
       if (fits.contains(prep)) {
@@ -255,6 +261,7 @@ int main(int argc, char** argv) {
                 std::to_string(linear) + " | " + std::to_string(flagged_linear) + " |\n";
       }
     }
+    write_tables();
     std::cout << "\n## Superposition of +theta and -theta\n\n";
     if (rows.empty()) {
       std::cout << "No direction of the sweep has its mirror image -theta and the vertical beside it: no test.\n";

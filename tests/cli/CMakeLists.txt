@@ -176,6 +176,11 @@ add_test(NAME cli.report.bad-input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_bad_input.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.report.bad-input PROPERTIES TIMEOUT 300)
 
+# The sweep's stages refuse inputs that do not fit together.
+add_test(NAME cli.sweep.bad-input
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_bad_input.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.sweep.bad-input PROPERTIES TIMEOUT 300)
+
 # elastic-fit --predict: the orthotropic model with isotropic constants (C11 = C33 = 3,
 # C13 = C55 = 1: lambda = mu, nu = 0.25) prints the isotropic profile's numbers; bad
 # constants, a missing constant, a period of 0 and |theta| > 90 are refused with exit 2.

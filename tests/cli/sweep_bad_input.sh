@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# The sweep's stages refuse inputs that do not fit (exit 2, a message naming the file and
+# what was expected, nothing written): angle-table given a packing or two fits of one
+# preparation; network-stiffness given a response or a file that is not an artifact.
+# usage: sweep_bad_input.sh SOURCE_DIR BUILD_DIR
+set -eu
+source "$(dirname "$0")/ci_run_setup.sh" "$1" "$2"
+R=$run
+expect() {  # CODE PATTERN -- COMMAND ARGS
+  local want=$1 pattern=$2; shift 3
+  set +e; out=$("$@" 2>&1); got=$?; set -e
+  echo "$out" | tail -1
+  [ "$got" = "$want" ] || { echo "FAIL: exit $got, expected $want"; exit 1; }
+  grep -Eq -- "$pattern" <<<"$out" || { echo "FAIL: no /$pattern/"; exit 1; }
+  [ -z "$(ls -A "$dir/out" 2>/dev/null)" ] || { echo "FAIL: output written"; exit 1; }
+}
+A="$build/bin/angle-table"
+P="$R/rain-like/profile-0deg.h5 $R/rain-like/profile-45deg.h5"
+expect 2 "packing.h5.*not an input of angle-table.*gsr.profile, gsr.fit or gsr.response" -- \
+  "$A" --in $P "$R/rain-like/s01/packing.h5" --out "$dir/out"
+expect 2 "two fits of one preparation" -- "$A" --in $P "$R/rain-like/fit.h5" "$R/rain-like/fit-sweep.h5" --out "$dir/out"
+N="$build/bin/network-stiffness"
+expect 2 "response-0deg.h5.*not an input of network-stiffness.*gsr.packing or gsr.profile" -- \
+  "$N" --in "$R/rain-like/s01/response-0deg.h5"
+expect 2 "not an HDF5 file" -- "$N" --in "$src/workflows/ci.yaml"
+echo ok
