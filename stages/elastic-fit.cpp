@@ -22,6 +22,7 @@
 #include "analysis/elastic_layer.hpp"
 #include "analysis/orthotropic_fit.hpp"
 #include "analysis/orthotropic_layer.hpp"
+#include "analysis/profile_artifact.hpp"
 #include "artifact/reader.hpp"
 #include "artifact/writer.hpp"
 #include "core/error.hpp"
@@ -89,16 +90,8 @@ Input read_profile(const std::filesystem::path& path) {
   const auto in = gsr::artifact::ArtifactReader::open(path, {"gsr.profile", 1});
   Input r;
   r.preparation = in.choice("preparation", gsr::kPreparations);
+  r.profile = gsr::analysis::read_measured_profile(in);
   auto& p = r.profile;
-  p.theta_deg = in.number("direction_deg");
-  p.h = in.number("layer_thickness");
-  p.window = in.number("window");
-  p.period = in.number("width");
-  p.x = in.doubles("profile/x");
-  p.zz = in.doubles("profile/sigma_zz");
-  p.xz = in.doubles("profile/sigma_xz");
-  p.se_zz = in.doubles("profile/se_samples_zz");
-  p.se_xz = in.doubles("profile/se_samples_xz");
   // With fewer than two samples there is no spread between samples: fall back to the
   // spread between overloads (treated as independent).
   r.errors = "samples";

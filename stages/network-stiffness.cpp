@@ -12,6 +12,7 @@
 #include <map>
 
 #include "analysis/orthotropic_fit.hpp"
+#include "analysis/profile_artifact.hpp"
 #include "artifact/reader.hpp"
 #include "core/error.hpp"
 #include "core/workflow.hpp"
@@ -25,22 +26,6 @@ double mean(const std::vector<double>& v) {
   double m = 0.0;
   for (double x : v) m += x;
   return m / double(v.size());
-}
-
-// A profile artifact as the fits read it (elastic-fit's read_profile: the errors between
-// samples).
-gsr::analysis::MeasuredProfile measured_profile(const gsr::artifact::ArtifactReader& in) {
-  gsr::analysis::MeasuredProfile p;
-  p.theta_deg = in.number("direction_deg");
-  p.h = in.number("layer_thickness");
-  p.window = in.number("window");
-  p.period = in.number("width");
-  p.x = in.doubles("profile/x");
-  p.zz = in.doubles("profile/sigma_zz");
-  p.xz = in.doubles("profile/sigma_xz");
-  p.se_zz = in.doubles("profile/se_samples_zz");
-  p.se_xz = in.doubles("profile/se_samples_xz");
-  return p;
 }
 
 std::string mean_se(const std::vector<double>& v) {
@@ -75,7 +60,7 @@ int main(int argc, char** argv) {
     for (const auto& path : ctx.inputs) {
       const auto in = gsr::artifact::ArtifactReader::open_any(path);
       if (in.format() == "gsr.profile") {
-        profiles[in.choice("preparation", gsr::kPreparations)].push_back(measured_profile(in));
+        profiles[in.choice("preparation", gsr::kPreparations)].push_back(gsr::analysis::read_measured_profile(in));
         continue;
       }
       if (in.format() != "gsr.packing")
