@@ -77,118 +77,6 @@ void predict(const Predict& p) {
     std::printf("%.6g,%.17g,%.17g\n", x_over_h[k], p.h * s[k].sigma_zz, p.h * s[k].sigma_xz);
 }
 
-struct Input {
-  gsr::analysis::MeasuredProfile profile;
-  std::vector<std::vector<double>> sample_zz, sample_xz;
-  std::vector<double> sample_weight;  // overloads per sample
-  std::vector<std::int64_t> sample_number;  // of each row
-  std::string errors;                 // "samples" or "overloads": what the error bars are
-  std::string preparation;
-};
-
-Input read_profile(const std::filesystem::path& path) {
-  const auto in = gsr::artifact::ArtifactReader::open(path, {"gsr.profile", 1});
-  Input r;
-  r.preparation = in.choice("preparation", gsr::kPreparations);
-  r.profile = gsr::analysis::read_measured_profile(in);
-  auto& p = r.profile;
-  // With fewer than two samples there is no spread between samples: fall back to the
-  // spread between overloads (treated as independent).
-  r.errors = "samples";
-  if (std::all_of(p.se_zz.begin(), p.se_zz.end(), [](double v) { return v == 0.0; })) {
-    p.se_zz = in.doubles("profile/se_overloads_zz");
-    p.se_xz = in.doubles("profile/se_overloads_xz");
-    r.errors = "overloads";
-  }
-  const auto zz = in.doubles("samples/sigma_zz"), xz = in.doubles("samples/sigma_xz");
-  const auto counts = in.uint64s("samples/overloads");
-  r.sample_number = in.int64s("samples/sample");
-  if (r.sample_number.size() != counts.size())
-    throw gsr::Error::input("datasets of different lengths", {.file = path.string(), .key = "samples/sample",
-                                                              .value = std::to_string(r.sample_number.size()),
-                                                              .expected = std::to_string(counts.size()) + " (as samples/overloads)"});
-  const std::size_t g = p.x.size();
-  for (std::size_t s = 0; s < counts.size(); ++s) {
-    r.sample_zz.emplace_back(zz.begin() + s * g, zz.begin() + (s + 1) * g);
-    r.sample_xz.emplace_back(xz.begin() + s * g, xz.begin() + (s + 1) * g);
-    r.sample_weight.push_back(static_cast<double>(counts[s]));
-  }
-  return r;
-}
-
-// Every sample number of any direction, ascending.
-std::vector<std::int64_t> sample_numbers(const std::vector<Input>& inputs) {
-  std::vector<std::int64_t> samples;
-  for (const Input& in : inputs) samples.insert(samples.end(), in.sample_number.begin(), in.sample_number.end());
-  std::sort(samples.begin(), samples.end());
-  samples.erase(std::unique(samples.begin(), samples.end()), samples.end());
-  return samples;
-}
-
-// The profiles of every direction averaged over the drawn samples (the same draw for every
-// direction: the directions of one sample share its packing; a sample without a linear
-// overload in a direction adds nothing there), errors kept; empty if a direction got none.
-std::vector<gsr::analysis::MeasuredProfile> resampled(const std::vector<Input>& inputs,
-                                                      const std::vector<std::int64_t>& pick) {
-  std::vector<gsr::analysis::MeasuredProfile> data;
-  for (const Input& in : inputs) {
-    gsr::analysis::MeasuredProfile p = in.profile;
-    const std::size_t g = p.x.size();
-    std::fill(p.zz.begin(), p.zz.end(), 0.0);
-    std::fill(p.xz.begin(), p.xz.end(), 0.0);
-    double w = 0.0;
-    for (std::int64_t number : pick) {
-      const auto row = std::find(in.sample_number.begin(), in.sample_number.end(), number);
-      if (row == in.sample_number.end()) continue;
-      const auto k = static_cast<std::size_t>(row - in.sample_number.begin());
-      w += in.sample_weight[k];
-      for (std::size_t i = 0; i < g; ++i) {
-        p.zz[i] += in.sample_weight[k] * in.sample_zz[k][i];
-        p.xz[i] += in.sample_weight[k] * in.sample_xz[k][i];
-      }
-    }
-    if (w == 0.0) return {};
-    for (std::size_t i = 0; i < g; ++i) {
-      p.zz[i] /= w;
-      p.xz[i] /= w;
-    }
-    data.push_back(std::move(p));
-  }
-  return data;
-}
-
-// Bootstrap over samples: fit(data) -> numbers, for `resamples` draws with replacement
-// (a draw that leaves a direction without overloads is drawn again); the standard
-// deviation of each number over the draws (NaN if no draw can be made).
-template <class Fit>
-std::vector<double> bootstrap_se(const std::vector<Input>& inputs, std::int64_t resamples, gsr::RandomStream& rng,
-                                 std::size_t numbers, Fit&& fit) {
-  if (resamples < 2) return std::vector<double>(numbers, 0.0);
-  const std::vector<std::int64_t> samples = sample_numbers(inputs);
-  std::vector<double> sum(numbers, 0.0), sum2(numbers, 0.0);
-  std::vector<std::int64_t> pick(samples.size());
-  for (std::int64_t b = 0; b < resamples; ++b) {
-    std::vector<gsr::analysis::MeasuredProfile> data;
-    for (int attempt = 0; data.empty(); ++attempt) {
-      if (attempt == 1000) return std::vector<double>(numbers, std::nan(""));
-      for (auto& k : pick) k = samples[rng.uniform_index(samples.size())];
-      data = resampled(inputs, pick);
-    }
-    const std::vector<double> v = fit(data);
-    for (std::size_t k = 0; k < numbers; ++k) {
-      sum[k] += v[k];
-      sum2[k] += v[k] * v[k];
-    }
-  }
-  const double n = static_cast<double>(resamples);
-  std::vector<double> se(numbers);
-  for (std::size_t k = 0; k < numbers; ++k) {
-    const double mean = sum[k] / n;
-    se[k] = std::sqrt(std::max(0.0, (sum2[k] / n - mean * mean) * n / (n - 1.0)));
-  }
-  return se;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -226,15 +114,17 @@ int main(int argc, char** argv) {
     if (ctx.inputs.empty()) throw gsr::Error::input("missing option", {.key = "--in", .expected = "profile-<dir>.h5 files"});
     const auto params = ctx.load_params<gsr::ElasticFitStageParams>();
     const auto& fp = params.elastic_fit;
-    std::vector<Input> inputs;
+    std::vector<gsr::analysis::SampledProfile> inputs;
+    std::vector<std::string> errors;  // per input: what its error bars are
     std::string preparation;
     for (const auto& path : ctx.inputs) {
-      inputs.push_back(read_profile(path));
-      const std::string& prep = inputs.back().preparation;
-      if (preparation.empty()) preparation = prep;
-      if (prep != preparation)
+      gsr::analysis::ProfileForFit in = gsr::analysis::read_profile_for_fit(path);
+      if (preparation.empty()) preparation = in.preparation;
+      if (in.preparation != preparation)
         throw gsr::Error::input("profiles of different preparations",
-                                {.file = path.string(), .key = "preparation", .value = prep, .expected = preparation});
+                                {.file = path.string(), .key = "preparation", .value = in.preparation, .expected = preparation});
+      inputs.push_back(std::move(in.sampled));
+      errors.push_back(in.errors);
     }
 
     gsr::artifact::ArtifactWriter out(ctx.output, {"gsr.fit", 1},
@@ -243,20 +133,20 @@ int main(int argc, char** argv) {
                                        .seed = static_cast<std::uint64_t>(params.seed),
                                        .inputs = ctx.inputs});
     out.attribute("preparation", preparation);
-    for (const Input& in : inputs)
-      out.attribute("errors_" + gsr::direction_tag(in.profile.theta_deg), in.errors);
+    for (std::size_t k = 0; k < inputs.size(); ++k)
+      out.attribute("errors_" + gsr::direction_tag(inputs[k].profile.theta_deg), errors[k]);
     std::string summary = preparation + ":";
     double nu_joint = 0.0;
-    auto run_fit = [&](const std::string& name, const std::vector<Input>& chosen) {
+    auto run_fit = [&](const std::string& name, const std::vector<gsr::analysis::SampledProfile>& chosen) {
       std::vector<gsr::analysis::MeasuredProfile> data;
-      for (const Input& in : chosen) data.push_back(in.profile);
+      for (const auto& in : chosen) data.push_back(in.profile);
       const auto fit = gsr::analysis::fit_nu(data, fp.nu_min, fp.nu_max);
       if (fit.points < 2)
         throw gsr::Error::input("no profile point with an error bar to fit",
                                 {.file = ctx.inputs[0].string(), .key = "profile/se_samples_zz",
                                  .expected = "at least two overloads in the linear regime"});
       gsr::RandomStream rng(gsr::derive_seed(static_cast<std::uint64_t>(params.seed), {preparation, name, "bootstrap"}));
-      const double se_boot = bootstrap_se(chosen, fp.bootstrap_resamples, rng, 1, [&](const auto& data) {
+      const double se_boot = gsr::analysis::bootstrap_se(chosen, fp.bootstrap_resamples, rng, 1, [&](const std::vector<gsr::analysis::MeasuredProfile>& data) {
         return std::vector<double>{gsr::analysis::fit_nu(data, fp.nu_min, fp.nu_max).nu};
       })[0];
       if (name == "joint") nu_joint = fit.nu;
@@ -270,7 +160,7 @@ int main(int argc, char** argv) {
       out.attribute("nu_" + name + "_at_bound", std::int64_t{fit.at_bound ? 1 : 0});
       out.write("scan/" + name + "/nu", fit.scan_nu, "1", "nu of the coarse chi^2 scan");
       out.write("scan/" + name + "/chi2", fit.scan_chi2, "1", "chi^2 at each nu of the scan");
-      for (const Input& in : inputs) {  // the theory at this fit's nu, for every direction
+      for (const auto& in : inputs) {  // the theory at this fit's nu, for every direction
         std::vector<double> zz, xz;
         gsr::analysis::theory_profile(in.profile, fit.nu, zz, xz);
         for (double& v : zz) v *= in.profile.h;
@@ -287,8 +177,8 @@ int main(int argc, char** argv) {
                     name.c_str(), fit.nu, fit.se_curvature, se_boot, fit.chi2_per_dof);
       summary += line;
     };
-    std::vector<Input> vertical;
-    for (const Input& in : inputs)
+    std::vector<gsr::analysis::SampledProfile> vertical;
+    for (const auto& in : inputs)
       if (in.profile.theta_deg == 0.0) vertical.push_back(in);
     if (!vertical.empty()) run_fit("vertical", vertical);
     run_fit("joint", inputs);
@@ -298,10 +188,10 @@ int main(int argc, char** argv) {
     // samples, chi^2 per degree of freedom, and the theory curves.
     {
       std::vector<gsr::analysis::MeasuredProfile> data;
-      for (const Input& in : inputs) data.push_back(in.profile);
+      for (const auto& in : inputs) data.push_back(in.profile);
       const auto fit = gsr::analysis::fit_orthotropic(data, gsr::analysis::isotropic_constants(nu_joint));
       gsr::RandomStream rng(gsr::derive_seed(static_cast<std::uint64_t>(params.seed), {preparation, "orthotropic", "bootstrap"}));
-      const std::vector<double> se = bootstrap_se(inputs, fp.bootstrap_resamples, rng, 3, [&](const auto& resample) {
+      const std::vector<double> se = gsr::analysis::bootstrap_se(inputs, fp.bootstrap_resamples, rng, 3, [&](const std::vector<gsr::analysis::MeasuredProfile>& resample) {
         const auto f = gsr::analysis::fit_orthotropic(resample, fit.c);
         return std::vector<double>{f.c.c11, f.c.c13, f.c.c55};
       });

@@ -60,7 +60,3 @@ elastic_fit:
   nu_min: 0.0
   nu_max: 0.49
   bootstrap_resamples: 20
-
-report:
-  png_width: 800
-  png_height: 350

@@ -70,7 +70,3 @@ elastic_fit:
   nu_min: 0.0
   nu_max: 0.49
   bootstrap_resamples: 200
-
-report:
-  png_width: 1200
-  png_height: 500

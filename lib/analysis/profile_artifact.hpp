@@ -1,9 +1,17 @@
 // A profile artifact (coarse-grain's gsr.profile) as the elastic fits read it: the mean
-// bottom stresses and their errors between samples.
+// bottom stresses and their errors between samples, and the per-sample rows of the
+// bootstrap.
 #pragma once
 
+#include <algorithm>
+#include <filesystem>
+#include <string>
+
+#include "analysis/bootstrap.hpp"
 #include "analysis/elastic_fit.hpp"
 #include "artifact/reader.hpp"
+#include "core/error.hpp"
+#include "core/workflow.hpp"
 
 namespace gsr::analysis {
 
@@ -19,6 +27,43 @@ inline MeasuredProfile read_measured_profile(const artifact::ArtifactReader& in)
   p.se_zz = in.doubles("profile/se_samples_zz");
   p.se_xz = in.doubles("profile/se_samples_xz");
   return p;
+}
+
+struct ProfileForFit {
+  std::string preparation;
+  std::string errors;  // what the error bars are: "samples", or "overloads" (fewer than two samples)
+  SampledProfile sampled;
+};
+
+// With fewer than two samples there is no spread between samples: the error bars fall back
+// to the spread between overloads (treated as independent), and `errors` says so.
+inline ProfileForFit read_profile_for_fit(const std::filesystem::path& path) {
+  const auto in = artifact::ArtifactReader::open(path, {"gsr.profile", 1});
+  ProfileForFit r;
+  r.preparation = in.choice("preparation", kPreparations);
+  SampledProfile& sp = r.sampled;
+  sp.profile = read_measured_profile(in);
+  MeasuredProfile& p = sp.profile;
+  r.errors = "samples";
+  if (std::all_of(p.se_zz.begin(), p.se_zz.end(), [](double v) { return v == 0.0; })) {
+    p.se_zz = in.doubles("profile/se_overloads_zz");
+    p.se_xz = in.doubles("profile/se_overloads_xz");
+    r.errors = "overloads";
+  }
+  const auto zz = in.doubles("samples/sigma_zz"), xz = in.doubles("samples/sigma_xz");
+  const auto counts = in.uint64s("samples/overloads");
+  sp.sample_number = in.int64s("samples/sample");
+  if (sp.sample_number.size() != counts.size())
+    throw Error::input("datasets of different lengths", {.file = path.string(), .key = "samples/sample",
+                                                         .value = std::to_string(sp.sample_number.size()),
+                                                         .expected = std::to_string(counts.size()) + " (as samples/overloads)"});
+  const std::size_t g = p.x.size();
+  for (std::size_t s = 0; s < counts.size(); ++s) {
+    sp.sample_zz.emplace_back(zz.begin() + s * g, zz.begin() + (s + 1) * g);
+    sp.sample_xz.emplace_back(xz.begin() + s * g, xz.begin() + (s + 1) * g);
+    sp.sample_weight.push_back(static_cast<double>(counts[s]));
+  }
+  return r;
 }
 
 }  // namespace gsr::analysis

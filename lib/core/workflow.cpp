@@ -100,7 +100,7 @@ std::vector<StageParamFile> stage_param_files(const Workflow& w, const std::stri
                                       .seed = w.seed, .elastic_fit = w.elastic_fit})});
   files.push_back({"report", params::canonical_text(ReportStageParams{
                                  .workflow = w.name, .workflow_file = w.file, .run = run, .preparations = w.preparations,
-                                 .load_directions_deg = w.load_directions_deg, .report = w.report})});
+                                 .load_directions_deg = w.load_directions_deg})});
   return files;
 }
 

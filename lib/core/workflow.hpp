@@ -214,16 +214,6 @@ struct ElasticFitParams {
   }
 };
 
-struct ReportParams {
-  std::int64_t png_width = 1200;
-  std::int64_t png_height = 500;
-  template <class V>
-  void visit(V& v) {
-    v("png_width", png_width, params::between(100, 10000));
-    v("png_height", png_height, params::between(100, 10000));
-  }
-};
-
 // The whole workflow file.
 struct Workflow {
   std::string name = "paper";
@@ -244,7 +234,6 @@ struct Workflow {
   OverloadParams overload;
   CoarseGrainParams coarse_grain;
   ElasticFitParams elastic_fit;
-  ReportParams report;
 
   template <class V>
   void visit(V& v) {
@@ -264,7 +253,6 @@ struct Workflow {
     v.section("overload", overload);
     v.section("coarse_grain", coarse_grain);
     v.section("elastic_fit", elastic_fit);
-    v.section("report", report);
   }
 };
 
@@ -347,7 +335,6 @@ struct ReportStageParams {
   std::string run;            // the run folder's name (runs/<run>)
   std::vector<std::string> preparations;
   std::vector<double> load_directions_deg;
-  ReportParams report;
   template <class V>
   void visit(V& v) {
     v("workflow", workflow, params::safe_name());
@@ -355,7 +342,6 @@ struct ReportStageParams {
     v("run", run, params::file_path());
     v("preparations", preparations, params::Choices{kPreparations});
     v("load_directions_deg", load_directions_deg, params::open_between(-90.0, 90.0));
-    v.section("report", report);
   }
 };
 

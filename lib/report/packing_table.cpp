@@ -6,6 +6,7 @@
 #include "artifact/reader.hpp"
 #include "core/error.hpp"
 #include "core/workflow.hpp"
+#include "report/paper_values.hpp"
 
 namespace gsr::report {
 namespace {
@@ -20,17 +21,6 @@ std::string format(const MeanError& m, const char* spec) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, spec, m.mean, m.error);
   return buffer;
-}
-
-// The paper's numbers (Atman et al. 2005) for the table.
-struct PaperValues {
-  const char* phi;
-  const char* z;
-};
-PaperValues paper_values(const std::string& preparation) {
-  if (preparation == "rain-like") return {"0.820(2)", "3.39(1)"};
-  if (preparation == "grain-by-grain") return {"0.812(4)", "3.517(8)"};
-  return {"-", "-"};
 }
 
 }  // namespace
@@ -108,7 +98,7 @@ std::string markdown_table(const std::map<std::string, PreparationSummary>& summ
       "| preparation | samples | phi_bulk | phi (paper) | Z | Z (paper) | h | steps to equilibrium | a2 | a4 |\n"
       "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& [prep, s] : summaries) {
-    const PaperValues paper = paper_values(prep);
+    const PaperPreparationValues paper = paper_values(prep);
     text += "| " + prep + " | " + std::to_string(s.samples) + " | " + format(s.phi, "%.4f +- %.4f") + " | " +
             paper.phi + " | " + format(s.z, "%.3f +- %.3f") + " | " + paper.z + " | " + format(s.h, "%.2f +- %.2f") +
             " | " + format(s.steps, "%.3g +- %.2g") + " | " + format(s.a2, "%.3f +- %.3f") + " | " +

@@ -13,6 +13,7 @@
 #include "core/sha256.hpp"
 #include "core/workflow.hpp"
 #include "report/packing_table.hpp"
+#include "report/paper_values.hpp"
 
 namespace gsr::report {
 
@@ -67,15 +68,6 @@ struct FitSummary {
   double c11 = 0, c13 = 0, c55 = 0, c11_se = 0, c13_se = 0, c55_se = 0, chi_o = 0;
   bool converged_o = true;
 };
-
-const std::map<std::string, std::string> kPaperPhi = {{"rain-like", "0.820(2)"}, {"grain-by-grain", "0.812(4)"}};
-const std::map<std::string, std::string> kPaperZ = {{"rain-like", "3.39(1)"}, {"grain-by-grain", "3.517(8)"}};
-const std::map<std::string, std::string> kPaperNu = {{"rain-like", "0.28(2)"}, {"grain-by-grain", "0.25(2)"}};
-
-std::string get(const std::map<std::string, std::string>& m, const std::string& k) {
-  const auto it = m.find(k);
-  return it == m.end() ? "-" : it->second;
-}
 
 // The agreement column: the measured mean m +- e against the paper's value, "0.820(2)"
 // (error in the last digits) or "about 1.1" (no error): the difference in units of the
@@ -234,9 +226,9 @@ std::string study_report(const StudyInputs& in) {
   };
   const auto summaries = summarize_packings(packings);
   for (const auto& [prep, s] : summaries) {
-    row("solid fraction (bulk)", prep, get(kPaperPhi, prep),
+    row("solid fraction (bulk)", prep, paper_values(prep).phi,
         fmt("%.4f +- %.4f (%g samples)", s.phi.mean, s.phi.error, double(s.samples)), s.phi.mean, s.phi.error);
-    row("contacts per grain Z", prep, get(kPaperZ, prep), fmt("%.3f +- %.3f", s.z.mean, s.z.error), s.z.mean,
+    row("contacts per grain Z", prep, paper_values(prep).z, fmt("%.3f +- %.3f", s.z.mean, s.z.error), s.z.mean,
         s.z.error);
     row("contact anisotropy a2", prep, "-", fmt("%.3f +- %.3f", s.a2.mean, s.a2.error), 0, 0);
     row("contact anisotropy a4", prep, "-", fmt("%.3f +- %.3f", s.a4.mean, s.a4.error), 0, 0);
@@ -246,7 +238,7 @@ std::string study_report(const StudyInputs& in) {
   }
   for (const auto& [prep, f] : fits) {
     if (f.has_vertical)
-      row("nu, vertical load", prep, get(kPaperNu, prep),
+      row("nu, vertical load", prep, paper_values(prep).nu,
           fmt("%.3f +- %.4f +- %.4f, chi2/dof %.2f", f.nu_v, f.se_v, f.boot_v, f.chi_v), f.nu_v, f.boot_v);
     std::vector<std::string> fitted;  // the directions of this preparation's profiles
     if (profiles.contains(prep))
@@ -289,15 +281,22 @@ std::string study_report(const StudyInputs& in) {
     for (const auto& [dir, rl] : profiles["rain-like"]) {
       if (!profiles["grain-by-grain"].contains(dir)) continue;
       const ProfileSummary& gg = profiles["grain-by-grain"][dir];
-      const double ratio = gg.xz_max / rl.xz_max;
-      // sqrt of a sum of squares, not std::hypot: libm's hypot need not give the same bits
-      // everywhere, and this number reaches report.md.
-      const double a = gg.xz_max_se / gg.xz_max, b = rl.xz_max_se / rl.xz_max;
-      const double err = ratio * std::sqrt(a * a + b * b);
-      // The paper's "typically 10 % larger" is about its two directions only.
+      // The ratio of two means and its error from their relative errors, as sqrt of a sum of
+      // squares, not std::hypot: libm's hypot need not give the same bits everywhere, and
+      // these numbers reach report.md.
+      const auto ratio_row = [&](const std::string& quantity, double g, double g_se, double r_, double r_se,
+                                 const std::string& paper) {
+        const double ratio = g / r_;
+        const double a = g_se / g, b = r_se / r_;
+        const double err = ratio * std::sqrt(a * a + b * b);
+        row(quantity + dir, "both", paper, fmt("%.3f +- %.3f", ratio, err), ratio, err);
+      };
+      // The paper's statements are about its two directions only.
       const bool papers = dir == "0 deg" || dir == "45 deg";
-      row("sigma_xz maxima GG / RL, " + dir, "both", papers ? "about 1.1" : "-", fmt("%.3f +- %.3f", ratio, err),
-          ratio, err);
+      ratio_row("sigma_xz maxima GG / RL, ", gg.xz_max, gg.xz_max_se, rl.xz_max, rl.xz_max_se,
+                papers ? kPaperShearMaximumRatio : "-");
+      ratio_row("h sigma_zz(0) GG / RL, ", gg.zz0, gg.zz0_se, rl.zz0, rl.zz0_se,
+                papers ? kPaperNormalStressComparison : "-");
     }
   if (!fits.empty()) {
     // Does anisotropy explain a poor isotropic fit? The same data, one model with one
