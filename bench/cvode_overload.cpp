@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "artifact/types.hpp"
 #include "stage/tool_help.hpp"
 #include "core/error.hpp"
 #include "crosscheck/packing_cvode.hpp"
@@ -106,7 +107,7 @@ int main(int argc, char** argv) {
   if (gsr::stage::answered_help_or_version(argc, argv, kUsage)) return 0;
   try {
     const Options o = parse(argc, argv);
-    const auto packing = artifact::ArtifactReader::open(o.packing, {"gsr.packing", 1});
+    const auto packing = artifact::ArtifactReader::open(o.packing, artifact::kPackingType);
     const dem::EngineParams params = dem::read_engine_params(packing);
     const dem::EngineSnapshot snapshot = dem::read_snapshot(packing);
     const response::Reference ref = response::make_reference(snapshot, params, 1e-10);  // as stages/overload.cpp

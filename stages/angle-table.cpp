@@ -11,7 +11,9 @@
 #include <iostream>
 #include <map>
 
+#include "analysis/fit_artifact.hpp"
 #include "artifact/reader.hpp"
+#include "artifact/types.hpp"
 #include "core/det_math.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
@@ -54,7 +56,7 @@ std::string position_se(double v, double se) { return std::isnan(se) ? fmt("%.2f
 // The theory curves of a fit for one direction: zz and xz, or empty when absent.
 ProfilePeaks theory(const gsr::artifact::ArtifactReader& fit, const std::string& model, const std::string& dir,
                     std::vector<double>& x, std::vector<double>& zz, std::vector<double>& xz) {
-  const std::string g = "curves/" + model + "/" + dir + "/";
+  const std::string g = gsr::analysis::fit_curve_group(model, dir);
   if (!fit.has(g + "x_over_h")) {
     x.clear(), zz.clear(), xz.clear();
     return gsr::report::curve_peaks({}, {}, {});
@@ -92,7 +94,7 @@ int main(int argc, char** argv) {
     for (const auto& in : readers) {
       const std::string format = in.format();
       const std::string prep = in.choice("preparation", gsr::kPreparations);
-      if (format == "gsr.profile") {
+      if (format == gsr::artifact::kProfileType.format) {
         const auto x = in.doubles("profile/x_over_h"), zz = in.doubles("profile/h_sigma_zz"),
                    zz_se = in.doubles("profile/h_se_zz"), xz = in.doubles("profile/h_sigma_xz"),
                    xz_se = in.doubles("profile/h_se_xz");
@@ -109,22 +111,23 @@ int main(int argc, char** argv) {
           table += line;
         }
         tables[prep + "-" + gsr::direction_tag(theta) + ".dat"] = table;
-      } else if (format == "gsr.fit") {
+      } else if (format == gsr::artifact::kFitType.format) {
         if (fits.contains(prep))
           throw gsr::Error::input("two fits of one preparation", {.file = in.path().string(), .key = "preparation",
                                                                   .value = prep, .expected = "one fit-sweep.h5 each"});
         fit_files.push_back(&in);
+        const gsr::analysis::FitArtifact fit = gsr::analysis::read_fit(in);
         Fit& f = fits[prep];
-        f.nu = in.number("nu_joint");
-        f.nu_se = in.number("nu_joint_se_bootstrap");
-        f.chi_iso = in.number("chi2_per_dof_joint");
-        f.c11 = in.number("orthotropic_c11_over_c33");
-        f.c13 = in.number("orthotropic_c13_over_c33");
-        f.c55 = in.number("orthotropic_c55_over_c33");
-        f.c11_se = in.number("orthotropic_c11_over_c33_se_bootstrap");
-        f.c13_se = in.number("orthotropic_c13_over_c33_se_bootstrap");
-        f.c55_se = in.number("orthotropic_c55_over_c33_se_bootstrap");
-        f.chi_ortho = in.number("chi2_per_dof_orthotropic");
+        f.nu = fit.joint.nu;
+        f.nu_se = fit.joint.se_bootstrap;
+        f.chi_iso = fit.joint.chi2_per_dof;
+        f.c11 = fit.orthotropic.c11;
+        f.c13 = fit.orthotropic.c13;
+        f.c55 = fit.orthotropic.c55;
+        f.c11_se = fit.orthotropic.c11_se;
+        f.c13_se = fit.orthotropic.c13_se;
+        f.c55_se = fit.orthotropic.c55_se;
+        f.chi_ortho = fit.orthotropic.chi2_per_dof;
       } else if (format == gsr::response::kResponseType.format) {
         Response r{gsr::response::read_response(in), in.uint64s("load_points/disc"), in.number("linearity_tolerance")};
         const double theta = r.data.direction_deg;

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "analysis/coarse_grain.hpp"
+#include "artifact/types.hpp"
 #include "core/error.hpp"
 #include "core/workflow.hpp"
 #include "response/response_artifact.hpp"
@@ -82,7 +83,7 @@ int main(int argc, char** argv) {
       throw gsr::Error::input("no overload in the linear regime to average",
                               {.file = ctx.inputs[0].string(), .key = "load_points/linear", .value = "all 0"});
 
-    gsr::artifact::ArtifactWriter out(ctx.output, {"gsr.profile", 1},
+    gsr::artifact::ArtifactWriter out(ctx.output, gsr::artifact::kProfileType,
                                       {.stage = "coarse-grain",
                                        .parameters = gsr::params::canonical_text(gsr::CoarseGrainStageParams{params}),
                                        .inputs = ctx.inputs});

@@ -10,7 +10,6 @@
 // the medium (--model isotropic --nu, or --model orthotropic --c11 --c13 --c33 --c55) as
 // CSV on stdout (x_over_h,h_sigma_zz,h_sigma_xz; x/h from -3 to 3 by 0.05 unless --x).
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -20,10 +19,12 @@
 
 #include "analysis/elastic_fit.hpp"
 #include "analysis/elastic_layer.hpp"
+#include "analysis/fit_artifact.hpp"
 #include "analysis/orthotropic_fit.hpp"
 #include "analysis/orthotropic_layer.hpp"
 #include "analysis/profile_artifact.hpp"
 #include "artifact/reader.hpp"
+#include "artifact/types.hpp"
 #include "artifact/writer.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
@@ -127,7 +128,7 @@ int main(int argc, char** argv) {
       errors.push_back(in.errors);
     }
 
-    gsr::artifact::ArtifactWriter out(ctx.output, {"gsr.fit", 1},
+    gsr::artifact::ArtifactWriter out(ctx.output, gsr::artifact::kFitType,
                                       {.stage = "elastic-fit",
                                        .parameters = gsr::params::canonical_text(params),
                                        .seed = static_cast<std::uint64_t>(params.seed),
@@ -150,14 +151,11 @@ int main(int argc, char** argv) {
         return std::vector<double>{gsr::analysis::fit_nu(data, fp.nu_min, fp.nu_max).nu};
       })[0];
       if (name == "joint") nu_joint = fit.nu;
-      out.attribute("nu_" + name, fit.nu);
-      out.attribute("nu_2d_" + name, gsr::analysis::nu_2d_from_nu(fit.nu));
-      out.attribute("nu_" + name + "_se_curvature", fit.se_curvature);
-      out.attribute("nu_" + name + "_se_bootstrap", se_boot);
-      out.attribute("chi2_" + name, fit.chi2);
-      out.attribute("chi2_per_dof_" + name, fit.chi2_per_dof);
-      out.attribute("points_" + name, std::uint64_t{fit.points});
-      out.attribute("nu_" + name + "_at_bound", std::int64_t{fit.at_bound ? 1 : 0});
+      gsr::analysis::write_isotropic_fit(out, name,
+                                         {.nu = fit.nu, .nu_2d = gsr::analysis::nu_2d_from_nu(fit.nu),
+                                          .se_curvature = fit.se_curvature, .se_bootstrap = se_boot,
+                                          .chi2 = fit.chi2, .chi2_per_dof = fit.chi2_per_dof,
+                                          .points = std::uint64_t{fit.points}, .at_bound = fit.at_bound});
       out.write("scan/" + name + "/nu", fit.scan_nu, "1", "nu of the coarse chi^2 scan");
       out.write("scan/" + name + "/chi2", fit.scan_chi2, "1", "chi^2 at each nu of the scan");
       for (const auto& in : inputs) {  // the theory at this fit's nu, for every direction
@@ -168,9 +166,7 @@ int main(int argc, char** argv) {
         const std::string dir = gsr::direction_tag(in.profile.theta_deg);
         std::vector<double> x_over_h(in.profile.x);
         for (double& v : x_over_h) v /= in.profile.h;
-        out.write("curves/" + name + "/" + dir + "/x_over_h", x_over_h, "1", "x / h of the profile's grid");
-        out.write("curves/" + name + "/" + dir + "/h_sigma_zz", zz, "1", "theory h sigma_zz / F0 on the profile's x grid");
-        out.write("curves/" + name + "/" + dir + "/h_sigma_xz", xz, "1", "theory h sigma_xz / F0 on the profile's x grid");
+        gsr::analysis::write_fit_curve(out, name, dir, x_over_h, zz, xz);
       }
       char line[200];
       std::snprintf(line, sizeof line, " %s nu = %.3f +- %.3f (curvature) +- %.3f (bootstrap), chi2/dof %.2f;",
@@ -195,29 +191,19 @@ int main(int argc, char** argv) {
         const auto f = gsr::analysis::fit_orthotropic(resample, fit.c);
         return std::vector<double>{f.c.c11, f.c.c13, f.c.c55};
       });
-      const std::array<std::pair<const char*, double>, 3> ratios{
-          {{"c11", fit.c.c11}, {"c13", fit.c.c13}, {"c55", fit.c.c55}}};
-      for (std::size_t k = 0; k < ratios.size(); ++k) {
-        const std::string key = std::string("orthotropic_") + ratios[k].first + "_over_c33";
-        out.attribute(key, ratios[k].second);
-        out.attribute(key + "_se_bootstrap", se[k]);
-      }
-      out.attribute("chi2_orthotropic", fit.chi2);
-      out.attribute("chi2_per_dof_orthotropic", fit.chi2_per_dof);
-      out.attribute("points_orthotropic", std::uint64_t{fit.points});
-      out.attribute("orthotropic_converged", std::int64_t{fit.converged ? 1 : 0});
+      gsr::analysis::write_orthotropic_fit(
+          out, {.c11 = fit.c.c11, .c13 = fit.c.c13, .c55 = fit.c.c55, .c11_se = se[0], .c13_se = se[1],
+                .c55_se = se[2], .chi2 = fit.chi2, .chi2_per_dof = fit.chi2_per_dof,
+                .points = std::uint64_t{fit.points}, .converged = fit.converged});
       gsr::analysis::OrthotropicProfiles theory(data);
       for (std::size_t k = 0; k < data.size(); ++k) {
         std::vector<double> zz, xz;
         theory.evaluate(k, fit.c, zz, xz);
         for (double& v : zz) v *= data[k].h;
         for (double& v : xz) v *= data[k].h;
-        const std::string dir = "curves/orthotropic/" + gsr::direction_tag(data[k].theta_deg);
         std::vector<double> x_over_h(data[k].x);
         for (double& v : x_over_h) v /= data[k].h;
-        out.write(dir + "/x_over_h", x_over_h, "1", "x / h of the profile's grid");
-        out.write(dir + "/h_sigma_zz", zz, "1", "orthotropic theory h sigma_zz / F0 on the profile's x grid");
-        out.write(dir + "/h_sigma_xz", xz, "1", "orthotropic theory h sigma_xz / F0 on the profile's x grid");
+        gsr::analysis::write_fit_curve(out, "orthotropic", gsr::direction_tag(data[k].theta_deg), x_over_h, zz, xz);
       }
       char line[240];
       std::snprintf(line, sizeof line,

@@ -4,6 +4,7 @@
 // which tests still fail and by how much.
 #include <cstdio>
 
+#include "artifact/types.hpp"
 #include "core/workflow.hpp"
 #include "equilibrium/microstructure_output.hpp"
 #include "core/error.hpp"
@@ -22,7 +23,7 @@ int main(int argc, char** argv) {
                   " --in runs/quick/rain-like/s01/deposit.h5 --out runs/quick/rain-like/s01/packing.h5"};
   return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {
     const auto params = ctx.load_params<gsr::EquilibrateParams>().equilibrium;
-    const auto deposit = gsr::artifact::ArtifactReader::open(ctx.inputs[0], {"gsr.deposit", 1});
+    const auto deposit = gsr::artifact::ArtifactReader::open(ctx.inputs[0], gsr::artifact::kDepositType);
     const gsr::dem::EngineParams model = gsr::dem::read_engine_params(deposit);
     gsr::dem::Engine engine(gsr::dem::read_snapshot(deposit), model);
     const auto thresholds = gsr::equilibrium::thresholds_for(params, engine);
@@ -45,7 +46,7 @@ int main(int argc, char** argv) {
                                      " steps; " + gsr::equilibrium::summary(result.last),
                                  {.file = ctx.inputs[0].string()});
 
-    gsr::artifact::ArtifactWriter out(ctx.output, {"gsr.packing", 1},
+    gsr::artifact::ArtifactWriter out(ctx.output, gsr::artifact::kPackingType,
                                       {.stage = "equilibrate",
                                        .parameters = gsr::params::canonical_text(gsr::EquilibrateParams{params}),
                                        .seed = deposit.unsigned_integer("seed"),

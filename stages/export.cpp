@@ -3,6 +3,7 @@
 // <out>/profile.csv. Several inputs go to one folder each under --out, named after the
 // input's sample folder and file (e.g. s01-packing/).
 #include "artifact/reader.hpp"
+#include "artifact/types.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "dem/checkpoint.hpp"
@@ -25,11 +26,11 @@ int main(int argc, char** argv) {
       if (ctx.inputs.size() > 1)
         folder /= path.parent_path().filename().string() + "-" + path.stem().string();
       const std::string format = in.format();
-      if (format == "gsr.deposit" || format == "gsr.packing") {
+      if (format == gsr::artifact::kDepositType.format || format == gsr::artifact::kPackingType.format) {
         const gsr::dem::Engine engine(gsr::dem::read_snapshot(in), gsr::dem::read_engine_params(in));
         gsr::write_text_if_changed(folder / "grains.csv", gsr::report::grains_csv(engine));
         gsr::write_text_if_changed(folder / "contacts.csv", gsr::report::contacts_csv(engine));
-      } else if (format == "gsr.profile") {
+      } else if (format == gsr::artifact::kProfileType.format) {
         gsr::write_text_if_changed(folder / "profile.csv", gsr::report::profile_csv(in));
       } else {
         throw gsr::Error::input("not an artifact export knows", {.file = path.string(), .key = "format",

@@ -14,6 +14,7 @@
 #include "analysis/orthotropic_fit.hpp"
 #include "analysis/profile_artifact.hpp"
 #include "artifact/reader.hpp"
+#include "artifact/types.hpp"
 #include "core/error.hpp"
 #include "core/workflow.hpp"
 #include "dem/checkpoint.hpp"
@@ -59,11 +60,11 @@ int main(int argc, char** argv) {
                  "polish iterations | at Coulomb | opened |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& path : ctx.inputs) {
       const auto in = gsr::artifact::ArtifactReader::open_any(path);
-      if (in.format() == "gsr.profile") {
+      if (in.format() == gsr::artifact::kProfileType.format) {
         profiles[in.choice("preparation", gsr::kPreparations)].push_back(gsr::analysis::read_measured_profile(in));
         continue;
       }
-      if (in.format() != "gsr.packing")
+      if (in.format() != gsr::artifact::kPackingType.format)
         throw gsr::Error::input("not an input of network-stiffness", {.file = path.string(), .key = "format",
                                                                       .value = in.format(),
                                                                       .expected = "gsr.packing or gsr.profile"});

@@ -3,6 +3,7 @@
 // deposit.h5.
 #include <optional>
 
+#include "artifact/types.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "dem/checkpoint.hpp"
@@ -38,7 +39,7 @@ int main(int argc, char** argv) {
 
     const std::uint64_t seed = gsr::derive_seed(static_cast<std::uint64_t>(params.seed),
                                                 {params.preparation, gsr::sample_tag(sample)});
-    gsr::artifact::ArtifactWriter out(ctx.output, {"gsr.deposit", 1},
+    gsr::artifact::ArtifactWriter out(ctx.output, gsr::artifact::kDepositType,
                                       {.stage = "prepare", .parameters = gsr::params::canonical_text(params), .seed = seed});
     out.attribute("preparation", params.preparation);
     out.attribute("sample", sample);

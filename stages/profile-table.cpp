@@ -8,7 +8,9 @@
 #include <cstdio>
 #include <iostream>
 
+#include "analysis/fit_artifact.hpp"
 #include "artifact/reader.hpp"
+#include "artifact/types.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/params.hpp"
@@ -21,24 +23,22 @@ namespace {
 // vertical-fit h sigma_zz, h sigma_xz, then nu of the joint and the vertical fit) and its
 // rows of the fit table.
 std::string fit_tables(const gsr::artifact::ArtifactReader& in, const std::filesystem::path& out) {
-  const std::string prep = in.choice("preparation", gsr::kPreparations);
-  const bool has_vertical = in.attributes().contains("nu_vertical");
-  // Every load direction of the fit: curves/joint/<dir>/x_over_h.
-  std::vector<std::string> dirs;
-  const std::string head = "curves/joint/", tail = "/x_over_h";
-  for (const std::string& name : in.dataset_names())
-    if (name.starts_with(head) && name.ends_with(tail) && name.size() > head.size() + tail.size())
-      dirs.push_back(name.substr(head.size(), name.size() - head.size() - tail.size()));
+  const gsr::analysis::FitArtifact fit = gsr::analysis::read_fit(in);
+  const std::string& prep = fit.preparation;
+  const bool has_vertical = fit.vertical.has_value();
+  // Every load direction of the fit: those with a joint-fit curve.
+  const std::vector<std::string> dirs = gsr::analysis::fit_curve_directions(in, "joint");
   for (const std::string& dir : dirs) {
-    const std::string j = head + dir + "/";
+    const std::string j = gsr::analysis::fit_curve_group("joint", dir);
     const auto x = in.doubles(j + "x_over_h"), zz = in.doubles(j + "h_sigma_zz"), xz = in.doubles(j + "h_sigma_xz");
     std::vector<double> vzz(x.size(), NAN), vxz(x.size(), NAN);
     if (has_vertical) {
-      vzz = in.doubles("curves/vertical/" + dir + "/h_sigma_zz");
-      vxz = in.doubles("curves/vertical/" + dir + "/h_sigma_xz");
+      const std::string v = gsr::analysis::fit_curve_group("vertical", dir);
+      vzz = in.doubles(v + "h_sigma_zz");
+      vxz = in.doubles(v + "h_sigma_xz");
     }
     // The fitted nu ride along in two constant columns, for the figures' legends.
-    const double nu_joint = in.number("nu_joint"), nu_vertical = has_vertical ? in.number("nu_vertical") : NAN;
+    const double nu_joint = fit.joint.nu, nu_vertical = has_vertical ? fit.vertical->nu : NAN;
     std::string table = "# " + prep + ", load " + dir +
                         ": x/h  joint-fit h*sigma_zz/F0, h*sigma_xz/F0  vertical-fit zz, xz  nu joint, vertical\n";
     char line[200];
@@ -50,15 +50,14 @@ std::string fit_tables(const gsr::artifact::ArtifactReader& in, const std::files
     gsr::write_text_if_changed(out / (prep + "-fit-" + dir + ".dat"), table);
   }
   std::string rows;
-  for (const std::string& name : {std::string("vertical"), std::string("joint")}) {
-    if (!in.attributes().contains("nu_" + name)) continue;
+  const auto add_row = [&](const std::string& name, const gsr::analysis::IsotropicFitRecord& f) {
     char line[240];
     std::snprintf(line, sizeof line, "| %s | %s | %.3f | %.3f | %.3f | %.3f | %.2f | %llu |\n", prep.c_str(), name.c_str(),
-                  in.number("nu_" + name), in.number("nu_" + name + "_se_curvature"),
-                  in.number("nu_" + name + "_se_bootstrap"), in.number("nu_2d_" + name),
-                  in.number("chi2_per_dof_" + name), (unsigned long long)in.unsigned_integer("points_" + name));
+                  f.nu, f.se_curvature, f.se_bootstrap, f.nu_2d, f.chi2_per_dof, (unsigned long long)f.points);
     rows += line;
-  }
+  };
+  if (fit.vertical) add_row("vertical", *fit.vertical);
+  add_row("joint", fit.joint);
   return rows;
 }
 
@@ -79,8 +78,8 @@ int main(int argc, char** argv) {
     for (const auto& path : ctx.inputs) {
       // Read and verified once; the format decides which table it feeds.
       const auto in = gsr::artifact::ArtifactReader::open_any(path);
-      const bool fit = in.format() == "gsr.fit";
-      if ((!fit && in.format() != "gsr.profile") || in.format_version() != 1)
+      const bool fit = in.format() == gsr::artifact::kFitType.format;
+      if ((!fit && in.format() != gsr::artifact::kProfileType.format) || in.format_version() != 1)
         throw gsr::Error::input("not a profile or fit artifact",
                                 {.file = path.string(), .key = "format", .value = in.format(),
                                  .expected = "gsr.profile or gsr.fit, version 1"});

@@ -10,6 +10,7 @@
 #include "analysis/bootstrap.hpp"
 #include "analysis/elastic_fit.hpp"
 #include "artifact/reader.hpp"
+#include "artifact/types.hpp"
 #include "core/error.hpp"
 #include "core/workflow.hpp"
 
@@ -38,7 +39,7 @@ struct ProfileForFit {
 // With fewer than two samples there is no spread between samples: the error bars fall back
 // to the spread between overloads (treated as independent), and `errors` says so.
 inline ProfileForFit read_profile_for_fit(const std::filesystem::path& path) {
-  const auto in = artifact::ArtifactReader::open(path, {"gsr.profile", 1});
+  const auto in = artifact::ArtifactReader::open(path, artifact::kProfileType);
   ProfileForFit r;
   r.preparation = in.choice("preparation", kPreparations);
   SampledProfile& sp = r.sampled;

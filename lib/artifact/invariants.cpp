@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "artifact/reader.hpp"
+#include "artifact/types.hpp"
 #include "core/error.hpp"
 #include "core/params.hpp"
 
@@ -149,11 +150,11 @@ const std::vector<Rule>& rules_of(const std::string& format) {
       {"curves/", Bound::finite},
       {"scan/", Bound::finite},
   };
-  if (format == "gsr.deposit") return deposit;
-  if (format == "gsr.packing") return packing;
-  if (format == "gsr.response") return response;
-  if (format == "gsr.profile") return profile;
-  if (format == "gsr.fit") return fit;
+  if (format == kDepositType.format) return deposit;
+  if (format == kPackingType.format) return packing;
+  if (format == kResponseType.format) return response;
+  if (format == kProfileType.format) return profile;
+  if (format == kFitType.format) return fit;
   return none;
 }
 

@@ -268,8 +268,8 @@ namespace {
 //   3. in (i, j) order: contacts open and close, springs are stored, forces summed.
 // Every pair sees the same operations in the same order as in a pair-by-pair loop, and the
 // sums run in the same order: the same bits (tests/dem/test_contact_law.cpp checks it
-// against the old loop). Dense packing, N = 3600: 53.5 -> 44 ns per particle-step
-// (docs/dem-engine.md, "Performance", also has the variants that were slower).
+// against a plain pair-by-pair loop). docs/dem-engine.md ("Performance") has its cost and
+// the variants that measure slower.
 constexpr std::size_t kBlock = 128;
 
 struct alignas(16) BlockArrays {

@@ -1,3 +1,4 @@
+#include "artifact/types.hpp"
 #include "report/packing_table.hpp"
 
 #include <cmath>
@@ -47,7 +48,7 @@ std::map<std::string, PreparationSummary> summarize_packings(const std::vector<s
   };
   std::map<std::string, Columns> columns;
   for (const auto& path : packings) {
-    const auto in = artifact::ArtifactReader::open(path, {"gsr.packing", 1});
+    const auto in = artifact::ArtifactReader::open(path, artifact::kPackingType);
     Columns& c = columns[in.choice("preparation", gsr::kPreparations)];
     c.phi.push_back(scalar(in, "microstructure/phi_bulk"));
     c.z.push_back(scalar(in, "microstructure/z_all"));

@@ -1,3 +1,4 @@
+#include "artifact/types.hpp"
 #include "report/study_report.hpp"
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/fit_artifact.hpp"
 #include "artifact/reader.hpp"
 #include "core/error.hpp"
 #include "core/sha256.hpp"
@@ -139,12 +141,12 @@ std::string study_report(const StudyInputs& in) {
     const auto a = artifact::ArtifactReader::open_any(path);
     checksums += a.content_sha256() + "  " + std::filesystem::relative(path, in.relative_to).string() + "\n";
     const std::string format = a.format();
-    if (format != "gsr.packing" && format != "gsr.profile" && format != "gsr.fit")
+    if (format != artifact::kPackingType.format && format != artifact::kProfileType.format && format != artifact::kFitType.format)
       throw Error::input("not an input of the report",
                          {.file = path.string(), .key = "format", .value = "'" + format + "'",
                           .expected = "gsr.packing, gsr.profile or gsr.fit"});
-    if (format == "gsr.packing") packings.push_back(path);
-    if (format == "gsr.profile") {
+    if (format == artifact::kPackingType.format) packings.push_back(path);
+    if (format == artifact::kProfileType.format) {
       ProfileSummary p;
       const auto xz = a.doubles("profile/h_sigma_xz"), se = a.doubles("profile/h_se_xz");
       for (std::size_t k = 0; k < xz.size(); ++k)
@@ -172,30 +174,31 @@ std::string study_report(const StudyInputs& in) {
                             .expected = "one profile per preparation and direction"});
       of_prep[fmt("%g deg", dir)] = p;
     }
-    if (format == "gsr.fit") {
+    if (format == artifact::kFitType.format) {
+      const analysis::FitArtifact fit = analysis::read_fit(a);
       FitSummary f;
-      f.has_vertical = a.attributes().contains("nu_vertical");
-      if (f.has_vertical) {
-        f.nu_v = a.number("nu_vertical");
-        f.se_v = a.number("nu_vertical_se_curvature");
-        f.boot_v = a.number("nu_vertical_se_bootstrap");
-        f.chi_v = a.number("chi2_per_dof_vertical");
-        f.bound_v = a.integer("nu_vertical_at_bound") != 0;
+      f.has_vertical = fit.vertical.has_value();
+      if (fit.vertical) {
+        f.nu_v = fit.vertical->nu;
+        f.se_v = fit.vertical->se_curvature;
+        f.boot_v = fit.vertical->se_bootstrap;
+        f.chi_v = fit.vertical->chi2_per_dof;
+        f.bound_v = fit.vertical->at_bound;
       }
-      f.nu_j = a.number("nu_joint");
-      f.se_j = a.number("nu_joint_se_curvature");
-      f.boot_j = a.number("nu_joint_se_bootstrap");
-      f.chi_j = a.number("chi2_per_dof_joint");
-      f.bound_j = a.integer("nu_joint_at_bound") != 0;
-      f.c11 = a.number("orthotropic_c11_over_c33");
-      f.c13 = a.number("orthotropic_c13_over_c33");
-      f.c55 = a.number("orthotropic_c55_over_c33");
-      f.c11_se = a.number("orthotropic_c11_over_c33_se_bootstrap");
-      f.c13_se = a.number("orthotropic_c13_over_c33_se_bootstrap");
-      f.c55_se = a.number("orthotropic_c55_over_c33_se_bootstrap");
-      f.chi_o = a.number("chi2_per_dof_orthotropic");
-      f.converged_o = a.integer("orthotropic_converged") != 0;
-      const std::string prep = a.choice("preparation", gsr::kPreparations);
+      f.nu_j = fit.joint.nu;
+      f.se_j = fit.joint.se_curvature;
+      f.boot_j = fit.joint.se_bootstrap;
+      f.chi_j = fit.joint.chi2_per_dof;
+      f.bound_j = fit.joint.at_bound;
+      f.c11 = fit.orthotropic.c11;
+      f.c13 = fit.orthotropic.c13;
+      f.c55 = fit.orthotropic.c55;
+      f.c11_se = fit.orthotropic.c11_se;
+      f.c13_se = fit.orthotropic.c13_se;
+      f.c55_se = fit.orthotropic.c55_se;
+      f.chi_o = fit.orthotropic.chi2_per_dof;
+      f.converged_o = fit.orthotropic.converged;
+      const std::string prep = fit.preparation;
       if (fits.contains(prep))
         throw Error::input("a second fit of the same preparation",
                            {.file = path.string(), .key = "preparation", .value = prep, .expected = "one fit.h5 each"});

@@ -11,12 +11,13 @@
 #include <vector>
 
 #include "artifact/reader.hpp"
+#include "artifact/types.hpp"
 #include "artifact/writer.hpp"
 #include "response/overload.hpp"
 
 namespace gsr::response {
 
-inline const artifact::ArtifactType kResponseType{"gsr.response", 1};
+inline const artifact::ArtifactType& kResponseType = artifact::kResponseType;
 
 struct LinearityCheck {
   std::uint32_t load_point = 0;

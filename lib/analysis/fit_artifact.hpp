@@ -1,0 +1,126 @@
+// The fit artifact (elastic-fit's gsr.fit): its attribute and dataset names, written and
+// read here only. Per preparation: isotropic fits "vertical" (the vertical load alone,
+// when there is one) and "joint" (every direction), the orthotropic fit over every
+// direction, and the theory curves of each on the profiles' grids.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "artifact/reader.hpp"
+#include "artifact/types.hpp"
+#include "artifact/writer.hpp"
+#include "core/workflow.hpp"
+
+namespace gsr::analysis {
+
+struct IsotropicFitRecord {
+  double nu = 0.0, nu_2d = 0.0;                 // plane-strain nu, and nu / (1 - nu)
+  double se_curvature = 0.0, se_bootstrap = 0.0;
+  double chi2 = 0.0, chi2_per_dof = 0.0;
+  std::uint64_t points = 0;
+  bool at_bound = false;                        // the optimum sits on a bound of nu_min .. nu_max
+};
+
+struct OrthotropicFitRecord {
+  double c11 = 0.0, c13 = 0.0, c55 = 0.0;        // over C33
+  double c11_se = 0.0, c13_se = 0.0, c55_se = 0.0;  // bootstrap
+  double chi2 = 0.0, chi2_per_dof = 0.0;
+  std::uint64_t points = 0;
+  bool converged = true;
+};
+
+// The theory of one fit ("vertical", "joint", "orthotropic") for one direction tag ("45deg").
+inline std::string fit_curve_group(const std::string& fit, const std::string& direction) {
+  return "curves/" + fit + "/" + direction + "/";
+}
+
+// The direction tags that have a curve of `fit`, in the artifact's order.
+inline std::vector<std::string> fit_curve_directions(const artifact::ArtifactReader& in, const std::string& fit) {
+  std::vector<std::string> dirs;
+  const std::string head = "curves/" + fit + "/", tail = "/x_over_h";
+  for (const std::string& name : in.dataset_names())
+    if (name.starts_with(head) && name.ends_with(tail) && name.size() > head.size() + tail.size())
+      dirs.push_back(name.substr(head.size(), name.size() - head.size() - tail.size()));
+  return dirs;
+}
+
+inline void write_isotropic_fit(artifact::ArtifactWriter& out, const std::string& name, const IsotropicFitRecord& f) {
+  out.attribute("nu_" + name, f.nu);
+  out.attribute("nu_2d_" + name, f.nu_2d);
+  out.attribute("nu_" + name + "_se_curvature", f.se_curvature);
+  out.attribute("nu_" + name + "_se_bootstrap", f.se_bootstrap);
+  out.attribute("chi2_" + name, f.chi2);
+  out.attribute("chi2_per_dof_" + name, f.chi2_per_dof);
+  out.attribute("points_" + name, f.points);
+  out.attribute("nu_" + name + "_at_bound", std::int64_t{f.at_bound ? 1 : 0});
+}
+
+inline void write_orthotropic_fit(artifact::ArtifactWriter& out, const OrthotropicFitRecord& f) {
+  const std::pair<const char*, std::pair<double, double>> ratios[] = {
+      {"c11", {f.c11, f.c11_se}}, {"c13", {f.c13, f.c13_se}}, {"c55", {f.c55, f.c55_se}}};
+  for (const auto& [name, value] : ratios) {
+    const std::string key = std::string("orthotropic_") + name + "_over_c33";
+    out.attribute(key, value.first);
+    out.attribute(key + "_se_bootstrap", value.second);
+  }
+  out.attribute("chi2_orthotropic", f.chi2);
+  out.attribute("chi2_per_dof_orthotropic", f.chi2_per_dof);
+  out.attribute("points_orthotropic", f.points);
+  out.attribute("orthotropic_converged", std::int64_t{f.converged ? 1 : 0});
+}
+
+// One theory curve: x / h and h sigma / F0 of both components on the profile's grid.
+inline void write_fit_curve(artifact::ArtifactWriter& out, const std::string& fit, const std::string& direction,
+                            const std::vector<double>& x_over_h, const std::vector<double>& h_sigma_zz,
+                            const std::vector<double>& h_sigma_xz) {
+  const std::string g = fit_curve_group(fit, direction);
+  const std::string theory = fit == "orthotropic" ? "orthotropic theory" : "theory";
+  out.write(g + "x_over_h", x_over_h, "1", "x / h of the profile's grid");
+  out.write(g + "h_sigma_zz", h_sigma_zz, "1", theory + " h sigma_zz / F0 on the profile's x grid");
+  out.write(g + "h_sigma_xz", h_sigma_xz, "1", theory + " h sigma_xz / F0 on the profile's x grid");
+}
+
+struct FitArtifact {
+  std::string preparation;
+  std::optional<IsotropicFitRecord> vertical;
+  IsotropicFitRecord joint;
+  OrthotropicFitRecord orthotropic;
+};
+
+inline IsotropicFitRecord read_isotropic_fit(const artifact::ArtifactReader& in, const std::string& name) {
+  IsotropicFitRecord f;
+  f.nu = in.number("nu_" + name);
+  f.nu_2d = in.number("nu_2d_" + name);
+  f.se_curvature = in.number("nu_" + name + "_se_curvature");
+  f.se_bootstrap = in.number("nu_" + name + "_se_bootstrap");
+  f.chi2 = in.number("chi2_" + name);
+  f.chi2_per_dof = in.number("chi2_per_dof_" + name);
+  f.points = in.unsigned_integer("points_" + name);
+  f.at_bound = in.integer("nu_" + name + "_at_bound") != 0;
+  return f;
+}
+
+// The numbers of a fit artifact (not its curves); `in` is open as a gsr.fit.
+inline FitArtifact read_fit(const artifact::ArtifactReader& in) {
+  FitArtifact f;
+  f.preparation = in.choice("preparation", kPreparations);
+  if (in.attributes().contains("nu_vertical")) f.vertical = read_isotropic_fit(in, "vertical");
+  f.joint = read_isotropic_fit(in, "joint");
+  OrthotropicFitRecord& o = f.orthotropic;
+  o.c11 = in.number("orthotropic_c11_over_c33");
+  o.c13 = in.number("orthotropic_c13_over_c33");
+  o.c55 = in.number("orthotropic_c55_over_c33");
+  o.c11_se = in.number("orthotropic_c11_over_c33_se_bootstrap");
+  o.c13_se = in.number("orthotropic_c13_over_c33_se_bootstrap");
+  o.c55_se = in.number("orthotropic_c55_over_c33_se_bootstrap");
+  o.chi2 = in.number("chi2_orthotropic");
+  o.chi2_per_dof = in.number("chi2_per_dof_orthotropic");
+  o.points = in.unsigned_integer("points_orthotropic");
+  o.converged = in.integer("orthotropic_converged") != 0;
+  return f;
+}
+
+}  // namespace gsr::analysis

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# The grain-by-grain / rain-like comparison of the paper with enough statistics, for both
+# placement rules (docs/results-response.md): the reports of workflows gg-ratio-drop and
+# gg-ratio-surface-contact, then RUNS/gg-ratio.md with their numbers side by side and the
+# GG / RL ratios against 1 and against the paper's "about 1.1".
+# The two workflows share their rain-like keys, so the second takes the first's rain-like
+# packings (copied when its parameter files for them are the same bytes) instead of
+# recomputing them.
+# usage: scripts/gg-ratio.sh RUNS BUILD   (from Makefile.pipeline: make gg-ratio)
+set -euo pipefail
+[ $# = 2 ] || { echo "usage: $0 RUNS BUILD" >&2; exit 2; }
+runs=$1 build=$2
+a=gg-ratio-drop b=gg-ratio-surface-contact
+pipeline() { make -f Makefile.pipeline --no-print-directory RUNS="$runs" BUILD="$build" SKIP_BUILD=1 "$@"; }
+
+pipeline report WORKFLOW=$a
+pipeline plan WORKFLOW=$b > /dev/null
+same=1
+for f in prepare-rain-like.yaml equilibrate.yaml; do
+  cmp -s "$runs/$a/params/$f" "$runs/$b/params/$f" || same=0
+done
+if [ $same = 1 ]; then
+  # deposit before packing, so that make sees each packing newer than its deposit
+  for kind in deposit packing; do
+    for src in "$runs/$a"/rain-like/s*/$kind.h5; do
+      dst="$runs/$b/rain-like/$(basename "$(dirname "$src")")/$kind.h5"
+      if [ ! -f "$dst" ] || ! cmp -s "$src" "$dst"; then mkdir -p "$(dirname "$dst")"; cp "$src" "$dst.tmp" && mv "$dst.tmp" "$dst"; fi
+    done
+    sleep 0.05
+  done
+fi
+pipeline report WORKFLOW=$b
+
+rows() {  # quantity|preparation|measured of the "Paper vs measured" table
+  awk -F' [|] ' '/^## Paper vs measured/ {on = 1; next} /^## / {on = 0}
+    on && /^\| / && !/^\| quantity/ && !/^\|---/ { print substr($1, 3) "|" $2 "|" $3 "|" $4 }' "$1"
+}
+out="$runs/gg-ratio.md"
+{
+  echo "# Grain-by-grain against rain-like, two placement rules"
+  echo
+  echo "Workflows \`$a\` (GG: vertical drop) and \`$b\` (GG: touching a grain of the outer surface);"
+  echo "each: $(grep -o '([0-9]* samples)' "$runs/$a/report.md" | head -1 | tr -d '()') per preparation, N and model of \`paper\`."
+  echo
+  echo "| quantity | preparation | paper | drop | surface-contact |"
+  echo "|---|---|---|---|---|"
+  join -t'#' <(rows "$runs/$a/report.md" | awk -F'|' '{print $1 "@" $2 "#" $3 "#" $4}' | sort -t'#' -k1,1) \
+             <(rows "$runs/$b/report.md" | awk -F'|' '{print $1 "@" $2 "#" $4}' | sort -t'#' -k1,1) |
+    grep -E '^(solid fraction|contacts per grain|contact anisotropy|h sigma_zz\(0\) / F0|max abs|sigma_xz maxima|h sigma_zz\(0\) GG)' |
+    awk -F'#' '{ split($1, k, "@"); printf "| %s | %s | %s | %s | %s |\n", k[1], k[2], $2, $3, $4 }'
+  echo
+  echo "The GG / RL ratios in standard errors from 1 (no difference) and from 1.1 (the paper's"
+  echo "\"typically 10 % larger\"):"
+  echo
+  echo "| ratio | rule | value | (value - 1) / error | (value - 1.1) / error |"
+  echo "|---|---|---|---|---|"
+  for w in $a $b; do
+    rows "$runs/$w/report.md" | grep -E '^(sigma_xz maxima|h sigma_zz\(0\) GG)' |
+      awk -F'|' -v rule="${w#gg-ratio-}" '{ split($4, p, / \+- /); v = p[1] + 0; e = p[2] + 0
+        printf "| %s | %s | %s | %s | %s |\n", $1, rule, $4, (e > 0 ? sprintf("%+.1f", (v - 1) / e) : "-"),
+               (e > 0 ? sprintf("%+.1f", (v - 1.1) / e) : "-") }'
+  done
+} > "$out.tmp" && mv "$out.tmp" "$out"
+cat "$out"
