@@ -23,7 +23,7 @@
 #include "core/error.hpp"
 #include "crosscheck/packing_cvode.hpp"
 #include "crosscheck/packing_engine.hpp"
-#include "dem/checkpoint.hpp"
+#include "formats/engine_artifact.hpp"
 #include "response/load_points.hpp"
 #include "response/overload.hpp"
 

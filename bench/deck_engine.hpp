@@ -6,7 +6,7 @@
 #include <string>
 
 #include "dem/engine.hpp"
-#include "dem/lammps_data.hpp"
+#include "formats/lammps_data.hpp"
 
 namespace gsr::bench {
 

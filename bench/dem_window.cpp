@@ -23,7 +23,7 @@
 #include "stage/tool_help.hpp"
 #include "core/error.hpp"
 #include "dem/engine.hpp"
-#include "dem/lammps_data.hpp"
+#include "formats/lammps_data.hpp"
 #include "deck_engine.hpp"
 
 namespace {

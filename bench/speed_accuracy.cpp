@@ -32,7 +32,7 @@
 #include "crosscheck/packing_cvode.hpp"
 #include "crosscheck/two_disc_cvode.hpp"
 #include "crosscheck/two_disc_engine.hpp"
-#include "dem/checkpoint.hpp"
+#include "formats/engine_artifact.hpp"
 #include "dem/retime.hpp"
 #include "dem/timestep.hpp"
 #include "response/load_points.hpp"

@@ -30,7 +30,7 @@
 #include "artifact/reader.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
-#include "dem/checkpoint.hpp"
+#include "formats/engine_artifact.hpp"
 #include "dem/engine.hpp"
 #include "dem/retime.hpp"
 #include "dem/timestep.hpp"

@@ -11,7 +11,7 @@
 #include <iostream>
 #include <map>
 
-#include "analysis/fit_artifact.hpp"
+#include "formats/fit_artifact.hpp"
 #include "artifact/reader.hpp"
 #include "artifact/types.hpp"
 #include "core/det_math.hpp"
@@ -20,7 +20,7 @@
 #include "core/params.hpp"
 #include "core/workflow.hpp"
 #include "report/angle_table.hpp"
-#include "response/response_artifact.hpp"
+#include "formats/response_artifact.hpp"
 #include "stage/scaffold.hpp"
 
 namespace {

@@ -10,7 +10,7 @@
 #include "artifact/types.hpp"
 #include "core/error.hpp"
 #include "core/workflow.hpp"
-#include "response/response_artifact.hpp"
+#include "formats/response_artifact.hpp"
 #include "stage/scaffold.hpp"
 
 int main(int argc, char** argv) {

@@ -19,10 +19,10 @@
 
 #include "analysis/elastic_fit.hpp"
 #include "analysis/elastic_layer.hpp"
-#include "analysis/fit_artifact.hpp"
+#include "formats/fit_artifact.hpp"
 #include "analysis/orthotropic_fit.hpp"
 #include "analysis/orthotropic_layer.hpp"
-#include "analysis/profile_artifact.hpp"
+#include "formats/profile_artifact.hpp"
 #include "artifact/reader.hpp"
 #include "artifact/types.hpp"
 #include "artifact/writer.hpp"

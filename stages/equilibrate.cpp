@@ -8,7 +8,7 @@
 #include "core/workflow.hpp"
 #include "equilibrium/microstructure_output.hpp"
 #include "core/error.hpp"
-#include "dem/checkpoint.hpp"
+#include "formats/engine_artifact.hpp"
 #include "equilibrium/relax.hpp"
 #include "stage/progress.hpp"
 #include "stage/scaffold.hpp"

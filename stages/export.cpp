@@ -6,7 +6,7 @@
 #include "artifact/types.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
-#include "dem/checkpoint.hpp"
+#include "formats/engine_artifact.hpp"
 #include "report/export_csv.hpp"
 #include "stage/scaffold.hpp"
 

@@ -9,9 +9,9 @@
 #include "artifact/types.hpp"
 #include "core/error.hpp"
 #include "core/workflow.hpp"
-#include "dem/checkpoint.hpp"
+#include "formats/engine_artifact.hpp"
 #include "equilibrium/criteria.hpp"
-#include "response/response_artifact.hpp"
+#include "formats/response_artifact.hpp"
 #include "stage/scaffold.hpp"
 
 namespace {

@@ -6,7 +6,7 @@
 #include "artifact/types.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
-#include "dem/checkpoint.hpp"
+#include "formats/engine_artifact.hpp"
 #include "prep/protocols.hpp"
 #include "stage/progress.hpp"
 #include "stage/scaffold.hpp"

@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <iostream>
 
-#include "analysis/fit_artifact.hpp"
+#include "formats/fit_artifact.hpp"
 #include "artifact/reader.hpp"
 #include "artifact/types.hpp"
 #include "core/error.hpp"

@@ -8,7 +8,7 @@
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "dem/state.hpp"
-#include "response/response_artifact.hpp"
+#include "formats/response_artifact.hpp"
 #include "stage/scaffold.hpp"
 
 namespace {

@@ -1,5 +1,5 @@
-# The DEM engine: state, contact law, neighbour list, integrator, time step, engine, and
-# the LAMMPS data reader. See docs/dem-engine.md.
+# The DEM engine: state, contact law, neighbour list, integrator, time step, engine. It
+# knows no file format (lib/formats writes and reads its state). See docs/dem-engine.md.
 add_library(gsr_dem STATIC
   state.cpp
   contact_law.cpp
@@ -8,8 +8,6 @@ add_library(gsr_dem STATIC
   vector_width.cpp
   timestep.cpp
   engine.cpp
-  lammps_data.cpp
-  checkpoint.cpp
   retime.cpp)
 target_include_directories(gsr_dem PUBLIC ${CMAKE_SOURCE_DIR}/lib)
-target_link_libraries(gsr_dem PUBLIC gsr_core gsr_artifact Eigen3::Eigen)
+target_link_libraries(gsr_dem PUBLIC gsr_core Eigen3::Eigen)

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/fit_artifact.hpp"
+#include "formats/fit_artifact.hpp"
 #include "artifact/reader.hpp"
 #include "core/error.hpp"
 #include "core/sha256.hpp"

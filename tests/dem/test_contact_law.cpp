@@ -1,6 +1,6 @@
 // Contact law: Coulomb stick/slip and spring truncation (a table of loadings), Newton's
 // third law and angular momentum per contact, the periodic boundary, and the contact loop
-// (two pairs at a time) against the frozen scalar loop it replaced, bit for bit.
+// (two pairs at a time) against a plain pair-by-pair scalar loop kept here, bit for bit.
 #include <doctest/doctest.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "dem/lammps_data.hpp"
+#include "formats/lammps_data.hpp"
 
 #include <algorithm>
 #include <charconv>

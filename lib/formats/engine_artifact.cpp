@@ -1,4 +1,4 @@
-#include "dem/checkpoint.hpp"
+#include "formats/engine_artifact.hpp"
 
 #include "core/error.hpp"
 

@@ -1,4 +1,4 @@
-#include "response/response_artifact.hpp"
+#include "formats/response_artifact.hpp"
 
 #include <map>
 #include <tuple>

@@ -7,7 +7,7 @@
 
 #include "core/error.hpp"
 #include "core/sha256.hpp"
-#include "dem/checkpoint.hpp"
+#include "formats/engine_artifact.hpp"
 #include "helpers.hpp"
 
 using namespace gsr::dem;
