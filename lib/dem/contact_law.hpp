@@ -42,6 +42,23 @@ struct ContactParams {
   // Throws gsr::Error::input naming the offending key (prefix "contact.").
   void validate() const;
 
+  // Every parameter by name, for the model's artifact form (formats/engine_artifact.cpp):
+  // v.value(name, member, units, description) for a number, v.option(name, member,
+  // choices, description) for a switch (an enum or bool with `choices` values 0, 1, ...).
+  // A new parameter of the law is one line here.
+  template <class V>
+  void visit(V& v) {
+    v.value("k_n", k_n, "force/length", "normal stiffness");
+    v.value("k_t", k_t, "force/length", "tangential stiffness");
+    v.value("mu", mu, "1", "Coulomb friction coefficient");
+    v.value("damping_ratio", zeta, "1", "normal damping ratio of every pair (damping_model 0)");
+    v.value("gamma_n", gamma_n, "1/time", "normal damping rate m_eff gamma_n (damping_model 1)");
+    v.option("damping_model", damping, 2, "damping_model (0 per-pair ratio, 1 single rate)");
+    v.option("clip_normal", clip_normal, 2, "clip_normal");
+    v.option("coulomb_normal", coulomb, 2, "coulomb_normal (0 total, 1 elastic)");
+    v.option("lever_arm", lever, 2, "lever_arm (0 R - delta/2, 1 R)");
+  }
+
   // The law of the LAMMPS reference deck (pair gran/hooke/history, bench/lammps/in.rl):
   // gamma_n = 2 sqrt(k_n / m_eff_min), dashpot not clipped, Coulomb on |total|, arm R.
   static ContactParams lammps_hooke_history(double k_n, double k_t, double mu,

@@ -38,6 +38,19 @@ struct EngineParams {
 
   // Throws gsr::Error::input naming the key.
   void validate() const;
+
+  // The model's parameters by name (ContactParams::visit has the protocol); the blow-up
+  // guard is not part of the model.
+  template <class V>
+  void visit(V& v) {
+    contact.visit(v);
+    v.value("density", density, "mass/length^2", "2D density: m = density pi R^2");
+    v.value("gravity", gravity, "length/time^2", "gravitational acceleration along -y");
+    v.value("dt", dt, "time", "time step");
+    v.value("skin", skin, "length", "Verlet skin of the neighbour list");
+    v.option("scheme", scheme, 2, "scheme (0 Gear, 1 velocity Verlet)");
+    v.option("verlet_velocity", verlet_velocity, 2, "verlet_velocity");
+  }
 };
 
 // The complete dynamical state: restoring it into a fresh Engine with the same params

@@ -1,5 +1,7 @@
 #include "formats/engine_artifact.hpp"
 
+#include <type_traits>
+
 #include "core/error.hpp"
 
 namespace gsr::dem {
@@ -143,69 +145,63 @@ EngineSnapshot read_snapshot(const artifact::ArtifactReader& in, const std::stri
 
 namespace {
 
-struct ParamEntry {
-  const char* name;
-  const char* units;
-  const char* description;
+// The model's numbers, one dataset each under "<group>/<name>", and its switches, one byte
+// each in visiting order in "<group>/switches" (their descriptions joined).
+struct ModelWriter {
+  artifact::ArtifactWriter& out;
+  std::string group;
+  std::vector<std::uint8_t> switches;
+  std::string switch_descriptions;
+  void value(const char* name, double v, const char* units, const char* description) {
+    out.write<double>(group + "/" + name, std::vector<double>{v}, units, description);
+  }
+  template <class T>
+  void option(const char*, T v, int, const char* description) {
+    switches.push_back(static_cast<std::uint8_t>(v));
+    switch_descriptions += (switch_descriptions.empty() ? "" : ", ") + std::string(description);
+  }
 };
-const ParamEntry kParamEntries[] = {
-    {"k_n", "force/length", "normal stiffness"},
-    {"k_t", "force/length", "tangential stiffness"},
-    {"mu", "1", "Coulomb friction coefficient"},
-    {"damping_ratio", "1", "normal damping ratio of every pair (damping_model 0)"},
-    {"gamma_n", "1/time", "normal damping rate m_eff gamma_n (damping_model 1)"},
-    {"density", "mass/length^2", "2D density: m = density pi R^2"},
-    {"gravity", "length/time^2", "gravitational acceleration along -y"},
-    {"dt", "time", "time step"},
-    {"skin", "length", "Verlet skin of the neighbour list"},
+
+struct ModelReader {
+  const artifact::ArtifactReader& in;
+  std::string group;
+  std::vector<std::uint8_t> switches;
+  std::size_t next_switch = 0;
+  bool switches_ok = true;
+  void value(const char* name, double& v, const char*, const char*) {
+    const std::string dataset = group + "/" + name;
+    const auto values = in.doubles(dataset);
+    if (values.size() != 1)
+      throw Error::input("expected one value", {.file = in.path().string(), .key = "dataset '" + dataset + "'"});
+    v = values[0];
+  }
+  template <class T>
+  void option(const char*, T& v, int choices, const char*) {
+    const std::size_t k = next_switch++;
+    if (k >= switches.size() || switches[k] >= choices) {
+      switches_ok = false;
+      return;
+    }
+    if constexpr (std::is_same_v<T, bool>) v = switches[k] != 0;
+    else v = static_cast<T>(switches[k]);
+  }
 };
 
 }  // namespace
 
 void write_engine_params(artifact::ArtifactWriter& out, const EngineParams& e, const std::string& g) {
-  const double values[] = {e.contact.k_n, e.contact.k_t, e.contact.mu, e.contact.zeta, e.contact.gamma_n,
-                           e.density,     e.gravity,     e.dt,         e.skin};
-  for (std::size_t k = 0; k < std::size(kParamEntries); ++k)
-    out.write<double>(g + "/" + kParamEntries[k].name, std::vector<double>{values[k]}, kParamEntries[k].units,
-                      kParamEntries[k].description);
-  out.write<std::uint8_t>(
-      g + "/switches",
-      std::vector<std::uint8_t>{static_cast<std::uint8_t>(e.contact.damping), e.contact.clip_normal ? std::uint8_t(1) : std::uint8_t(0),
-                                static_cast<std::uint8_t>(e.contact.coulomb), static_cast<std::uint8_t>(e.contact.lever),
-                                static_cast<std::uint8_t>(e.scheme), static_cast<std::uint8_t>(e.verlet_velocity)},
-      "1",
-      "damping_model (0 per-pair ratio, 1 single rate), clip_normal, coulomb_normal (0 total, 1 elastic), "
-      "lever_arm (0 R - delta/2, 1 R), scheme (0 Gear, 1 velocity Verlet), verlet_velocity");
+  ModelWriter w{out, g, {}, {}};
+  EngineParams visited = e;  // visit() takes its members by reference; the writer only reads them
+  visited.visit(w);
+  out.write<std::uint8_t>(g + "/switches", w.switches, "1", w.switch_descriptions);
 }
 
 EngineParams read_engine_params(const artifact::ArtifactReader& in, const std::string& g) {
-  double values[std::size(kParamEntries)];
-  for (std::size_t k = 0; k < std::size(kParamEntries); ++k) {
-    const std::string name = g + "/" + kParamEntries[k].name;
-    const auto v = in.doubles(name);
-    if (v.size() != 1)
-      throw Error::input("expected one value", {.file = in.path().string(), .key = "dataset '" + name + "'"});
-    values[k] = v[0];
-  }
-  const auto sw = in.uint8s(g + "/switches");
-  if (sw.size() != 6 || sw[0] > 1 || sw[1] > 1 || sw[2] > 1 || sw[3] > 1 || sw[4] > 1 || sw[5] > 1)
-    throw Error::input("malformed model switches", {.file = in.path().string(), .key = "dataset '" + g + "/switches'"});
   EngineParams e;
-  e.contact.k_n = values[0];
-  e.contact.k_t = values[1];
-  e.contact.mu = values[2];
-  e.contact.zeta = values[3];
-  e.contact.gamma_n = values[4];
-  e.density = values[5];
-  e.gravity = values[6];
-  e.dt = values[7];
-  e.skin = values[8];
-  e.contact.damping = static_cast<DampingModel>(sw[0]);
-  e.contact.clip_normal = sw[1] != 0;
-  e.contact.coulomb = static_cast<CoulombNormal>(sw[2]);
-  e.contact.lever = static_cast<LeverArm>(sw[3]);
-  e.scheme = static_cast<Scheme>(sw[4]);
-  e.verlet_velocity = static_cast<VerletVelocity>(sw[5]);
+  ModelReader r{in, g, in.uint8s(g + "/switches")};
+  e.visit(r);
+  if (!r.switches_ok || r.next_switch != r.switches.size())
+    throw Error::input("malformed model switches", {.file = in.path().string(), .key = "dataset '" + g + "/switches'"});
   try {
     e.validate();
   } catch (const Error& err) {
