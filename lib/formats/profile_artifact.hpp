@@ -8,6 +8,7 @@
 #include <string>
 
 #include "analysis/bootstrap.hpp"
+#include "analysis/coarse_grain.hpp"
 #include "analysis/elastic_fit.hpp"
 #include "artifact/reader.hpp"
 #include "artifact/types.hpp"
@@ -15,6 +16,24 @@
 #include "core/workflow.hpp"
 
 namespace gsr::analysis {
+
+// What a profile artifact says about the profile besides its numbers.
+struct ProfileHeader {
+  std::string preparation;
+  double direction_deg = 0.0;
+  double layer_thickness = 0.0;  // h, the mean over the samples
+  double mean_diameter = 0.0;
+  double window = 0.0;           // l of the window sum
+  double width = 0.0;            // the period W
+  std::uint64_t overloads_excluded = 0, overloads_total = 0;
+  bool nonlinear_included = false;  // the diagnostic --all-overloads
+  std::vector<std::int64_t> sample_numbers;  // of the samples given, in their order
+};
+
+// Writes coarse-grain's profile `p` on `grid` (x, not divided by h) with its header: the
+// mean profile and both error bars, the same scaled by h, and the per-sample rows.
+void write_profile(artifact::ArtifactWriter& out, const ProfileHeader& header, const std::vector<double>& grid,
+                   const Profile& p);
 
 inline MeasuredProfile read_measured_profile(const artifact::ArtifactReader& in) {
   MeasuredProfile p;
