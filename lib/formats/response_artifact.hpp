@@ -19,13 +19,6 @@ namespace gsr::response {
 
 inline const artifact::ArtifactType& kResponseType = artifact::kResponseType;
 
-struct LinearityCheck {
-  std::uint32_t load_point = 0;
-  double relative_difference = 0.0;  // linearity_difference()
-  double tolerance = 0.0;
-  bool holds() const { return relative_difference <= tolerance; }
-};
-
 void write_response(artifact::ArtifactWriter& out, const Reference& ref, const std::vector<OverloadResult>& loads,
                     const OverloadResult& half, const LinearityCheck& linearity);
 

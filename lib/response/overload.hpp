@@ -49,6 +49,14 @@ struct Reference {
 Reference make_reference(const dem::EngineSnapshot& packing, const dem::EngineParams& model,
                          double polish_tolerance_over_weight);
 
+// The linearity check of a response: its designated load point at F0 and at F0/2.
+struct LinearityCheck {
+  std::uint32_t load_point = 0;
+  double relative_difference = 0.0;  // linearity_difference()
+  double tolerance = 0.0;
+  bool holds() const { return relative_difference <= tolerance; }
+};
+
 struct OverloadSpec {
   std::string method = "dynamic";  // "dynamic", "static" or "static-sliding"
   double force = 0.0;              // F0 (force units)
