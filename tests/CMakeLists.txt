@@ -22,14 +22,21 @@ function(gsr_add_doctest name)
   endif()
 endfunction()
 
-add_subdirectory(unit)
-add_subdirectory(cli)
+# One folder per library of lib/ (its unit and physics tests), and cli/ (the stages and
+# the pipeline as a user runs them), slurm/ (the cluster path).
+add_subdirectory(core)
+add_subdirectory(artifact)
+add_subdirectory(stage)
+add_subdirectory(pipeline)
 add_subdirectory(analysis)
 add_subdirectory(dem)
 add_subdirectory(formats)
 add_subdirectory(prep)
+add_subdirectory(equilibrium)
 add_subdirectory(response)
+add_subdirectory(report)
 add_subdirectory(crosscheck)
+add_subdirectory(cli)
 
 # The pipeline on a local one-node SLURM cluster (make test-slurm; root, which CI is):
 # the ci study with every stage a job against golden/ci, and a cancelled job. Skipped

@@ -2,6 +2,7 @@
 // stage's parameter hash.
 #include <doctest/doctest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "core/error.hpp"
@@ -194,4 +195,16 @@ TEST_CASE("shipped workflows load and have the paper's parameters") {
     CHECK(w.name == name);
     CHECK(w.contact.kappa == paper.contact.kappa);  // same physics, smaller size
   }
+}
+
+TEST_CASE("every shipped workflow loads, its name key is its file's stem, and it has golden lists") {
+  std::size_t count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(GSR_SOURCE_DIR "/workflows")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const gsr::Workflow w = gsr::load_workflow(entry.path().string());
+    CHECK(w.name == entry.path().stem().string());
+    CHECK(std::filesystem::exists(std::filesystem::path(GSR_SOURCE_DIR) / "golden" / w.name / "CONTENT_SHA256"));
+    ++count;
+  }
+  CHECK(count >= 5);
 }

@@ -1,0 +1,1 @@
+gsr_add_doctest(equilibrium_tests SOURCES test_criteria.cpp LIBS gsr_equilibrium NO_FMA_TOO)

@@ -1,0 +1,1 @@
+gsr_add_doctest(pipeline_tests SOURCES test_key_changes.cpp LIBS gsr_pipeline)
