@@ -19,13 +19,13 @@
 #include <vector>
 
 #include "artifact/types.hpp"
-#include "stage/tool_help.hpp"
 #include "core/error.hpp"
 #include "crosscheck/packing_cvode.hpp"
 #include "crosscheck/packing_engine.hpp"
 #include "formats/engine_artifact.hpp"
 #include "response/load_points.hpp"
 #include "response/overload.hpp"
+#include "stage/tool_help.hpp"
 
 using namespace gsr;
 using namespace gsr::crosscheck;

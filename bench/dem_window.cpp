@@ -20,11 +20,11 @@
 #include <string>
 #include <vector>
 
-#include "stage/tool_help.hpp"
 #include "core/error.hpp"
+#include "deck_engine.hpp"
 #include "dem/engine.hpp"
 #include "formats/lammps_data.hpp"
-#include "deck_engine.hpp"
+#include "stage/tool_help.hpp"
 
 namespace {
 

@@ -24,19 +24,19 @@
 #include <string>
 #include <vector>
 
-#include "artifact/types.hpp"
-#include "stage/tool_help.hpp"
 #include "artifact/reader.hpp"
+#include "artifact/types.hpp"
 #include "core/error.hpp"
 #include "crosscheck/head_on_exact.hpp"
 #include "crosscheck/packing_cvode.hpp"
 #include "crosscheck/two_disc_cvode.hpp"
 #include "crosscheck/two_disc_engine.hpp"
-#include "formats/engine_artifact.hpp"
 #include "dem/retime.hpp"
 #include "dem/timestep.hpp"
+#include "formats/engine_artifact.hpp"
 #include "response/load_points.hpp"
 #include "response/overload.hpp"
+#include "stage/tool_help.hpp"
 
 namespace {
 

@@ -25,15 +25,15 @@
 #include <string>
 #include <vector>
 
-#include "artifact/types.hpp"
-#include "stage/tool_help.hpp"
 #include "artifact/reader.hpp"
+#include "artifact/types.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
-#include "formats/engine_artifact.hpp"
 #include "dem/engine.hpp"
 #include "dem/retime.hpp"
 #include "dem/timestep.hpp"
+#include "formats/engine_artifact.hpp"
+#include "stage/tool_help.hpp"
 
 namespace {
 

@@ -11,7 +11,6 @@
 #include <iostream>
 #include <map>
 
-#include "formats/fit_artifact.hpp"
 #include "artifact/reader.hpp"
 #include "artifact/types.hpp"
 #include "core/det_math.hpp"
@@ -19,8 +18,9 @@
 #include "core/files.hpp"
 #include "core/params.hpp"
 #include "core/workflow.hpp"
-#include "report/angle_table.hpp"
+#include "formats/fit_artifact.hpp"
 #include "formats/response_artifact.hpp"
+#include "report/angle_table.hpp"
 #include "stage/scaffold.hpp"
 
 namespace {

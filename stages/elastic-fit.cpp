@@ -19,16 +19,16 @@
 
 #include "analysis/elastic_fit.hpp"
 #include "analysis/elastic_layer.hpp"
-#include "formats/fit_artifact.hpp"
 #include "analysis/orthotropic_fit.hpp"
 #include "analysis/orthotropic_layer.hpp"
-#include "formats/profile_artifact.hpp"
 #include "artifact/reader.hpp"
 #include "artifact/types.hpp"
 #include "artifact/writer.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "core/workflow.hpp"
+#include "formats/fit_artifact.hpp"
+#include "formats/profile_artifact.hpp"
 #include "stage/scaffold.hpp"
 
 namespace {

@@ -5,11 +5,11 @@
 #include <cstdio>
 
 #include "artifact/types.hpp"
+#include "core/error.hpp"
 #include "core/workflow.hpp"
 #include "equilibrium/microstructure_output.hpp"
-#include "core/error.hpp"
-#include "formats/engine_artifact.hpp"
 #include "equilibrium/relax.hpp"
+#include "formats/engine_artifact.hpp"
 #include "stage/progress.hpp"
 #include "stage/scaffold.hpp"
 

@@ -12,12 +12,12 @@
 #include <map>
 
 #include "analysis/orthotropic_fit.hpp"
-#include "formats/profile_artifact.hpp"
 #include "artifact/reader.hpp"
 #include "artifact/types.hpp"
 #include "core/error.hpp"
 #include "core/workflow.hpp"
 #include "formats/engine_artifact.hpp"
+#include "formats/profile_artifact.hpp"
 #include "response/network_stiffness.hpp"
 #include "stage/scaffold.hpp"
 

@@ -8,13 +8,13 @@
 #include <cstdio>
 #include <iostream>
 
-#include "formats/fit_artifact.hpp"
 #include "artifact/reader.hpp"
 #include "artifact/types.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/params.hpp"
 #include "core/workflow.hpp"
+#include "formats/fit_artifact.hpp"
 #include "stage/scaffold.hpp"
 
 namespace {

@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "formats/fit_artifact.hpp"
 #include "artifact/reader.hpp"
 #include "core/error.hpp"
 #include "core/sha256.hpp"
 #include "core/workflow.hpp"
+#include "formats/fit_artifact.hpp"
 #include "report/packing_table.hpp"
 #include "report/paper_values.hpp"
 
