@@ -280,6 +280,8 @@ std::string study_report(const StudyInputs& in) {
         warnings.push_back(prep + ", " + dir + ": only " + std::to_string(p.used) + " of " + std::to_string(p.total) +
                            " overloads stayed linear; the profile rests on a minority of the load points");
     }
+  // The shear-maximum ratio at the paper's directions, for the section on its claim.
+  std::vector<std::pair<std::string, std::pair<double, double>>> shear_ratios;
   if (profiles.contains("rain-like") && profiles.contains("grain-by-grain"))
     for (const auto& [dir, rl] : profiles["rain-like"]) {
       if (!profiles["grain-by-grain"].contains(dir)) continue;
@@ -293,14 +295,41 @@ std::string study_report(const StudyInputs& in) {
         const double a = g_se / g, b = r_se / r_;
         const double err = ratio * std::sqrt(a * a + b * b);
         row(quantity + dir, "both", paper, fmt("%.3f +- %.3f", ratio, err), ratio, err);
+        return std::pair{ratio, err};
       };
       // The paper's statements are about its two directions only.
       const bool papers = dir == "0 deg" || dir == "45 deg";
-      ratio_row("sigma_xz maxima GG / RL, ", gg.xz_max, gg.xz_max_se, rl.xz_max, rl.xz_max_se,
-                papers ? kPaperShearMaximumRatio : "-");
+      const auto shear = ratio_row("sigma_xz maxima GG / RL, ", gg.xz_max, gg.xz_max_se, rl.xz_max, rl.xz_max_se,
+                                   papers ? kPaperShearMaximumRatio : "-");
+      if (papers) shear_ratios.push_back({dir, shear});
       ratio_row("h sigma_zz(0) GG / RL, ", gg.zz0, gg.zz0_se, rl.zz0, rl.zz0_se,
                 papers ? kPaperNormalStressComparison : "-");
     }
+  if (!shear_ratios.empty()) {
+    // The paper's claim, stated plainly: each ratio against 1 (no difference) and against
+    // 1.1, in its standard errors, decided on the printed (rounded) values.
+    r += "\n## The paper's GG / RL claim\n\n\"The amplitude of the shear maximum is typically 10 % larger in the "
+         "more anisotropic case (GG)\" (Atman et al. 2005). The ratio of the sigma_xz maxima, its error from the "
+         "standard errors over samples of both maxima:\n\n";
+    int reproduced = 0;
+    for (const auto& [dir, v] : shear_ratios) {
+      const auto [ratio, err] = v;
+      const double from_one = std::round(10.0 * (ratio - 1.0) / err) / 10.0;
+      const double from_paper = std::round(10.0 * (ratio - 1.1) / err) / 10.0;
+      const bool holds = std::fabs(from_paper) <= 2.0;
+      reproduced += holds ? 1 : 0;
+      r += "- " + dir + ": " + fmt("%.3f +- %.3f", ratio, err) + ", " + fmt("%+.1f", from_one) +
+           " errors from 1 and " + fmt("%+.1f", from_paper) + " from 1.1: " +
+           (holds ? "consistent with the paper's 10 %" : "the paper's 10 % is excluded at more than 2 errors") +
+           (std::fabs(from_one) > 2.0 ? "; GG and RL differ by more than 2 errors" : "; no GG / RL difference beyond 2 errors") +
+           ".\n";
+    }
+    r += "\nSo the paper's 10 % " +
+         std::string(reproduced == int(shear_ratios.size()) ? "holds at every load direction of the paper here."
+                     : reproduced == 0                       ? "is not reproduced at either load direction of the paper."
+                                                             : "holds at some of the paper's load directions only.") +
+         "\n";
+  }
   if (!fits.empty()) {
     // Does anisotropy explain a poor isotropic fit? The same data, one model with one
     // parameter and one with three, beside the fabric of the same packings.
