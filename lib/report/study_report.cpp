@@ -359,6 +359,13 @@ std::string study_report(const StudyInputs& in) {
   if (warnings.empty()) r += "None: every fit lies inside its range with chi2/dof at most 3, every error bar rests on "
                              "at least 3 samples, and most overloads stayed linear.\n";
   for (const auto& w : warnings) r += "- " + w + "\n";
+  // Figures 10 and 11 are those of one preparation each: the ones this study has.
+  std::string fit_figures;
+  for (const auto& [prep, figure] : {std::pair{"rain-like", "10"}, {"grain-by-grain", "11"}})
+    if (summaries.contains(prep))
+      fit_figures += std::string("Figure ") + figure + ": the " + prep +
+                     " profiles with isotropic elasticity at the fitted nu.\n\n![figure " + figure + "](figure" + figure +
+                     ".png)\n\n";
   r += "\n## Figures\n\n"
        "Figure 6: contact-normal (black) and contact-force (grey) angle distributions, RL and GG.\n\n"
        "![figure 6](figure6.png)\n\n"
@@ -367,9 +374,8 @@ std::string study_report(const StudyInputs& in) {
        "Figures 8 and 9: h sigma_zz / F0 and h sigma_xz / F0 against x / h, RL and GG, " +
        (all_dirs == std::vector<std::string>{"0 deg", "45 deg"} ? std::string("vertical and 45-degree loads")
                                                             : "loads at " + degrees_list(all_dirs) + " degrees") +
-       ".\n\n![figure 8](figure8.png)\n\n![figure 9](figure9.png)\n\n"
-       "Figures 10 and 11: RL and GG profiles with isotropic elasticity at the fitted nu.\n\n"
-       "![figure 10](figure10.png)\n\n![figure 11](figure11.png)\n\n"
+       ".\n\n![figure 8](figure8.png)\n\n![figure 9](figure9.png)\n\n" +
+       fit_figures +
        "Tables: `packings.md` (microstructure), `profiles.md`, `fits.md`, `responses.txt` (audit of the "
        "figure-7 sample); SVG versions of every figure beside the PNGs.\n";
   r += "\n## Parameter files\n\n";

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# The end of the DAG follows the planned preparations: the ci study with grain-by-grain
+# only runs end to end (report, figures, the angle sweep); its report shows the figures it
+# has; figure10 (the rain-like fit figure) is refused with a message and exit 2.
+# usage: one_preparation.sh SOURCE_DIR BUILD_DIR
+set -eu
+src=$1 build=$2
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+cd "$src"
+sed 's/^preparations:.*/preparations: [grain-by-grain]/' workflows/ci.yaml > "$dir/w.yaml"
+grep -q '^preparations: \[grain-by-grain\]' "$dir/w.yaml" || { echo "FAIL: no preparations line to edit"; exit 1; }
+mk() { make -f Makefile.pipeline --no-print-directory WORKFLOW=gg WORKFLOW_FILE="$dir/w.yaml" SKIP_BUILD=1 \
+  BUILD="$build" RUNS="$dir/runs" "$@"; }
+fail() { echo "FAIL: $*"; exit 1; }
+mk study -j2 > "$dir/make.log" 2>&1 || { tail -20 "$dir/make.log"; fail "the grain-by-grain-only study failed"; }
+run=$dir/runs/gg
+for f in report.md report.html figure6.svg figure9.svg figure11.svg angles.md stiffness.md; do
+  [ -s "$run/$f" ] || fail "no $f"
+done
+[ ! -e "$run/figure10.svg" ] || fail "figure10.svg made without rain-like packings"
+[ ! -d "$run/rain-like" ] || fail "a rain-like folder without rain-like in the plan"
+grep -q '!\[figure 11\]' "$run/report.md" || fail "report.md does not show figure 11"
+! grep -q '!\[figure 10\]' "$run/report.md" || fail "report.md shows a figure 10 it does not have"
+set +e
+mk figure10 > "$dir/f10.log" 2>&1
+code=$?
+set -e
+[ $code = 2 ] || fail "make figure10 exited $code, expected 2"
+grep -q 'figure10 is the rain-like fit figure; workflow gg plans no rain-like preparation' "$dir/f10.log" ||
+  fail "make figure10 does not say why: $(tail -3 "$dir/f10.log")"
+echo ok
