@@ -9,6 +9,11 @@
 # usage: scripts/gg-ratio.sh RUNS BUILD   (from Makefile.pipeline: make gg-ratio)
 set -euo pipefail
 [ $# = 2 ] || { echo "usage: $0 RUNS BUILD" >&2; exit 2; }
+# make -n runs this recipe too (it is a recursive make): print what it would do, change nothing.
+case " ${MAKEFLAGS-} " in
+  " "n*|*" -n "*|*" --just-print "*|*" --dry-run "*)
+    echo "gg-ratio: would make the reports of gg-ratio-drop and gg-ratio-surface-contact and $1/gg-ratio.md"; exit 0;;
+esac
 runs=$1 build=$2
 a=gg-ratio-drop b=gg-ratio-surface-contact
 pipeline() { make -f Makefile.pipeline --no-print-directory RUNS="$runs" BUILD="$build" SKIP_BUILD=1 "$@"; }
@@ -20,14 +25,19 @@ for f in prepare-rain-like.yaml equilibrate.yaml; do
   cmp -s "$runs/$a/params/$f" "$runs/$b/params/$f" || same=0
 done
 if [ $same = 1 ]; then
-  # deposit before packing, so that make sees each packing newer than its deposit
+  # The samples the second plan lists; every copy fresh (deposits, then packings), so that
+  # make sees each packing newer than its deposit and both newer than the executables.
+  samples=$(sed -n 's/^PLAN_SAMPLES := //p' "$runs/$b/plan.mk")
   for kind in deposit packing; do
-    for src in "$runs/$a"/rain-like/s*/$kind.h5; do
-      dst="$runs/$b/rain-like/$(basename "$(dirname "$src")")/$kind.h5"
-      if [ ! -f "$dst" ] || ! cmp -s "$src" "$dst"; then mkdir -p "$(dirname "$dst")"; cp "$src" "$dst.tmp" && mv "$dst.tmp" "$dst"; fi
+    for s in $samples; do
+      src="$runs/$a/rain-like/$s/$kind.h5" dst="$runs/$b/rain-like/$s/$kind.h5"
+      mkdir -p "$(dirname "$dst")"
+      cp "$src" "$dst.tmp" && mv "$dst.tmp" "$dst"
     done
     sleep 0.05
   done
+else
+  echo "gg-ratio: the rain-like parameters of $a and $b differ; $b computes its own rain-like packings"
 fi
 pipeline report WORKFLOW=$b
 
@@ -49,16 +59,17 @@ out="$runs/gg-ratio.md"
     grep -E '^(solid fraction|contacts per grain|contact anisotropy|h sigma_zz\(0\) / F0|max abs|sigma_xz maxima|h sigma_zz\(0\) GG)' |
     awk -F'#' '{ split($1, k, "@"); printf "| %s | %s | %s | %s | %s |\n", k[1], k[2], $2, $3, $4 }'
   echo
-  echo "The GG / RL ratios in standard errors from 1 (no difference) and from 1.1 (the paper's"
-  echo "\"typically 10 % larger\"):"
+  echo "The GG / RL ratios in standard errors from 1 (no difference) and, for the shear maxima,"
+  echo "from 1.1 (the paper's \"typically 10 % larger\"; computed from the printed values):"
   echo
   echo "| ratio | rule | value | (value - 1) / error | (value - 1.1) / error |"
   echo "|---|---|---|---|---|"
   for w in $a $b; do
     rows "$runs/$w/report.md" | grep -E '^(sigma_xz maxima|h sigma_zz\(0\) GG)' |
       awk -F'|' -v rule="${w#gg-ratio-}" '{ split($4, p, / \+- /); v = p[1] + 0; e = p[2] + 0
+        shear = ($1 ~ /^sigma_xz/)  # the paper claims 10 % for the shear maxima only
         printf "| %s | %s | %s | %s | %s |\n", $1, rule, $4, (e > 0 ? sprintf("%+.1f", (v - 1) / e) : "-"),
-               (e > 0 ? sprintf("%+.1f", (v - 1.1) / e) : "-") }'
+               (e > 0 && shear ? sprintf("%+.1f", (v - 1.1) / e) : "-") }'
   done
 } > "$out.tmp" && mv "$out.tmp" "$out"
 cat "$out"

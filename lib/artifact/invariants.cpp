@@ -62,7 +62,7 @@ struct Rule {
   bool nan_allowed = false;
 };
 
-// The engine state and model of deposits and packings (dem/checkpoint.cpp).
+// The engine state and model of deposits and packings (formats/engine_artifact.cpp).
 const std::vector<Rule> kEngineRules = {
     {"engine/", Bound::finite},
     {"engine/radius", Bound::positive},

@@ -293,7 +293,7 @@ std::string study_report(const StudyInputs& in) {
                                  const std::string& paper) {
         const double ratio = g / r_;
         const double a = g_se / g, b = r_se / r_;
-        const double err = ratio * std::sqrt(a * a + b * b);
+        const double err = std::fabs(ratio) * std::sqrt(a * a + b * b);
         row(quantity + dir, "both", paper, fmt("%.3f +- %.3f", ratio, err), ratio, err);
         return std::pair{ratio, err};
       };
@@ -311,23 +311,29 @@ std::string study_report(const StudyInputs& in) {
     r += "\n## The paper's GG / RL claim\n\n\"The amplitude of the shear maximum is typically 10 % larger in the "
          "more anisotropic case (GG)\" (Atman et al. 2005). The ratio of the sigma_xz maxima, its error from the "
          "standard errors over samples of both maxima:\n\n";
-    int reproduced = 0;
+    int reproduced = 0, judged = 0;
     for (const auto& [dir, v] : shear_ratios) {
       const auto [ratio, err] = v;
+      if (!(err > 0.0) || !std::isfinite(err)) {
+        r += "- " + dir + ": " + fmt("%.3f", ratio) + ", without an error bar (fewer than two samples): no verdict.\n";
+        continue;
+      }
       const double from_one = std::round(10.0 * (ratio - 1.0) / err) / 10.0;
       const double from_paper = std::round(10.0 * (ratio - 1.1) / err) / 10.0;
       const bool holds = std::fabs(from_paper) <= 2.0;
       reproduced += holds ? 1 : 0;
+      ++judged;
       r += "- " + dir + ": " + fmt("%.3f +- %.3f", ratio, err) + ", " + fmt("%+.1f", from_one) +
            " errors from 1 and " + fmt("%+.1f", from_paper) + " from 1.1: " +
            (holds ? "consistent with the paper's 10 %" : "the paper's 10 % is excluded at more than 2 errors") +
            (std::fabs(from_one) > 2.0 ? "; GG and RL differ by more than 2 errors" : "; no GG / RL difference beyond 2 errors") +
            ".\n";
     }
-    r += "\nSo the paper's 10 % " +
-         std::string(reproduced == int(shear_ratios.size()) ? "holds at every load direction of the paper here."
-                     : reproduced == 0                       ? "is not reproduced at either load direction of the paper."
-                                                             : "holds at some of the paper's load directions only.") +
+    if (judged > 0)
+      r += "\nSo the paper's 10 % " +
+         std::string(reproduced == judged ? "holds at every load direction of the paper measured here."
+                     : reproduced == 0 ? "is not reproduced at any load direction of the paper measured here."
+                                       : "holds at some of the paper's load directions only.") +
          "\n";
   }
   if (!fits.empty()) {
