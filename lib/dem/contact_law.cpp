@@ -33,8 +33,17 @@
 //   from centre j; a = R - delta/2 (default: the arms sum to |x_j - x_i|, so each contact
 //   conserves angular momentum to round-off) or a = R (LAMMPS).
 //
-// The spring integration is the rectangle rule at the velocity of the force evaluation
-// (the predicted one for Gear, see integrator.cpp): s(t+h) = s(t) + h v_t(t+h).
+// The spring integration (ContactParams::tangential_spring), with v_t(t+h) the velocity of
+// this force evaluation (the predicted one for Gear, see integrator.cpp):
+//   rectangle (default): s(t+h) = s(t) + h v_t(t+h), first order in h;
+//   trapezoid:           s(t+h) = s(t) + h (v_t(t) + v_t(t+h)) / 2, second order, with
+//     v_t(t) the v_t of the contact's previous evaluation (ContactRecord::vt_previous).
+//     At a contact's first evaluation (the record not yet touching) v_t(t) = v_t(t+h): the
+//     rectangle rule for that one step, as no earlier velocity belongs to the contact; its
+//     error is that of the instant of closing inside the step, O(h) in the spring either
+//     way. After a Coulomb slip v_t(t) is the slipping evaluation's v_t: the truncation
+//     resets the spring, not the velocity of the contact points, whose integral the next
+//     step adds. With dt_inc = 0 (a force read without advancing) both rules add nothing.
 #include "dem/contact_law.hpp"
 
 #include <emmintrin.h>
@@ -86,12 +95,13 @@ struct LawResult {
   V torque_i, torque_j;
   V f_n, f_t;            // normal force (after clipping), signed tangential force
   V xi;                  // the spring after this evaluation
+  V vt;                  // tangential relative velocity of the contact points
   decltype(V{} < V{}) slip;  // the contact slides (bool, or a lane mask)
 };
 
 // The law for one touching pair (or two), in two halves so that the contact loop can run
 // them in passes of their own (two short chains of dependent operations overlap better
-// than one long one); inlined into the loops below. The three switches of ContactParams
+// than one long one); inlined into the loops below. The four switches of ContactParams
 // are template arguments so the hot loop carries no test for them, and every choice is a
 // select, not a branch.
 template <class V>
@@ -99,13 +109,16 @@ struct NormalPart {
   V a_i, a_j;      // lever arms
   V fn, fn_elastic;
   V xi;            // the spring advanced by this step, before the Coulomb cap
+  V vt;            // tangential relative velocity of the contact points
 };
 
-// Lever arms, relative velocity, normal force, the advanced spring.
-template <class V, bool kMidpointLever, bool kClip>
+// Lever arms, relative velocity, normal force, the advanced spring. vt_previous and
+// touched (1 if the record was touching before this evaluation, else 0) are read by the
+// trapezoid rule only.
+template <class V, bool kMidpointLever, bool kClip, bool kTrapezoid>
 inline NormalPart<V> contact_law_normal(const LawConstants& p, V nx, V ny, V delta, V r_i,
                                         V r_j, V dvx, V dvy, V w_i, V w_j, V damping, V xi,
-                                        double dt_inc) {
+                                        V vt_previous, V touched, double dt_inc) {
   NormalPart<V> h;
   const V zero = splat<V>(0.0);
 
@@ -128,7 +141,14 @@ inline NormalPart<V> contact_law_normal(const LawConstants& p, V nx, V ny, V del
   // The stored spring follows the tangent line of the rotated pair (xi along the new t,
   // length kept), then advances by the tangential relative displacement of this step.
   const V vt = vrx * tx + vry * ty;
-  h.xi = xi + vt * dt_inc;
+  h.vt = vt;
+  if constexpr (kTrapezoid) {
+    // (v_t + v_t) (h/2) = v_t h exactly: a first evaluation gets the rectangle's bits.
+    const V vt_start = touched != zero ? vt_previous : vt;
+    h.xi = xi + (vt_start + vt) * (0.5 * dt_inc);
+  } else {
+    h.xi = xi + vt * dt_inc;
+  }
   return h;
 }
 
@@ -155,14 +175,16 @@ inline LawResult<V> contact_law_tangential(const LawConstants& p, V nx, V ny,
   f.torque_j = -h.a_j * ft;  // (-a_j n) x (+ft t)
   f.f_n = h.fn;
   f.f_t = ft;
+  f.vt = h.vt;
   return f;
 }
 
-template <class V, bool kMidpointLever, bool kClip, bool kCapOnTotal>
+template <class V, bool kMidpointLever, bool kClip, bool kCapOnTotal, bool kTrapezoid>
 inline LawResult<V> contact_law(const LawConstants& p, V nx, V ny, V delta, V r_i, V r_j,
-                                V dvx, V dvy, V w_i, V w_j, V damping, V xi, double dt_inc) {
-  const NormalPart<V> h = contact_law_normal<V, kMidpointLever, kClip>(
-      p, nx, ny, delta, r_i, r_j, dvx, dvy, w_i, w_j, damping, xi, dt_inc);
+                                V dvx, V dvy, V w_i, V w_j, V damping, V xi, V vt_previous,
+                                V touched, double dt_inc) {
+  const NormalPart<V> h = contact_law_normal<V, kMidpointLever, kClip, kTrapezoid>(
+      p, nx, ny, delta, r_i, r_j, dvx, dvy, w_i, w_j, damping, xi, vt_previous, touched, dt_inc);
   return contact_law_tangential<V, kCapOnTotal>(p, nx, ny, h);
 }
 
@@ -215,22 +237,30 @@ double damping_ratio(const ContactParams& p, double m_eff) {
 
 namespace {
 
-// Calls f.template operator()<kMid, kClip, kCapOnTotal>() for the switches of p.
-template <class F>
-decltype(auto) with_law_switches(const ContactParams& p, F&& f) {
-  const bool mid = p.lever == LeverArm::overlap_midpoint;
-  const bool total = p.coulomb == CoulombNormal::total;
-  if (mid && p.clip_normal && total) return f.template operator()<true, true, true>();
-  if (mid && p.clip_normal) return f.template operator()<true, true, false>();
-  if (mid && total) return f.template operator()<true, false, true>();
-  if (mid) return f.template operator()<true, false, false>();
-  if (p.clip_normal && total) return f.template operator()<false, true, true>();
-  if (p.clip_normal) return f.template operator()<false, true, false>();
-  if (total) return f.template operator()<false, false, true>();
-  return f.template operator()<false, false, false>();
+// f.template operator()<b...>() for run-time flags b..., one instantiation per combination.
+template <bool... kFlags, class F>
+decltype(auto) with_flags(F&& f) {
+  return f.template operator()<kFlags...>();
+}
+template <bool... kFlags, class F, class... Flags>
+decltype(auto) with_flags(F&& f, bool first, Flags... rest) {
+  if (first) return with_flags<kFlags..., true>(f, rest...);
+  return with_flags<kFlags..., false>(f, rest...);
 }
 
-template <bool kMid, bool kClip, bool kCapOnTotal>
+// Calls f.template operator()<kMid, kClip, kCapOnTotal, kTrapezoid>() for the switches of p.
+// The other evaluators of the law need none of them for the tangential spring: the static
+// network (response/static_network.cpp) solves at rest, where v_t = 0 and both rules add
+// nothing; the CVODE models (crosscheck/packing_model.cpp, two_disc_model.cpp) integrate
+// d xi/dt = v_t exactly, the continuous-time law both rules approximate.
+template <class F>
+decltype(auto) with_law_switches(const ContactParams& p, F&& f) {
+  return with_flags(f, p.lever == LeverArm::overlap_midpoint, p.clip_normal,
+                    p.coulomb == CoulombNormal::total,
+                    p.tangential_spring == TangentialSpring::trapezoid);
+}
+
+template <bool kMid, bool kClip, bool kCapOnTotal, bool kTrapezoid>
 void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const ContactArrays& a,
                 double dt_inc, ContactEvents& ev);
 
@@ -239,19 +269,23 @@ void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const
 ContactForce evaluate_contact(const ContactParams& p, double nx, double ny, double delta,
                               double r_i, double r_j, double dvx, double dvy, double w_i,
                               double w_j, double dt_inc, ContactRecord& rec) {
-  const LawResult<double> r = with_law_switches(p, [&]<bool kMid, bool kClip, bool kCap>() {
-    return contact_law<double, kMid, kClip, kCap>(law_constants(p), nx, ny, delta, r_i, r_j, dvx,
-                                                  dvy, w_i, w_j, rec.damping, rec.xi, dt_inc);
-  });
+  const double touched = rec.touching ? 1.0 : 0.0;
+  const LawResult<double> r =
+      with_law_switches(p, [&]<bool kMid, bool kClip, bool kCap, bool kTrap>() {
+        return contact_law<double, kMid, kClip, kCap, kTrap>(
+            law_constants(p), nx, ny, delta, r_i, r_j, dvx, dvy, w_i, w_j, rec.damping, rec.xi,
+            rec.vt_previous, touched, dt_inc);
+      });
   rec.xi = r.xi;
   rec.sliding = r.slip ? 1 : 0;
+  if (p.tangential_spring == TangentialSpring::trapezoid) rec.vt_previous = r.vt;
   return {r.fx, r.fy, r.torque_i, r.torque_j, r.f_n, r.f_t};
 }
 
 void accumulate_contact_forces(const ContactParams& p, std::vector<ContactRecord>& pairs,
                                const ContactArrays& a, double dt_inc, ContactEvents& ev) {
-  with_law_switches(p, [&]<bool kMid, bool kClip, bool kCap>() {
-    accumulate<kMid, kClip, kCap>(p, pairs, a, dt_inc, ev);
+  with_law_switches(p, [&]<bool kMid, bool kClip, bool kCap, bool kTrap>() {
+    accumulate<kMid, kClip, kCap, kTrap>(p, pairs, a, dt_inc, ev);
   });
 }
 
@@ -278,6 +312,7 @@ struct alignas(16) BlockArrays {
   // advanced spring; after 2b the forces, torques and capped spring
   double fx[kBlock], fy[kBlock], t_i[kBlock], t_j[kBlock], xi[kBlock];
   std::uint8_t apart[kBlock], slip[kBlock];                                // 2a, 2b
+  double vt[kBlock];  // 2a -> 3, the trapezoid rule's v_t to keep
 };
 
 // Loads and stores of one lane (V = double) or two (V = Pack) from lane-consecutive data.
@@ -325,32 +360,39 @@ inline void separations(const ContactArrays& a, const ContactRecord* rec, BlockA
 }
 
 // Pass 2a for the kLanes<V> pairs rec[0..], into the block's arrays at k.
-template <class V, bool kMid, bool kClip>
+template <class V, bool kMid, bool kClip, bool kTrap>
 inline void law_normal_on_pairs(const LawConstants& law, const ContactArrays& a,
                                 const ContactRecord* rec, BlockArrays& b, std::size_t k,
                                 double dt_inc) {
   std::uint32_t ii[kLanes<V>], jj[kLanes<V>];
   double damping[kLanes<V>], xi[kLanes<V>];
+  double vt_previous[kLanes<V>] = {}, touched[kLanes<V>] = {};  // read by the trapezoid only
   for (int l = 0; l < kLanes<V>; ++l) {
     ii[l] = rec[l].i;
     jj[l] = rec[l].j;
     damping[l] = rec[l].damping;
     xi[l] = rec[l].xi;
+    if constexpr (kTrap) {
+      vt_previous[l] = rec[l].vt_previous;
+      touched[l] = rec[l].touching ? 1.0 : 0.0;
+    }
   }
   const V dx = load<V>(b.dx + k), dy = load<V>(b.dy + k);
   const V r_i = gather<V>(a.radius, ii), r_j = gather<V>(a.radius, jj);
   const V rsum = r_i + r_j;
   store_flags(b.apart + k, dx * dx + dy * dy > rsum * rsum);
   const V inv_d = load<V>(b.inv_d + k);
-  const NormalPart<V> h = contact_law_normal<V, kMid, kClip>(
+  const NormalPart<V> h = contact_law_normal<V, kMid, kClip, kTrap>(
       law, dx * inv_d, dy * inv_d, rsum - load<V>(b.d + k), r_i, r_j,
       gather<V>(a.vx, jj) - gather<V>(a.vx, ii), gather<V>(a.vy, jj) - gather<V>(a.vy, ii),
-      gather<V>(a.w, ii), gather<V>(a.w, jj), load<V>(damping), load<V>(xi), dt_inc);
+      gather<V>(a.w, ii), gather<V>(a.w, jj), load<V>(damping), load<V>(xi),
+      load<V>(vt_previous), load<V>(touched), dt_inc);
   store<V>(b.t_i + k, h.a_i);  // slots reused, see BlockArrays
   store<V>(b.t_j + k, h.a_j);
   store<V>(b.fx + k, h.fn);
   store<V>(b.fy + k, h.fn_elastic);
   store<V>(b.xi + k, h.xi);
+  if constexpr (kTrap) store<V>(b.vt + k, h.vt);
 }
 
 // Pass 2b for the kLanes<V> pairs at k of the block's arrays.
@@ -358,7 +400,7 @@ template <class V, bool kCapOnTotal>
 inline void law_tangential_on_pairs(const LawConstants& law, BlockArrays& b, std::size_t k) {
   const V inv_d = load<V>(b.inv_d + k);
   const NormalPart<V> h{load<V>(b.t_i + k), load<V>(b.t_j + k), load<V>(b.fx + k),
-                        load<V>(b.fy + k), load<V>(b.xi + k)};
+                        load<V>(b.fy + k), load<V>(b.xi + k), V{}};  // v_t: pass 3 reads b.vt
   const LawResult<V> f = contact_law_tangential<V, kCapOnTotal>(
       law, load<V>(b.dx + k) * inv_d, load<V>(b.dy + k) * inv_d, h);
   store<V>(b.fx + k, f.fx);
@@ -369,7 +411,7 @@ inline void law_tangential_on_pairs(const LawConstants& law, BlockArrays& b, std
   store_flags(b.slip + k, f.slip);
 }
 
-template <bool kMid, bool kClip, bool kCapOnTotal>
+template <bool kMid, bool kClip, bool kCapOnTotal, bool kTrap>
 void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const ContactArrays& a,
                 double dt_inc, ContactEvents& ev) {
   const LawConstants law = law_constants(p);
@@ -399,8 +441,9 @@ void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const
     if (even < m) separations<double>(a, block + even, b, even);
     // 2a, 2b. the law, in two halves
     for (std::size_t k = 0; k < even; k += 2)
-      law_normal_on_pairs<Pack, kMid, kClip>(law, a, block + k, b, k, dt_inc);
-    if (even < m) law_normal_on_pairs<double, kMid, kClip>(law, a, block + even, b, even, dt_inc);
+      law_normal_on_pairs<Pack, kMid, kClip, kTrap>(law, a, block + k, b, k, dt_inc);
+    if (even < m)
+      law_normal_on_pairs<double, kMid, kClip, kTrap>(law, a, block + even, b, even, dt_inc);
     for (std::size_t k = 0; k < even; k += 2) law_tangential_on_pairs<Pack, kCapOnTotal>(law, b, k);
     if (even < m) law_tangential_on_pairs<double, kCapOnTotal>(law, b, even);
     // 3. contacts, springs and sums, in (i, j) order
@@ -413,6 +456,7 @@ void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const
           c.touching = 0;
           c.sliding = 0;
           c.xi = 0.0;
+          if constexpr (kTrap) c.vt_previous = 0.0;
         }
         continue;
       }
@@ -425,6 +469,7 @@ void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const
                               {"", "contact", std::to_string(c.i) + "," + std::to_string(c.j), ""});
       c.xi = b.xi[k];
       c.sliding = b.slip[k];
+      if constexpr (kTrap) c.vt_previous = b.vt[k];
       const std::uint32_t i = c.i, j = c.j;
       if (i != cur) {
         flush();

@@ -28,6 +28,13 @@ enum class LeverArm {
   radius,            // R (LAMMPS); leaves a torque imbalance of order delta * f_t per contact
 };
 
+// How the tangential spring integrates the tangential velocity v_t of the contact points
+// over a step of length h (contact_law.cpp).
+enum class TangentialSpring {
+  rectangle,  // xi += h v_t(t+h): first order in h whenever a spring is loaded
+  trapezoid,  // xi += h (v_t(t) + v_t(t+h)) / 2, v_t(t) kept per contact: second order
+};
+
 struct ContactParams {
   double k_n = 0.0;  // normal stiffness
   double k_t = 0.0;  // tangential stiffness
@@ -38,6 +45,7 @@ struct ContactParams {
   bool clip_normal = true;  // total normal force clipped at 0: no attraction
   CoulombNormal coulomb = CoulombNormal::total;
   LeverArm lever = LeverArm::overlap_midpoint;
+  TangentialSpring tangential_spring = TangentialSpring::rectangle;
 
   // Throws gsr::Error::input naming the offending key (prefix "contact.").
   void validate() const;
@@ -45,6 +53,8 @@ struct ContactParams {
   // Every parameter by name, for the model's artifact form (formats/engine_artifact.cpp):
   // v.value(name, member, units, description) for a number, v.option(name, member,
   // choices, description) for a switch (an enum or bool with `choices` values 0, 1, ...).
+  // v.optional_option(...) for a switch stored only when it is not its default (value 0),
+  // so that the model of the default law keeps the bytes it has without the switch.
   // A new parameter of the law is one line here.
   template <class V>
   void visit(V& v) {
@@ -57,6 +67,8 @@ struct ContactParams {
     v.option("clip_normal", clip_normal, 2, "clip_normal");
     v.option("coulomb_normal", coulomb, 2, "coulomb_normal (0 total, 1 elastic)");
     v.option("lever_arm", lever, 2, "lever_arm (0 R - delta/2, 1 R)");
+    v.optional_option("tangential_spring", tangential_spring, 2,
+                      "tangential spring update (0 rectangle, 1 trapezoid); absent: 0");
   }
 
   // The law of the LAMMPS reference deck (pair gran/hooke/history, bench/lammps/in.rl):
@@ -84,6 +96,9 @@ struct ContactRecord {
   // spring vector s = xi t rotated into the current tangent line with its length kept
   // (contact_law.cpp); spring_vector() gives the vector.
   double xi = 0.0;
+  // v_t of the last evaluation of this touching contact, the v_t(t) of the trapezoid rule.
+  // Only the trapezoid law writes it (0 otherwise); it is 0 again when the contact opens.
+  double vt_previous = 0.0;
   std::uint8_t touching = 0;
   std::uint8_t sliding = 0;
 };
@@ -104,7 +119,8 @@ struct ContactForce {
 
 // The law for one touching pair. n = unit vector from i to j, delta = overlap >= 0,
 // (dvx, dvy) = v_j - v_i, w = angular velocities, dt_inc = time over which the spring is
-// advanced. Updates rec.xi and rec.sliding.
+// advanced. Updates rec.xi and rec.sliding (and rec.vt_previous for the trapezoid law, which
+// reads rec.touching: 0 marks the contact's first evaluation). rec.touching is left as it is.
 ContactForce evaluate_contact(const ContactParams& p, double nx, double ny, double delta,
                               double r_i, double r_j, double dvx, double dvy, double w_i,
                               double w_j, double dt_inc, ContactRecord& rec);

@@ -223,10 +223,14 @@ Engine::Engine(const EngineSnapshot& s, const EngineParams& params, TimeStepChec
   ext_fy_ = s.external_fy;
   nlist_.restore(s.pairs, s.x_ref, s.y_ref, s.rebuilds);
   // The damping coefficient is a function of the params: recompute it, do not trust it.
-  for (ContactRecord& c : nlist_.pairs())
+  // The rectangle law keeps no v_t(t): a state of the trapezoid law loses it.
+  const bool keeps_vt = params_.contact.tangential_spring == TangentialSpring::trapezoid;
+  for (ContactRecord& c : nlist_.pairs()) {
     c.damping = damping_coefficient(
         params_.contact,
         effective_mass(state_.mass[c.i], state_.fixed[c.i], state_.mass[c.j], state_.fixed[c.j]));
+    if (!keeps_vt) c.vt_previous = 0.0;
+  }
   step_ = s.step;
   energy_reference_ = s.energy_reference;
   events_.made = s.contacts_made;

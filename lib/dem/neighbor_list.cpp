@@ -144,6 +144,7 @@ void NeighborList::rebuild(ParticleState& s, const Box& box, const ContactParams
       const ContactRecord& old = pairs_[k];
       r.damping = old.damping;
       r.xi = old.xi;
+      r.vt_previous = old.vt_previous;
       r.touching = old.touching;
       r.sliding = old.sliding;
       ++k;

@@ -1,5 +1,6 @@
 #include "formats/engine_artifact.hpp"
 
+#include <cstring>
 #include <type_traits>
 
 #include "core/error.hpp"
@@ -65,8 +66,11 @@ void write_snapshot(artifact::ArtifactWriter& out, const EngineSnapshot& s, cons
 
   const std::size_t m = s.pairs.size();
   std::vector<std::uint64_t> i(m), j(m);
-  std::vector<double> shift(m), damping(m), xi(m);
+  std::vector<double> shift(m), damping(m), xi(m), vt_previous(m);
   std::vector<std::uint8_t> touching(m), sliding(m);
+  // v_t(t) of the trapezoid spring: only that law sets it, so a dataset of zeros is left out
+  // and the state of the default law keeps its datasets (a -0.0 counts as set).
+  bool any_vt_previous = false;
   for (std::size_t k = 0; k < m; ++k) {
     const ContactRecord& c = s.pairs[k];
     i[k] = c.i;
@@ -74,14 +78,22 @@ void write_snapshot(artifact::ArtifactWriter& out, const EngineSnapshot& s, cons
     shift[k] = c.shift;
     damping[k] = c.damping;
     xi[k] = c.xi;
+    vt_previous[k] = c.vt_previous;
     touching[k] = c.touching;
     sliding[k] = c.sliding;
+    std::uint64_t bits;
+    std::memcpy(&bits, &c.vt_previous, sizeof bits);
+    any_vt_previous = any_vt_previous || bits != 0;
   }
   out.write<std::uint64_t>(p + "pairs/i", i, "1", "first disc of each candidate pair (i < j, sorted)");
   out.write<std::uint64_t>(p + "pairs/j", j, "1", "second disc of each candidate pair");
   out.write<double>(p + "pairs/shift", shift, "length", "periodic image: separation = x_j - x_i + shift");
   out.write<double>(p + "pairs/damping", damping, "force*time/length", "normal viscous coefficient of the pair");
   out.write<double>(p + "pairs/xi", xi, "length", "tangential spring, signed length along the tangent");
+  if (any_vt_previous)
+    out.write<double>(p + "pairs/vt_previous", vt_previous, "length/time",
+                      "tangential velocity of the contact points at the pair's last evaluation "
+                      "(trapezoid spring); absent: 0 for every pair");
   out.write<std::uint8_t>(p + "pairs/touching", touching, "1", "1 = in contact");
   out.write<std::uint8_t>(p + "pairs/sliding", sliding, "1", "1 = sliding (Coulomb cap reached)");
 }
@@ -126,6 +138,8 @@ EngineSnapshot read_snapshot(const artifact::ArtifactReader& in, const std::stri
   const auto shift = read_sized(in, p + "pairs/shift", m);
   const auto damping = read_sized(in, p + "pairs/damping", m);
   const auto xi = read_sized(in, p + "pairs/xi", m);
+  const auto vt_previous = in.has(p + "pairs/vt_previous") ? read_sized(in, p + "pairs/vt_previous", m)
+                                                           : std::vector<double>(m, 0.0);
   const auto touching = in.uint8s(p + "pairs/touching");
   const auto sliding = in.uint8s(p + "pairs/sliding");
   if (j.size() != m || touching.size() != m || sliding.size() != m)
@@ -138,7 +152,7 @@ EngineSnapshot read_snapshot(const artifact::ArtifactReader& in, const std::stri
                           .value = "pair " + std::to_string(k)});
     s.pairs[k] = ContactRecord{.i = static_cast<std::uint32_t>(i[k]), .j = static_cast<std::uint32_t>(j[k]),
                                .shift = shift[k], .damping = damping[k], .xi = xi[k],
-                               .touching = touching[k], .sliding = sliding[k]};
+                               .vt_previous = vt_previous[k], .touching = touching[k], .sliding = sliding[k]};
   }
   return s;
 }
@@ -159,6 +173,13 @@ struct ModelWriter {
   void option(const char*, T v, int, const char* description) {
     switches.push_back(static_cast<std::uint8_t>(v));
     switch_descriptions += (switch_descriptions.empty() ? "" : ", ") + std::string(description);
+  }
+  // A dataset "<group>/<name>" of one byte, written only when the switch is not 0.
+  template <class T>
+  void optional_option(const char* name, T v, int, const char* description) {
+    if (static_cast<std::uint8_t>(v) == 0) return;
+    out.write<std::uint8_t>(group + "/" + name, std::vector<std::uint8_t>{static_cast<std::uint8_t>(v)}, "1",
+                            description);
   }
 };
 
@@ -184,6 +205,22 @@ struct ModelReader {
     }
     if constexpr (std::is_same_v<T, bool>) v = switches[k] != 0;
     else v = static_cast<T>(switches[k]);
+  }
+  // Absent: the default (0); present: one byte below `choices`.
+  template <class T>
+  void optional_option(const char* name, T& v, int choices, const char*) {
+    const std::string dataset = group + "/" + name;
+    if (!in.has(dataset)) {
+      v = static_cast<T>(0);
+      return;
+    }
+    const auto values = in.uint8s(dataset);
+    if (values.size() != 1 || values[0] >= choices)
+      throw Error::input("malformed model switch",
+                         {.file = in.path().string(), .key = "dataset '" + dataset + "'",
+                          .value = values.size() == 1 ? std::to_string(values[0]) : "",
+                          .expected = "one value below " + std::to_string(choices)});
+    v = static_cast<T>(values[0]);
   }
 };
 

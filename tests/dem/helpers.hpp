@@ -80,7 +80,7 @@ inline bool same_state(const EngineSnapshot& a, const EngineSnapshot& b) {
   for (std::size_t k = 0; k < a.pairs.size(); ++k) {
     const ContactRecord &p = a.pairs[k], &q = b.pairs[k];
     if (p.i != q.i || p.j != q.j || p.touching != q.touching || p.sliding != q.sliding ||
-        !same_bits({p.xi, p.shift, p.damping}, {q.xi, q.shift, q.damping}))
+        !same_bits({p.xi, p.vt_previous, p.shift, p.damping}, {q.xi, q.vt_previous, q.shift, q.damping}))
       return false;
   }
   return a.contacts_made == b.contacts_made && a.contacts_broken == b.contacts_broken;

@@ -74,6 +74,63 @@ TEST_CASE("Coulomb: sticks below mu f_n, slides at exactly mu f_n, spring trunca
   }
 }
 
+TEST_CASE("Trapezoid spring: h (v_t(t) + v_t(t+h)) / 2, the rectangle rule at the first evaluation") {
+  ContactParams p = coulomb_params();
+  p.mu = 100.0;  // no slip
+  p.tangential_spring = TangentialSpring::trapezoid;
+  const double dt = 0x1.0p-10, delta = 0x1.0p-6;
+  ContactRecord rec, rect;  // rect: the same velocities under the rectangle law
+  ContactParams r = p;
+  r.tangential_spring = TangentialSpring::rectangle;
+  // j above i (n = +y), t = (-1, 0): v_t = -dvx. Dyadic velocities: every sum is exact.
+  double expected = 0.0, expected_rect = 0.0, v_before = 0.0;
+  for (int k = 0; k < 8; ++k) {
+    const double v_t = 1.0 + 0.25 * k;
+    evaluate_contact(p, 0.0, 1.0, delta, 0.5, 0.5, -v_t, 0.0, 0.0, 0.0, dt, rec);
+    evaluate_contact(r, 0.0, 1.0, delta, 0.5, 0.5, -v_t, 0.0, 0.0, 0.0, dt, rect);
+    expected += k == 0 ? dt * v_t : 0.5 * dt * (v_before + v_t);
+    expected_rect += dt * v_t;
+    v_before = v_t;
+    rec.touching = rect.touching = 1;  // as the contact loop marks it after the evaluation
+    CAPTURE(k);
+    CHECK(rec.xi == expected);
+    CHECK(rec.vt_previous == v_t);
+    CHECK(rect.xi == expected_rect);
+    CHECK(rect.vt_previous == 0.0);  // the rectangle law keeps no v_t
+  }
+  // A linear v_t(t) is integrated exactly after the first step: the two differ by the
+  // first step's h (v_t(h) - v_t(0)) / 2 plus h/2 v_t at each end.
+  CHECK(rec.xi < rect.xi);
+  // dt_inc = 0 reads the spring without advancing it.
+  ContactRecord copy = rec;
+  evaluate_contact(p, 0.0, 1.0, delta, 0.5, 0.5, -5.0, 0.0, 0.0, 0.0, 0.0, copy);
+  CHECK(copy.xi == rec.xi);
+}
+
+TEST_CASE("Trapezoid spring: after a slip the next step starts from the capped spring and the slipping v_t") {
+  ContactParams p = coulomb_params();  // cap mu f_n = 8, |xi| <= 1/64
+  p.tangential_spring = TangentialSpring::trapezoid;
+  const double dt = 0x1.0p-10, delta = 0x1.0p-6;
+  ContactRecord rec;
+  rec.touching = 1;
+  rec.xi = 0x1.0p-6;   // at the cap
+  rec.vt_previous = 1.0;
+  // v_t = -1 (dvx = +1): the spring + h (1 - 1) / 2 stays at the cap: sticks.
+  evaluate_contact(p, 0.0, 1.0, delta, 0.5, 0.5, 1.0, 0.0, 0.0, 0.0, dt, rec);
+  CHECK(rec.sliding == 0);
+  CHECK(rec.xi == 0x1.0p-6);
+  CHECK(rec.vt_previous == -1.0);
+  // v_t = 3: + h (-1 + 3) / 2 goes beyond the cap: slips, spring truncated, v_t kept.
+  evaluate_contact(p, 0.0, 1.0, delta, 0.5, 0.5, -3.0, 0.0, 0.0, 0.0, dt, rec);
+  CHECK(rec.sliding == 1);
+  CHECK(rec.xi == 0x1.0p-6);
+  CHECK(rec.vt_previous == 3.0);
+  // v_t = -5: from the cap by h (3 - 5) / 2 = -h: unloads elastically.
+  evaluate_contact(p, 0.0, 1.0, delta, 0.5, 0.5, 5.0, 0.0, 0.0, 0.0, dt, rec);
+  CHECK(rec.sliding == 0);
+  CHECK(rec.xi == 0x1.0p-6 - dt);
+}
+
 TEST_CASE("Coulomb cap uses the total normal force by default, k_n delta on request") {
   ContactParams p = coulomb_params();
   p.zeta = 0.5;  // dashpot on
@@ -191,13 +248,15 @@ namespace {
 
 // The law and the contact loop exactly as they were before the loop took two pairs at a
 // time (lib/dem/contact_law.cpp at ce9381f, scalar, pair after pair), frozen here as the
-// reference: the engine's loop must reproduce them bit for bit.
+// reference, with the trapezoid spring written out in the same scalar style: the engine's
+// loop must reproduce them bit for bit.
 ContactForce frozen_law(const ContactParams& p, double nx, double ny, double delta, double r_i,
                         double r_j, double dvx, double dvy, double w_i, double w_j,
-                        double dt_inc, ContactRecord& c) {
+                        double dt_inc, bool first, ContactRecord& c) {
   const bool mid = p.lever == LeverArm::overlap_midpoint;
   const bool clip = p.clip_normal;
   const bool cap_on_total = p.coulomb == CoulombNormal::total;
+  const bool trapezoid = p.tangential_spring == TangentialSpring::trapezoid;
   ContactForce f;
   const double a_i = mid ? r_i - 0.5 * delta : r_i;
   const double a_j = mid ? r_j - 0.5 * delta : r_j;
@@ -210,7 +269,14 @@ ContactForce frozen_law(const ContactParams& p, double nx, double ny, double del
   double fn = fn_elastic - c.damping * vn;
   if (clip && fn < 0.0) fn = 0.0;
   const double vt = vrx * tx + vry * ty;
-  c.xi += vt * dt_inc;
+  if (trapezoid) {
+    // v_t(t): the previous evaluation's, or this one's at the contact's first evaluation.
+    const double vt_start = first ? vt : c.vt_previous;
+    c.xi = c.xi + (vt_start + vt) * (0.5 * dt_inc);
+    c.vt_previous = vt;
+  } else {
+    c.xi += vt * dt_inc;
+  }
   double ft = -p.k_t * c.xi;
   const double fn_cap = cap_on_total ? std::fabs(fn) : fn_elastic;
   const double ft_max = p.mu * fn_cap;
@@ -249,9 +315,11 @@ void frozen_loop(const ContactParams& p, std::vector<ContactRecord>& pairs,
         ++ev.broken;
         c.touching = c.sliding = 0;
         c.xi = 0.0;
+        if (p.tangential_spring == TangentialSpring::trapezoid) c.vt_previous = 0.0;
       }
       continue;
     }
+    const bool first = !c.touching;
     if (!c.touching) {
       ++ev.made;
       c.touching = 1;
@@ -259,7 +327,7 @@ void frozen_loop(const ContactParams& p, std::vector<ContactRecord>& pairs,
     const double d = std::sqrt(d2), inv_d = 1.0 / d;
     const ContactForce f =
         frozen_law(p, dx * inv_d, dy * inv_d, rsum - d, a.radius[i], a.radius[j],
-                   a.vx[j] - a.vx[i], a.vy[j] - a.vy[i], a.w[i], a.w[j], dt_inc, c);
+                   a.vx[j] - a.vx[i], a.vy[j] - a.vy[i], a.w[i], a.w[j], dt_inc, first, c);
     if (i != cur) {
       flush();
       cur = i;
@@ -301,6 +369,8 @@ PairScene pair_scene(std::size_t npairs, std::mt19937_64& g) {
       c.damping = 20.0 * u();
       c.touching = u() < 0.5;
       c.xi = c.touching ? 0.05 * (u() - 0.5) : 0.0;
+      // v_t(t) of the trapezoid; the rectangle law leaves it as it is.
+      c.vt_previous = c.touching ? u() - 0.5 : 0.0;
       s.pairs.push_back(c);
     }
   }
@@ -340,7 +410,7 @@ TEST_CASE("The contact loop (two pairs at a time) reproduces the frozen scalar l
   for (std::size_t npairs : {1u, 2u, 3u, 127u, 128u, 129u, 600u}) {
     const PairScene scene = pair_scene(npairs, g);
     const std::size_t n = scene.x.size();
-    for (int variant = 0; variant < 8; ++variant) {
+    for (int variant = 0; variant < 16; ++variant) {
       ContactParams p;
       p.k_n = 1000.0;
       p.k_t = 500.0;
@@ -348,6 +418,7 @@ TEST_CASE("The contact loop (two pairs at a time) reproduces the frozen scalar l
       p.lever = variant & 1 ? LeverArm::radius : LeverArm::overlap_midpoint;
       p.clip_normal = (variant & 2) == 0;
       p.coulomb = variant & 4 ? CoulombNormal::elastic : CoulombNormal::total;
+      p.tangential_spring = variant & 8 ? TangentialSpring::trapezoid : TangentialSpring::rectangle;
       std::vector<ContactRecord> pairs = scene.pairs, ref_pairs = scene.pairs;
       std::vector<double> fx(n, 0.25), fy(n, -0.5), tq(n, 0.0);
       std::vector<double> rfx = fx, rfy = fy, rtq = tq;
@@ -366,6 +437,7 @@ TEST_CASE("The contact loop (two pairs at a time) reproduces the frozen scalar l
         differ += !same_bits(fx[i], rfx[i]) + !same_bits(fy[i], rfy[i]) + !same_bits(tq[i], rtq[i]);
       for (std::size_t k = 0; k < pairs.size(); ++k)
         differ += !same_bits(pairs[k].xi, ref_pairs[k].xi) +
+                  !same_bits(pairs[k].vt_previous, ref_pairs[k].vt_previous) +
                   (pairs[k].touching != ref_pairs[k].touching) +
                   (pairs[k].sliding != ref_pairs[k].sliding);
       CHECK(differ == 0);
@@ -373,6 +445,10 @@ TEST_CASE("The contact loop (two pairs at a time) reproduces the frozen scalar l
       CHECK(ev.broken == rev.broken);
       CHECK(ev.touching == rev.touching);
       CHECK(ev.sliding == rev.sliding);
+      if (!(variant & 8))  // the rectangle law keeps no v_t
+        for (std::size_t k = 0; k < pairs.size(); ++k)
+          differ += !same_bits(pairs[k].vt_previous, scene.pairs[k].vt_previous);
+      CHECK(differ == 0);
       if (npairs >= 127) {  // the scene mixes what it should
         CHECK(rev.touching > npairs / 4);
         CHECK(rev.touching < npairs);
