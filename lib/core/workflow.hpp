@@ -50,6 +50,9 @@ struct ContactParams {
   double mu = 0.5;            // static = dynamic Coulomb coefficient
   std::string damping = "critical-per-pair";  // or "lammps-single" (cross-check only)
   double damping_ratio = 1.0;                 // 1 = critical
+  // The tangential spring's update (dem::TangentialSpring): "" (the key absent) is
+  // "rectangle", so that the default's parameter files are those without the key.
+  std::string tangential_spring;
   template <class V>
   void visit(V& v) {
     v("kappa", kappa, params::positive());
@@ -57,6 +60,7 @@ struct ContactParams {
     v("mu", mu, params::at_least(0.0));
     v("damping", damping, params::Choices{{"critical-per-pair", "lammps-single"}});
     v("damping_ratio", damping_ratio, params::at_least(0.0));
+    v("tangential_spring", tangential_spring, params::Choices{{"rectangle", "trapezoid"}});
   }
 };
 

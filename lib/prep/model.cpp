@@ -42,6 +42,8 @@ dem::EngineParams engine_params(const GrainsParams& grains, const ContactParams&
   e.contact.clip_normal = true;
   e.contact.coulomb = dem::CoulombNormal::total;
   e.contact.lever = dem::LeverArm::overlap_midpoint;
+  e.contact.tangential_spring = contact.tangential_spring == "trapezoid" ? dem::TangentialSpring::trapezoid
+                                                                       : dem::TangentialSpring::rectangle;
   const double t_c = dem::pi * std::sqrt(m_min / e.contact.k_n);
   e.dt = t_c / static_cast<double>(integrator.steps_per_contact_time);
   e.scheme = integrator.scheme == "velocity-verlet" ? dem::Scheme::velocity_verlet : dem::Scheme::gear4;
