@@ -50,10 +50,11 @@ def disc(x, y, R, vx=0.0, vy=0.0, w=0.0, fixed=False):
             "R": float(R), "fixed": fixed}
 
 
-def law(k_n, k_t, mu, damping, density=1.0, clip=True, coulomb="total", lever="midpoint"):
+def law(k_n, k_t, mu, damping, density=1.0, clip=True, coulomb="total", lever="midpoint",
+        spring="rectangle"):
     return {"k_n": float(k_n), "k_t": float(k_t), "mu": float(mu),
             "damping": {k: float(v) for k, v in damping.items()}, "density": float(density),
-            "clip": clip, "coulomb": coulomb, "lever": lever}
+            "clip": clip, "coulomb": coulomb, "lever": lever, "tangential_spring": spring}
 
 
 def expected(case):
@@ -67,9 +68,12 @@ def expected(case):
     r = (F(dj["x"]) - F(di["x"]) + F(case["shift"]), F(dj["y"]) - F(di["y"]))
     d = sqrt(dot(r, r))
     delta = R_i + R_j - d
+    trapezoid = p["tangential_spring"] == "trapezoid"
     if delta < 0:  # apart: no force, the history is forgotten
+        # (v_t(t) is part of the trapezoid's history; the rectangle law keeps none)
         return {"touching": False, "fx": 0.0, "fy": 0.0, "torque_i": 0.0, "torque_j": 0.0,
-                "f_n": 0.0, "f_t": 0.0, "xi": 0.0, "sliding": False}
+                "f_n": 0.0, "f_t": 0.0, "xi": 0.0, "sliding": False,
+                "vt_previous": 0.0 if trapezoid else case["vt_previous"]}
     n = (r[0] / d, r[1] / d)
     t = (-n[1], n[0])
 
@@ -109,8 +113,17 @@ def expected(case):
     if clipped:
         f_n = Q(0)
 
-    # Spring: the signed length along the current tangent, advanced by v_t dt.
-    xi_adv = F(case["xi"]) + v_t * F(case["dt_inc"])
+    # Spring: the signed length along the current tangent, advanced by the integral of v_t
+    # over the step: rectangle v_t(t+h) h; trapezoid (v_t(t) + v_t(t+h)) h / 2 with v_t(t)
+    # the record's, or v_t(t+h) when the contact is new (the rectangle for that step).
+    dt = F(case["dt_inc"])
+    if trapezoid:
+        vt_start = F(case["vt_previous"]) if case["touching"] else v_t
+        xi_adv = F(case["xi"]) + (vt_start + v_t) * dt / 2
+        vt_after = v_t
+    else:
+        xi_adv = F(case["xi"]) + v_t * dt
+        vt_after = F(case["vt_previous"])
     f_trial = -k_t * xi_adv
     cap = mu * (abs(f_n) if p["coulomb"] == "total" else k_n * delta)
     sliding = abs(f_trial) > cap
@@ -129,8 +142,7 @@ def expected(case):
     force, torque_i, torque_j = forces(f_t)
 
     # Scales of the tolerance: the largest terms whose rounding enters each result.
-    speed = sqrt(dot(v_rel, v_rel))
-    dt = F(case["dt_inc"])
+    speed = max(sqrt(dot(v_rel, v_rel)), abs(F(case["vt_previous"])))
     force_scale = max(k_n * delta, c * speed, k_t * (abs(F(case["xi"])) + speed * dt),
                       abs(f_n), abs(f_t), cap)
     spring_scale = max(abs(F(case["xi"])), abs(xi_adv), speed * dt, force_scale / k_n)
@@ -149,6 +161,7 @@ def expected(case):
         "fx": float(force[0]), "fy": float(force[1]),
         "torque_i": float(torque_i), "torque_j": float(torque_j),
         "f_n": float(f_n), "f_t": float(f_t), "xi": float(xi_after), "sliding": sliding,
+        "vt_previous": float(vt_after),
         # Intermediate quantities, for implementations that expose them.
         "delta": float(delta), "c": float(c), "v_n": float(v_n), "v_t": float(v_t),
         "clipped": clipped, "xi_advanced": float(xi_adv),
@@ -162,10 +175,10 @@ def expected(case):
     return out
 
 
-def case(name, why, law_, i, j, xi=0.0, dt_inc=1e-3, shift=0.0, touching=True):
+def case(name, why, law_, i, j, xi=0.0, dt_inc=1e-3, shift=0.0, touching=True, vt_previous=0.0):
     return {"name": name, "why": why, "law": law_, "disc_i": i, "disc_j": j,
-            "shift": float(shift), "xi": float(xi), "touching": touching,
-            "dt_inc": float(dt_inc)}
+            "shift": float(shift), "xi": float(xi), "vt_previous": float(vt_previous),
+            "touching": touching, "dt_inc": float(dt_inc)}
 
 
 PAPER = dict(k_n=1000.0, k_t=500.0, mu=0.5)
@@ -254,6 +267,31 @@ CASES = [
          "the gap has opened: no force, the spring and sliding flag are reset",
          law(**PAPER, damping={"zeta": 1.0}),
          disc(0.0, 0.0, 0.5, vx=-0.1), disc(1.01, 0.0, 0.5, vx=0.1), xi=0.01),
+    case("trapezoid_stick",
+         "the oblique stick with the trapezoid spring: xi + (v_t(t) + v_t) dt / 2",
+         law(**PAPER, damping={"zeta": 0.5}, spring="trapezoid"),
+         disc(3.0, 2.0, 0.5, vx=0.1, vy=-0.2), disc(3.55, 2.8, 0.5, vx=-0.3, vy=0.1), xi=-0.002,
+         vt_previous=0.45),
+    case("trapezoid_first_evaluation",
+         "a new contact under the trapezoid spring: v_t(t) = v_t (the rectangle for one step), "
+         "whatever the record holds",
+         law(**PAPER, damping={"zeta": 0.5}, spring="trapezoid"),
+         disc(3.0, 2.0, 0.5, vx=0.1, vy=-0.2), disc(3.55, 2.8, 0.5, vx=-0.3, vy=0.1),
+         touching=False, vt_previous=-0.7),
+    case("trapezoid_slide",
+         "spring beyond the cap with the trapezoid: slides at mu N, v_t kept for the next step",
+         law(**PAPER, damping={"zeta": 0.8}, spring="trapezoid"),
+         disc(0.0, 0.0, 0.5, vx=0.2), disc(0.3, 0.9, 0.5, vx=0.1, vy=-0.3), xi=0.08,
+         vt_previous=-2.0),
+    case("trapezoid_rotating_radius_lever",
+         "spins with arms R and the trapezoid: v_t(t) of the opposite sign nearly cancels",
+         law(**PAPER, damping={"zeta": 0.3}, lever="radius", spring="trapezoid"),
+         disc(5.0, 5.0, 0.4, w=3.0), disc(5.0 + 0.35, 5.0 + 0.6, 0.3, w=-1.5), xi=0.001,
+         dt_inc=2e-3, vt_previous=1.25),
+    case("trapezoid_apart_forgets_v_t",
+         "the gap has opened under the trapezoid: the spring, flag and v_t(t) are reset",
+         law(**PAPER, damping={"zeta": 1.0}, spring="trapezoid"),
+         disc(0.0, 0.0, 0.5, vx=-0.1), disc(1.01, 0.0, 0.5, vx=0.1), xi=0.01, vt_previous=0.3),
 ]
 
 

@@ -15,6 +15,7 @@ cases:
       clip: true
       coulomb: "total"
       lever: "midpoint"
+      tangential_spring: "rectangle"
     disc_i:
       x: 2.0
       y: 1.0
@@ -33,6 +34,7 @@ cases:
       fixed: false
     shift: 0.0
     xi: 0.0
+    vt_previous: 0.0
     touching: false
     dt_inc: 0.001
     expected:
@@ -45,6 +47,7 @@ cases:
       f_t: 0.0
       xi: 0.0
       sliding: false
+      vt_previous: 0.0
       delta: 0.020000000000000018
       c: 27.743291083242074
       v_n: -1.0
@@ -69,6 +72,7 @@ cases:
       clip: true
       coulomb: "total"
       lever: "midpoint"
+      tangential_spring: "rectangle"
     disc_i:
       x: 1.0
       y: 1.0
@@ -87,6 +91,7 @@ cases:
       fixed: false
     shift: 0.0
     xi: 0.0
+    vt_previous: 0.0
     touching: true
     dt_inc: 0.001
     expected:
@@ -99,6 +104,7 @@ cases:
       f_t: -6.938893903907229e-19
       xi: 1.3877787807814457e-21
       sliding: false
+      vt_previous: 0.0
       delta: 0.0234375
       c: 27.743291083242074
       v_n: 0.05
@@ -123,6 +129,7 @@ cases:
       clip: true
       coulomb: "total"
       lever: "midpoint"
+      tangential_spring: "rectangle"
     disc_i:
       x: 0.0
       y: 0.0
@@ -141,6 +148,7 @@ cases:
       fixed: false
     shift: 0.0
     xi: 0.05
+    vt_previous: 0.0
     touching: true
     dt_inc: 0.001
     expected:
@@ -153,6 +161,7 @@ cases:
       f_t: 0.0
       xi: 0.0
       sliding: true
+      vt_previous: 0.0
       delta: 0.009999999999999898
       c: 43.05873524393269
       v_n: 1.0
@@ -177,6 +186,7 @@ cases:
       clip: false
       coulomb: "total"
       lever: "midpoint"
+      tangential_spring: "rectangle"
     disc_i:
       x: 0.0
       y: 0.0
@@ -195,6 +205,7 @@ cases:
       fixed: false
     shift: 0.0
     xi: 0.05
+    vt_previous: 0.0
     touching: true
     dt_inc: 0.001
     expected:
@@ -207,6 +218,7 @@ cases:
       f_t: -16.529367621966394
       xi: 0.03305873524393279
       sliding: true
+      vt_previous: 0.0
       delta: 0.009999999999999898
       c: 43.05873524393269
       v_n: 1.0
@@ -231,6 +243,7 @@ cases:
       clip: true
       coulomb: "total"
       lever: "midpoint"
+      tangential_spring: "rectangle"
     disc_i:
       x: 3.0
       y: 2.0
@@ -249,6 +262,7 @@ cases:
       fixed: false
     shift: 0.0
     xi: -0.002
+    vt_previous: 0.0
     touching: true
     dt_inc: 0.001
     expected:
@@ -261,6 +275,7 @@ cases:
       f_t: 0.7502122917270667
       xi: -0.0015004245834541335
       sliding: false
+      vt_previous: 0.0
       delta: 0.029175608052620303
       c: 19.816636488030056
       v_n: 0.02060104810498423
@@ -285,6 +300,7 @@ cases:
       clip: true
       coulomb: "total"
       lever: "midpoint"
+      tangential_spring: "rectangle"
     disc_i:
       x: 0.0
       y: 0.0
@@ -303,6 +319,7 @@ cases:
       fixed: false
     shift: 0.0
     xi: 0.08
+    vt_previous: 0.0
     touching: true
     dt_inc: 0.001
     expected:
@@ -315,6 +332,7 @@ cases:
       f_t: -30.671607524005093
       xi: 0.061343215048010186
       sliding: true
+      vt_previous: 0.0
       delta: 0.05131670194948618
       c: 31.70661838084809
       v_n: -0.31622776601683794
@@ -339,6 +357,7 @@ cases:
       clip: true
       coulomb: "elastic"
       lever: "midpoint"
+      tangential_spring: "rectangle"
     disc_i:
       x: 0.0
       y: 0.0
@@ -357,6 +376,7 @@ cases:
       fixed: false
     shift: 0.0
     xi: 0.08
+    vt_previous: 0.0
     touching: true
     dt_inc: 0.001
     expected:
@@ -369,6 +389,7 @@ cases:
       f_t: -25.65835097474309
       xi: 0.05131670194948618
       sliding: true
+      vt_previous: 0.0
       delta: 0.05131670194948618
       c: 31.70661838084809
       v_n: -0.31622776601683794
@@ -393,6 +414,7 @@ cases:
       clip: true
       coulomb: "total"
       lever: "midpoint"
+      tangential_spring: "rectangle"
     disc_i:
       x: 5.0
       y: 5.0
@@ -411,6 +433,7 @@ cases:
       fixed: false
     shift: 0.0
     xi: 0.001
+    vt_previous: 0.0
     touching: true
     dt_inc: 0.002
     expected:
@@ -423,6 +446,7 @@ cases:
       f_t: 0.24596664960436737
       xi: -0.0004919332992087348
       sliding: false
+      vt_previous: 0.0
       delta: 0.005377800527510272
       c: 8.071187351613016
       v_n: 0.0
@@ -447,6 +471,7 @@ cases:
       clip: true
       coulomb: "total"
       lever: "radius"
+      tangential_spring: "rectangle"
     disc_i:
       x: 5.0
       y: 5.0
@@ -465,6 +490,7 @@ cases:
       fixed: false
     shift: 0.0
     xi: 0.001
+    vt_previous: 0.0
     touching: true
     dt_inc: 0.002
     expected:
@@ -477,6 +503,7 @@ cases:
       f_t: 0.2500000000000001
       xi: -0.0005000000000000002
       sliding: false
+      vt_previous: 0.0
       delta: 0.005377800527510272
       c: 8.071187351613016
       v_n: 0.0
@@ -501,6 +528,7 @@ cases:
       clip: true
       coulomb: "total"
       lever: "midpoint"
+      tangential_spring: "rectangle"
     disc_i:
       x: 0.25
       y: 3.0
@@ -519,6 +547,7 @@ cases:
       fixed: false
     shift: -20.0
     xi: 0.0015
+    vt_previous: 0.0
     touching: true
     dt_inc: 0.001
     expected:
@@ -531,6 +560,7 @@ cases:
       f_t: -0.7485095246727551
       xi: 0.0014970190493455104
       sliding: false
+      vt_previous: 0.0
       delta: 0.03998626383993523
       c: 22.49724866894297
       v_n: 0.17856873313329574
@@ -555,6 +585,7 @@ cases:
       clip: true
       coulomb: "total"
       lever: "midpoint"
+      tangential_spring: "rectangle"
     disc_i:
       x: 4.0
       y: 0.0
@@ -573,6 +604,7 @@ cases:
       fixed: false
     shift: 0.0
     xi: -0.001
+    vt_previous: 0.0
     touching: true
     dt_inc: 0.001
     expected:
@@ -585,6 +617,7 @@ cases:
       f_t: 0.7127622193395443
       xi: -0.0014255244386790888
       sliding: false
+      vt_previous: 0.0
       delta: 0.02296703857309904
       c: 79.26654595212023
       v_n: -0.07427813527082072
@@ -609,6 +642,7 @@ cases:
       clip: true
       coulomb: "total"
       lever: "midpoint"
+      tangential_spring: "rectangle"
     disc_i:
       x: 0.0
       y: 0.0
@@ -627,6 +661,7 @@ cases:
       fixed: false
     shift: 0.0
     xi: 0.002
+    vt_previous: 0.0
     touching: true
     dt_inc: 0.001
     expected:
@@ -639,6 +674,7 @@ cases:
       f_t: 0.0
       xi: 0.001015065529201156
       sliding: false
+      vt_previous: 0.0
       delta: 0.024858984556592478
       c: 19.816636488030056
       v_n: -0.05127463536877735
@@ -663,6 +699,7 @@ cases:
       clip: true
       coulomb: "total"
       lever: "midpoint"
+      tangential_spring: "rectangle"
     disc_i:
       x: 0.0
       y: 0.0
@@ -681,6 +718,7 @@ cases:
       fixed: false
     shift: 0.0
     xi: 0.01
+    vt_previous: 0.0
     touching: true
     dt_inc: 0.001
     expected:
@@ -693,6 +731,7 @@ cases:
       f_t: 0.0
       xi: 0.0
       sliding: true
+      vt_previous: 0.0
       delta: 0.01592683198859648
       c: 39.63327297606011
       v_n: 0.0
@@ -736,6 +775,7 @@ cases:
       clip: true
       coulomb: "total"
       lever: "midpoint"
+      tangential_spring: "rectangle"
     disc_i:
       x: 2.0
       y: 2.0
@@ -754,6 +794,7 @@ cases:
       fixed: false
     shift: 0.0
     xi: 0.0035
+    vt_previous: 0.0
     touching: true
     dt_inc: 0.001
     expected:
@@ -766,6 +807,7 @@ cases:
       f_t: -1.75
       xi: 0.0035
       sliding: false
+      vt_previous: 0.0
       delta: 0.0224609375
       c: 39.63327297606011
       v_n: 0.0
@@ -809,6 +851,7 @@ cases:
       clip: true
       coulomb: "total"
       lever: "midpoint"
+      tangential_spring: "rectangle"
     disc_i:
       x: 1.0
       y: 1.0
@@ -827,6 +870,7 @@ cases:
       fixed: false
     shift: 0.0
     xi: -0.1
+    vt_previous: 0.0
     touching: true
     dt_inc: 0.001
     expected:
@@ -839,6 +883,7 @@ cases:
       f_t: 37.04508404976598
       xi: -0.07409016809953196
       sliding: true
+      vt_previous: 0.0
       delta: 0.07409016809953196
       c: 41.473576120451035
       v_n: 0.0
@@ -882,6 +927,7 @@ cases:
       clip: true
       coulomb: "total"
       lever: "midpoint"
+      tangential_spring: "rectangle"
     disc_i:
       x: 0.0
       y: 0.0
@@ -900,6 +946,7 @@ cases:
       fixed: false
     shift: 0.0
     xi: -0.015625
+    vt_previous: 0.0
     touching: true
     dt_inc: 0.001
     expected:
@@ -912,6 +959,7 @@ cases:
       f_t: 8.0
       xi: -0.015625
       sliding: false
+      vt_previous: 0.0
       delta: 0.015625
       c: 40.10605239409601
       v_n: 0.0
@@ -955,6 +1003,7 @@ cases:
       clip: true
       coulomb: "total"
       lever: "midpoint"
+      tangential_spring: "rectangle"
     disc_i:
       x: 7.0
       y: 1.9
@@ -973,6 +1022,7 @@ cases:
       fixed: true
     shift: 0.0
     xi: 0.04
+    vt_previous: 0.0
     touching: true
     dt_inc: 0.001
     expected:
@@ -985,6 +1035,7 @@ cases:
       f_t: -14.022777135355664
       xi: 0.02804555427071133
       sliding: true
+      vt_previous: 0.0
       delta: 0.02804555427071133
       c: 56.049912163979286
       v_n: 0.0
@@ -1028,6 +1079,7 @@ cases:
       clip: false
       coulomb: "total"
       lever: "radius"
+      tangential_spring: "rectangle"
     disc_i:
       x: 0.0
       y: 0.0
@@ -1046,6 +1098,7 @@ cases:
       fixed: false
     shift: 0.0
     xi: -0.004
+    vt_previous: 0.0
     touching: true
     dt_inc: 0.001
     expected:
@@ -1058,6 +1111,7 @@ cases:
       f_t: 2.6495698904882024
       xi: -0.005299139780976405
       sliding: false
+      vt_previous: 0.0
       delta: 0.029175608052619994
       c: 15.707963267948966
       v_n: -0.4686738443883903
@@ -1082,6 +1136,7 @@ cases:
       clip: true
       coulomb: "total"
       lever: "midpoint"
+      tangential_spring: "rectangle"
     disc_i:
       x: 0.0
       y: 0.0
@@ -1100,6 +1155,7 @@ cases:
       fixed: false
     shift: 0.0
     xi: 0.01
+    vt_previous: 0.0
     touching: true
     dt_inc: 0.001
     expected:
@@ -1112,3 +1168,277 @@ cases:
       f_t: 0.0
       xi: 0.0
       sliding: false
+      vt_previous: 0.0
+  - name: "trapezoid_stick"
+    why: "the oblique stick with the trapezoid spring: xi + (v_t(t) + v_t) dt / 2"
+    law:
+      k_n: 1000.0
+      k_t: 500.0
+      mu: 0.5
+      damping:
+        zeta: 0.5
+      density: 1.0
+      clip: true
+      coulomb: "total"
+      lever: "midpoint"
+      tangential_spring: "trapezoid"
+    disc_i:
+      x: 3.0
+      y: 2.0
+      vx: 0.1
+      vy: -0.2
+      w: 0.0
+      R: 0.5
+      fixed: false
+    disc_j:
+      x: 3.55
+      y: 2.8
+      vx: -0.3
+      vy: 0.1
+      w: 0.0
+      R: 0.5
+      fixed: false
+    shift: 0.0
+    xi: -0.002
+    vt_previous: 0.45
+    touching: true
+    dt_inc: 0.001
+    expected:
+      touching: true
+      fx: 15.669121752157167
+      fy: 24.137552817416427
+      torque_i: -0.3701783239266498
+      torque_j: -0.3701783239266498
+      f_n: 28.76736457105141
+      f_t: 0.7626061458635334
+      xi: -0.0015252122917270667
+      sliding: false
+      vt_previous: 0.4995754165458666
+      delta: 0.029175608052620303
+      c: 19.816636488030056
+      v_n: 0.02060104810498423
+      v_t: 0.4995754165458666
+      clipped: false
+      xi_advanced: -0.0015252122917270667
+      f_t_trial: 0.7626061458635334
+      f_t_cap: 14.383682285525705
+      scale:
+        force: 29.1756080526203
+        torque: 14.58780402631015
+        spring: 0.029175608052620303
+  - name: "trapezoid_first_evaluation"
+    why: "a new contact under the trapezoid spring: v_t(t) = v_t (the rectangle for one step), whatever the record holds"
+    law:
+      k_n: 1000.0
+      k_t: 500.0
+      mu: 0.5
+      damping:
+        zeta: 0.5
+      density: 1.0
+      clip: true
+      coulomb: "total"
+      lever: "midpoint"
+      tangential_spring: "trapezoid"
+    disc_i:
+      x: 3.0
+      y: 2.0
+      vx: 0.1
+      vy: -0.2
+      w: 0.0
+      R: 0.5
+      fixed: false
+    disc_j:
+      x: 3.55
+      y: 2.8
+      vx: -0.3
+      vy: 0.1
+      w: 0.0
+      R: 0.5
+      fixed: false
+    shift: 0.0
+    xi: 0.0
+    vt_previous: -0.7
+    touching: false
+    dt_inc: 0.001
+    expected:
+      touching: true
+      fx: 16.503376731767396
+      fy: 23.564002518934394
+      torque_i: 0.12124999999999997
+      torque_j: 0.12124999999999997
+      f_n: 28.76736457105141
+      f_t: -0.2497877082729333
+      xi: 0.0004995754165458666
+      sliding: false
+      vt_previous: 0.4995754165458666
+      delta: 0.029175608052620303
+      c: 19.816636488030056
+      v_n: 0.02060104810498423
+      v_t: 0.4995754165458666
+      clipped: false
+      xi_advanced: 0.0004995754165458666
+      f_t_trial: -0.2497877082729333
+      f_t_cap: 14.383682285525705
+      scale:
+        force: 29.1756080526203
+        torque: 14.58780402631015
+        spring: 0.029175608052620303
+  - name: "trapezoid_slide"
+    why: "spring beyond the cap with the trapezoid: slides at mu N, v_t kept for the next step"
+    law:
+      k_n: 1000.0
+      k_t: 500.0
+      mu: 0.5
+      damping:
+        zeta: 0.8
+      density: 1.0
+      clip: true
+      coulomb: "total"
+      lever: "midpoint"
+      tangential_spring: "trapezoid"
+    disc_i:
+      x: 0.0
+      y: 0.0
+      vx: 0.2
+      vy: 0.0
+      w: 0.0
+      R: 0.5
+      fixed: false
+    disc_j:
+      x: 0.3
+      y: 0.9
+      vx: 0.1
+      vy: -0.3
+      w: 0.0
+      R: 0.5
+      fixed: false
+    shift: 0.0
+    xi: 0.08
+    vt_previous: -2.0
+    touching: true
+    dt_inc: 0.001
+    expected:
+      touching: true
+      fx: 48.49606963730684
+      fy: 48.49606963730684
+      torque_i: 14.548820891192053
+      torque_j: 14.548820891192053
+      f_n: 61.34321504801019
+      f_t: -30.671607524005093
+      xi: 0.061343215048010186
+      sliding: true
+      vt_previous: 1.4628472785736255e-17
+      delta: 0.05131670194948618
+      c: 31.70661838084809
+      v_n: -0.31622776601683794
+      v_t: 1.4628472785736255e-17
+      clipped: false
+      xi_advanced: 0.079
+      f_t_trial: -39.5
+      f_t_cap: 30.671607524005093
+      scale:
+        force: 63.41323676169618
+        torque: 31.70661838084809
+        spring: 0.08
+  - name: "trapezoid_rotating_radius_lever"
+    why: "spins with arms R and the trapezoid: v_t(t) of the opposite sign nearly cancels"
+    law:
+      k_n: 1000.0
+      k_t: 500.0
+      mu: 0.5
+      damping:
+        zeta: 0.3
+      density: 1.0
+      clip: true
+      coulomb: "total"
+      lever: "radius"
+      tangential_spring: "trapezoid"
+    disc_i:
+      x: 5.0
+      y: 5.0
+      vx: 0.0
+      vy: 0.0
+      w: 3.0
+      R: 0.4
+      fixed: false
+    disc_j:
+      x: 5.35
+      y: 5.6
+      vx: 0.0
+      vy: 0.0
+      w: -1.5
+      R: 0.3
+      fixed: false
+    shift: 0.0
+    xi: 0.001
+    vt_previous: 1.25
+    touching: true
+    dt_inc: 0.002
+    expected:
+      touching: true
+      fx: 3.3575520425343965
+      fy: 4.267327359760774
+      torque_i: 0.3
+      torque_j: 0.22499999999999998
+      f_n: 5.377800527510272
+      f_t: -0.75
+      xi: 0.0015
+      sliding: false
+      vt_previous: -0.7500000000000001
+      delta: 0.005377800527510272
+      c: 8.071187351613016
+      v_n: 0.0
+      v_t: -0.7500000000000001
+      clipped: false
+      xi_advanced: 0.0015
+      f_t_trial: -0.75
+      f_t_cap: 2.688900263755136
+      scale:
+        force: 10.088984189516271
+        torque: 4.035593675806509
+        spring: 0.010088984189516271
+  - name: "trapezoid_apart_forgets_v_t"
+    why: "the gap has opened under the trapezoid: the spring, flag and v_t(t) are reset"
+    law:
+      k_n: 1000.0
+      k_t: 500.0
+      mu: 0.5
+      damping:
+        zeta: 1.0
+      density: 1.0
+      clip: true
+      coulomb: "total"
+      lever: "midpoint"
+      tangential_spring: "trapezoid"
+    disc_i:
+      x: 0.0
+      y: 0.0
+      vx: -0.1
+      vy: 0.0
+      w: 0.0
+      R: 0.5
+      fixed: false
+    disc_j:
+      x: 1.01
+      y: 0.0
+      vx: 0.1
+      vy: 0.0
+      w: 0.0
+      R: 0.5
+      fixed: false
+    shift: 0.0
+    xi: 0.01
+    vt_previous: 0.3
+    touching: true
+    dt_inc: 0.001
+    expected:
+      touching: false
+      fx: 0.0
+      fy: 0.0
+      torque_i: 0.0
+      torque_j: 0.0
+      f_n: 0.0
+      f_t: 0.0
+      xi: 0.0
+      sliding: false
+      vt_previous: 0.0

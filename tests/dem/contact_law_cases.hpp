@@ -40,6 +40,7 @@ struct CaseExpected {
   double fx = 0.0, fy = 0.0, torque_i = 0.0, torque_j = 0.0;
   double f_n = 0.0, f_t = 0.0, xi = 0.0;
   bool sliding = false;
+  double vt_previous = 0.0;  // the record's v_t(t) after the evaluation (trapezoid spring)
   double delta = 0.0, c = 0.0, v_n = 0.0, v_t = 0.0;
   bool clipped = false;
   double xi_advanced = 0.0;          // the spring after v_t dt_inc, before the cap
@@ -63,7 +64,8 @@ struct LawCase {
   double damping_value = 0.0;
   CaseDisc disc[2];  // i, j
   double shift = 0.0, xi = 0.0, dt_inc = 0.0;
-  bool touching = true;  // the record's flag before the evaluation
+  double vt_previous = 0.0;  // the record's v_t(t) before the evaluation
+  bool touching = true;      // the record's flag before the evaluation
   CaseExpected expected;
 
   bool at_rest() const {
@@ -72,6 +74,9 @@ struct LawCase {
     return true;
   }
   bool midpoint_lever() const { return params.lever == LeverArm::overlap_midpoint; }
+  // The engine's default spring update; the continuous-time models and the static network
+  // have no step, so the trapezoid cases are the engine's alone.
+  bool rectangle_spring() const { return params.tangential_spring == TangentialSpring::rectangle; }
   bool any_fixed() const { return disc[0].fixed || disc[1].fixed; }
   // The damping coefficient c of the pair, by the library's own rule for zeta and gamma_n.
   double pair_damping() const {
@@ -96,6 +101,9 @@ inline std::vector<LawCase> load_contact_law_cases() {
     c.params.clip_normal = law["clip"].as<bool>();
     c.params.coulomb = law["coulomb"].as<std::string>() == "total" ? CoulombNormal::total : CoulombNormal::elastic;
     c.params.lever = law["lever"].as<std::string>() == "midpoint" ? LeverArm::overlap_midpoint : LeverArm::radius;
+    c.params.tangential_spring = law["tangential_spring"].as<std::string>() == "trapezoid"
+                                     ? TangentialSpring::trapezoid
+                                     : TangentialSpring::rectangle;
     c.density = law["density"].as<double>();
     REQUIRE(law["damping"].size() == 1);
     const auto damping = *law["damping"].begin();
@@ -121,6 +129,7 @@ inline std::vector<LawCase> load_contact_law_cases() {
     c.shift = n["shift"].as<double>();
     c.xi = n["xi"].as<double>();
     c.dt_inc = n["dt_inc"].as<double>();
+    c.vt_previous = n["vt_previous"].as<double>();
     c.touching = n["touching"].as<bool>();
     const YAML::Node e = n["expected"];
     CaseExpected& x = c.expected;
@@ -133,6 +142,7 @@ inline std::vector<LawCase> load_contact_law_cases() {
     x.f_t = e["f_t"].as<double>();
     x.xi = e["xi"].as<double>();
     x.sliding = e["sliding"].as<bool>();
+    x.vt_previous = e["vt_previous"].as<double>();
     if (x.touching) {
       x.delta = e["delta"].as<double>();
       x.c = e["c"].as<double>();

@@ -31,6 +31,7 @@ ContactRecord record_of(const LawCase& c, std::uint32_t i) {
   r.shift = c.shift;
   r.damping = c.pair_damping();
   r.xi = c.xi;
+  r.vt_previous = c.vt_previous;
   r.touching = c.touching ? 1 : 0;
   return r;
 }
@@ -65,6 +66,11 @@ struct PairList {
   }
 };
 
+// The scale of v_t: spring_scale holds |v_rel| dt_inc (an apart pair's v_t(t) is exact).
+double vt_scale(const LawCase& c) {
+  return c.expected.touching ? c.expected.spring_scale / c.dt_inc : 0.0;
+}
+
 // The loop's outcome for the case whose pair is pairs[k] on discs (i, i + 1).
 void check_loop_result(const LawCase& c, const PairList& l, std::size_t k) {
   const test::CaseExpected& e = c.expected;
@@ -73,6 +79,7 @@ void check_loop_result(const LawCase& c, const PairList& l, std::size_t k) {
   CHECK(bool(rec.touching) == e.touching);
   CHECK(bool(rec.sliding) == e.sliding);
   CHECK_LAW_VALUE("xi", rec.xi, e.xi, e.spring_scale);
+  CHECK_LAW_VALUE("v_t(t) kept", rec.vt_previous, e.vt_previous, vt_scale(c));
   CHECK_LAW_VALUE("fx on j", l.fx[j], e.fx, e.force_scale);
   CHECK_LAW_VALUE("fy on j", l.fy[j], e.fy, e.force_scale);
   CHECK(l.fx[i] == -l.fx[j]);  // Newton's third law, exactly
@@ -107,7 +114,8 @@ std::vector<std::vector<const LawCase*>> groups() {
   auto same_law = [](const LawCase& a, const LawCase& b) {
     const ContactParams &p = a.params, &q = b.params;
     return p.k_n == q.k_n && p.k_t == q.k_t && p.mu == q.mu && p.clip_normal == q.clip_normal &&
-           p.coulomb == q.coulomb && p.lever == q.lever && a.dt_inc == b.dt_inc;
+           p.coulomb == q.coulomb && p.lever == q.lever && p.tangential_spring == q.tangential_spring &&
+           a.dt_inc == b.dt_inc;
   };
   for (const LawCase& c : cases()) {
     bool placed = false;
@@ -128,7 +136,14 @@ TEST_CASE("The contact-law table covers what it should") {
   const std::vector<LawCase>& all = cases();
   REQUIRE(all.size() >= 12);
   std::size_t sliding = 0, clipped = 0, radius_lever = 0, periodic = 0, fixed = 0, at_rest = 0;
+  std::size_t trapezoid = 0, trapezoid_new = 0, trapezoid_sliding = 0, trapezoid_apart = 0;
   for (const LawCase& c : all) {
+    if (!c.rectangle_spring()) {
+      ++trapezoid;
+      trapezoid_new += !c.touching && c.expected.touching && c.vt_previous != 0.0;
+      trapezoid_sliding += c.expected.sliding;
+      trapezoid_apart += !c.expected.touching;
+    }
     sliding += c.expected.sliding;
     clipped += c.expected.clipped;
     radius_lever += !c.midpoint_lever();
@@ -142,6 +157,10 @@ TEST_CASE("The contact-law table covers what it should") {
   CHECK(periodic >= 1);
   CHECK(fixed >= 2);
   CHECK(at_rest >= 4);
+  CHECK(trapezoid >= 4);
+  CHECK(trapezoid_new >= 1);  // a new contact ignores the record's v_t(t)
+  CHECK(trapezoid_sliding >= 1);
+  CHECK(trapezoid_apart >= 1);
   // The pair's damping coefficient: the library's rule against the script's.
   for (const LawCase& c : all) {
     if (!c.expected.touching) continue;
@@ -171,6 +190,7 @@ TEST_CASE("evaluate_contact reproduces every case of the table") {
     CHECK_LAW_VALUE("torque_i", f.torque_i, e.torque_i, e.torque_scale);
     CHECK_LAW_VALUE("torque_j", f.torque_j, e.torque_j, e.torque_scale);
     CHECK_LAW_VALUE("xi", rec.xi, e.xi, e.spring_scale);
+    CHECK_LAW_VALUE("v_t(t) kept", rec.vt_previous, e.vt_previous, vt_scale(c));
     CHECK(bool(rec.sliding) == e.sliding);
   }
   MESSAGE("largest difference from the table: " << test::worst_law_error() << " of the scale");

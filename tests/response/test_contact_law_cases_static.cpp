@@ -18,7 +18,9 @@ using gsr::dem::test::LawCase;
 
 namespace {
 
-bool static_case(const LawCase& c) { return c.at_rest() && c.midpoint_lever() && c.expected.touching; }
+bool static_case(const LawCase& c) {
+  return c.at_rest() && c.midpoint_lever() && c.rectangle_spring() && c.expected.touching;
+}
 
 // The case as an engine snapshot at rest: two discs, one touching pair, no gravity.
 dem::EngineSnapshot snapshot_of(const LawCase& c) {
