@@ -3,8 +3,9 @@
 // static equilibrium as the overload stage does (response::make_reference), F0 (0.5 mean
 // grain weights by default, vertical) is ramped over --ramp t_c on the chosen load point and
 // held until --window t_c. One CSV row per method setting: gear4 and velocity Verlet at
-// dt = t_c/n, CVODE (BDF, KLU on the grouped difference-quotient Jacobian) at rtol 1e-4 ..
-// 1e-12.
+// dt = t_c/n, each with the rectangle (default) and the trapezoid tangential spring
+// ("gear4-trapezoid", "velocity_verlet-trapezoid"), CVODE (BDF, KLU on the grouped
+// difference-quotient Jacobian) at rtol 1e-4 .. 1e-12.
 // Errors are against the tightest CVODE run: the relative L2 norm of the bottom force
 // changes at the end time, and the largest displacement difference over all samples.
 //
@@ -125,8 +126,16 @@ int main(int argc, char** argv) {
                  o.repeats);
 
     std::vector<Row> rows;
-    for (const auto& [scheme, name] :
-         {std::pair{dem::Scheme::gear4, "gear4"}, std::pair{dem::Scheme::velocity_verlet, "velocity_verlet"}})
+    const auto rect = dem::TangentialSpring::rectangle, trap = dem::TangentialSpring::trapezoid;
+    struct EngineMethod {
+      dem::Scheme scheme;
+      dem::TangentialSpring spring;
+      const char* name;
+    };
+    for (const auto& [scheme, spring, name] :
+         {EngineMethod{dem::Scheme::gear4, rect, "gear4"}, EngineMethod{dem::Scheme::velocity_verlet, rect, "velocity_verlet"},
+          EngineMethod{dem::Scheme::gear4, trap, "gear4-trapezoid"},
+          EngineMethod{dem::Scheme::velocity_verlet, trap, "velocity_verlet-trapezoid"}})
       for (int n : {10, 20, 50, 100, 200}) {
         Row r;
         r.method = name;
@@ -134,7 +143,7 @@ int main(int argc, char** argv) {
         std::vector<double> cpu;
         try {
           for (int rep = 0; rep < o.repeats; ++rep) {
-            const PackingEngineRun run = run_packing_engine(model, ref.snapshot, t_c / n, scheme, times);
+            const PackingEngineRun run = run_packing_engine(model, ref.snapshot, t_c / n, scheme, times, spring);
             cpu.push_back(run.cpu_seconds);
             r.samples = run.samples;
             r.evaluations = static_cast<long>(run.force_evaluations);

@@ -9,13 +9,16 @@
 //   velocity difference over the samples (every t_c / 10 up to 2 t_c), in units of the
 //   approach speed u0 = 1. Gear4 and velocity Verlet (extrapolated velocity, "vv_extrapolated") at
 //   dt = t_c / n, CVODE at several rtol (atol = rtol / 100). cpu = median of 5 timings.
+//   Oblique only, the same schemes with the trapezoid tangential spring ("gear4-trapezoid",
+//   "vv_extrapolated-trapezoid"; head-on has no tangential motion, so no spring to integrate).
 // overload: F0 = 0.5 mean weights, vertical, on the first of two load points
 //   (load_points.hpp). Reference: the static solve polished to 1e-12 weights. error =
 //   |dF - dF_ref| / |dF_ref| over the bottom-force changes dF (both components). Dynamic
 //   runs (Gear4, velocity Verlet half-step "vv_half"; one timing each) ramp F0 over the
 //   same physical time as the workflow (10^4 of its steps) at every dt
 //   and relax until the workflow's five tests hold, then are read unpolished and polished;
-//   the static method unpolished (one back-substitution) and polished.
+//   the static method unpolished (one back-substitution) and polished. The dynamic runs once
+//   more with the trapezoid tangential spring ("gear4-trapezoid", "vv_half-trapezoid").
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -121,19 +124,26 @@ int two_disc() {
         ref.push_back(x);
       }
     }
-    for (dem::Scheme scheme : {dem::Scheme::gear4, dem::Scheme::velocity_verlet}) {
-      // run_engine's Verlet is the engine's default variant, the extrapolated velocity.
-      const std::string method = scheme == dem::Scheme::gear4 ? "gear4" : "vv_extrapolated";
-      for (int n : kSteps) {
-        // The sample times must be multiples of dt: every t_c / 10 is, for these n.
-        try {
-          EngineTrajectory tr = run_engine(s, times, t_c / n, 16.0, scheme);
-          const double cpu = cpu_seconds([&] { tr = run_engine(s, times, t_c / n, 16.0, scheme); });
-          row(scene, method, "t_c/" + std::to_string(n), max_velocity_difference(tr.samples, ref), cpu,
-              double(tr.force_evaluations));
-        } catch (const Error& e) {
-          if (std::string(e.what()).find("stability limit") == std::string::npos) throw;
-          row(scene, method, "t_c/" + std::to_string(n), NAN, NAN, NAN, "refused: above the stability limit");
+    for (dem::TangentialSpring spring : {dem::TangentialSpring::rectangle, dem::TangentialSpring::trapezoid}) {
+      const bool trapezoid = spring == dem::TangentialSpring::trapezoid;
+      if (trapezoid && !oblique) continue;
+      TwoDiscSetup run_setup = s;
+      run_setup.contact.tangential_spring = spring;
+      for (dem::Scheme scheme : {dem::Scheme::gear4, dem::Scheme::velocity_verlet}) {
+        // run_engine's Verlet is the engine's default variant, the extrapolated velocity.
+        const std::string method = std::string(scheme == dem::Scheme::gear4 ? "gear4" : "vv_extrapolated") +
+                                   (trapezoid ? "-trapezoid" : "");
+        for (int n : kSteps) {
+          // The sample times must be multiples of dt: every t_c / 10 is, for these n.
+          try {
+            EngineTrajectory tr = run_engine(run_setup, times, t_c / n, 16.0, scheme);
+            const double cpu = cpu_seconds([&] { tr = run_engine(run_setup, times, t_c / n, 16.0, scheme); });
+            row(scene, method, "t_c/" + std::to_string(n), max_velocity_difference(tr.samples, ref), cpu,
+                double(tr.force_evaluations));
+          } catch (const Error& e) {
+            if (std::string(e.what()).find("stability limit") == std::string::npos) throw;
+            row(scene, method, "t_c/" + std::to_string(n), NAN, NAN, NAN, "refused: above the stability limit");
+          }
         }
       }
     }
@@ -164,10 +174,12 @@ std::vector<double> response_of(const response::Reference& ref, const response::
 
 // The reference re-expressed for another time step and integrator (it is at rest, so
 // only dt and the scheme change).
-response::Reference retimed_reference(const response::Reference& ref, double dt, dem::Scheme scheme) {
+response::Reference retimed_reference(const response::Reference& ref, double dt, dem::Scheme scheme,
+                                      dem::TangentialSpring spring) {
   response::Reference r = ref;
   r.model.dt = dt;
   r.model.scheme = scheme;
+  r.model.contact.tangential_spring = spring;
   r.model.verlet_velocity = dem::VerletVelocity::half_step;
   r.snapshot = dem::retimed(ref.snapshot, dt, scheme);
   return r;
@@ -208,8 +220,12 @@ int overload(const std::string& file) {
   }
 
   const double t_c = dem::undamped_contact_time(model.contact.k_n, m_min);  // of the lightest pair
-  for (dem::Scheme scheme : {dem::Scheme::gear4, dem::Scheme::velocity_verlet}) {
-    const std::string method = scheme == dem::Scheme::gear4 ? "gear4" : "vv_half";
+  for (const auto& [scheme, spring] : {std::pair{dem::Scheme::gear4, dem::TangentialSpring::rectangle},
+                                       std::pair{dem::Scheme::velocity_verlet, dem::TangentialSpring::rectangle},
+                                       std::pair{dem::Scheme::gear4, dem::TangentialSpring::trapezoid},
+                                       std::pair{dem::Scheme::velocity_verlet, dem::TangentialSpring::trapezoid}}) {
+    const std::string method = std::string(scheme == dem::Scheme::gear4 ? "gear4" : "vv_half") +
+                               (spring == dem::TangentialSpring::trapezoid ? "-trapezoid" : "");
     for (int n : kSteps) {
       const double dt = t_c / n;
       const double limit =
@@ -219,7 +235,8 @@ int overload(const std::string& file) {
         row(scene, method + "+polish", "t_c/" + std::to_string(n), NAN, NAN, NAN, "refused: above the stability limit");
         continue;
       }
-      const response::Reference r_n = retimed_reference(ref, dt, scheme);
+      // The reference is at rest (v_t = 0): its springs start either rule exactly.
+      const response::Reference r_n = retimed_reference(ref, dt, scheme, spring);
       response::OverloadSpec s = spec;
       // The same physical ramp (10^4 steps of t_c/50) and check period (100 steps of t_c/50).
       s.ramp_steps = static_cast<std::int64_t>(std::llround(10000.0 * model.dt / dt));

@@ -35,6 +35,8 @@ do for [fmt in "svg png"] {
   set title "two-disc, oblique with friction (vs CVODE 1e-12)"
   plot two using 6:(pick("two-disc-oblique", "gear4")) with linespoints pt 7 title "Gear4", \
        two using 6:(pick("two-disc-oblique", "vv_extrapolated")) with linespoints pt 5 title "Verlet (extrapolated v)", \
+       two using 6:(pick("two-disc-oblique", "gear4-trapezoid")) with linespoints pt 6 dt 2 title "Gear4, trapezoid spring", \
+       two using 6:(pick("two-disc-oblique", "vv_extrapolated-trapezoid")) with linespoints pt 4 dt 2 title "Verlet, trapezoid spring", \
        two using 6:(pick("two-disc-oblique", "cvode")) with linespoints pt 9 title "CVODE"
   set xlabel "CPU seconds per overload"
   set ylabel "relative error of the bottom response"
@@ -47,6 +49,8 @@ do for [fmt in "svg png"] {
        ovl using 5:(pick("overload", "gear4+polish")) with linespoints pt 6 ps 1.6 lc rgb "#1f4fa0" dt 2 title "Gear4 + polish", \
        ovl using 5:(pick("overload", "vv_half")) with linespoints pt 5 ps 1.2 lc rgb "#c03020" title "Verlet half-step t_c/10...200, raw", \
        ovl using 5:(pick("overload", "vv_half+polish")) with linespoints pt 4 ps 1.6 lc rgb "#c03020" dt 2 title "Verlet half-step + polish", \
+       ovl using 5:(pick("overload", "gear4-trapezoid+polish")) with linespoints pt 12 ps 1.6 lc rgb "#4fa01f" dt 3 title "Gear4 + polish, trapezoid spring", \
+       ovl using 5:(pick("overload", "vv_half-trapezoid+polish")) with linespoints pt 10 ps 1.6 lc rgb "#a04f9f" dt 3 title "Verlet half-step + polish, trapezoid", \
        ovl using 5:(pick("overload", "static")) with points pt 13 ps 2.5 lc rgb "black" title "static, one solve"
   unset arrow 1
   unset label 1
@@ -56,6 +60,8 @@ do for [fmt in "svg png"] {
   if (have_cvode) {
     plot cvo using 5:(cpick("gear4")) with linespoints pt 7 title "Gear4", \
          cvo using 5:(cpick("velocity_verlet")) with linespoints pt 5 title "Verlet (extrapolated v)", \
+         cvo using 5:(cpick("gear4-trapezoid")) with linespoints pt 6 dt 2 title "Gear4, trapezoid spring", \
+         cvo using 5:(cpick("velocity_verlet-trapezoid")) with linespoints pt 4 dt 2 title "Verlet, trapezoid spring", \
          cvo using 5:(cpick("cvode")) with linespoints pt 9 title "CVODE rtol 1e-6 ... 1e-10"
   }
   unset multiplot

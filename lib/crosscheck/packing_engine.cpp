@@ -67,10 +67,12 @@ double contact_time(const dem::EngineSnapshot& snapshot, const dem::EngineParams
 }
 
 PackingEngineRun run_packing_engine(const PackingModel& model, const dem::EngineSnapshot& snapshot, double dt,
-                                    dem::Scheme scheme, const std::vector<double>& times) {
+                                    dem::Scheme scheme, const std::vector<double>& times,
+                                    dem::TangentialSpring spring) {
   dem::EngineParams params = model.params();
   params.dt = dt;
   params.scheme = scheme;
+  params.contact.tangential_spring = spring;
   params.validate();
   // The restored engine refuses a dt above the stability limit (Engine's snapshot path).
   const dem::EngineSnapshot start = dem::retimed(snapshot, dt, scheme);

@@ -31,8 +31,11 @@ double contact_time(const dem::EngineSnapshot& snapshot, const dem::EngineParams
 // step that ends at t_k = k dt: the engine evaluates the forces of that step at the
 // predicted state at t_k (both schemes), so the load is the continuous ramp sampled where
 // the forces are evaluated. times: multiples of dt (to 1e-9 relative), non-decreasing.
-// Throws gsr::Error::input (times, or a dt above the stability limit).
+// `spring`: the engine's tangential spring update (the model's law, whatever it is, is
+// the continuous-time one). Throws gsr::Error::input (times, or a dt above the stability
+// limit).
 PackingEngineRun run_packing_engine(const PackingModel& model, const dem::EngineSnapshot& snapshot, double dt,
-                                    dem::Scheme scheme, const std::vector<double>& times);
+                                    dem::Scheme scheme, const std::vector<double>& times,
+                                    dem::TangentialSpring spring = dem::TangentialSpring::rectangle);
 
 }  // namespace gsr::crosscheck
