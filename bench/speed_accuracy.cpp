@@ -18,7 +18,8 @@
 //   same physical time as the workflow (10^4 of its steps) at every dt
 //   and relax until the workflow's five tests hold, then are read unpolished and polished;
 //   the static method unpolished (one back-substitution) and polished. The dynamic runs once
-//   more with the trapezoid tangential spring ("gear4-trapezoid", "vv_half-trapezoid").
+//   more with the trapezoid tangential spring ("gear4-trapezoid"; "vv_half-trapezoid" is
+//   refused by the engine, its rows say so).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -237,6 +238,13 @@ int overload(const std::string& file) {
       }
       // The reference is at rest (v_t = 0): its springs start either rule exactly.
       const response::Reference r_n = retimed_reference(ref, dt, scheme, spring);
+      try {
+        r_n.model.validate();
+      } catch (const Error& e) {  // the trapezoid with the half-step velocity
+        row(scene, method, "t_c/" + std::to_string(n), NAN, NAN, NAN, "refused: " + e.message());
+        row(scene, method + "+polish", "t_c/" + std::to_string(n), NAN, NAN, NAN, "refused: " + e.message());
+        continue;
+      }
       response::OverloadSpec s = spec;
       // The same physical ramp (10^4 steps of t_c/50) and check period (100 steps of t_c/50).
       s.ramp_steps = static_cast<std::int64_t>(std::llround(10000.0 * model.dt / dt));

@@ -50,7 +50,6 @@ do for [fmt in "svg png"] {
        ovl using 5:(pick("overload", "vv_half")) with linespoints pt 5 ps 1.2 lc rgb "#c03020" title "Verlet half-step t_c/10...200, raw", \
        ovl using 5:(pick("overload", "vv_half+polish")) with linespoints pt 4 ps 1.6 lc rgb "#c03020" dt 2 title "Verlet half-step + polish", \
        ovl using 5:(pick("overload", "gear4-trapezoid+polish")) with linespoints pt 12 ps 1.6 lc rgb "#4fa01f" dt 3 title "Gear4 + polish, trapezoid spring", \
-       ovl using 5:(pick("overload", "vv_half-trapezoid+polish")) with linespoints pt 10 ps 1.6 lc rgb "#a04f9f" dt 3 title "Verlet half-step + polish, trapezoid", \
        ovl using 5:(pick("overload", "static")) with points pt 13 ps 2.5 lc rgb "black" title "static, one solve"
   unset arrow 1
   unset label 1

@@ -44,6 +44,15 @@ void EngineParams::validate() const {
   if (!(blowup_factor > 1.0)) bad_param("blowup_factor", blowup_factor, "> 1");
   if (energy_check_interval == 0)
     bad_param("energy_check_interval", 0.0, ">= 1");
+  // The half-step velocity is v(t + h/2): its rectangle spring is already the midpoint
+  // rule, and the trapezoid's mean of two of them is v(t), half a step late; a spring
+  // force that lags its displacement drives the undamped tangential modes (measured: a
+  // ci packing does not relax at t_c/10 ... t_c/50, docs/speed-accuracy.md).
+  if (scheme == Scheme::velocity_verlet && verlet_velocity == VerletVelocity::half_step &&
+      contact.tangential_spring == TangentialSpring::trapezoid)
+    throw Error::input("the trapezoid tangential spring needs the velocity at the force evaluation",
+                       {"", "contact.tangential_spring", "trapezoid",
+                        "rectangle with velocity Verlet's half-step velocity (its midpoint rule)"});
 }
 
 void Engine::allocate_work() {

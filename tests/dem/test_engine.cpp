@@ -164,6 +164,23 @@ TEST_CASE("Bad parameters are refused with the key") {
   Packing narrow = p;
   narrow.width = 3.0;
   CHECK_THROWS_AS(Engine(narrow, e), gsr::Error);
+  // The trapezoid spring with the half-step velocity (half a step late: it drives the
+  // tangential modes); with the extrapolated velocity and with Gear it is accepted.
+  e = test::paper_params(p);
+  e.contact.tangential_spring = TangentialSpring::trapezoid;
+  e.scheme = Scheme::velocity_verlet;
+  e.verlet_velocity = VerletVelocity::half_step;
+  try {
+    Engine eng(p, e);
+    FAIL("accepted the trapezoid spring with the half-step velocity");
+  } catch (const gsr::Error& err) {
+    CHECK(err.context().key == "contact.tangential_spring");
+    CHECK(err.exit_code() == 2);
+  }
+  e.verlet_velocity = VerletVelocity::extrapolated;
+  CHECK_NOTHROW(Engine(p, e));
+  e.scheme = Scheme::gear4;
+  CHECK_NOTHROW(Engine(p, e));
 }
 
 namespace {
