@@ -6,7 +6,8 @@
 //         fall1 : run NRUN steps untimed, then time steps NRUN..2 NRUN
 //         dense : time NRUN steps from a settled packing (settled_N*.data)
 //   SCHEME gear (default, the engine's default integrator) | vv_half (velocity Verlet
-//         with the half-step velocity, what LAMMPS fix nve/sphere does)
+//         with the half-step velocity, what LAMMPS fix nve/sphere does) | gear-trapezoid
+//         (Gear with the trapezoid tangential spring, an option of the engine's law)
 // Law and parameters: lammps_deck_params(packing) (k_n, k_t, gamma_n, dt = t_c/50,
 // ContactParams::lammps_hooke_history), skin 0.2 (run_bench.sh's SKIN default).
 // Prints: gsr_ns_per_particle_step N=<mobile> phase=<phase> value=<ns>
@@ -57,12 +58,13 @@ std::uint64_t state_digest(const gsr::dem::EngineSnapshot& s) {
 const char* const kUsage = R"(dem_window: one timed window of the engine, the counterpart of a LAMMPS window of
 ../shared/bench/lammps/run_bench.sh (same data file, same law, same steps).
 
-usage: dem_window DATA_FILE fall0|fall1|dense NRUN [gear|vv_half]
+usage: dem_window DATA_FILE fall0|fall1|dense NRUN [gear|vv_half|gear-trapezoid]
   DATA_FILE  a LAMMPS data file (rl_N*_s1.data for fall0/fall1, settled_N*.data for dense)
   fall0      time steps 0..NRUN after loading the rain-like start
   fall1      run NRUN steps untimed, then time steps NRUN..2 NRUN
   dense      time NRUN steps from the settled packing
-  gear       the engine's Gear scheme (default); vv_half: velocity Verlet as LAMMPS
+  gear       the engine's Gear scheme (default); vv_half: velocity Verlet as LAMMPS;
+             gear-trapezoid: Gear with the trapezoid tangential spring (not the deck's law)
 Prints: gsr_ns_per_particle_step N=<mobile> phase=<phase> value=<ns>. Writes no file.
 Example: dem_window ../shared/bench/lammps/data/rl_N3600_s1.data fall1 20000
 )";
@@ -71,21 +73,23 @@ int main(int argc, char** argv) {
   if (gsr::stage::answered_help_or_version(argc, argv, kUsage)) return 0;
   using namespace gsr::dem;
   if (argc < 4) {
-    std::fprintf(stderr, "usage: dem_window DATA_FILE fall0|fall1|dense NRUN [gear|vv_half]\n");
+    std::fprintf(stderr, "usage: dem_window DATA_FILE fall0|fall1|dense NRUN [gear|vv_half|gear-trapezoid]\n");
     return 2;
   }
   const std::string path = argv[1], phase = argv[2];
   const std::size_t nrun = std::strtoul(argv[3], nullptr, 10);
   const std::string scheme = argc > 4 ? argv[4] : "gear";
   if ((phase != "fall0" && phase != "fall1" && phase != "dense") || nrun == 0 ||
-      (scheme != "gear" && scheme != "vv_half")) {
+      (scheme != "gear" && scheme != "vv_half" && scheme != "gear-trapezoid")) {
     std::fprintf(stderr, "dem_window: bad PHASE, NRUN or SCHEME\n");
     return 2;
   }
   try {
     const LammpsData d = read_lammps_data(path);
     const Packing p = d.packing();
-    const EngineParams e = gsr::bench::deck_engine_params(p, scheme);
+    const bool trapezoid = scheme == "gear-trapezoid";
+    EngineParams e = gsr::bench::deck_engine_params(p, trapezoid ? "gear" : scheme);
+    if (trapezoid) e.contact.tangential_spring = TangentialSpring::trapezoid;
     Engine eng(p, e);
     if (phase == "fall1") eng.run(nrun);
     const auto t0 = std::chrono::steady_clock::now();

@@ -374,7 +374,7 @@ inline void law_normal_on_pairs(const LawConstants& law, const ContactArrays& a,
     xi[l] = rec[l].xi;
     if constexpr (kTrap) {
       vt_previous[l] = rec[l].vt_previous;
-      touched[l] = rec[l].touching ? 1.0 : 0.0;
+      touched[l] = double(rec[l].touching);  // 0 or 1; a conversion, not a branch
     }
   }
   const V dx = load<V>(b.dx + k), dy = load<V>(b.dy + k);
