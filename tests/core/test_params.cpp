@@ -2,6 +2,7 @@
 // stage's parameter hash.
 #include <doctest/doctest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -207,4 +208,34 @@ TEST_CASE("every shipped workflow loads, its name key is its file's stem, and it
     ++count;
   }
   CHECK(count >= 5);
+}
+
+TEST_CASE("contact.tangential_spring: rectangle is the key absent, trapezoid is written") {
+  const auto with = [](const std::string& line) {
+    std::string yaml = base;
+    yaml.insert(yaml.find("  damping: critical-per-pair\n"), line);
+    return yaml;
+  };
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto write = [&](const std::string& name, const std::string& line) {
+    const auto path = dir / ("gsr-spring-" + name + ".yaml");
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    std::fputs(with(line).c_str(), f);
+    std::fclose(f);
+    return path;
+  };
+  // load_workflow, as the plan reads a workflow: it writes the default as the key absent.
+  const auto absent = write("absent", ""), rect = write("rect", "  tangential_spring: rectangle\n"),
+             trap = write("trap", "  tangential_spring: trapezoid\n");
+  const gsr::Workflow a = gsr::load_workflow(absent), r = gsr::load_workflow(rect), t = gsr::load_workflow(trap);
+  const auto text = [](gsr::Workflow w) {
+    w.file.clear();  // the file name is not the question here
+    return gsr::params::canonical_text(w);
+  };
+  CHECK(text(a).find("tangential_spring") == std::string::npos);
+  CHECK(text(r) == text(a));  // the default's parameter files are those without the key
+  CHECK(text(t).find("tangential_spring: ") != std::string::npos);
+  CHECK(text(t).find("trapezoid") != std::string::npos);
+  CHECK(input_error(with("  tangential_spring: midpoint\n")).find("contact.tangential_spring") != std::string::npos);
+  for (const auto& p : {absent, rect, trap}) std::filesystem::remove(p);
 }

@@ -75,6 +75,12 @@ TEST_CASE("model: k_n = kappa P and dt = t_c / n for the smallest pair") {
   CHECK(e.contact.k_t == doctest::Approx(0.5 * e.contact.k_n).epsilon(1e-14));
   const double m_min = dem::pi * 0.25 / 2.0;
   CHECK(e.dt == doctest::Approx(dem::pi * std::sqrt(m_min / e.contact.k_n) / 50.0).epsilon(1e-14));
+  // The tangential spring: rectangle unless the workflow names the trapezoid.
+  CHECK(e.contact.tangential_spring == dem::TangentialSpring::rectangle);
+  PrepareParams trapezoid = params;
+  trapezoid.contact.tangential_spring = "trapezoid";
+  CHECK(prep::engine_params(trapezoid.grains, trapezoid.contact, trapezoid.integrator, p).contact.tangential_spring ==
+        dem::TangentialSpring::trapezoid);
   // The width follows the aspect ratio at the expected solid fraction.
   CHECK(prep::target_width(params.grains, params.box) ==
         doctest::Approx(std::sqrt(4.0 * 100 * dem::pi * (7.0 / 12.0) / 0.82)).epsilon(1e-14));
