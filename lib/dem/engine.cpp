@@ -44,6 +44,15 @@ void EngineParams::validate() const {
   if (!(blowup_factor > 1.0)) bad_param("blowup_factor", blowup_factor, "> 1");
   if (energy_check_interval == 0)
     bad_param("energy_check_interval", 0.0, ">= 1");
+  // The half-step velocity is v(t + h/2): its rectangle spring is already the midpoint
+  // rule, and the trapezoid's mean of two of them is v(t), half a step late; a spring
+  // force that lags its displacement drives the undamped tangential modes (measured: a
+  // ci packing does not relax at t_c/10 ... t_c/50, docs/speed-accuracy.md).
+  if (scheme == Scheme::velocity_verlet && verlet_velocity == VerletVelocity::half_step &&
+      contact.tangential_spring == TangentialSpring::trapezoid)
+    throw Error::input("the trapezoid tangential spring needs the velocity at the force evaluation",
+                       {"", "contact.tangential_spring", "trapezoid",
+                        "rectangle with velocity Verlet's half-step velocity (its midpoint rule)"});
 }
 
 void Engine::allocate_work() {
@@ -223,10 +232,14 @@ Engine::Engine(const EngineSnapshot& s, const EngineParams& params, TimeStepChec
   ext_fy_ = s.external_fy;
   nlist_.restore(s.pairs, s.x_ref, s.y_ref, s.rebuilds);
   // The damping coefficient is a function of the params: recompute it, do not trust it.
-  for (ContactRecord& c : nlist_.pairs())
+  // The rectangle law keeps no v_t(t): a state of the trapezoid law loses it.
+  const bool keeps_vt = params_.contact.tangential_spring == TangentialSpring::trapezoid;
+  for (ContactRecord& c : nlist_.pairs()) {
     c.damping = damping_coefficient(
         params_.contact,
         effective_mass(state_.mass[c.i], state_.fixed[c.i], state_.mass[c.j], state_.fixed[c.j]));
+    if (!keeps_vt) c.vt_previous = 0.0;
+  }
   step_ = s.step;
   energy_reference_ = s.energy_reference;
   events_.made = s.contacts_made;
