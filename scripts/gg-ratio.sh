@@ -25,16 +25,17 @@ for f in prepare-rain-like.yaml equilibrate.yaml; do
   cmp -s "$runs/$a/params/$f" "$runs/$b/params/$f" || same=0
 done
 if [ $same = 1 ]; then
-  # The samples the second plan lists; every copy fresh (deposits, then packings), so that
-  # make sees each packing newer than its deposit and both newer than the executables.
+  # The samples the second plan lists, copied with their modification times (cp -p): to
+  # make a copy is then as old as the file the first workflow's make wrote, so it is out
+  # of date exactly when that one was, and what was made from an older copy is not redone.
   samples=$(sed -n 's/^PLAN_SAMPLES := //p' "$runs/$b/plan.mk")
-  for kind in deposit packing; do
-    for s in $samples; do
+  for s in $samples; do
+    for kind in deposit packing; do
       src="$runs/$a/rain-like/$s/$kind.h5" dst="$runs/$b/rain-like/$s/$kind.h5"
+      [ -f "$dst" ] && cmp -s "$src" "$dst" && [ ! "$src" -nt "$dst" ] && continue
       mkdir -p "$(dirname "$dst")"
-      cp "$src" "$dst.tmp" && mv "$dst.tmp" "$dst"
+      cp -p "$src" "$dst.tmp" && mv "$dst.tmp" "$dst"
     done
-    sleep 0.05
   done
 else
   echo "gg-ratio: the rain-like parameters of $a and $b differ; $b computes its own rain-like packings"

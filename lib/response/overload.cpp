@@ -108,7 +108,9 @@ Reference make_reference(const dem::EngineSnapshot& packing, const dem::EnginePa
   ref.mean_weight = mean_grain_weight(packing, model);
   // A pair a hair apart may close (or a contact a hair deep open) when the polish removes
   // the last out-of-balance forces: it then joins (leaves) the network, with a zero
-  // spring, and the polish runs again -- at most three times, then it is an error.
+  // spring, and the polish runs again from where it got to -- also when the change kept
+  // it from converging -- at most three times, then it is an error. A polish that fails
+  // on an intact network is an error at once.
   for (int round = 0;; ++round) {
     const StaticNetwork net(ref.snapshot, model);
     StaticState s = net.state();
@@ -116,7 +118,7 @@ Reference make_reference(const dem::EngineSnapshot& packing, const dem::EnginePa
     net.write_back(s, packing.external_fx, packing.external_fy, ref.snapshot);
     if (ref.polish.converged && ref.polish.network_intact()) break;
     const std::string problem = polish_problem(ref.polish);
-    if (round == 3 || !ref.polish.converged)
+    if (round == 3 || (!ref.polish.converged && ref.polish.network_intact()))
       throw Error::input("the packing is not in static equilibrium on its contact network: " + problem,
                          {"", "engine/pairs", "", "an equilibrated packing (equilibrate's output)"});
     for (dem::ContactRecord& r : ref.snapshot.pairs) {
