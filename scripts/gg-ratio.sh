@@ -51,7 +51,8 @@ out="$runs/gg-ratio.md"
   echo "# Grain-by-grain against rain-like, two placement rules"
   echo
   echo "Workflows \`$a\` (GG: vertical drop) and \`$b\` (GG: touching a grain of the outer surface);"
-  echo "each: $(grep -o '([0-9]* samples)' "$runs/$a/report.md" | head -1 | tr -d '()') per preparation, N and model of \`paper\`."
+  samples_of() { grep -o '([0-9]* samples)' "$runs/$1/report.md" | head -1 | tr -d '()'; }
+  echo "$(samples_of $a) and $(samples_of $b) per preparation; N and model of \`paper\`, 32 load points per sample."
   echo
   echo "| quantity | preparation | paper | drop | surface-contact |"
   echo "|---|---|---|---|---|"
