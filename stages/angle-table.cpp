@@ -34,9 +34,8 @@ struct Direction {
 };
 
 struct Fit {
-  double nu = NAN, nu_se = NAN, chi_iso = NAN, c11 = NAN, c13 = NAN, c55 = NAN, c11_se = NAN, c13_se = NAN,
-         c55_se = NAN, chi_ortho = NAN;
-  std::size_t directions = 0;
+  gsr::analysis::FitArtifact numbers;
+  std::size_t directions = 0;  // with curves of both fits
 };
 
 struct Response {
@@ -116,18 +115,7 @@ int main(int argc, char** argv) {
           throw gsr::Error::input("two fits of one preparation", {.file = in.path().string(), .key = "preparation",
                                                                   .value = prep, .expected = "one fit-sweep.h5 each"});
         fit_files.push_back(&in);
-        const gsr::analysis::FitArtifact fit = gsr::analysis::read_fit(in);
-        Fit& f = fits[prep];
-        f.nu = fit.joint.nu;
-        f.nu_se = fit.joint.se_bootstrap;
-        f.chi_iso = fit.joint.chi2_per_dof;
-        f.c11 = fit.orthotropic.c11;
-        f.c13 = fit.orthotropic.c13;
-        f.c55 = fit.orthotropic.c55;
-        f.c11_se = fit.orthotropic.c11_se;
-        f.c13_se = fit.orthotropic.c13_se;
-        f.c55_se = fit.orthotropic.c55_se;
-        f.chi_ortho = fit.orthotropic.chi2_per_dof;
+        fits[prep].numbers = gsr::analysis::read_fit(in);
       } else if (format == gsr::response::kResponseType.format) {
         Response r{gsr::response::read_response(in), in.uint64s("load_points/disc"), in.number("linearity_tolerance")};
         const double theta = r.data.direction_deg;
@@ -181,10 +169,12 @@ int main(int argc, char** argv) {
       std::cout << "\n## " << prep << "\n\n";
       if (fits.contains(prep)) {
         const Fit& f = fits[prep];
+        const auto& iso = f.numbers.joint;
+        const auto& o = f.numbers.orthotropic;
         std::cout << "Both fits over the " << f.directions << " directions: isotropic nu = "
-                  << value_se(f.nu, f.nu_se) << ", chi2/dof " << fmt("%.2f", f.chi_iso)
-                  << "; orthotropic C11/C33 = " << value_se(f.c11, f.c11_se) << ", C13/C33 = " << value_se(f.c13, f.c13_se)
-                  << ", C55/C33 = " << value_se(f.c55, f.c55_se) << ", chi2/dof " << fmt("%.2f", f.chi_ortho) << ".\n\n";
+                  << value_se(iso.nu, iso.se_bootstrap) << ", chi2/dof " << fmt("%.2f", iso.chi2_per_dof)
+                  << "; orthotropic C11/C33 = " << value_se(o.c11, o.c11_se) << ", C13/C33 = " << value_se(o.c13, o.c13_se)
+                  << ", C55/C33 = " << value_se(o.c55, o.c55_se) << ", chi2/dof " << fmt("%.2f", o.chi2_per_dof) << ".\n\n";
       }
       std::cout << "| theta | overloads linear | h sigma_zz max | iso | ortho | h sigma_xz max | iso | ortho | "
                    "h sigma_xz min | iso | ortho |\n|---|---|---|---|---|---|---|---|---|---|---|\n";

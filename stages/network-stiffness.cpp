@@ -18,26 +18,18 @@
 #include "core/workflow.hpp"
 #include "formats/engine_artifact.hpp"
 #include "formats/profile_artifact.hpp"
+#include "report/packing_table.hpp"
 #include "response/network_stiffness.hpp"
 #include "stage/scaffold.hpp"
 
 namespace {
 
-double mean(const std::vector<double>& v) {
-  double m = 0.0;
-  for (double x : v) m += x;
-  return m / double(v.size());
-}
-
+// "mean +- standard error" over samples (the mean alone for one sample).
 std::string mean_se(const std::vector<double>& v) {
-  double m = 0.0;
-  for (double x : v) m += x;
-  m /= double(v.size());
-  double ss = 0.0;
-  for (double x : v) ss += (x - m) * (x - m);
+  const gsr::report::MeanError m = gsr::report::mean_error(v);
   char s[64];
-  if (v.size() > 1) std::snprintf(s, sizeof s, "%.3f +- %.3f", m, std::sqrt(ss / double(v.size() - 1) / double(v.size())));
-  else std::snprintf(s, sizeof s, "%.3f", m);
+  if (v.size() > 1) std::snprintf(s, sizeof s, "%.3f +- %.3f", m.mean, m.error);
+  else std::snprintf(s, sizeof s, "%.3f", m.mean);
   return s;
 }
 
@@ -136,7 +128,8 @@ int main(int argc, char** argv) {
       if (!ratios.contains(prep)) continue;
       std::vector<double> c11, c13, c55;
       for (const auto& r : ratios[prep]) c11.push_back(r[0]), c13.push_back(r[1]), c55.push_back(r[2]);
-      const gsr::analysis::OrthotropicConstants c{mean(c11), mean(c13), 1.0, mean(c55)};
+      const gsr::analysis::OrthotropicConstants c{gsr::report::mean_error(c11).mean, gsr::report::mean_error(c13).mean,
+                                                  1.0, gsr::report::mean_error(c55).mean};
       if (!header)
         std::cout << "\nOrthotropic elasticity with the measured ratios (mean over samples), nothing fitted, against "
                      "the measured profiles: chi2 per point (both components, each point weighted by its standard "

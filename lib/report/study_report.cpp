@@ -62,15 +62,6 @@ void peak_positions(const artifact::ArtifactReader& a, ProfileSummary& p) {
   p.xz_peak_se = ns > 1 ? std::sqrt(var / double(ns - 1) / double(ns)) : 0.0;
 }
 
-struct FitSummary {
-  bool has_vertical = false;
-  double nu_v = 0, se_v = 0, boot_v = 0, chi_v = 0, nu_j = 0, se_j = 0, boot_j = 0, chi_j = 0;
-  bool bound_v = false, bound_j = false;  // the fit sits on a bound of its range of nu
-  // Orthotropic elasticity, all directions jointly: C11, C13, C55 over C33, bootstrap errors.
-  double c11 = 0, c13 = 0, c55 = 0, c11_se = 0, c13_se = 0, c55_se = 0, chi_o = 0;
-  bool converged_o = true;
-};
-
 // The agreement column: the measured mean m +- e against the paper's value, "0.820(2)"
 // (error in the last digits) or "about 1.1" (no error): the difference in units of the
 // combined error, "yes" within 2 of them. "-" where the paper gives no number.
@@ -135,7 +126,7 @@ std::string title(const StudyInputs& in) {
 std::string study_report(const StudyInputs& in) {
   std::vector<std::filesystem::path> packings;
   std::map<std::string, std::map<std::string, ProfileSummary, ByAngle>> profiles;  // prep -> dir -> summary
-  std::map<std::string, FitSummary> fits;
+  std::map<std::string, analysis::FitArtifact> fits;
   std::string checksums;
   for (const auto& path : in.artifacts) {
     const auto a = artifact::ArtifactReader::open_any(path);
@@ -176,33 +167,11 @@ std::string study_report(const StudyInputs& in) {
     }
     if (format == artifact::kFitType.format) {
       const analysis::FitArtifact fit = analysis::read_fit(a);
-      FitSummary f;
-      f.has_vertical = fit.vertical.has_value();
-      if (fit.vertical) {
-        f.nu_v = fit.vertical->nu;
-        f.se_v = fit.vertical->se_curvature;
-        f.boot_v = fit.vertical->se_bootstrap;
-        f.chi_v = fit.vertical->chi2_per_dof;
-        f.bound_v = fit.vertical->at_bound;
-      }
-      f.nu_j = fit.joint.nu;
-      f.se_j = fit.joint.se_curvature;
-      f.boot_j = fit.joint.se_bootstrap;
-      f.chi_j = fit.joint.chi2_per_dof;
-      f.bound_j = fit.joint.at_bound;
-      f.c11 = fit.orthotropic.c11;
-      f.c13 = fit.orthotropic.c13;
-      f.c55 = fit.orthotropic.c55;
-      f.c11_se = fit.orthotropic.c11_se;
-      f.c13_se = fit.orthotropic.c13_se;
-      f.c55_se = fit.orthotropic.c55_se;
-      f.chi_o = fit.orthotropic.chi2_per_dof;
-      f.converged_o = fit.orthotropic.converged;
       const std::string prep = fit.preparation;
       if (fits.contains(prep))
         throw Error::input("a second fit of the same preparation",
                            {.file = path.string(), .key = "preparation", .value = prep, .expected = "one fit.h5 each"});
-      fits[prep] = f;
+      fits[prep] = fit;
     }
   }
   // Every preparation with profiles has its fit and the other way round: a missing one
@@ -240,32 +209,37 @@ std::string study_report(const StudyInputs& in) {
                          " samples; the standard errors over samples are not reliable with fewer than 3");
   }
   for (const auto& [prep, f] : fits) {
-    if (f.has_vertical)
+    if (const auto& v = f.vertical)
       row("nu, vertical load", prep, paper_values(prep).nu,
-          fmt("%.3f +- %.4f +- %.4f, chi2/dof %.2f", f.nu_v, f.se_v, f.boot_v, f.chi_v), f.nu_v, f.boot_v);
+          fmt("%.3f +- %.4f +- %.4f, chi2/dof %.2f", v->nu, v->se_curvature, v->se_bootstrap, v->chi2_per_dof), v->nu,
+          v->se_bootstrap);
     std::vector<std::string> fitted;  // the directions of this preparation's profiles
     if (profiles.contains(prep))
       for (const auto& [dir, unused] : profiles[prep]) fitted.push_back(dir);
     row("nu, " + degrees_list(fitted) + " deg jointly", prep, "-",
-        fmt("%.3f +- %.4f +- %.4f, chi2/dof %.2f", f.nu_j, f.se_j, f.boot_j, f.chi_j), 0, 0);
-    const auto check_fit = [&](const std::string& which, double chi, bool bound, double bootstrap) {
-      if (std::isnan(bootstrap))
+        fmt("%.3f +- %.4f +- %.4f, chi2/dof %.2f", f.joint.nu, f.joint.se_curvature, f.joint.se_bootstrap,
+            f.joint.chi2_per_dof),
+        0, 0);
+    const auto check_fit = [&](const std::string& which, const analysis::IsotropicFitRecord& fit) {
+      const double chi = fit.chi2_per_dof;
+      if (std::isnan(fit.se_bootstrap))
         warnings.push_back(prep + ", nu " + which + ": no bootstrap error (nan): the directions' profiles rest on "
                            "different samples (a sample without a linear overload in one direction)");
-      if (bound)
+      if (fit.at_bound)
         warnings.push_back(prep + ", nu " + which + ": the fit sits on a bound of elastic_fit.nu_min .. nu_max; "
                            "the best nu may lie outside the range");
       if (chi > 3.0)
         warnings.push_back(prep + ", nu " + which + ": chi2/dof = " + fmt("%.3g", chi) +
                            ": isotropic elasticity misses the profiles by more than their error bars");
     };
-    if (f.has_vertical) check_fit("vertical", f.chi_v, f.bound_v, f.boot_v);
-    check_fit("joint", f.chi_j, f.bound_j, f.boot_j);
-    row("orthotropic C11 / C33, all directions", prep, "-", fmt("%.3f +- %.3f", f.c11, f.c11_se), 0, 0);
-    row("orthotropic C13 / C33, all directions", prep, "-", fmt("%.3f +- %.3f", f.c13, f.c13_se), 0, 0);
+    if (f.vertical) check_fit("vertical", *f.vertical);
+    check_fit("joint", f.joint);
+    const analysis::OrthotropicFitRecord& o = f.orthotropic;
+    row("orthotropic C11 / C33, all directions", prep, "-", fmt("%.3f +- %.3f", o.c11, o.c11_se), 0, 0);
+    row("orthotropic C13 / C33, all directions", prep, "-", fmt("%.3f +- %.3f", o.c13, o.c13_se), 0, 0);
     row("orthotropic C55 / C33, all directions", prep, "-",
-        fmt("%.3f +- %.3f, chi2/dof %.2f", f.c55, f.c55_se, f.chi_o), 0, 0);
-    if (!f.converged_o)
+        fmt("%.3f +- %.3f, chi2/dof %.2f", o.c55, o.c55_se, o.chi2_per_dof), 0, 0);
+    if (!o.converged)
       warnings.push_back(prep + ", orthotropic fit: the simplex did not converge within its budget");
   }
   for (const auto& [prep, dirs] : profiles)
@@ -350,9 +324,10 @@ std::string study_report(const StudyInputs& in) {
       const std::string fabric = s == summaries.end() ? "- | -"
                                                       : fmt("%.3f +- %.3f | %.3f +- %.3f", s->second.a2.mean,
                                                             s->second.a2.error, s->second.a4.mean, s->second.a4.error);
-      r += "| " + prep + " | " + fmt("%.2f", f.chi_j) + " | " + fmt("%.2f", f.chi_o) + " | " +
-           fmt("%.3f +- %.3f", f.c11, f.c11_se) + " | " + fmt("%.3f +- %.3f", f.c13, f.c13_se) + " | " +
-           fmt("%.3f +- %.3f", f.c55, f.c55_se) + " | " + fmt("%.3f", (f.c11 - f.c13) / (2.0 * f.c55)) + " | " +
+      const analysis::OrthotropicFitRecord& o = f.orthotropic;
+      r += "| " + prep + " | " + fmt("%.2f", f.joint.chi2_per_dof) + " | " + fmt("%.2f", o.chi2_per_dof) + " | " +
+           fmt("%.3f +- %.3f", o.c11, o.c11_se) + " | " + fmt("%.3f +- %.3f", o.c13, o.c13_se) + " | " +
+           fmt("%.3f +- %.3f", o.c55, o.c55_se) + " | " + fmt("%.3f", (o.c11 - o.c13) / (2.0 * o.c55)) + " | " +
            fabric + " |\n";
     }
   }
