@@ -1,6 +1,7 @@
 # The grain-by-grain / rain-like ratio of the paper ("the amplitude of the shear maximum is
-# typically 10 % larger" for GG) measured with enough statistics: the model of `paper`
-# (N = 3600, the same keys, so samples 1-8 are those of `paper`), 24 samples per
+# typically 10 % larger" for GG) measured with enough statistics: the fast model of
+# `paper` with the deposition at the workflow's t_c/50 (no grain_by_grain.integrator; its
+# validation is in docs/fast-model.md, "held grains at t_c/50"), N = 3600, 24 samples per
 # preparation and 32 load points per sample. Grain-by-grain placement: the vertical drop
 # (the default rule). `make -f Makefile.pipeline gg-ratio` runs this workflow and
 # gg-ratio-surface-contact and writes the comparison (docs/results-response.md).

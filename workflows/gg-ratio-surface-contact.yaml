@@ -1,5 +1,5 @@
 # The grain-by-grain / rain-like ratio with the other placement rule: as gg-ratio-drop
-# (the model of `paper`, 32 load points per sample) with 16 samples per preparation, each
+# (the model of gg-ratio-drop, 32 load points per sample) with 16 samples per preparation, each
 # grain placed touching a grain of the outer surface (grain_by_grain.placement:
 # surface-contact, docs/preparation.md). Its rain-like packings are samples 1-16 of
 # gg-ratio-drop (the same keys). `make -f Makefile.pipeline gg-ratio` runs both.

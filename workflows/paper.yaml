@@ -1,10 +1,11 @@
 # The paper's study (Atman et al. 2005, "Numerical simulations") on the fast model: 8 samples
 # of N = 3600 discs per preparation, vertical and 45-degree overloads. The grain-by-grain
-# deposition holds buried grains at rest and sets them free when the load on them changes
-# (grain_by_grain.hold); the rain-like packings are those of `paper-exact` (the same keys,
-# the same bits). Every response is the static solve (contacts it brings past the Coulomb
-# cap slide at it), and one load point per response also runs the paper's dynamic overload
-# as its audit. docs/fast-model.md compares the two and gives the validation.
+# deposition runs at dt = t_c/35 (the same 2 t_c between grains), holds buried grains at
+# rest and sets them free when the load on them changes (grain_by_grain.integrator, .hold),
+# and its relaxation runs at the workflow's t_c/50; the rain-like packings are those of
+# `paper-exact` (the same keys, the same bits). Every response is the static solve (contacts
+# it brings past the Coulomb cap slide at it), and one load point per response also runs the
+# paper's dynamic overload as its audit. docs/fast-model.md compares the two and gives the validation.
 # Every key is documented in docs/parameters.md; keys left out take the paper's values.
 name: paper
 seed: 2005
@@ -41,6 +42,10 @@ rain_like:
 
 grain_by_grain:
   steps_between_grains: 100
+  integrator:                  # the deposition's own step (2 t_c between grains, as above)
+    scheme: gear4
+    steps_per_contact_time: 35
+    steps_between_grains: 70
   hold:                        # buried grains held at rest, set free when their load changes
     depth_over_d_max: 4.0
     release_force_change: 1.0  # grain weights (2.0 moves nu_GG by 5 combined errors)
