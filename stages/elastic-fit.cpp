@@ -4,7 +4,7 @@
 // with its uncertainty (chi^2 curvature and bootstrap over samples) and chi^2 per degree
 // of freedom; the three stiffness ratios of orthotropic elasticity from all directions
 // jointly (bootstrap errors, chi^2 per degree of freedom); the theory curves of each fit.
-// lib/analysis/elastic_fit.hpp, orthotropic_fit.hpp.
+// The fits: lib/analysis/preparation_fits.hpp; the artifact: lib/formats/fit_artifact.hpp.
 //
 // --predict: no fit; the theory's bottom profiles for --theta --h --window --period and
 // the medium (--model isotropic --nu, or --model orthotropic --c11 --c13 --c33 --c55) as
@@ -17,15 +17,13 @@
 #include <string>
 #include <utility>
 
-#include "analysis/elastic_fit.hpp"
 #include "analysis/elastic_layer.hpp"
-#include "analysis/orthotropic_fit.hpp"
 #include "analysis/orthotropic_layer.hpp"
+#include "analysis/preparation_fits.hpp"
 #include "artifact/reader.hpp"
 #include "artifact/types.hpp"
 #include "artifact/writer.hpp"
 #include "core/error.hpp"
-#include "core/rng.hpp"
 #include "core/workflow.hpp"
 #include "formats/fit_artifact.hpp"
 #include "formats/profile_artifact.hpp"
@@ -114,7 +112,6 @@ int main(int argc, char** argv) {
     if (ctx.output.empty()) throw gsr::Error::input("missing option", {.key = "--out", .expected = "fit.h5"});
     if (ctx.inputs.empty()) throw gsr::Error::input("missing option", {.key = "--in", .expected = "profile-<dir>.h5 files"});
     const auto params = ctx.load_params<gsr::ElasticFitStageParams>();
-    const auto& fp = params.elastic_fit;
     std::vector<gsr::analysis::SampledProfile> inputs;
     std::vector<std::string> errors;  // per input: what its error bars are
     std::string preparation;
@@ -128,6 +125,8 @@ int main(int argc, char** argv) {
       errors.push_back(in.errors);
     }
 
+    const gsr::analysis::PreparationFits fits = gsr::analysis::fit_preparation(
+        inputs, params.elastic_fit, static_cast<std::uint64_t>(params.seed), preparation, ctx.inputs[0].string());
     gsr::artifact::ArtifactWriter out(ctx.output, gsr::artifact::kFitType,
                                       {.stage = "elastic-fit",
                                        .parameters = gsr::params::canonical_text(params),
@@ -136,82 +135,8 @@ int main(int argc, char** argv) {
     out.attribute("preparation", preparation);
     for (std::size_t k = 0; k < inputs.size(); ++k)
       out.attribute("errors_" + gsr::direction_tag(inputs[k].profile.theta_deg), errors[k]);
-    std::string summary = preparation + ":";
-    double nu_joint = 0.0;
-    auto run_fit = [&](const std::string& name, const std::vector<gsr::analysis::SampledProfile>& chosen) {
-      std::vector<gsr::analysis::MeasuredProfile> data;
-      for (const auto& in : chosen) data.push_back(in.profile);
-      const auto fit = gsr::analysis::fit_nu(data, fp.nu_min, fp.nu_max);
-      if (fit.points < 2)
-        throw gsr::Error::input("no profile point with an error bar to fit",
-                                {.file = ctx.inputs[0].string(), .key = "profile/se_samples_zz",
-                                 .expected = "at least two overloads in the linear regime"});
-      gsr::RandomStream rng(gsr::derive_seed(static_cast<std::uint64_t>(params.seed), {preparation, name, "bootstrap"}));
-      const double se_boot = gsr::analysis::bootstrap_se(chosen, fp.bootstrap_resamples, rng, 1, [&](const std::vector<gsr::analysis::MeasuredProfile>& data) {
-        return std::vector<double>{gsr::analysis::fit_nu(data, fp.nu_min, fp.nu_max).nu};
-      })[0];
-      if (name == "joint") nu_joint = fit.nu;
-      gsr::analysis::write_isotropic_fit(out, name,
-                                         {.nu = fit.nu, .nu_2d = gsr::analysis::nu_2d_from_nu(fit.nu),
-                                          .se_curvature = fit.se_curvature, .se_bootstrap = se_boot,
-                                          .chi2 = fit.chi2, .chi2_per_dof = fit.chi2_per_dof,
-                                          .points = std::uint64_t{fit.points}, .at_bound = fit.at_bound});
-      out.write("scan/" + name + "/nu", fit.scan_nu, "1", "nu of the coarse chi^2 scan");
-      out.write("scan/" + name + "/chi2", fit.scan_chi2, "1", "chi^2 at each nu of the scan");
-      for (const auto& in : inputs) {  // the theory at this fit's nu, for every direction
-        std::vector<double> zz, xz;
-        gsr::analysis::theory_profile(in.profile, fit.nu, zz, xz);
-        for (double& v : zz) v *= in.profile.h;
-        for (double& v : xz) v *= in.profile.h;
-        const std::string dir = gsr::direction_tag(in.profile.theta_deg);
-        std::vector<double> x_over_h(in.profile.x);
-        for (double& v : x_over_h) v /= in.profile.h;
-        gsr::analysis::write_fit_curve(out, name, dir, x_over_h, zz, xz);
-      }
-      char line[200];
-      std::snprintf(line, sizeof line, " %s nu = %.3f +- %.3f (curvature) +- %.3f (bootstrap), chi2/dof %.2f;",
-                    name.c_str(), fit.nu, fit.se_curvature, se_boot, fit.chi2_per_dof);
-      summary += line;
-    };
-    std::vector<gsr::analysis::SampledProfile> vertical;
-    for (const auto& in : inputs)
-      if (in.profile.theta_deg == 0.0) vertical.push_back(in);
-    if (!vertical.empty()) run_fit("vertical", vertical);
-    run_fit("joint", inputs);
-
-    // Orthotropic elasticity (vertical axis) jointly over every direction, from the
-    // isotropic joint optimum: the three stiffness ratios, their bootstrap errors over
-    // samples, chi^2 per degree of freedom, and the theory curves.
-    {
-      std::vector<gsr::analysis::MeasuredProfile> data;
-      for (const auto& in : inputs) data.push_back(in.profile);
-      const auto fit = gsr::analysis::fit_orthotropic(data, gsr::analysis::isotropic_constants(nu_joint));
-      gsr::RandomStream rng(gsr::derive_seed(static_cast<std::uint64_t>(params.seed), {preparation, "orthotropic", "bootstrap"}));
-      const std::vector<double> se = gsr::analysis::bootstrap_se(inputs, fp.bootstrap_resamples, rng, 3, [&](const std::vector<gsr::analysis::MeasuredProfile>& resample) {
-        const auto f = gsr::analysis::fit_orthotropic(resample, fit.c);
-        return std::vector<double>{f.c.c11, f.c.c13, f.c.c55};
-      });
-      gsr::analysis::write_orthotropic_fit(
-          out, {.c11 = fit.c.c11, .c13 = fit.c.c13, .c55 = fit.c.c55, .c11_se = se[0], .c13_se = se[1],
-                .c55_se = se[2], .chi2 = fit.chi2, .chi2_per_dof = fit.chi2_per_dof,
-                .points = std::uint64_t{fit.points}, .converged = fit.converged});
-      gsr::analysis::OrthotropicProfiles theory(data);
-      for (std::size_t k = 0; k < data.size(); ++k) {
-        std::vector<double> zz, xz;
-        theory.evaluate(k, fit.c, zz, xz);
-        for (double& v : zz) v *= data[k].h;
-        for (double& v : xz) v *= data[k].h;
-        std::vector<double> x_over_h(data[k].x);
-        for (double& v : x_over_h) v /= data[k].h;
-        gsr::analysis::write_fit_curve(out, "orthotropic", gsr::direction_tag(data[k].theta_deg), x_over_h, zz, xz);
-      }
-      char line[240];
-      std::snprintf(line, sizeof line,
-                    " orthotropic C11/C33 = %.3f +- %.3f, C13/C33 = %.3f +- %.3f, C55/C33 = %.3f +- %.3f, chi2/dof %.2f;",
-                    fit.c.c11, se[0], fit.c.c13, se[1], fit.c.c55, se[2], fit.chi2_per_dof);
-      summary += line;
-    }
+    gsr::analysis::write_fits(out, fits);
     out.commit();
-    ctx.log.info(summary);
+    ctx.log.info(fits.summary);
   });
 }

@@ -9,28 +9,13 @@
 #include <string>
 #include <vector>
 
+#include "analysis/preparation_fits.hpp"
 #include "artifact/reader.hpp"
 #include "artifact/types.hpp"
 #include "artifact/writer.hpp"
 #include "core/workflow.hpp"
 
 namespace gsr::analysis {
-
-struct IsotropicFitRecord {
-  double nu = 0.0, nu_2d = 0.0;                 // plane-strain nu, and nu / (1 - nu)
-  double se_curvature = 0.0, se_bootstrap = 0.0;
-  double chi2 = 0.0, chi2_per_dof = 0.0;
-  std::uint64_t points = 0;
-  bool at_bound = false;                        // the optimum sits on a bound of nu_min .. nu_max
-};
-
-struct OrthotropicFitRecord {
-  double c11 = 0.0, c13 = 0.0, c55 = 0.0;        // over C33
-  double c11_se = 0.0, c13_se = 0.0, c55_se = 0.0;  // bootstrap
-  double chi2 = 0.0, chi2_per_dof = 0.0;
-  std::uint64_t points = 0;
-  bool converged = true;
-};
 
 // The theory of one fit ("vertical", "joint", "orthotropic") for one direction tag ("45deg").
 inline std::string fit_curve_group(const std::string& fit, const std::string& direction) {
@@ -81,6 +66,20 @@ inline void write_fit_curve(artifact::ArtifactWriter& out, const std::string& fi
   out.write(g + "x_over_h", x_over_h, "1", "x / h of the profile's grid");
   out.write(g + "h_sigma_zz", h_sigma_zz, "1", theory + " h sigma_zz / F0 on the profile's x grid");
   out.write(g + "h_sigma_xz", h_sigma_xz, "1", theory + " h sigma_xz / F0 on the profile's x grid");
+}
+
+// Every fit of `fits` and its curves, in the artifact's order (the attributes "preparation"
+// and "errors_<direction>" are the caller's: they describe the inputs).
+inline void write_fits(artifact::ArtifactWriter& out, const PreparationFits& fits) {
+  for (const IsotropicFitResult& f : fits.isotropic) {
+    write_isotropic_fit(out, f.name, f.record);
+    out.write("scan/" + f.name + "/nu", f.scan_nu, "1", "nu of the coarse chi^2 scan");
+    out.write("scan/" + f.name + "/chi2", f.scan_chi2, "1", "chi^2 at each nu of the scan");
+    for (const FitCurve& c : f.curves) write_fit_curve(out, f.name, c.direction, c.x_over_h, c.h_sigma_zz, c.h_sigma_xz);
+  }
+  write_orthotropic_fit(out, fits.orthotropic);
+  for (const FitCurve& c : fits.orthotropic_curves)
+    write_fit_curve(out, "orthotropic", c.direction, c.x_over_h, c.h_sigma_zz, c.h_sigma_xz);
 }
 
 struct FitArtifact {
