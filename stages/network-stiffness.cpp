@@ -5,35 +5,10 @@
 // C55/C33 (mean +- standard error over samples) that orthotropic elasticity takes
 // (docs/elastic-theory.md, section 11), and the chi2 per point of the profiles that
 // orthotropic elasticity predicts with those ratios against the measured ones.
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <iostream>
-#include <map>
 
-#include "analysis/orthotropic_fit.hpp"
-#include "artifact/reader.hpp"
-#include "artifact/types.hpp"
-#include "core/error.hpp"
-#include "core/workflow.hpp"
-#include "formats/engine_artifact.hpp"
-#include "formats/profile_artifact.hpp"
-#include "report/packing_table.hpp"
-#include "response/network_stiffness.hpp"
+#include "report/stiffness_table.hpp"
 #include "stage/scaffold.hpp"
-
-namespace {
-
-// "mean +- standard error" over samples (the mean alone for one sample).
-std::string mean_se(const std::vector<double>& v) {
-  const gsr::report::MeanError m = gsr::report::mean_error(v);
-  char s[64];
-  if (v.size() > 1) std::snprintf(s, sizeof s, "%.3f +- %.3f", m.mean, m.error);
-  else std::snprintf(s, sizeof s, "%.3f", m.mean);
-  return s;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   const gsr::stage::Spec spec{.name = "network-stiffness",
@@ -44,115 +19,6 @@ int main(int argc, char** argv) {
                               .needs_output = false,
                               .example = "network-stiffness --in runs/paper/*/s0*/packing.h5"};
   return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {
-    std::map<std::string, std::vector<std::vector<double>>> ratios;  // prep -> [C11, C13, C55, C31] / C33
-    std::map<std::string, std::vector<gsr::analysis::MeasuredProfile>> profiles;
-    std::string by_depth;  // rows of the lower and upper halves
-    std::map<std::string, std::map<std::string, std::vector<std::vector<double>>>> halves;  // prep -> half -> ratios
-    std::cout << "| sample | C33 / P | C11/C33 | C13/C33 | C31/C33 | C55/C33 | free grains | measured contacts | "
-                 "polish iterations | at Coulomb | opened |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
-    for (const auto& path : ctx.inputs) {
-      const auto in = gsr::artifact::ArtifactReader::open_any(path);
-      if (in.format() == gsr::artifact::kProfileType.format) {
-        profiles[in.choice("preparation", gsr::kPreparations)].push_back(gsr::analysis::read_measured_profile(in));
-        continue;
-      }
-      if (in.format() != gsr::artifact::kPackingType.format)
-        throw gsr::Error::input("not an input of network-stiffness", {.file = path.string(), .key = "format",
-                                                                      .value = in.format(),
-                                                                      .expected = "gsr.packing or gsr.profile"});
-      const gsr::dem::EngineParams model = gsr::dem::read_engine_params(in);
-      const gsr::dem::EngineSnapshot snapshot = gsr::dem::read_snapshot(in);
-      const std::string prep = in.choice("preparation", gsr::kPreparations);
-      const std::string name = prep + " " + gsr::sample_tag(in.integer("sample"));  // not the path: the table is pinned
-      gsr::response::NetworkStiffness k;
-      try {
-        k = gsr::response::network_stiffness(snapshot, model);
-      } catch (const gsr::Error& e) {  // a layer too thin for the clamps: said, not fatal
-        if (e.exit_code() != 2) throw;
-        std::cout << "| " << name << " | not measured: " << e.what() << " |\n";
-        continue;
-      }
-      double weight = 0.0;  // P = weight of the layer per unit width: the pressure scale
-      for (std::size_t i = 0; i < snapshot.radius.size(); ++i)
-        if (!snapshot.fixed[i]) weight += model.density * gsr::dem::pi * snapshot.radius[i] * snapshot.radius[i] * model.gravity;
-      const double p = weight / snapshot.width;
-      ratios[prep].push_back({k.c11 / k.c33, k.c13 / k.c33, k.c55 / k.c33, k.c31 / k.c33});
-      for (const bool upper : {false, true}) {
-        const std::string which = upper ? "upper half" : "lower half";
-        try {
-          const auto h = gsr::response::network_stiffness_of_half(snapshot, model, upper);
-          halves[prep][which].push_back({h.c33 / p, h.c11 / h.c33, h.c13 / h.c33, h.c55 / h.c33});
-          char line[200];
-          std::snprintf(line, sizeof line, "| %s | %s | %.1f | %.3f | %.3f | %.3f |\n", name.c_str(), which.c_str(),
-                        h.c33 / p, h.c11 / h.c33, h.c13 / h.c33, h.c55 / h.c33);
-          by_depth += line;
-        } catch (const gsr::Error& e) {
-          if (e.exit_code() != 2) throw;
-          by_depth += "| " + name + " | " + which + " | not measured: " + e.what() + " |\n";
-        }
-      }
-      char row[400];
-      std::snprintf(row, sizeof row, "| %s | %.1f | %.3f | %.3f | %.3f | %.3f | %zu | %zu | %d | %zu | %zu |\n",
-                    name.c_str(), k.c33 / p, k.c11 / k.c33, k.c13 / k.c33, k.c31 / k.c33, k.c55 / k.c33,
-                    k.free_grains, k.measured_contacts, k.max_iterations, k.max_at_coulomb, k.max_opened);
-      std::cout << row << std::flush;
-      if (!k.converged) ctx.log.warn(path.string() + ": a polish did not reach its tolerance");
-    }
-    if (ratios.empty()) {
-      std::cout << "\nNo packing measured.\n";
-      return;
-    }
-    std::cout << "\n| preparation | samples | C11/C33 | C13/C33 | C31/C33 | C55/C33 |\n|---|---|---|---|---|---|\n";
-    for (const auto& [prep, rows] : ratios) {
-      std::vector<double> c11, c13, c55, c31;
-      for (const auto& r : rows) c11.push_back(r[0]), c13.push_back(r[1]), c55.push_back(r[2]), c31.push_back(r[3]);
-      std::cout << "| " << prep << " | " << rows.size() << " | " << mean_se(c11) << " | " << mean_se(c13) << " | "
-                << mean_se(c31) << " | " << mean_se(c55) << " |\n";
-    }
-    // Whether the stiffness varies with depth: each half of the layer alone.
-    std::cout << "\nEach half of the layer alone (grain centres below or above the middle, the other half fixed):\n\n"
-                 "| sample | half | C33 / P | C11/C33 | C13/C33 | C55/C33 |\n|---|---|---|---|---|---|\n"
-              << by_depth << "\n| preparation | half | samples | C33 / P | C11/C33 | C13/C33 | C55/C33 |\n"
-                 "|---|---|---|---|---|---|---|\n";
-    for (const auto& [prep, by_half] : halves)
-      for (const auto& [which, rows] : by_half) {
-        std::vector<double> col[4];
-        for (const auto& r : rows)
-          for (int q = 0; q < 4; ++q) col[q].push_back(r[q]);
-        std::cout << "| " << prep << " | " << which << " | " << rows.size() << " | " << mean_se(col[0]) << " | "
-                  << mean_se(col[1]) << " | " << mean_se(col[2]) << " | " << mean_se(col[3]) << " |\n";
-      }
-    // The profiles orthotropic elasticity predicts with the measured ratios, nothing fitted.
-    bool header = false;
-    for (auto& [prep, data] : profiles) {
-      if (!ratios.contains(prep)) continue;
-      std::vector<double> c11, c13, c55;
-      for (const auto& r : ratios[prep]) c11.push_back(r[0]), c13.push_back(r[1]), c55.push_back(r[2]);
-      const gsr::analysis::OrthotropicConstants c{gsr::report::mean_error(c11).mean, gsr::report::mean_error(c13).mean,
-                                                  1.0, gsr::report::mean_error(c55).mean};
-      if (!header)
-        std::cout << "\nOrthotropic elasticity with the measured ratios (mean over samples), nothing fitted, against "
-                     "the measured profiles: chi2 per point (both components, each point weighted by its standard "
-                     "error over samples).\n\n| preparation | direction | points | chi2 / point |\n|---|---|---|---|\n";
-      header = true;
-      std::sort(data.begin(), data.end(), [](const auto& a, const auto& b) { return a.theta_deg < b.theta_deg; });
-      gsr::analysis::OrthotropicProfiles theory(data);
-      gsr::analysis::ChiSquare all;
-      std::vector<double> zz, xz;
-      for (std::size_t d = 0; d < data.size(); ++d) {
-        theory.evaluate(d, c, zz, xz);
-        gsr::analysis::ChiSquare one;
-        gsr::analysis::add_residuals(data[d], zz, xz, one);
-        all.value += one.value;
-        all.points += one.points;
-        char row[160];
-        std::snprintf(row, sizeof row, "| %s | %s | %zu | %.2f |\n", prep.c_str(), gsr::direction_tag(data[d].theta_deg).c_str(),
-                      one.points, one.value / double(one.points));
-        std::cout << row;
-      }
-      char row[160];
-      std::snprintf(row, sizeof row, "| %s | all | %zu | %.2f |\n", prep.c_str(), all.points, all.value / double(all.points));
-      std::cout << row;
-    }
+    std::cout << gsr::report::stiffness_table(ctx.inputs, [&](const std::string& m) { ctx.log.warn(m); });
   });
 }
