@@ -1,6 +1,7 @@
 #include "report/angle_table.hpp"
 
 #include <cmath>
+#include <tuple>
 
 #include "core/error.hpp"
 
@@ -18,25 +19,6 @@ std::size_t extremum(const std::vector<double>& v, std::size_t begin, std::size_
   return best - begin;
 }
 
-// Mean and standard error over samples of x at each sample's extremum.
-void positions(const std::vector<double>& x, const std::vector<double>& per_sample, double sign, Peak& p) {
-  const std::size_t nx = x.size(), ns = nx == 0 ? 0 : per_sample.size() / nx;
-  if (nx == 0 || ns * nx != per_sample.size())
-    throw Error::input("per-sample profiles do not match the grid",
-                       {.key = "samples/...", .value = std::to_string(per_sample.size()),
-                        .expected = "a multiple of " + std::to_string(nx)});
-  p.x = p.x_se = kNaN;
-  if (ns == 0) return;
-  std::vector<double> at;
-  for (std::size_t s = 0; s < ns; ++s) at.push_back(x[extremum(per_sample, s * nx, nx, sign)]);
-  double sum = 0.0;
-  for (double v : at) sum += v;
-  p.x = sum / double(ns);
-  double var = 0.0;
-  for (double v : at) var += (v - p.x) * (v - p.x);
-  p.x_se = ns > 1 ? std::sqrt(var / double(ns - 1) / double(ns)) : kNaN;
-}
-
 Peak height(const std::vector<double>& v, const std::vector<double>& se, double sign) {
   if (v.empty()) return {kNaN, kNaN, kNaN, kNaN};
   const std::size_t k = extremum(v, 0, v.size(), sign);
@@ -45,13 +27,35 @@ Peak height(const std::vector<double>& v, const std::vector<double>& se, double 
 
 }  // namespace
 
+PeakPosition peak_position_over_samples(const std::vector<double>& x, const std::vector<double>& per_sample,
+                                        double sign, const std::string& file, const std::string& key) {
+  const std::size_t nx = x.size(), ns = nx == 0 ? 0 : per_sample.size() / nx;
+  if (nx == 0 || ns * nx != per_sample.size())
+    throw Error::input("per-sample profiles do not match the grid",
+                       {.file = file, .key = key, .value = std::to_string(per_sample.size()),
+                        .expected = "a multiple of " + std::to_string(nx) + " (the grid's length)"});
+  if (ns == 0) return {kNaN, kNaN};
+  std::vector<double> at;
+  for (std::size_t s = 0; s < ns; ++s) at.push_back(x[extremum(per_sample, s * nx, nx, sign)]);
+  double sum = 0.0;
+  for (double v : at) sum += v;
+  const double mean = sum / double(ns);
+  double var = 0.0;
+  for (double v : at) var += (v - mean) * (v - mean);
+  return {mean, ns > 1 ? std::sqrt(var / double(ns - 1) / double(ns)) : kNaN};
+}
+
 ProfilePeaks measured_peaks(const std::vector<double>& x, const std::vector<double>& zz, const std::vector<double>& zz_se,
                             const std::vector<double>& xz, const std::vector<double>& xz_se,
                             const std::vector<double>& per_sample_zz, const std::vector<double>& per_sample_xz) {
   ProfilePeaks p{height(zz, zz_se, +1.0), height(xz, xz_se, +1.0), height(xz, xz_se, -1.0)};
-  positions(x, per_sample_zz, +1.0, p.zz_max);
-  positions(x, per_sample_xz, +1.0, p.xz_max);
-  positions(x, per_sample_xz, -1.0, p.xz_min);
+  for (auto [peak, per_sample, sign] : {std::tuple{&p.zz_max, &per_sample_zz, +1.0},
+                                        std::tuple{&p.xz_max, &per_sample_xz, +1.0},
+                                        std::tuple{&p.xz_min, &per_sample_xz, -1.0}}) {
+    const PeakPosition at = peak_position_over_samples(x, *per_sample, sign);
+    peak->x = at.x;
+    peak->x_se = at.x_se;
+  }
   return p;
 }
 

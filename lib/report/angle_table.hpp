@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace gsr::report {
@@ -12,6 +13,17 @@ namespace gsr::report {
 struct Peak {
   double value, value_se, x, x_se;
 };
+// Mean and standard error over samples of the x at each sample's largest (sign +1) or
+// smallest (sign -1) value; per_sample holds samples x grid values row by row. Both NaN
+// without a sample, the error NaN for one. A length that is not a multiple of the grid is
+// a bad-input error naming file and key.
+struct PeakPosition {
+  double x, x_se;
+};
+PeakPosition peak_position_over_samples(const std::vector<double>& x, const std::vector<double>& per_sample,
+                                        double sign, const std::string& file = "",
+                                        const std::string& key = "samples/...");
+
 struct ProfilePeaks {
   Peak zz_max, xz_max, xz_min;  // the sigma_zz maximum, the sigma_xz maximum and minimum
 };

@@ -14,6 +14,7 @@
 #include "core/sha256.hpp"
 #include "core/workflow.hpp"
 #include "formats/fit_artifact.hpp"
+#include "report/angle_table.hpp"
 #include "report/packing_table.hpp"
 #include "report/paper_values.hpp"
 
@@ -34,33 +35,6 @@ struct ProfileSummary {
   double xz_peak = 0.0, xz_peak_se = 0.0;
   std::uint64_t used = 0, total = 0;
 };
-
-// Mean and standard error of the x / h where each sample's sigma_xz profile is largest.
-void peak_positions(const artifact::ArtifactReader& a, ProfileSummary& p) {
-  const auto x = a.doubles("profile/x_over_h"), per = a.doubles("samples/sigma_xz");
-  const std::size_t nx = x.size(), ns = nx == 0 ? 0 : per.size() / nx;
-  if (nx == 0 || ns * nx != per.size())
-    throw Error::input("per-sample profiles do not match the grid",
-                       {.file = a.path().string(), .key = "samples/sigma_xz", .value = std::to_string(per.size()),
-                        .expected = "a multiple of " + std::to_string(nx) + " (profile/x_over_h)"});
-  if (ns == 0) {  // no sample has a linear overload: no position to give
-    p.xz_peak = p.xz_peak_se = std::nan("");
-    return;
-  }
-  std::vector<double> peaks;
-  for (std::size_t s = 0; s < ns; ++s) {
-    std::size_t best = 0;
-    for (std::size_t k = 1; k < nx; ++k)
-      if (per[s * nx + k] > per[s * nx + best]) best = k;
-    peaks.push_back(x[best]);
-  }
-  double sum = 0.0;
-  for (double v : peaks) sum += v;
-  p.xz_peak = sum / double(ns);
-  double var = 0.0;
-  for (double v : peaks) var += (v - p.xz_peak) * (v - p.xz_peak);
-  p.xz_peak_se = ns > 1 ? std::sqrt(var / double(ns - 1) / double(ns)) : 0.0;
-}
 
 // The agreement column: the measured mean m +- e against the paper's value, "0.820(2)"
 // (error in the last digits) or "about 1.1" (no error): the difference in units of the
@@ -154,7 +128,10 @@ std::string study_report(const StudyInputs& in) {
         p.zz0 = zz[centre];
         p.zz0_se = zz_se[centre];
       }
-      peak_positions(a, p);
+      const PeakPosition at = peak_position_over_samples(x, a.doubles("samples/sigma_xz"), +1.0, a.path().string(),
+                                                         "samples/sigma_xz");
+      p.xz_peak = at.x;
+      p.xz_peak_se = at.x_se;
       p.used = a.unsigned_integer("overloads");
       p.total = a.unsigned_integer("overloads_total");
       const double dir = a.number("direction_deg");
@@ -249,7 +226,10 @@ std::string study_report(const StudyInputs& in) {
           fmt("%.3f +- %.3f (%g of %g overloads linear)", p.xz_max, p.xz_max_se, double(p.used), double(p.total)), 0,
           0);
       row("x / h of the sigma_xz maximum, " + dir, prep, "-",
-          fmt("%.2f +- %.2f (per-sample maxima)", p.xz_peak, p.xz_peak_se), 0, 0);
+          std::isnan(p.xz_peak_se) && !std::isnan(p.xz_peak)
+              ? fmt("%.2f (one sample's maximum)", p.xz_peak)
+              : fmt("%.2f +- %.2f (per-sample maxima)", p.xz_peak, p.xz_peak_se),
+          0, 0);
       if (p.total > 0 && 2 * p.used < p.total)
         warnings.push_back(prep + ", " + dir + ": only " + std::to_string(p.used) + " of " + std::to_string(p.total) +
                            " overloads stayed linear; the profile rests on a minority of the load points");
