@@ -200,6 +200,11 @@ gsr_cli_test(elastic-fit.predict-theta-range 2 "--theta: load angle out of range
              $<TARGET_FILE:elastic-fit> --predict --theta 95)
 gsr_cli_test(elastic-fit.predict-unknown-model 2 "--model: unknown elastic model \\(got cubic"
              $<TARGET_FILE:elastic-fit> --predict --model cubic)
+# The fast model's held deposition at its own step: the same bits with the baseline loops
+# and glibc's non-FMA libm paths.
+add_test(NAME cli.prepare.fast-deposition-reproducible
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fast_deposition_reproducible.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.prepare.fast-deposition-reproducible PROPERTIES TIMEOUT 300)
 add_test(NAME cli.pipeline.one-preparation
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/one_preparation.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.pipeline.one-preparation PROPERTIES TIMEOUT 600)
