@@ -13,6 +13,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "dem/contact_law_parts.hpp"
 #include "dem/timestep.hpp"
 
 namespace gsr::crosscheck {
@@ -174,15 +175,14 @@ PackingModel::Geometry PackingModel::geometry(const NetworkContact& c, const dou
   g.ny = dy / d;
   g.delta = radius_[c.i] + radius_[c.j] - d;
   const bool mid = params_.contact.lever == dem::LeverArm::overlap_midpoint;
-  g.arm_i = mid ? radius_[c.i] - 0.5 * g.delta : radius_[c.i];
-  g.arm_j = mid ? radius_[c.j] - 0.5 * g.delta : radius_[c.j];
+  g.arm_i = mid ? dem::lever_arm<true>(radius_[c.i], g.delta) : dem::lever_arm<false>(radius_[c.i], g.delta);
+  g.arm_j = mid ? dem::lever_arm<true>(radius_[c.j], g.delta) : dem::lever_arm<false>(radius_[c.j], g.delta);
   auto vel = [&](std::uint32_t disc, int comp) { return slot_[disc] < 0 ? 0.0 : y[6 * slot_[disc] + comp]; };
-  const double tx = -g.ny, ty = g.nx;
-  const double spin = g.arm_i * vel(c.i, 5) + g.arm_j * vel(c.j, 5);
-  const double vrx = vel(c.j, 3) - vel(c.i, 3) - spin * tx;
-  const double vry = vel(c.j, 4) - vel(c.i, 4) - spin * ty;
-  g.vn = vrx * g.nx + vry * g.ny;
-  g.vt = vrx * tx + vry * ty;
+  const dem::ContactVelocity<double> v =
+      dem::contact_velocity(g.nx, g.ny, g.arm_i, g.arm_j, vel(c.j, 3) - vel(c.i, 3), vel(c.j, 4) - vel(c.i, 4),
+                            vel(c.i, 5), vel(c.j, 5));
+  g.vn = v.vn;
+  g.vt = v.vt;
   return g;
 }
 
@@ -199,16 +199,16 @@ PackingModel::Forces PackingModel::contact_forces(const double* y) const {
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
     const NetworkContact& p = contacts_[c];
     const Geometry g = geometry(p, y);
-    const double fn = k_n * g.delta - p.damping * g.vn;
+    const double fn = dem::normal_force<false>(dem::normal_spring(k_n, g.delta), p.damping, g.vn);  // regimes clip (events)
     const double spring = y[xi_index(c)] + spring_lead_ * g.vt;
     const double ft = -k_t * spring;
-    const double fx = fn * g.nx - ft * g.ny, fy = fn * g.ny + ft * g.nx;
-    f.fx[p.j] += fx;
-    f.fy[p.j] += fy;
-    f.fx[p.i] -= fx;
-    f.fy[p.i] -= fy;
-    f.torque[p.i] -= g.arm_i * ft;
-    f.torque[p.j] -= g.arm_j * ft;
+    const dem::PairForce<double> pf = dem::contact_force(fn, ft, g.nx, g.ny, g.arm_i, g.arm_j);
+    f.fx[p.j] += pf.fx;
+    f.fy[p.j] += pf.fy;
+    f.fx[p.i] -= pf.fx;
+    f.fy[p.i] -= pf.fy;
+    f.torque[p.i] += pf.torque_i;
+    f.torque[p.j] += pf.torque_j;
     f.f_n[c] = fn;
     f.f_t[c] = ft;
     f.spring[c] = spring;
@@ -269,7 +269,7 @@ void PackingModel::events(const double* y, double* g) const {
   const double k_n = params_.contact.k_n, k_t = params_.contact.k_t, mu = params_.contact.mu;
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
     const Geometry q = geometry(contacts_[c], y);
-    const double fn = k_n * q.delta - contacts_[c].damping * q.vn;
+    const double fn = dem::normal_force<false>(dem::normal_spring(k_n, q.delta), contacts_[c].damping, q.vn);
     g[3 * c] = q.delta;
     g[3 * c + 1] = fn;
     g[3 * c + 2] = mu * fn - k_t * std::fabs(y[xi_index(c)] + spring_lead_ * q.vt);

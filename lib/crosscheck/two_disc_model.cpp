@@ -29,6 +29,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "dem/contact_law_parts.hpp"
 #include "dem/state.hpp"
 
 namespace gsr::crosscheck {
@@ -134,8 +135,8 @@ PairKinematics TwoDiscModel::kinematics(const double* y) const {
   const double r0 = setup_.radius[0], r1 = setup_.radius[1];
   k.delta = r0 + r1 - k.distance;
   const bool mid = setup_.contact.lever == dem::LeverArm::overlap_midpoint;
-  k.arm0 = mid ? r0 - 0.5 * k.delta : r0;
-  k.arm1 = mid ? r1 - 0.5 * k.delta : r1;
+  k.arm0 = mid ? dem::lever_arm<true>(r0, k.delta) : dem::lever_arm<false>(r0, k.delta);
+  k.arm1 = mid ? dem::lever_arm<true>(r1, k.delta) : dem::lever_arm<false>(r1, k.delta);
   const double tx = -k.ny, ty = k.nx;
   const double dvx = y[state_index(1, 3)] - y[state_index(0, 3)];
   const double dvy = y[state_index(1, 4)] - y[state_index(0, 4)];
@@ -143,7 +144,7 @@ PairKinematics TwoDiscModel::kinematics(const double* y) const {
   k.vn = dvx * k.nx + dvy * k.ny;  // the spin part is tangential
   k.vt_centres = dvx * tx + dvy * ty;
   k.vt = k.vt_centres - spin;
-  k.fn_raw = setup_.contact.k_n * k.delta - damping_ * k.vn;
+  k.fn_raw = dem::normal_force<false>(dem::normal_spring(setup_.contact.k_n, k.delta), damping_, k.vn);
   return k;
 }
 
@@ -175,8 +176,8 @@ void TwoDiscModel::rhs(Mode m, const double* y, double* dydt) const {
     vt = k.vt;
   }
   // Force on disc 1 (disc 0 gets the opposite), torques -a f_t on both.
-  const double fx = f_n * nx - f_t * ny, fy = f_n * ny + f_t * nx;
-  const double f[2][3] = {{-fx, -fy, -arm0 * f_t}, {fx, fy, -arm1 * f_t}};
+  const dem::PairForce<double> pf = dem::contact_force(f_n, f_t, nx, ny, arm0, arm1);
+  const double f[2][3] = {{-pf.fx, -pf.fy, pf.torque_i}, {pf.fx, pf.fy, pf.torque_j}};
   for (std::size_t d = 0; d < 2; ++d) {
     for (std::size_t c = 0; c < 3; ++c) dydt[state_index(d, c)] = y[state_index(d, c + 3)];
     dydt[state_index(d, 3)] = f[d][0] / mass_[d];

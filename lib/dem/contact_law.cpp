@@ -54,6 +54,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "dem/contact_law_parts.hpp"
 
 namespace gsr::dem {
 
@@ -122,25 +123,17 @@ inline NormalPart<V> contact_law_normal(const LawConstants& p, V nx, V ny, V del
   NormalPart<V> h;
   const V zero = splat<V>(0.0);
 
-  // Lever arms from each centre to the contact point.
-  h.a_i = kMidpointLever ? r_i - 0.5 * delta : r_i;
-  h.a_j = kMidpointLever ? r_j - 0.5 * delta : r_j;
-
-  // Relative velocity of the contact points (j's point relative to i's point).
-  const V tx = -ny, ty = nx;
-  const V spin = h.a_i * w_i + h.a_j * w_j;
-  const V vrx = dvx - spin * tx;
-  const V vry = dvy - spin * ty;
-
-  // Normal force: linear spring plus viscous dashpot, optionally no attraction.
-  const V vn = vrx * nx + vry * ny;
-  h.fn_elastic = p.k_n * delta;
-  h.fn = h.fn_elastic - damping * vn;
-  if (kClip) h.fn = h.fn < zero ? zero : h.fn;
+  // Lever arms, the relative velocity of the contact points, the normal force
+  // (contact_law_parts.hpp).
+  h.a_i = lever_arm<kMidpointLever>(r_i, delta);
+  h.a_j = lever_arm<kMidpointLever>(r_j, delta);
+  const ContactVelocity<V> v = contact_velocity(nx, ny, h.a_i, h.a_j, dvx, dvy, w_i, w_j);
+  h.fn_elastic = normal_spring(p.k_n, delta);
+  h.fn = normal_force<kClip>(h.fn_elastic, damping, v.vn);
 
   // The stored spring follows the tangent line of the rotated pair (xi along the new t,
   // length kept), then advances by the tangential relative displacement of this step.
-  const V vt = vrx * tx + vry * ty;
+  const V vt = v.vt;
   h.vt = vt;
   if constexpr (kTrapezoid) {
     // (v_t + v_t) (h/2) = v_t h exactly: a first evaluation gets the rectangle's bits.
@@ -157,7 +150,6 @@ template <class V, bool kCapOnTotal>
 inline LawResult<V> contact_law_tangential(const LawConstants& p, V nx, V ny,
                                            const NormalPart<V>& h) {
   LawResult<V> f;
-  const V tx = -ny, ty = nx;
 
   // Trial elastic tangential force, then the Coulomb cap (slip truncates the spring).
   const V ft_trial = -p.k_t * h.xi;
@@ -168,11 +160,12 @@ inline LawResult<V> contact_law_tangential(const LawConstants& p, V nx, V ny,
   const V xi_slip = -ft / p.k_t;  // on slip |xi| = mu f_n / k_t
   f.xi = f.slip ? xi_slip : h.xi;
 
-  // Total force on j and the torques on both discs (the normal part has no torque).
-  f.fx = h.fn * nx + ft * tx;
-  f.fy = h.fn * ny + ft * ty;
-  f.torque_i = -h.a_i * ft;  // (a_i n) x (-ft t)
-  f.torque_j = -h.a_j * ft;  // (-a_j n) x (+ft t)
+  // Total force on j and the torques on both discs.
+  const PairForce<V> pf = contact_force(h.fn, ft, nx, ny, h.a_i, h.a_j);
+  f.fx = pf.fx;
+  f.fy = pf.fy;
+  f.torque_i = pf.torque_i;
+  f.torque_j = pf.torque_j;
   f.f_n = h.fn;
   f.f_t = ft;
   f.vt = h.vt;

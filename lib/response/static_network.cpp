@@ -8,12 +8,14 @@
 
 #include "core/eigen_blocking.hpp"
 #include "core/error.hpp"
+#include "dem/contact_law_parts.hpp"
 
 namespace gsr::response {
 
 namespace {
 
-// Geometry and static forces of one contact at a state (contact_law.cpp at rest).
+// Geometry and static forces of one contact at a state (contact_law.cpp at rest; the lever
+// arm and the force assembly are dem/contact_law_parts.hpp).
 struct ContactGeometry {
   double nx, ny, tx, ty;  // unit normal (i -> j) and tangent t = (-n_y, n_x)
   double length, overlap;
@@ -34,9 +36,9 @@ ContactGeometry geometry(const StaticNetwork::Contact& c, const StaticState& s, 
   g.tx = -g.ny;
   g.ty = g.nx;
   g.overlap = radius[c.i] + radius[c.j] - g.length;
-  g.a_i = radius[c.i] - 0.5 * g.overlap;
-  g.a_j = radius[c.j] - 0.5 * g.overlap;
-  g.f_n = p.k_n * g.overlap;
+  g.a_i = dem::lever_arm<true>(radius[c.i], g.overlap);  // the midpoint arm (the constructor checks)
+  g.a_j = dem::lever_arm<true>(radius[c.j], g.overlap);
+  g.f_n = dem::normal_spring(p.k_n, g.overlap);
   g.f_t = -p.k_t * s.xi[k];
   // Coulomb, as the engine: a spring beyond the cap slides at the cap. During a polish the
   // regime of each contact is frozen (s.slip: 0 stick, +-1 sliding with that sign of f_t).
@@ -101,14 +103,13 @@ StaticForces StaticNetwork::forces(const StaticState& s, const std::vector<doubl
   for (std::size_t k = 0; k < contacts_.size(); ++k) {
     const Contact& c = contacts_[k];
     const ContactGeometry g = geometry(c, s, k, base_.radius, params_.contact);
-    const double fx = g.f_n * g.nx + g.f_t * g.tx;  // on j
-    const double fy = g.f_n * g.ny + g.f_t * g.ty;
-    f.fx[c.j] += fx;
-    f.fy[c.j] += fy;
-    f.fx[c.i] -= fx;
-    f.fy[c.i] -= fy;
-    f.torque[c.i] -= g.a_i * g.f_t;
-    f.torque[c.j] -= g.a_j * g.f_t;
+    const dem::PairForce<double> pf = dem::contact_force(g.f_n, g.f_t, g.nx, g.ny, g.a_i, g.a_j);
+    f.fx[c.j] += pf.fx;
+    f.fy[c.j] += pf.fy;
+    f.fx[c.i] -= pf.fx;
+    f.fy[c.i] -= pf.fy;
+    f.torque[c.i] += pf.torque_i;
+    f.torque[c.j] += pf.torque_j;
     f.f_n[k] = g.f_n;
     f.f_t[k] = g.f_t;
     f.overlap[k] = g.overlap;
