@@ -202,13 +202,7 @@ PackingModel::Forces PackingModel::contact_forces(const double* y) const {
     const double fn = dem::normal_force<false>(dem::normal_spring(k_n, g.delta), p.damping, g.vn);  // regimes clip (events)
     const double spring = y[xi_index(c)] + spring_lead_ * g.vt;
     const double ft = -k_t * spring;
-    const dem::PairForce<double> pf = dem::contact_force(fn, ft, g.nx, g.ny, g.arm_i, g.arm_j);
-    f.fx[p.j] += pf.fx;
-    f.fy[p.j] += pf.fy;
-    f.fx[p.i] -= pf.fx;
-    f.fy[p.i] -= pf.fy;
-    f.torque[p.i] += pf.torque_i;
-    f.torque[p.j] += pf.torque_j;
+    dem::add_pair_force(dem::contact_force(fn, ft, g.nx, g.ny, g.arm_i, g.arm_j), p.i, p.j, f.fx, f.fy, f.torque);
     f.f_n[c] = fn;
     f.f_t[c] = ft;
     f.spring[c] = spring;

@@ -17,6 +17,8 @@
 // and the CVODE models integrate d xi/dt = v_t with root finding at every regime change.
 #pragma once
 
+#include <cstddef>
+
 namespace gsr::dem {
 
 // R - delta/2 (kMidpoint: the arms sum to |x_j - x_i|) or R.
@@ -71,6 +73,19 @@ template <class V>
 inline PairForce<V> contact_force(V f_n, V f_t, V nx, V ny, V a_i, V a_j) {
   const V tx = -ny, ty = nx;
   return {f_n * nx + f_t * tx, f_n * ny + f_t * ty, -a_i * f_t, -a_j * f_t};
+}
+
+// Adds one contact's force and torques to per-disc arrays (j gets f, i gets -f); the
+// engine's loop sums in registers instead, see contact_law.cpp.
+template <class Vec>
+inline void add_pair_force(const PairForce<double>& f, std::size_t i, std::size_t j, Vec& fx, Vec& fy,
+                           Vec& torque) {
+  fx[j] += f.fx;
+  fy[j] += f.fy;
+  fx[i] -= f.fx;
+  fy[i] -= f.fy;
+  torque[i] += f.torque_i;
+  torque[j] += f.torque_j;
 }
 
 }  // namespace gsr::dem

@@ -103,13 +103,8 @@ StaticForces StaticNetwork::forces(const StaticState& s, const std::vector<doubl
   for (std::size_t k = 0; k < contacts_.size(); ++k) {
     const Contact& c = contacts_[k];
     const ContactGeometry g = geometry(c, s, k, base_.radius, params_.contact);
-    const dem::PairForce<double> pf = dem::contact_force(g.f_n, g.f_t, g.nx, g.ny, g.a_i, g.a_j);
-    f.fx[c.j] += pf.fx;
-    f.fy[c.j] += pf.fy;
-    f.fx[c.i] -= pf.fx;
-    f.fy[c.i] -= pf.fy;
-    f.torque[c.i] += pf.torque_i;
-    f.torque[c.j] += pf.torque_j;
+    dem::add_pair_force(dem::contact_force(g.f_n, g.f_t, g.nx, g.ny, g.a_i, g.a_j), c.i, c.j, f.fx, f.fy,
+                        f.torque);
     f.f_n[k] = g.f_n;
     f.f_t[k] = g.f_t;
     f.overlap[k] = g.overlap;

@@ -46,14 +46,7 @@ TEST_CASE("N steps = N/2 + checkpoint artifact + restart + N/2, bit for bit") {
     CAPTURE(int(s));
     EngineParams e = test::paper_params(p);
     e.scheme = s;
-    Engine base(p, e);
-    base.run(20000);
-    const std::size_t n = 3000;
-    Engine straight = base;
-    straight.run(n);
-
-    Engine first = base;
-    first.run(n / 2);
+    auto [n, straight, first] = test::split_run(e);
     REQUIRE(first.touching_contacts() > 100);
     REQUIRE(first.sliding_contacts() > 0);
     gsr::RandomStream rng(5);
@@ -98,14 +91,7 @@ TEST_CASE("trapezoid spring: N steps = N/2 + checkpoint artifact + restart + N/2
     EngineParams e = test::paper_params(p);
     e.scheme = s;
     e.contact.tangential_spring = TangentialSpring::trapezoid;
-    Engine base(p, e);
-    base.run(20000);
-    const std::size_t n = 3000;
-    Engine straight = base;
-    straight.run(n);
-
-    Engine first = base;
-    first.run(n / 2);
+    auto [n, straight, first] = test::split_run(e);
     REQUIRE(first.touching_contacts() > 100);
     REQUIRE(first.sliding_contacts() > 0);
     std::size_t with_vt = 0;
