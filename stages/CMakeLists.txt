@@ -4,7 +4,7 @@ function(gsr_add_stage name source)
   target_link_libraries(${name} PRIVATE gsr_stage ${ARGN})
 endfunction()
 
-gsr_add_stage(plan plan.cpp gsr_pipeline)
+gsr_add_stage(plan plan.cpp gsr_pipeline gsr_prep)
 gsr_add_stage(artifact-check artifact-check.cpp gsr_artifact)
 gsr_add_stage(prepare prepare.cpp gsr_prep gsr_formats)
 gsr_add_stage(equilibrate equilibrate.cpp gsr_equilibrium gsr_formats)

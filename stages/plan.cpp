@@ -4,6 +4,7 @@
 
 #include "core/workflow.hpp"
 #include "pipeline/plan.hpp"
+#include "prep/model.hpp"
 #include "stage/scaffold.hpp"
 
 int main(int argc, char** argv) {
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
       .example = "plan --params workflows/quick.yaml --out runs/quick"};
   return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {
     const gsr::Workflow workflow = gsr::load_workflow(ctx.params_file);
+    gsr::prep::normal_law_of(workflow.contact, ctx.params_file.string());  // a known law, before anything is written
     const auto result = gsr::pipeline::write_plan(workflow, ctx.output);
     for (std::size_t k = 0; k < result.written.size(); ++k) {
       std::string changed;

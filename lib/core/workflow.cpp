@@ -30,6 +30,7 @@ Workflow load_workflow(const std::filesystem::path& file) {
   w.file = file.generic_string();
   if (w.grain_by_grain.placement == "drop") w.grain_by_grain.placement.clear();  // the default, written as absent
   if (w.contact.tangential_spring == "rectangle") w.contact.tangential_spring.clear();  // likewise
+  if (w.contact.normal_law == "linear") w.contact.normal_law.clear();  // likewise
   if (w.elastic_fit.nu_min >= w.elastic_fit.nu_max)
     throw Error::input("empty fit interval", {.file = name, .key = "elastic_fit.nu_min",
                                               .value = params::format_number(w.elastic_fit.nu_min),

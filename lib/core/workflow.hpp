@@ -53,6 +53,10 @@ struct ContactParams {
   // The tangential spring's update (dem::TangentialSpring): "" (the key absent) is
   // "rectangle", so that the default's parameter files are those without the key.
   std::string tangential_spring;
+  // The elastic normal law by name (dem::NormalLaws, lib/dem/contact_law_parts.hpp): ""
+  // (the key absent) is "linear", likewise. prep::normal_law_of checks the name; the
+  // plan calls it, so an unknown law stops the plan.
+  std::string normal_law;
   template <class V>
   void visit(V& v) {
     v("kappa", kappa, params::positive());
@@ -61,6 +65,7 @@ struct ContactParams {
     v("damping", damping, params::Choices{{"critical-per-pair", "lammps-single"}});
     v("damping_ratio", damping_ratio, params::at_least(0.0));
     v("tangential_spring", tangential_spring, params::Choices{{"rectangle", "trapezoid"}});
+    v("normal_law", normal_law, params::safe_name());
   }
 };
 

@@ -3,7 +3,7 @@
 //   r = x_j - x_i + shift, d = |r|, n = r / d, t = (-n_y, n_x), delta = R_i + R_j - d;
 //   arms a = R - delta/2 (overlap_midpoint) or R (radius);
 //   v_rel = v_j - v_i - (a_i w_i + a_j w_j) t,  v_n = v_rel . n,  v_t = v_rel . t;
-//   f_n = k_n delta - c v_n (> 0: not clipped),  dxi/dt = v_t,  f_t = -k_t xi (sticking);
+//   f_n = f(delta) - c v_n (> 0: not clipped; f the normal law, k_n delta by default),  dxi/dt = v_t,  f_t = -k_t xi (sticking);
 //   force on j: f_n n + f_t t (i gets the opposite), torques -a_i f_t on i, -a_j f_t on j.
 // The engine advances xi by the rectangle rule xi += h v_t; here it is the exact ODE.
 #include "crosscheck/packing_model.hpp"
@@ -168,15 +168,15 @@ double PackingModel::position_y(std::uint32_t d, const double* y) const {
 
 PackingModel::Geometry PackingModel::geometry(const NetworkContact& c, const double* y) const {
   Geometry g;
-  const double dx = position_x(c.j, y) - position_x(c.i, y) + c.shift;
-  const double dy = position_y(c.j, y) - position_y(c.i, y);
-  const double d = std::sqrt(dx * dx + dy * dy);
-  g.nx = dx / d;
-  g.ny = dy / d;
-  g.delta = radius_[c.i] + radius_[c.j] - d;
+  const dem::PairGeometry<double> pg =
+      dem::pair_geometry(position_x(c.j, y) - position_x(c.i, y) + c.shift, position_y(c.j, y) - position_y(c.i, y),
+                         radius_[c.i], radius_[c.j]);
+  g.nx = pg.nx;
+  g.ny = pg.ny;
+  g.delta = pg.delta;
   const bool mid = params_.contact.lever == dem::LeverArm::overlap_midpoint;
-  g.arm_i = mid ? dem::lever_arm<true>(radius_[c.i], g.delta) : dem::lever_arm<false>(radius_[c.i], g.delta);
-  g.arm_j = mid ? dem::lever_arm<true>(radius_[c.j], g.delta) : dem::lever_arm<false>(radius_[c.j], g.delta);
+  g.arm_i = dem::lever_arm(mid, radius_[c.i], g.delta);
+  g.arm_j = dem::lever_arm(mid, radius_[c.j], g.delta);
   auto vel = [&](std::uint32_t disc, int comp) { return slot_[disc] < 0 ? 0.0 : y[6 * slot_[disc] + comp]; };
   const dem::ContactVelocity<double> v =
       dem::contact_velocity(g.nx, g.ny, g.arm_i, g.arm_j, vel(c.j, 3) - vel(c.i, 3), vel(c.j, 4) - vel(c.i, 4),
@@ -195,11 +195,13 @@ PackingModel::Forces PackingModel::contact_forces(const double* y) const {
   f.f_n.resize(contacts_.size());
   f.f_t.resize(contacts_.size());
   f.spring.resize(contacts_.size());
-  const double k_n = params_.contact.k_n, k_t = params_.contact.k_t;
+  const double k_t = params_.contact.k_t;
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
     const NetworkContact& p = contacts_[c];
     const Geometry g = geometry(p, y);
-    const double fn = dem::normal_force<false>(dem::normal_spring(k_n, g.delta), p.damping, g.vn);  // regimes clip (events)
+    const double fn = dem::normal_force<false>(
+        dem::elastic_normal_force(params_.contact, g.delta, radius_[p.i], radius_[p.j]), p.damping,
+        g.vn);  // regimes clip (events)
     const double spring = y[xi_index(c)] + spring_lead_ * g.vt;
     const double ft = -k_t * spring;
     dem::add_pair_force(dem::contact_force(fn, ft, g.nx, g.ny, g.arm_i, g.arm_j), p.i, p.j, f.fx, f.fy, f.torque);
@@ -260,10 +262,12 @@ PackingSample PackingModel::sample(double t, const double* y) const {
 }
 
 void PackingModel::events(const double* y, double* g) const {
-  const double k_n = params_.contact.k_n, k_t = params_.contact.k_t, mu = params_.contact.mu;
+  const double k_t = params_.contact.k_t, mu = params_.contact.mu;
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
     const Geometry q = geometry(contacts_[c], y);
-    const double fn = dem::normal_force<false>(dem::normal_spring(k_n, q.delta), contacts_[c].damping, q.vn);
+    const double fn = dem::normal_force<false>(
+        dem::elastic_normal_force(params_.contact, q.delta, radius_[contacts_[c].i], radius_[contacts_[c].j]),
+        contacts_[c].damping, q.vn);
     g[3 * c] = q.delta;
     g[3 * c + 1] = fn;
     g[3 * c + 2] = mu * fn - k_t * std::fabs(y[xi_index(c)] + spring_lead_ * q.vt);

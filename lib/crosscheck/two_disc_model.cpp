@@ -126,17 +126,18 @@ PairKinematics TwoDiscModel::kinematics(const double* y) const {
   const DiscState &p0 = setup_.disc[0], &p1 = setup_.disc[1];
   const double dx = (p1.x - p0.x) + (y[state_index(1, 0)] - y[state_index(0, 0)]);
   const double dy = (p1.y - p0.y) + (y[state_index(1, 1)] - y[state_index(0, 1)]);
-  k.distance = std::sqrt(dx * dx + dy * dy);
+  const double r0 = setup_.radius[0], r1 = setup_.radius[1];
+  const dem::PairGeometry<double> g = dem::pair_geometry(dx, dy, r0, r1);
+  k.distance = g.distance;
   if (!(k.distance > 0.0))
     throw Error::internal("two-disc model: non-finite or coincident centres",
                           {"", "distance", std::to_string(k.distance), "> 0"});
-  k.nx = dx / k.distance;
-  k.ny = dy / k.distance;
-  const double r0 = setup_.radius[0], r1 = setup_.radius[1];
-  k.delta = r0 + r1 - k.distance;
+  k.nx = g.nx;
+  k.ny = g.ny;
+  k.delta = g.delta;
   const bool mid = setup_.contact.lever == dem::LeverArm::overlap_midpoint;
-  k.arm0 = mid ? dem::lever_arm<true>(r0, k.delta) : dem::lever_arm<false>(r0, k.delta);
-  k.arm1 = mid ? dem::lever_arm<true>(r1, k.delta) : dem::lever_arm<false>(r1, k.delta);
+  k.arm0 = dem::lever_arm(mid, r0, k.delta);
+  k.arm1 = dem::lever_arm(mid, r1, k.delta);
   const double tx = -k.ny, ty = k.nx;
   const double dvx = y[state_index(1, 3)] - y[state_index(0, 3)];
   const double dvy = y[state_index(1, 4)] - y[state_index(0, 4)];
@@ -144,7 +145,7 @@ PairKinematics TwoDiscModel::kinematics(const double* y) const {
   k.vn = dvx * k.nx + dvy * k.ny;  // the spin part is tangential
   k.vt_centres = dvx * tx + dvy * ty;
   k.vt = k.vt_centres - spin;
-  k.fn_raw = dem::normal_force<false>(dem::normal_spring(setup_.contact.k_n, k.delta), damping_, k.vn);
+  k.fn_raw = dem::normal_force<false>(dem::elastic_normal_force(setup_.contact, k.delta, r0, r1), damping_, k.vn);
   return k;
 }
 
@@ -188,10 +189,12 @@ void TwoDiscModel::rhs(Mode m, const double* y, double* dydt) const {
 }
 
 double TwoDiscModel::normal_force_rate(const PairKinematics& k) const {
-  // f_n = k_n delta - c v_n with delta' = -v_n and v_n = dv . n, so
-  // v_n' = (a_1 - a_0) . n + dv . n' = f_n / m_eff + (dv . t)^2 / distance.
+  // f_n = f(delta) - c v_n with delta' = -v_n and v_n = dv . n, so, with k = df/d delta
+  // the normal law's stiffness and v_n' = (a_1 - a_0) . n + dv . n' = f_n / m_eff + (dv . t)^2 / distance,
+  // f_n' = -k v_n - c v_n'.
   const double vn_rate = k.fn_raw / m_eff_ + k.vt_centres * k.vt_centres / k.distance;
-  return -setup_.contact.k_n * k.vn - damping_ * vn_rate;
+  const double stiffness = dem::normal_stiffness(setup_.contact, k.delta, setup_.radius[0], setup_.radius[1]);
+  return -stiffness * k.vn - damping_ * vn_rate;
 }
 
 void TwoDiscModel::events(Mode m, const double* y, double* g) const {

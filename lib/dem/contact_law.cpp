@@ -5,13 +5,15 @@
 // n = (x_j - x_i)/|x_j - x_i| points from i to j, t = (-n_y, n_x). All forces below are
 // the force on j; i receives the opposite force (Newton's third law, exactly).
 //
-// Normal force (Kelvin-Voigt):  f_n = k_n delta - c v_n,  v_n = (v_rel . n) > 0 opening.
+// Normal force (Kelvin-Voigt):  f_n = f(delta) - c v_n,  v_n = (v_rel . n) > 0 opening,
+//   f the elastic law contact.normal_law (NormalLaws, contact_law_parts.hpp): by default
+//   the linear spring f = k_n delta, the paper's law.
 //   c = 2 zeta sqrt(k_n m_eff) by default (every pair has damping ratio zeta; zeta = 1 is
 //   the paper's "critical damping"), or c = m_eff gamma_n (LAMMPS, one rate for all pairs).
 //   m_eff = m_i m_j / (m_i + m_j); with a fixed grain m_eff = mass of the mobile grain.
 //   Clipping (default on): the TOTAL normal force is clipped at 0, so a contact never
 //   attracts; the dashpot may still reduce the repulsion. A consequence: an unloading
-//   contact stops pushing when k_n delta = c v_n, before delta returns to 0, and the
+//   contact stops pushing when f(delta) = c v_n, before delta returns to 0, and the
 //   discs then separate freely. With clipping off (LAMMPS deck) the linear
 //   spring-dashpot acts until delta = 0 and may pull at the end of a collision.
 //
@@ -26,7 +28,7 @@
 //        the rotations: v_rel = v_j - v_i - (a_i w_i + a_j w_j) t with lever arms a;
 //     3. applies Coulomb: if |k_t s| > mu f_n the contact slides, the force is mu f_n along
 //        -s and the spring is truncated to |s| = mu f_n / k_t (sliding flag set).
-//   f_n in the cap is the total normal force (default, as LAMMPS) or k_n delta.
+//   f_n in the cap is the total normal force (default, as LAMMPS) or f(delta).
 //   No tangential dashpot. Static and dynamic friction coefficients are the same (mu).
 //
 // Torques: the contact force acts at the contact point, a_i n from centre i and -a_j n
@@ -55,6 +57,7 @@
 
 #include "core/error.hpp"
 #include "dem/contact_law_parts.hpp"
+#include "dem/law_values.hpp"
 
 namespace gsr::dem {
 
@@ -67,28 +70,8 @@ struct LawConstants {
   double k_n, k_t, mu;
 };
 
-// The law is written once for a value type V: double (one pair) or Pack (two pairs in one
-// SSE2 register, the x86-64 baseline). Packed IEEE operations round exactly as the scalar
-// ones, and the helpers below give both types the same semantics, so a pair gets the same
-// bits either way.
-#if !defined(__SSE2__)
-#error "the contact loop needs SSE2 (the x86-64 baseline)"
-#endif
-using Pack = double __attribute__((vector_size(16)));
-using PackBits = decltype(Pack{} < Pack{});  // lane masks: all bits set where true
-
-template <class V> V splat(double v);
-template <> inline double splat<double>(double v) { return v; }
-template <> inline Pack splat<Pack>(double v) { return Pack{v, v}; }
-
-inline double abs_of(double v) { return std::fabs(v); }
-inline Pack abs_of(Pack v) {
-  constexpr std::int64_t magnitude = 0x7fffffffffffffff;
-  return (Pack)((PackBits)v & PackBits{magnitude, magnitude});
-}
-// std::min and std::max, written out (for NaN and signed zeros these are their semantics).
-template <class V> V min_of(V a, V b) { return b < a ? b : a; }
-template <class V> V max_of(V a, V b) { return a < b ? b : a; }
+// The law is written once for a value type V (dem/law_values.hpp): double for one pair,
+// Pack for two.
 
 template <class V>
 struct LawResult {
@@ -116,7 +99,7 @@ struct NormalPart {
 // Lever arms, relative velocity, normal force, the advanced spring. vt_previous and
 // touched (1 if the record was touching before this evaluation, else 0) are read by the
 // trapezoid rule only.
-template <class V, bool kMidpointLever, bool kClip, bool kTrapezoid>
+template <class V, class NormalLaw, bool kMidpointLever, bool kClip, bool kTrapezoid>
 inline NormalPart<V> contact_law_normal(const LawConstants& p, V nx, V ny, V delta, V r_i,
                                         V r_j, V dvx, V dvy, V w_i, V w_j, V damping, V xi,
                                         V vt_previous, V touched, double dt_inc) {
@@ -128,7 +111,7 @@ inline NormalPart<V> contact_law_normal(const LawConstants& p, V nx, V ny, V del
   h.a_i = lever_arm<kMidpointLever>(r_i, delta);
   h.a_j = lever_arm<kMidpointLever>(r_j, delta);
   const ContactVelocity<V> v = contact_velocity(nx, ny, h.a_i, h.a_j, dvx, dvy, w_i, w_j);
-  h.fn_elastic = normal_spring(p.k_n, delta);
+  h.fn_elastic = NormalLaw::force(p.k_n, delta, r_i, r_j);
   h.fn = normal_force<kClip>(h.fn_elastic, damping, v.vn);
 
   // The stored spring follows the tangent line of the rotated pair (xi along the new t,
@@ -172,11 +155,11 @@ inline LawResult<V> contact_law_tangential(const LawConstants& p, V nx, V ny,
   return f;
 }
 
-template <class V, bool kMidpointLever, bool kClip, bool kCapOnTotal, bool kTrapezoid>
+template <class V, class NormalLaw, bool kMidpointLever, bool kClip, bool kCapOnTotal, bool kTrapezoid>
 inline LawResult<V> contact_law(const LawConstants& p, V nx, V ny, V delta, V r_i, V r_j,
                                 V dvx, V dvy, V w_i, V w_j, V damping, V xi, V vt_previous,
                                 V touched, double dt_inc) {
-  const NormalPart<V> h = contact_law_normal<V, kMidpointLever, kClip, kTrapezoid>(
+  const NormalPart<V> h = contact_law_normal<V, NormalLaw, kMidpointLever, kClip, kTrapezoid>(
       p, nx, ny, delta, r_i, r_j, dvx, dvy, w_i, w_j, damping, xi, vt_previous, touched, dt_inc);
   return contact_law_tangential<V, kCapOnTotal>(p, nx, ny, h);
 }
@@ -197,6 +180,13 @@ void ContactParams::validate() const {
     bad("zeta", zeta, "a finite damping ratio >= 0");
   if (damping == DampingModel::lammps_single && (!(gamma_n >= 0.0) || !std::isfinite(gamma_n)))
     bad("gamma_n", gamma_n, "a finite damping rate >= 0");
+  if (normal_law >= NormalLaws::size) {
+    std::string names;
+    for (std::uint8_t k = 0; k < NormalLaws::size; ++k)
+      names += (k ? ", " : "") + std::to_string(k) + " " + std::string(normal_law_name(k));
+    throw Error::input("invalid contact parameter",
+                       {"", "contact.normal_law", std::to_string(normal_law), "one of " + names});
+  }
 }
 
 ContactParams ContactParams::lammps_hooke_history(double k_n, double k_t, double mu,
@@ -228,6 +218,18 @@ double damping_ratio(const ContactParams& p, double m_eff) {
   return damping_coefficient(p, m_eff) / (2.0 * std::sqrt(p.k_n * m_eff));
 }
 
+double elastic_normal_force(const ContactParams& p, double delta, double r_i, double r_j) {
+  return with_normal_law(p.normal_law, [&]<class Law>() { return Law::force(p.k_n, delta, r_i, r_j); });
+}
+
+double normal_stiffness(const ContactParams& p, double delta, double r_i, double r_j) {
+  return with_normal_law(p.normal_law, [&]<class Law>() { return Law::stiffness(p.k_n, delta, r_i, r_j); });
+}
+
+double elastic_energy(const ContactParams& p, double delta, double r_i, double r_j) {
+  return with_normal_law(p.normal_law, [&]<class Law>() { return Law::energy(p.k_n, delta, r_i, r_j); });
+}
+
 namespace {
 
 // f.template operator()<b...>() for run-time flags b..., one instantiation per combination.
@@ -241,19 +243,23 @@ decltype(auto) with_flags(F&& f, bool first, Flags... rest) {
   return with_flags<kFlags..., false>(f, rest...);
 }
 
-// Calls f.template operator()<kMid, kClip, kCapOnTotal, kTrapezoid>() for the switches of p.
-// The other evaluators of the law need none of them for the tangential spring: the static
-// network (response/static_network.cpp) solves at rest, where v_t = 0 and both rules add
-// nothing; the CVODE models (crosscheck/packing_model.cpp, two_disc_model.cpp) integrate
+// Calls f.template operator()<NormalLaw, kMid, kClip, kCapOnTotal, kTrapezoid>() for the
+// law and switches of p: one instantiation of the contact loop per combination. The other
+// evaluators of the law need no switch for the tangential spring: the static network
+// (response/static_network.cpp) solves at rest, where v_t = 0 and both rules add nothing;
+// the CVODE models (crosscheck/packing_model.cpp, two_disc_model.cpp) integrate
 // d xi/dt = v_t exactly, the continuous-time law both rules approximate.
 template <class F>
 decltype(auto) with_law_switches(const ContactParams& p, F&& f) {
-  return with_flags(f, p.lever == LeverArm::overlap_midpoint, p.clip_normal,
-                    p.coulomb == CoulombNormal::total,
-                    p.tangential_spring == TangentialSpring::trapezoid);
+  return with_normal_law(p.normal_law, [&]<class Normal>() {
+    return with_flags([&]<bool... kFlags>() { return f.template operator()<Normal, kFlags...>(); },
+                      p.lever == LeverArm::overlap_midpoint, p.clip_normal,
+                      p.coulomb == CoulombNormal::total,
+                      p.tangential_spring == TangentialSpring::trapezoid);
+  });
 }
 
-template <bool kMid, bool kClip, bool kCapOnTotal, bool kTrapezoid>
+template <class NormalLaw, bool kMid, bool kClip, bool kCapOnTotal, bool kTrapezoid>
 void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const ContactArrays& a,
                 double dt_inc, ContactEvents& ev);
 
@@ -264,8 +270,8 @@ ContactForce evaluate_contact(const ContactParams& p, double nx, double ny, doub
                               double w_j, double dt_inc, ContactRecord& rec) {
   const double touched = rec.touching ? 1.0 : 0.0;
   const LawResult<double> r =
-      with_law_switches(p, [&]<bool kMid, bool kClip, bool kCap, bool kTrap>() {
-        return contact_law<double, kMid, kClip, kCap, kTrap>(
+      with_law_switches(p, [&]<class Normal, bool kMid, bool kClip, bool kCap, bool kTrap>() {
+        return contact_law<double, Normal, kMid, kClip, kCap, kTrap>(
             law_constants(p), nx, ny, delta, r_i, r_j, dvx, dvy, w_i, w_j, rec.damping, rec.xi,
             rec.vt_previous, touched, dt_inc);
       });
@@ -277,8 +283,8 @@ ContactForce evaluate_contact(const ContactParams& p, double nx, double ny, doub
 
 void accumulate_contact_forces(const ContactParams& p, std::vector<ContactRecord>& pairs,
                                const ContactArrays& a, double dt_inc, ContactEvents& ev) {
-  with_law_switches(p, [&]<bool kMid, bool kClip, bool kCap, bool kTrap>() {
-    accumulate<kMid, kClip, kCap, kTrap>(p, pairs, a, dt_inc, ev);
+  with_law_switches(p, [&]<class Normal, bool kMid, bool kClip, bool kCap, bool kTrap>() {
+    accumulate<Normal, kMid, kClip, kCap, kTrap>(p, pairs, a, dt_inc, ev);
   });
 }
 
@@ -322,8 +328,6 @@ template <class V> V load(const double* v) {
   return x;
 }
 template <class V> void store(double* v, V x) { std::memcpy(v, &x, sizeof x); }
-inline double square_root(double v) { return std::sqrt(v); }
-inline Pack square_root(Pack v) { return (Pack)_mm_sqrt_pd((__m128d)v); }
 // One 0/1 byte per lane of a comparison's result.
 inline void store_flags(std::uint8_t* out, bool m) { out[0] = m ? 1 : 0; }
 inline void store_flags(std::uint8_t* out, PackBits m) {
@@ -353,7 +357,7 @@ inline void separations(const ContactArrays& a, const ContactRecord* rec, BlockA
 }
 
 // Pass 2a for the kLanes<V> pairs rec[0..], into the block's arrays at k.
-template <class V, bool kMid, bool kClip, bool kTrap>
+template <class V, class NormalLaw, bool kMid, bool kClip, bool kTrap>
 inline void law_normal_on_pairs(const LawConstants& law, const ContactArrays& a,
                                 const ContactRecord* rec, BlockArrays& b, std::size_t k,
                                 double dt_inc) {
@@ -375,7 +379,7 @@ inline void law_normal_on_pairs(const LawConstants& law, const ContactArrays& a,
   const V rsum = r_i + r_j;
   store_flags(b.apart + k, dx * dx + dy * dy > rsum * rsum);
   const V inv_d = load<V>(b.inv_d + k);
-  const NormalPart<V> h = contact_law_normal<V, kMid, kClip, kTrap>(
+  const NormalPart<V> h = contact_law_normal<V, NormalLaw, kMid, kClip, kTrap>(
       law, dx * inv_d, dy * inv_d, rsum - load<V>(b.d + k), r_i, r_j,
       gather<V>(a.vx, jj) - gather<V>(a.vx, ii), gather<V>(a.vy, jj) - gather<V>(a.vy, ii),
       gather<V>(a.w, ii), gather<V>(a.w, jj), load<V>(damping), load<V>(xi),
@@ -404,7 +408,7 @@ inline void law_tangential_on_pairs(const LawConstants& law, BlockArrays& b, std
   store_flags(b.slip + k, f.slip);
 }
 
-template <bool kMid, bool kClip, bool kCapOnTotal, bool kTrap>
+template <class NormalLaw, bool kMid, bool kClip, bool kCapOnTotal, bool kTrap>
 void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const ContactArrays& a,
                 double dt_inc, ContactEvents& ev) {
   const LawConstants law = law_constants(p);
@@ -434,9 +438,9 @@ void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const
     if (even < m) separations<double>(a, block + even, b, even);
     // 2a, 2b. the law, in two halves
     for (std::size_t k = 0; k < even; k += 2)
-      law_normal_on_pairs<Pack, kMid, kClip, kTrap>(law, a, block + k, b, k, dt_inc);
+      law_normal_on_pairs<Pack, NormalLaw, kMid, kClip, kTrap>(law, a, block + k, b, k, dt_inc);
     if (even < m)
-      law_normal_on_pairs<double, kMid, kClip, kTrap>(law, a, block + even, b, even, dt_inc);
+      law_normal_on_pairs<double, NormalLaw, kMid, kClip, kTrap>(law, a, block + even, b, even, dt_inc);
     for (std::size_t k = 0; k < even; k += 2) law_tangential_on_pairs<Pack, kCapOnTotal>(law, b, k);
     if (even < m) law_tangential_on_pairs<double, kCapOnTotal>(law, b, even);
     // 3. contacts, springs and sums, in (i, j) order

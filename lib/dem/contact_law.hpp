@@ -1,11 +1,14 @@
 // The contact law between two discs (Kelvin-Voigt normal force, incremental tangential
 // spring with a Coulomb cap). The physics is written out, step by step, in contact_law.cpp;
-// this header holds its parameters, the per-contact record and the two entry points.
+// its parts, the elastic normal laws among them, in contact_law_parts.hpp; this header
+// holds its parameters, the per-contact record and the entry points.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <vector>
+
+#include "dem/contact_law_parts.hpp"
 
 namespace gsr::dem {
 
@@ -46,6 +49,7 @@ struct ContactParams {
   CoulombNormal coulomb = CoulombNormal::total;
   LeverArm lever = LeverArm::overlap_midpoint;
   TangentialSpring tangential_spring = TangentialSpring::rectangle;
+  std::uint8_t normal_law = 0;  // position in NormalLaws (contact_law_parts.hpp); 0 linear
 
   // Throws gsr::Error::input naming the offending key (prefix "contact.").
   void validate() const;
@@ -69,6 +73,9 @@ struct ContactParams {
     v.option("lever_arm", lever, 2, "lever_arm (0 R - delta/2, 1 R)");
     v.optional_option("tangential_spring", tangential_spring, 2,
                       "tangential spring update (0 rectangle, 1 trapezoid); absent: 0");
+    v.optional_option("normal_law", normal_law, static_cast<int>(NormalLaws::size),
+                      "elastic normal law: position in dem::NormalLaws (lib/dem/contact_law_parts.hpp); "
+                      "absent: 0, the linear spring");
   }
 
   // The law of the LAMMPS reference deck (pair gran/hooke/history, bench/lammps/in.rl):
@@ -84,6 +91,13 @@ double effective_mass(double m_i, bool fixed_i, double m_j, bool fixed_j);
 double damping_coefficient(const ContactParams& p, double m_eff);
 // Damping ratio c / (2 sqrt(k_n m_eff)) of that pair.
 double damping_ratio(const ContactParams& p, double m_eff);
+
+// The elastic normal force, its stiffness d/d delta and its energy by the law p.normal_law,
+// for the evaluators that choose the law at run time (the contact loop chooses it at
+// compile time).
+double elastic_normal_force(const ContactParams& p, double delta, double r_i, double r_j);
+double normal_stiffness(const ContactParams& p, double delta, double r_i, double r_j);
+double elastic_energy(const ContactParams& p, double delta, double r_i, double r_j);
 
 // One candidate pair of the neighbour list with its contact history. Ordered by (i, j),
 // i < j. The history (tangential spring, sliding flag) lives as long as the discs touch.

@@ -4,12 +4,12 @@
 // the CVODE models of the cross-check. Each part is one pure function of its inputs, so an
 // evaluator that calls it computes the part with the same operations in the same order.
 //
-// Given the unit normal n from i to j (each evaluator gets it from the separation in its
-// own way) and the overlap delta:
+//   pair_geometry     the distance, unit normal and overlap of a pair from its separation;
 //   lever_arm         the distance from a centre to the contact point;
 //   contact_velocity  v_n (opening > 0) and v_t of the contact points, rotations included;
-//   normal_spring     the elastic normal force k_n delta;
-//   normal_force      the Kelvin-Voigt force k_n delta - c v_n, optionally clipped at 0;
+//   NormalLaws        the elastic normal force f(delta), its stiffness df/d delta and its
+//                     energy, one type per law (the key contact.normal_law names it);
+//   normal_force      the Kelvin-Voigt force f(delta) - c v_n, optionally clipped at 0;
 //   contact_force     the force on j (i gets the opposite) and the torques on both discs
 //                     of a contact with normal force f_n and signed tangential force f_t.
 // The tangential spring's update and its Coulomb cap stay with each evaluator: the engine
@@ -17,15 +17,46 @@
 // and the CVODE models integrate d xi/dt = v_t with root finding at every regime change.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <string_view>
+#include <type_traits>
+#include <utility>
+
+#include "dem/law_values.hpp"
 
 namespace gsr::dem {
+
+template <class V>
+struct PairGeometry {
+  V distance;   // |x_j - x_i|
+  V nx, ny;     // unit normal from i to j
+  V delta;      // overlap R_i + R_j - distance (> 0 touching)
+};
+
+// From the separation (dx, dy) = x_j - x_i (+ the periodic shift). n = separation /
+// distance: the static network and the CVODE models divide; the engine's contact loop
+// multiplies by the reciprocal it computes in a packed pass of its own (contact_law.cpp),
+// one rounding apart. Throws nothing: a caller that needs distance > 0 checks it.
+inline PairGeometry<double> pair_geometry(double dx, double dy, double r_i, double r_j) {
+  PairGeometry<double> g;
+  g.distance = std::sqrt(dx * dx + dy * dy);
+  g.nx = dx / g.distance;
+  g.ny = dy / g.distance;
+  g.delta = r_i + r_j - g.distance;
+  return g;
+}
 
 // R - delta/2 (kMidpoint: the arms sum to |x_j - x_i|) or R.
 template <bool kMidpoint, class V>
 inline V lever_arm(V radius, V delta) {
   if constexpr (kMidpoint) return radius - 0.5 * delta;
   else return radius;
+}
+// The same with the choice made at run time (the evaluators outside the contact loop).
+inline double lever_arm(bool midpoint, double radius, double delta) {
+  return midpoint ? lever_arm<true>(radius, delta) : lever_arm<false>(radius, delta);
 }
 
 template <class V>
@@ -43,13 +74,64 @@ inline ContactVelocity<V> contact_velocity(V nx, V ny, V a_i, V a_j, V dvx, V dv
   return {vrx * nx + vry * ny, vrx * tx + vry * ty};
 }
 
-// The elastic normal force of a linear spring.
-template <class V>
-inline V normal_spring(double k_n, V delta) {
-  return k_n * delta;
+// The elastic normal laws. Each is a type with
+//   name                           its value of the key contact.normal_law;
+//   force(k_n, delta, r_i, r_j)    the elastic normal force, for V = double or Pack, and
+//                                  for any delta (the contact loop evaluates pairs that
+//                                  do not touch and drops the result; the static network
+//                                  lets a contact of its fixed network go into tension);
+//   stiffness(k_n, delta, r_i, r_j)  d force / d delta (the static network's Jacobian, the
+//                                  rate of the normal force at a CVODE event);
+//   energy(k_n, delta, r_i, r_j)   the elastic energy, the integral of force from 0.
+// k_n is the law's stiffness scale (contact.kappa times the pressure). The time step is
+// set from k_n as the linear law's t_c: a law whose stiffness exceeds k_n at the overlaps
+// a scene reaches needs more steps per contact time. tests/dem/test_normal_laws.cpp checks
+// stiffness and energy against force for every law of the list.
+struct LinearSpring {
+  static constexpr std::string_view name = "linear";
+  template <class V>
+  static V force(double k_n, V delta, V, V) {
+    return k_n * delta;
+  }
+  static double stiffness(double k_n, double, double, double) { return k_n; }
+  static double energy(double k_n, double delta, double, double) { return 0.5 * k_n * delta * delta; }
+};
+
+template <class... Laws>
+struct LawList {
+  static constexpr std::size_t size = sizeof...(Laws);
+};
+
+// The laws by index: ContactParams::normal_law is the position in this list (0, the
+// default, is kept out of artifacts, so the first entry stays the linear spring).
+using NormalLaws = LawList<LinearSpring>;
+
+// f.template operator()<Law>() for the law at `index` of NormalLaws (index < size).
+template <class F, class... Laws>
+decltype(auto) with_normal_law(LawList<Laws...>, std::uint8_t index, F&& f) {
+  using Result = decltype(f.template operator()<LinearSpring>());
+  if constexpr (std::is_void_v<Result>) {
+    std::uint8_t k = 0;
+    ((k++ == index ? (f.template operator()<Laws>(), true) : false) || ...);
+  } else {
+    Result r{};
+    std::uint8_t k = 0;
+    ((k++ == index ? (r = f.template operator()<Laws>(), true) : false) || ...);
+    return r;
+  }
+}
+template <class F>
+decltype(auto) with_normal_law(std::uint8_t index, F&& f) {
+  return with_normal_law(NormalLaws{}, index, std::forward<F>(f));
 }
 
-// k_n delta - c v_n from the elastic part k_n delta; kClip: never below 0 (no attraction).
+// The name of the law at `index`, or an empty view past the end.
+inline std::string_view normal_law_name(std::uint8_t index) {
+  if (index >= NormalLaws::size) return {};
+  return with_normal_law(index, []<class Law>() { return Law::name; });
+}
+
+// f(delta) - c v_n from the elastic part f(delta); kClip: never below 0 (no attraction).
 template <bool kClip, class V>
 inline V normal_force(V elastic, V damping, V vn) {
   const V f = elastic - damping * vn;

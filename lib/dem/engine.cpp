@@ -173,7 +173,7 @@ Engine::Engine(const Packing& pk, const EngineParams& params)
     const double dx = state_.x[0][c.j] - state_.x[0][c.i] + c.shift;
     const double dy = state_.y[0][c.j] - state_.y[0][c.i];
     const double delta = state_.radius[c.i] + state_.radius[c.j] - std::sqrt(dx * dx + dy * dy);
-    e += 0.5 * k_max * delta * delta;
+    e += elastic_energy(params_.contact, delta, state_.radius[c.i], state_.radius[c.j]);
   }
   energy_reference_ = std::max(e, 1e-6 * k_max * r_min * r_min);
 }

@@ -16,6 +16,18 @@ double target_width(const GrainsParams& g, const BoxParams& box) {
                    box.expected_solid_fraction);
 }
 
+std::uint8_t normal_law_of(const ContactParams& contact, const std::string& file) {
+  if (contact.normal_law.empty()) return 0;  // the key absent: the linear spring
+  std::string known;
+  for (std::uint8_t k = 0; k < dem::NormalLaws::size; ++k) {
+    if (dem::normal_law_name(k) == contact.normal_law) return k;
+    known += (k ? ", " : "") + std::string(dem::normal_law_name(k));
+  }
+  throw Error::input("unknown normal law",
+                     {.file = file, .key = "contact.normal_law", .value = contact.normal_law,
+                      .expected = "one of " + known});
+}
+
 dem::EngineParams engine_params(const GrainsParams& grains, const ContactParams& contact,
                                 const IntegratorParams& integrator, const dem::Packing& packing) {
   double mobile_mass = 0.0;
@@ -44,6 +56,7 @@ dem::EngineParams engine_params(const GrainsParams& grains, const ContactParams&
   e.contact.lever = dem::LeverArm::overlap_midpoint;
   e.contact.tangential_spring = contact.tangential_spring == "trapezoid" ? dem::TangentialSpring::trapezoid
                                                                        : dem::TangentialSpring::rectangle;
+  e.contact.normal_law = normal_law_of(contact);
   const double t_c = dem::pi * std::sqrt(m_min / e.contact.k_n);
   e.dt = t_c / static_cast<double>(integrator.steps_per_contact_time);
   e.scheme = integrator.scheme == "velocity-verlet" ? dem::Scheme::velocity_verlet : dem::Scheme::gear4;

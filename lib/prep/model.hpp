@@ -10,8 +10,13 @@
 //           "lammps-single": one rate gamma_n = 2 zeta sqrt(k_n / m_min) for all pairs,
 //           the LAMMPS reference deck's law (cross-checks only).
 // The normal force is clipped at zero (no attraction) and the Coulomb cap uses the total
-// normal force, as docs/dem-engine.md explains; the lever arm is R - delta/2.
+// normal force, as docs/dem-engine.md explains; the lever arm is R - delta/2. The elastic
+// normal law (contact.normal_law) is the linear spring k_n delta unless the workflow names
+// another law of dem::NormalLaws.
 #pragma once
+
+#include <cstdint>
+#include <string>
 
 #include "core/workflow.hpp"
 #include "dem/engine.hpp"
@@ -24,6 +29,10 @@ double mean_square_radius(const GrainsParams& grains);
 // Periodic width giving the layer its aspect ratio at the expected solid fraction:
 // W = sqrt(aspect N pi <R^2> / phi)  (from N pi <R^2> = phi W h and W = aspect h).
 double target_width(const GrainsParams& grains, const BoxParams& box);
+
+// The position in dem::NormalLaws of contact.normal_law ("" is the linear spring). Throws
+// Error::input naming the key, the file and the known laws for an unknown name.
+std::uint8_t normal_law_of(const ContactParams& contact, const std::string& file = "");
 
 // The engine parameters for `packing` (its mobile grains set P).
 dem::EngineParams engine_params(const GrainsParams& grains, const ContactParams& contact,

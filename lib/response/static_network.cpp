@@ -20,7 +20,8 @@ struct ContactGeometry {
   double nx, ny, tx, ty;  // unit normal (i -> j) and tangent t = (-n_y, n_x)
   double length, overlap;
   double a_i, a_j;        // lever arms R - delta/2
-  double f_n, f_t;        // k_n delta (no clipping: the network is fixed) and the spring force
+  double f_n, f_t;        // f(delta) (no clipping: the network is fixed) and the spring force
+  double stiffness;       // df/d delta of the normal law
   bool capped;            // |k_t xi| > mu f_n: the contact slides, f_t = slip mu f_n
   double slip;            // sign of f_t when capped
 };
@@ -28,17 +29,18 @@ struct ContactGeometry {
 ContactGeometry geometry(const StaticNetwork::Contact& c, const StaticState& s, std::size_t k,
                          const std::vector<double>& radius, const dem::ContactParams& p) {
   ContactGeometry g;
-  const double dx = s.x[c.j] - s.x[c.i] + c.shift;
-  const double dy = s.y[c.j] - s.y[c.i];
-  g.length = std::sqrt(dx * dx + dy * dy);
-  g.nx = dx / g.length;
-  g.ny = dy / g.length;
+  const double r_i = radius[c.i], r_j = radius[c.j];
+  const dem::PairGeometry<double> pg = dem::pair_geometry(s.x[c.j] - s.x[c.i] + c.shift, s.y[c.j] - s.y[c.i], r_i, r_j);
+  g.length = pg.distance;
+  g.nx = pg.nx;
+  g.ny = pg.ny;
   g.tx = -g.ny;
   g.ty = g.nx;
-  g.overlap = radius[c.i] + radius[c.j] - g.length;
-  g.a_i = dem::lever_arm<true>(radius[c.i], g.overlap);  // the midpoint arm (the constructor checks)
-  g.a_j = dem::lever_arm<true>(radius[c.j], g.overlap);
-  g.f_n = dem::normal_spring(p.k_n, g.overlap);
+  g.overlap = pg.delta;
+  g.a_i = dem::lever_arm<true>(r_i, g.overlap);  // the midpoint arm (the constructor checks)
+  g.a_j = dem::lever_arm<true>(r_j, g.overlap);
+  g.f_n = dem::elastic_normal_force(p, g.overlap, r_i, r_j);
+  g.stiffness = dem::normal_stiffness(p, g.overlap, r_i, r_j);
   g.f_t = -p.k_t * s.xi[k];
   // Coulomb, as the engine: a spring beyond the cap slides at the cap. During a polish the
   // regime of each contact is frozen (s.slip: 0 stick, +-1 sliding with that sign of f_t).
@@ -114,8 +116,9 @@ StaticForces StaticNetwork::forces(const StaticState& s, const std::vector<doubl
 
 // Solves J d = rhs for the mobile DOFs, J = dG/du the Jacobian of the residual G (the
 // forces above on mobile discs) with the springs following incrementally. Per sticking
-// contact, with r = u_j - u_i (docs/response.md; sliding contacts: f_t = slip mu k_n delta):
-//   dF_j/dr      = -k_n n n^T - k_t t t^T + (f_n/L) t t^T - (f_t/L) n t^T
+// contact, with r = u_j - u_i and k = df_n/d delta the normal law's stiffness (k_n for the
+// linear spring; docs/response.md; sliding contacts: f_t = slip mu f_n):
+//   dF_j/dr      = -k n n^T - k_t t t^T + (f_n/L) t t^T - (f_t/L) n t^T
 //   dF_j/dth_i,j = k_t a_{i,j} t
 //   dtau_i/dr    = -(f_t/2) n^T + k_t a_i t^T      dtau_i/dth_i = -k_t a_i^2, dtau_i/dth_j = -k_t a_i a_j
 //   dtau_j/dr    = -(f_t/2) n^T + k_t a_j t^T      dtau_j/dth_j = -k_t a_j^2, dtau_j/dth_i = -k_t a_i a_j
@@ -131,16 +134,17 @@ std::shared_ptr<const StaticNetwork::Factorization> StaticNetwork::factor(const 
     const double n[2] = {g.nx, g.ny}, t[2] = {g.tx, g.ty};
     const double arm[2] = {g.a_i, g.a_j};
     // Derivatives of f_t: sticking f_t = -k_t xi (dxi = dr.t - a_i dth_i - a_j dth_j);
-    // sliding f_t = slip mu k_n delta (d delta = -n.dr), independent of the rotations.
+    // sliding f_t = slip mu f_n (d delta = -n.dr), independent of the rotations.
+    const double k_law = g.stiffness;
     double gr[2], gth[2];
     for (int b = 0; b < 2; ++b) {
-      gr[b] = g.capped ? -g.slip * params_.contact.mu * kn * n[b] : -kt * t[b];
+      gr[b] = g.capped ? -g.slip * params_.contact.mu * k_law * n[b] : -kt * t[b];
       gth[b] = g.capped ? 0.0 : kt * arm[b];
     }
     double A[2][2];
     for (int a = 0; a < 2; ++a)
       for (int b = 0; b < 2; ++b)
-        A[a][b] = -kn * n[a] * n[b] + t[a] * gr[b] + (g.f_n / g.length) * t[a] * t[b] -
+        A[a][b] = -k_law * n[a] * n[b] + t[a] * gr[b] + (g.f_n / g.length) * t[a] * t[b] -
                   (g.f_t / g.length) * n[a] * t[b];
     // Rows: G of disc (0: i, 1: j), columns: u of disc (0: i, 1: j). dG/du as 3x3 blocks.
     const std::uint32_t disc[2] = {c.i, c.j};

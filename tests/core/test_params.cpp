@@ -239,3 +239,28 @@ TEST_CASE("contact.tangential_spring: rectangle is the key absent, trapezoid is 
   CHECK(input_error(with("  tangential_spring: midpoint\n")).find("contact.tangential_spring") != std::string::npos);
   for (const auto& p : {absent, rect, trap}) std::filesystem::remove(p);
 }
+
+TEST_CASE("contact.normal_law: linear is the key absent, another name is written as it is") {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto write = [&](const std::string& name, const std::string& line) {
+    std::string yaml = base;
+    yaml.insert(yaml.find("  damping: critical-per-pair\n"), line);
+    const auto path = dir / ("gsr-normal-" + name + ".yaml");
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    std::fputs(yaml.c_str(), f);
+    std::fclose(f);
+    return path;
+  };
+  const auto absent = write("absent", ""), linear = write("linear", "  normal_law: linear\n"),
+             other = write("other", "  normal_law: hertz\n");
+  const auto text = [](const std::filesystem::path& p) {
+    gsr::Workflow w = gsr::load_workflow(p);
+    w.file.clear();
+    return gsr::params::canonical_text(w);
+  };
+  CHECK(text(absent).find("normal_law") == std::string::npos);
+  CHECK(text(linear) == text(absent));  // the default's parameter files are those without the key
+  CHECK(text(other).find("normal_law: ") != std::string::npos);  // the name is checked by prep
+  CHECK(text(other).find("hertz") != std::string::npos);
+  for (const auto& p : {absent, linear, other}) std::filesystem::remove(p);
+}

@@ -50,11 +50,19 @@ def disc(x, y, R, vx=0.0, vy=0.0, w=0.0, fixed=False):
             "R": float(R), "fixed": fixed}
 
 
+# The elastic normal laws by the name of the key contact.normal_law, as
+# lib/dem/contact_law_parts.hpp states them: force(k_n, delta, R_i, R_j), exact.
+NORMAL_LAWS = {
+    "linear": lambda k_n, delta, R_i, R_j: k_n * delta,
+}
+
+
 def law(k_n, k_t, mu, damping, density=1.0, clip=True, coulomb="total", lever="midpoint",
-        spring="rectangle"):
+        spring="rectangle", normal="linear"):
     return {"k_n": float(k_n), "k_t": float(k_t), "mu": float(mu),
             "damping": {k: float(v) for k, v in damping.items()}, "density": float(density),
-            "clip": clip, "coulomb": coulomb, "lever": lever, "tangential_spring": spring}
+            "clip": clip, "coulomb": coulomb, "lever": lever, "tangential_spring": spring,
+            "normal_law": normal}
 
 
 def expected(case):
@@ -108,7 +116,8 @@ def expected(case):
     v_n, v_t = dot(v_rel, n), dot(v_rel, t)
 
     # Kelvin-Voigt normal force, the total optionally clipped at 0.
-    f_n = k_n * delta - c * v_n
+    f_elastic = NORMAL_LAWS[p["normal_law"]](k_n, delta, R_i, R_j)
+    f_n = f_elastic - c * v_n
     clipped = p["clip"] and f_n < 0
     if clipped:
         f_n = Q(0)
@@ -125,7 +134,7 @@ def expected(case):
         xi_adv = F(case["xi"]) + v_t * dt
         vt_after = F(case["vt_previous"])
     f_trial = -k_t * xi_adv
-    cap = mu * (abs(f_n) if p["coulomb"] == "total" else k_n * delta)
+    cap = mu * (abs(f_n) if p["coulomb"] == "total" else f_elastic)
     sliding = abs(f_trial) > cap
     if sliding:  # mu N against the spring, the spring truncated to the cap
         f_t = -sign(xi_adv) * cap
@@ -143,7 +152,7 @@ def expected(case):
 
     # Scales of the tolerance: the largest terms whose rounding enters each result.
     speed = max(sqrt(dot(v_rel, v_rel)), abs(F(case["vt_previous"])))
-    force_scale = max(k_n * delta, c * speed, k_t * (abs(F(case["xi"])) + speed * dt),
+    force_scale = max(f_elastic, c * speed, k_t * (abs(F(case["xi"])) + speed * dt),
                       abs(f_n), abs(f_t), cap)
     spring_scale = max(abs(F(case["xi"])), abs(xi_adv), speed * dt, force_scale / k_n)
     # The static network's frozen regimes: the same f_n with f_t held at the full spring

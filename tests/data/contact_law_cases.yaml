@@ -16,6 +16,7 @@ cases:
       coulomb: "total"
       lever: "midpoint"
       tangential_spring: "rectangle"
+      normal_law: "linear"
     disc_i:
       x: 2.0
       y: 1.0
@@ -73,6 +74,7 @@ cases:
       coulomb: "total"
       lever: "midpoint"
       tangential_spring: "rectangle"
+      normal_law: "linear"
     disc_i:
       x: 1.0
       y: 1.0
@@ -130,6 +132,7 @@ cases:
       coulomb: "total"
       lever: "midpoint"
       tangential_spring: "rectangle"
+      normal_law: "linear"
     disc_i:
       x: 0.0
       y: 0.0
@@ -187,6 +190,7 @@ cases:
       coulomb: "total"
       lever: "midpoint"
       tangential_spring: "rectangle"
+      normal_law: "linear"
     disc_i:
       x: 0.0
       y: 0.0
@@ -244,6 +248,7 @@ cases:
       coulomb: "total"
       lever: "midpoint"
       tangential_spring: "rectangle"
+      normal_law: "linear"
     disc_i:
       x: 3.0
       y: 2.0
@@ -301,6 +306,7 @@ cases:
       coulomb: "total"
       lever: "midpoint"
       tangential_spring: "rectangle"
+      normal_law: "linear"
     disc_i:
       x: 0.0
       y: 0.0
@@ -358,6 +364,7 @@ cases:
       coulomb: "elastic"
       lever: "midpoint"
       tangential_spring: "rectangle"
+      normal_law: "linear"
     disc_i:
       x: 0.0
       y: 0.0
@@ -415,6 +422,7 @@ cases:
       coulomb: "total"
       lever: "midpoint"
       tangential_spring: "rectangle"
+      normal_law: "linear"
     disc_i:
       x: 5.0
       y: 5.0
@@ -472,6 +480,7 @@ cases:
       coulomb: "total"
       lever: "radius"
       tangential_spring: "rectangle"
+      normal_law: "linear"
     disc_i:
       x: 5.0
       y: 5.0
@@ -529,6 +538,7 @@ cases:
       coulomb: "total"
       lever: "midpoint"
       tangential_spring: "rectangle"
+      normal_law: "linear"
     disc_i:
       x: 0.25
       y: 3.0
@@ -586,6 +596,7 @@ cases:
       coulomb: "total"
       lever: "midpoint"
       tangential_spring: "rectangle"
+      normal_law: "linear"
     disc_i:
       x: 4.0
       y: 0.0
@@ -643,6 +654,7 @@ cases:
       coulomb: "total"
       lever: "midpoint"
       tangential_spring: "rectangle"
+      normal_law: "linear"
     disc_i:
       x: 0.0
       y: 0.0
@@ -700,6 +712,7 @@ cases:
       coulomb: "total"
       lever: "midpoint"
       tangential_spring: "rectangle"
+      normal_law: "linear"
     disc_i:
       x: 0.0
       y: 0.0
@@ -776,6 +789,7 @@ cases:
       coulomb: "total"
       lever: "midpoint"
       tangential_spring: "rectangle"
+      normal_law: "linear"
     disc_i:
       x: 2.0
       y: 2.0
@@ -852,6 +866,7 @@ cases:
       coulomb: "total"
       lever: "midpoint"
       tangential_spring: "rectangle"
+      normal_law: "linear"
     disc_i:
       x: 1.0
       y: 1.0
@@ -928,6 +943,7 @@ cases:
       coulomb: "total"
       lever: "midpoint"
       tangential_spring: "rectangle"
+      normal_law: "linear"
     disc_i:
       x: 0.0
       y: 0.0
@@ -1004,6 +1020,7 @@ cases:
       coulomb: "total"
       lever: "midpoint"
       tangential_spring: "rectangle"
+      normal_law: "linear"
     disc_i:
       x: 7.0
       y: 1.9
@@ -1080,6 +1097,7 @@ cases:
       coulomb: "total"
       lever: "radius"
       tangential_spring: "rectangle"
+      normal_law: "linear"
     disc_i:
       x: 0.0
       y: 0.0
@@ -1137,6 +1155,7 @@ cases:
       coulomb: "total"
       lever: "midpoint"
       tangential_spring: "rectangle"
+      normal_law: "linear"
     disc_i:
       x: 0.0
       y: 0.0
@@ -1182,6 +1201,7 @@ cases:
       coulomb: "total"
       lever: "midpoint"
       tangential_spring: "trapezoid"
+      normal_law: "linear"
     disc_i:
       x: 3.0
       y: 2.0
@@ -1239,6 +1259,7 @@ cases:
       coulomb: "total"
       lever: "midpoint"
       tangential_spring: "trapezoid"
+      normal_law: "linear"
     disc_i:
       x: 3.0
       y: 2.0
@@ -1296,6 +1317,7 @@ cases:
       coulomb: "total"
       lever: "midpoint"
       tangential_spring: "trapezoid"
+      normal_law: "linear"
     disc_i:
       x: 0.0
       y: 0.0
@@ -1353,6 +1375,7 @@ cases:
       coulomb: "total"
       lever: "radius"
       tangential_spring: "trapezoid"
+      normal_law: "linear"
     disc_i:
       x: 5.0
       y: 5.0
@@ -1410,6 +1433,7 @@ cases:
       coulomb: "total"
       lever: "midpoint"
       tangential_spring: "trapezoid"
+      normal_law: "linear"
     disc_i:
       x: 0.0
       y: 0.0

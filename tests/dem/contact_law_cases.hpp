@@ -104,6 +104,11 @@ inline std::vector<LawCase> load_contact_law_cases() {
     c.params.tangential_spring = law["tangential_spring"].as<std::string>() == "trapezoid"
                                      ? TangentialSpring::trapezoid
                                      : TangentialSpring::rectangle;
+    const std::string normal = law["normal_law"].as<std::string>();
+    c.params.normal_law = NormalLaws::size;
+    for (std::uint8_t k = 0; k < NormalLaws::size; ++k)
+      if (normal_law_name(k) == normal) c.params.normal_law = k;
+    REQUIRE_MESSAGE(c.params.normal_law < NormalLaws::size, "unknown normal law " << normal);
     c.density = law["density"].as<double>();
     REQUIRE(law["damping"].size() == 1);
     const auto damping = *law["damping"].begin();

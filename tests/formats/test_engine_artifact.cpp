@@ -131,6 +131,7 @@ TEST_CASE("the default law writes neither the switch nor v_t(t), and reads back 
   const auto in = gsr::artifact::ArtifactReader::open(path, kCheckpoint);
   CHECK(!in.has("engine/pairs/vt_previous"));
   CHECK(!in.has("model/tangential_spring"));
+  CHECK(!in.has("model/normal_law"));  // the linear spring, the default: absent
   CHECK(in.uint8s("model/switches").size() == 6);  // the default law's six switches, unchanged
   CHECK(read_engine_params(in).contact.tangential_spring == TangentialSpring::rectangle);
   CHECK(test::same_state(engine.snapshot(), read_snapshot(in)));
@@ -149,5 +150,21 @@ TEST_CASE("a model switch out of range is refused with the dataset named") {
   }
   const auto in = gsr::artifact::ArtifactReader::open(path, kCheckpoint);
   CHECK_THROWS_WITH(read_engine_params(in), doctest::Contains("model/tangential_spring"));
+  fs::remove(path);
+}
+
+TEST_CASE("a normal law past dem::NormalLaws is refused with the dataset named") {
+  const Packing p = test::grid_packing(30, 10.0, 2.02, 2.1, 0.5, 3);
+  const EngineParams e = test::paper_params(p);
+  const fs::path path = temp_file("bad-law.h5");
+  {
+    gsr::artifact::ArtifactWriter out(path, kCheckpoint, {.stage = "test"});
+    write_engine_params(out, e);
+    out.write<std::uint8_t>("model/normal_law", std::vector<std::uint8_t>{std::uint8_t(NormalLaws::size)}, "1",
+                            "out of range");
+    out.commit();
+  }
+  const auto in = gsr::artifact::ArtifactReader::open(path, kCheckpoint);
+  CHECK_THROWS_WITH(read_engine_params(in), doctest::Contains("model/normal_law"));
   fs::remove(path);
 }

@@ -81,6 +81,18 @@ TEST_CASE("model: k_n = kappa P and dt = t_c / n for the smallest pair") {
   trapezoid.contact.tangential_spring = "trapezoid";
   CHECK(prep::engine_params(trapezoid.grains, trapezoid.contact, trapezoid.integrator, p).contact.tangential_spring ==
         dem::TangentialSpring::trapezoid);
+  // The normal law: the linear spring unless the workflow names another; an unknown name
+  // is refused with its key.
+  CHECK(e.contact.normal_law == 0);
+  PrepareParams unknown = params;
+  unknown.contact.normal_law = "hookean";
+  CHECK_THROWS_WITH(prep::normal_law_of(unknown.contact, "w.yaml"), doctest::Contains("contact.normal_law"));
+  CHECK_THROWS_WITH(prep::normal_law_of(unknown.contact, "w.yaml"), doctest::Contains("linear"));
+  for (std::uint8_t k = 0; k < dem::NormalLaws::size; ++k) {
+    PrepareParams named = params;
+    named.contact.normal_law = std::string(dem::normal_law_name(k));
+    CHECK(prep::engine_params(named.grains, named.contact, named.integrator, p).contact.normal_law == k);
+  }
   // The width follows the aspect ratio at the expected solid fraction.
   CHECK(prep::target_width(params.grains, params.box) ==
         doctest::Approx(std::sqrt(4.0 * 100 * dem::pi * (7.0 / 12.0) / 0.82)).epsilon(1e-14));

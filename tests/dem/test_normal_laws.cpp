@@ -1,0 +1,91 @@
+// Every elastic normal law of dem::NormalLaws (contact_law_parts.hpp) against its own
+// definition: the stiffness and the energy each evaluator takes from the law agree with
+// the force (central differences), the force vanishes at zero overlap, two pairs in one
+// SSE2 register give each pair's scalar bits, and the run-time dispatch reaches each law.
+// A law added to the list is tested here without a line of its own.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstring>
+#include <set>
+#include <string>
+
+#include "core/error.hpp"
+#include "dem/contact_law.hpp"
+
+using namespace gsr::dem;
+
+namespace {
+
+template <class Law>
+void check_law() {
+  CAPTURE(std::string(Law::name));
+  const double k_n = 2.5e4;
+  const double radii[][2] = {{0.5, 0.5}, {0.5, 0.9}, {1.0, 0.6}};
+  CHECK(Law::force(k_n, 0.0, 0.5, 0.5) == 0.0);
+  CHECK(Law::energy(k_n, 0.0, 0.5, 0.5) == 0.0);
+  for (const auto& r : radii) {
+    // Overlaps of a packing at rest (delta / R ~ 1e-3) and of a hard collision; a small
+    // tension, which the static network's fixed contacts may reach.
+    for (double delta : {-2e-4, 1e-5, 1e-3, 2e-2, 0.1}) {
+      CAPTURE(delta);
+      const double h = 1e-5 * std::fabs(delta);
+      const double f = Law::force(k_n, delta, r[0], r[1]);
+      const double df = (Law::force(k_n, delta + h, r[0], r[1]) - Law::force(k_n, delta - h, r[0], r[1])) / (2 * h);
+      const double de = (Law::energy(k_n, delta + h, r[0], r[1]) - Law::energy(k_n, delta - h, r[0], r[1])) / (2 * h);
+      CHECK(Law::stiffness(k_n, delta, r[0], r[1]) == doctest::Approx(df).epsilon(1e-7));
+      CHECK(de == doctest::Approx(f).epsilon(1e-7));
+      CHECK(std::isfinite(f));
+      if (delta > 0) {
+        CHECK(f > 0.0);  // a touching contact pushes
+        CHECK(Law::stiffness(k_n, delta, r[0], r[1]) > 0.0);
+      }
+      // Two pairs at once: each lane the scalar bits.
+      const Pack fp = Law::force(k_n, Pack{delta, 0.5 * delta}, Pack{r[0], r[1]}, Pack{r[1], r[0]});
+      const double f2 = Law::force(k_n, 0.5 * delta, r[1], r[0]);
+      CHECK(std::memcmp(&fp[0], &f, sizeof f) == 0);
+      CHECK(std::memcmp(&fp[1], &f2, sizeof f2) == 0);
+    }
+  }
+  // The run-time dispatch reaches this law.
+  std::uint8_t index = NormalLaws::size;
+  for (std::uint8_t k = 0; k < NormalLaws::size; ++k)
+    if (normal_law_name(k) == Law::name) index = k;
+  REQUIRE(index < NormalLaws::size);
+  ContactParams p;
+  p.k_n = k_n;
+  p.normal_law = index;
+  CHECK(elastic_normal_force(p, 3e-3, 0.5, 0.7) == Law::force(k_n, 3e-3, 0.5, 0.7));
+  CHECK(normal_stiffness(p, 3e-3, 0.5, 0.7) == Law::stiffness(k_n, 3e-3, 0.5, 0.7));
+  CHECK(elastic_energy(p, 3e-3, 0.5, 0.7) == Law::energy(k_n, 3e-3, 0.5, 0.7));
+}
+
+template <class... Laws>
+void check_all(LawList<Laws...>) {
+  (check_law<Laws>(), ...);
+}
+
+}  // namespace
+
+TEST_CASE("every normal law: stiffness and energy agree with its force, packed bits are scalar bits") {
+  check_all(NormalLaws{});
+}
+
+TEST_CASE("the normal laws: the linear spring first, names unique, an index past the list refused") {
+  REQUIRE(NormalLaws::size >= 1);
+  CHECK(normal_law_name(0) == "linear");  // index 0 is absent from artifacts: the default
+  std::set<std::string> names;
+  for (std::uint8_t k = 0; k < NormalLaws::size; ++k) names.insert(std::string(normal_law_name(k)));
+  CHECK(names.size() == NormalLaws::size);
+  CHECK(normal_law_name(NormalLaws::size).empty());
+  ContactParams p;
+  p.k_n = 1.0;
+  p.normal_law = NormalLaws::size;
+  try {
+    p.validate();
+    FAIL("an unknown normal law was accepted");
+  } catch (const gsr::Error& e) {
+    CHECK(e.context().key == "contact.normal_law");
+    CHECK(std::string(e.what()).find("invalid") != std::string::npos);
+  }
+}
