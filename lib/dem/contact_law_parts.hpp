@@ -97,6 +97,24 @@ struct LinearSpring {
   static double energy(double k_n, double delta, double, double) { return 0.5 * k_n * delta * delta; }
 };
 
+// Hertz's f ~ delta^(3/2), the overlap measured in the pair's size s = R_i + R_j (the
+// "Hertzian discs" of the jamming literature): f = k_n delta sqrt(|delta| / s), odd in
+// delta. Its stiffness 1.5 k_n sqrt(delta / s) stays below k_n up to delta = 0.44 s, so
+// the time step of the linear law's t_c is on the safe side.
+struct HertzSpring {
+  static constexpr std::string_view name = "hertz";
+  template <class V>
+  static V force(double k_n, V delta, V r_i, V r_j) {
+    return k_n * delta * square_root(abs_of(delta) / (r_i + r_j));
+  }
+  static double stiffness(double k_n, double delta, double r_i, double r_j) {
+    return 1.5 * k_n * square_root(abs_of(delta) / (r_i + r_j));
+  }
+  static double energy(double k_n, double delta, double r_i, double r_j) {
+    return 0.4 * delta * force(k_n, delta, r_i, r_j);
+  }
+};
+
 template <class... Laws>
 struct LawList {
   static constexpr std::size_t size = sizeof...(Laws);
@@ -104,7 +122,7 @@ struct LawList {
 
 // The laws by index: ContactParams::normal_law is the position in this list (0, the
 // default, is kept out of artifacts, so the first entry stays the linear spring).
-using NormalLaws = LawList<LinearSpring>;
+using NormalLaws = LawList<LinearSpring, HertzSpring>;
 
 // f.template operator()<Law>() for the law at `index` of NormalLaws (index < size).
 template <class F, class... Laws>

@@ -54,6 +54,7 @@ def disc(x, y, R, vx=0.0, vy=0.0, w=0.0, fixed=False):
 # lib/dem/contact_law_parts.hpp states them: force(k_n, delta, R_i, R_j), exact.
 NORMAL_LAWS = {
     "linear": lambda k_n, delta, R_i, R_j: k_n * delta,
+    "hertz": lambda k_n, delta, R_i, R_j: k_n * delta * sqrt(abs(delta) / (R_i + R_j)),
 }
 
 
@@ -276,6 +277,27 @@ CASES = [
          "the gap has opened: no force, the spring and sliding flag are reset",
          law(**PAPER, damping={"zeta": 1.0}),
          disc(0.0, 0.0, 0.5, vx=-0.1), disc(1.01, 0.0, 0.5, vx=0.1), xi=0.01),
+    case("hertz_head_on_compression_damped",
+         "the head-on compression with the Hertz spring: k_n delta sqrt(delta / (R_i + R_j))",
+         law(**PAPER, damping={"zeta": 0.7}, normal="hertz"),
+         disc(2.0, 1.0, 0.5, vx=0.6, vy=0.1), disc(2.98, 1.0, 0.5, vx=-0.4, vy=0.1),
+         touching=False),
+    case("hertz_oblique_stick",
+         "the oblique stick with the Hertz spring and unequal discs",
+         law(**PAPER, damping={"zeta": 0.5}, normal="hertz"),
+         disc(3.0, 2.0, 0.45, vx=0.02, vy=-0.04), disc(3.45, 2.75, 0.5, vx=-0.06, vy=0.02), xi=-0.0002),
+    case("hertz_slide_cap_on_elastic",
+         "spring beyond the cap with the cap on the Hertz force alone",
+         law(**PAPER, damping={"zeta": 0.8}, coulomb="elastic", normal="hertz"),
+         disc(0.0, 0.0, 0.5, vx=0.2), disc(0.3, 0.9, 0.5, vx=0.1, vy=-0.3), xi=0.08),
+    case("hertz_static_slide",
+         "at rest with a spring beyond the cap: slides at mu f(delta) of the Hertz spring",
+         law(**PAPER, damping={"zeta": 1.0}, normal="hertz"),
+         disc(1.0, 1.0, 0.5), disc(1.7, 1.68, 0.55), xi=-0.1),
+    case("hertz_static_on_fixed_disc",
+         "mobile i at rest on a fixed j, Hertz spring, spring inside the cap",
+         law(**PAPER, damping={"zeta": 1.0}, normal="hertz"),
+         disc(7.0, 1.9, 0.5), disc(7.2, 1.0, 0.45, fixed=True), xi=0.0004),
     case("trapezoid_stick",
          "the oblique stick with the trapezoid spring: xi + (v_t(t) + v_t) dt / 2",
          law(**PAPER, damping={"zeta": 0.5}, spring="trapezoid"),

@@ -1188,6 +1188,334 @@ cases:
       xi: 0.0
       sliding: false
       vt_previous: 0.0
+  - name: "hertz_head_on_compression_damped"
+    why: "the head-on compression with the Hertz spring: k_n delta sqrt(delta / (R_i + R_j))"
+    law:
+      k_n: 1000.0
+      k_t: 500.0
+      mu: 0.5
+      damping:
+        zeta: 0.7
+      density: 1.0
+      clip: true
+      coulomb: "total"
+      lever: "midpoint"
+      tangential_spring: "rectangle"
+      normal_law: "hertz"
+    disc_i:
+      x: 2.0
+      y: 1.0
+      vx: 0.6
+      vy: 0.1
+      w: 0.0
+      R: 0.5
+      fixed: false
+    disc_j:
+      x: 2.98
+      y: 1.0
+      vx: -0.4
+      vy: 0.1
+      w: 0.0
+      R: 0.5
+      fixed: false
+    shift: 0.0
+    xi: 0.0
+    vt_previous: 0.0
+    touching: false
+    dt_inc: 0.001
+    expected:
+      touching: true
+      fx: 30.57171820798827
+      fy: 0.0
+      torque_i: 0.0
+      torque_j: 0.0
+      f_n: 30.57171820798827
+      f_t: 0.0
+      xi: 0.0
+      sliding: false
+      vt_previous: 0.0
+      delta: 0.020000000000000018
+      c: 27.743291083242074
+      v_n: -1.0
+      v_t: 0.0
+      clipped: false
+      xi_advanced: 0.0
+      f_t_trial: 0.0
+      f_t_cap: 15.285859103994135
+      scale:
+        force: 30.57171820798827
+        torque: 15.285859103994135
+        spring: 0.03057171820798827
+  - name: "hertz_oblique_stick"
+    why: "the oblique stick with the Hertz spring and unequal discs"
+    law:
+      k_n: 1000.0
+      k_t: 500.0
+      mu: 0.5
+      damping:
+        zeta: 0.5
+      density: 1.0
+      clip: true
+      coulomb: "total"
+      lever: "midpoint"
+      tangential_spring: "rectangle"
+      normal_law: "hertz"
+    disc_i:
+      x: 3.0
+      y: 2.0
+      vx: 0.02
+      vy: -0.04
+      w: 0.0
+      R: 0.45
+      fixed: false
+    disc_j:
+      x: 3.45
+      y: 2.75
+      vx: -0.06
+      vy: 0.02
+      w: 0.0
+      R: 0.5
+      fixed: false
+    shift: 0.0
+    xi: -0.0002
+    vt_previous: 0.0
+    touching: true
+    dt_inc: 0.001
+    expected:
+      touching: true
+      fx: 10.777258523844997
+      fy: 18.0597959362365
+      torque_i: -0.020725503953622947
+      torque_j: -0.023238774469056568
+      f_n: 21.031001020798335
+      f_t: 0.05026541030867244
+      xi: -0.00010053082061734488
+      sliding: false
+      vt_previous: 0.0
+      delta: 0.07535721577320485
+      c: 18.74770722411914
+      v_n: 0.010289915108550514
+      v_t: 0.09946917938265512
+      clipped: false
+      xi_advanced: -0.00010053082061734488
+      f_t_trial: 0.05026541030867244
+      f_t_cap: 10.515500510399168
+      scale:
+        force: 21.22391333661448
+        torque: 10.61195666830724
+        spring: 0.02122391333661448
+  - name: "hertz_slide_cap_on_elastic"
+    why: "spring beyond the cap with the cap on the Hertz force alone"
+    law:
+      k_n: 1000.0
+      k_t: 500.0
+      mu: 0.5
+      damping:
+        zeta: 0.8
+      density: 1.0
+      clip: true
+      coulomb: "elastic"
+      lever: "midpoint"
+      tangential_spring: "rectangle"
+      normal_law: "hertz"
+    disc_i:
+      x: 0.0
+      y: 0.0
+      vx: 0.2
+      vy: 0.0
+      w: 0.0
+      R: 0.5
+      fixed: false
+    disc_j:
+      x: 0.3
+      y: 0.9
+      vx: 0.1
+      vy: -0.3
+      w: 0.0
+      R: 0.5
+      fixed: false
+    shift: 0.0
+    xi: 0.08
+    vt_previous: 0.0
+    touching: true
+    dt_inc: 0.001
+    expected:
+      touching: true
+      fx: 12.360928530222386
+      fy: 18.702252206392007
+      torque_i: 2.7570800076412736
+      torque_j: 2.7570800076412736
+      f_n: 21.651383119138487
+      f_t: -5.812435010307243
+      xi: 0.011624870020614485
+      sliding: true
+      vt_previous: 0.0
+      delta: 0.05131670194948618
+      c: 31.70661838084809
+      v_n: -0.31622776601683794
+      v_t: 1.4628472785736255e-17
+      clipped: false
+      xi_advanced: 0.08
+      f_t_trial: -40.0
+      f_t_cap: 5.812435010307243
+      scale:
+        force: 40.15811388300842
+        torque: 20.07905694150421
+        spring: 0.08
+  - name: "hertz_static_slide"
+    why: "at rest with a spring beyond the cap: slides at mu f(delta) of the Hertz spring"
+    law:
+      k_n: 1000.0
+      k_t: 500.0
+      mu: 0.5
+      damping:
+        zeta: 1.0
+      density: 1.0
+      clip: true
+      coulomb: "total"
+      lever: "midpoint"
+      tangential_spring: "rectangle"
+      normal_law: "hertz"
+    disc_i:
+      x: 1.0
+      y: 1.0
+      vx: 0.0
+      vy: 0.0
+      w: 0.0
+      R: 0.5
+      fixed: false
+    disc_j:
+      x: 1.7
+      y: 1.68
+      vx: 0.0
+      vy: 0.0
+      w: 0.0
+      R: 0.55
+      fixed: false
+    shift: 0.0
+    xi: -0.1
+    vt_previous: 0.0
+    touching: true
+    dt_inc: 0.001
+    expected:
+      touching: true
+      fx: 7.260040243475267
+      fy: 20.7717818077209
+      torque_i: -4.555697982781815
+      torque_j: -5.047721917059634
+      f_n: 19.680957371112726
+      f_t: 9.840478685556363
+      xi: -0.019680957371112726
+      sliding: true
+      vt_previous: 0.0
+      delta: 0.07409016809953196
+      c: 41.473576120451035
+      v_n: 0.0
+      v_t: 0.0
+      clipped: false
+      xi_advanced: -0.1
+      f_t_trial: 50.0
+      f_t_cap: 9.840478685556363
+      scale:
+        force: 50.0
+        torque: 27.500000000000004
+        spring: 0.1
+      frozen:
+        stick:
+          fx: -20.722539295293878
+          fy: 49.57737839174796
+          torque_i: -23.147745797511703
+          torque_j: -25.647745797511703
+          f_t: 50.0
+        slide_plus:
+          fx: 7.260040243475267
+          fy: 20.7717818077209
+          torque_i: -4.555697982781815
+          torque_j: -5.047721917059634
+          f_t: 9.840478685556363
+        slide_minus:
+          fx: 20.97344959226188
+          fy: 6.655036889852327
+          torque_i: 4.555697982781815
+          torque_j: 5.047721917059634
+          f_t: -9.840478685556363
+  - name: "hertz_static_on_fixed_disc"
+    why: "mobile i at rest on a fixed j, Hertz spring, spring inside the cap"
+    law:
+      k_n: 1000.0
+      k_t: 500.0
+      mu: 0.5
+      damping:
+        zeta: 1.0
+      density: 1.0
+      clip: true
+      coulomb: "total"
+      lever: "midpoint"
+      tangential_spring: "rectangle"
+      normal_law: "hertz"
+    disc_i:
+      x: 7.0
+      y: 1.9
+      vx: 0.0
+      vy: 0.0
+      w: 0.0
+      R: 0.5
+      fixed: false
+    disc_j:
+      x: 7.2
+      y: 1.0
+      vx: 0.0
+      vy: 0.0
+      w: 0.0
+      R: 0.45
+      fixed: true
+    shift: 0.0
+    xi: 0.0004
+    vt_previous: 0.0
+    touching: true
+    dt_inc: 0.001
+    expected:
+      touching: true
+      fx: 0.850095854159309
+      fy: -4.747385789446175
+      torque_i: 0.09719544457292888
+      torque_j: 0.08719544457292887
+      f_n: 4.818748260191056
+      f_t: -0.2
+      xi: 0.0004
+      sliding: false
+      vt_previous: 0.0
+      delta: 0.02804555427071133
+      c: 56.049912163979286
+      v_n: 0.0
+      v_t: 0.0
+      clipped: false
+      xi_advanced: 0.0004
+      f_t_trial: -0.2
+      f_t_cap: 2.409374130095528
+      scale:
+        force: 4.818748260191056
+        torque: 2.409374130095528
+        spring: 0.004818748260191056
+      frozen:
+        stick:
+          fx: 0.850095854159309
+          fy: -4.747385789446175
+          torque_i: 0.09719544457292888
+          torque_j: 0.08719544457292887
+          f_t: -0.2
+        slide_plus:
+          fx: 3.397333115137321
+          fy: -4.181333064784393
+          torque_i: -1.170900948585743
+          torque_j: -1.0504322420809664
+          f_t: 2.409374130095528
+        slide_minus:
+          fx: -1.306666582745122
+          fy: -5.226666330980493
+          torque_i: 1.170900948585743
+          torque_j: 1.0504322420809664
+          f_t: -2.409374130095528
   - name: "trapezoid_stick"
     why: "the oblique stick with the trapezoid spring: xi + (v_t(t) + v_t) dt / 2"
     law:
