@@ -1,6 +1,6 @@
 # The engine against the CVODE reference and the closed-form head-on collision.
 gsr_add_doctest(crosscheck_tests
-  SOURCES test_two_disc.cpp
+  SOURCES test_two_disc.cpp test_hertz_collision.cpp
   LIBS gsr_crosscheck)
 
 # The engine against CVODE on an overload of a small settled packing (fixed network,
