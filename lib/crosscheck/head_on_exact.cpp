@@ -17,6 +17,10 @@ namespace {
 }  // namespace
 
 HeadOnExact::HeadOnExact(const TwoDiscSetup& setup) : model_(setup) {
+  if (setup.contact.normal_law != 0)  // the closed form is the damped linear oscillator's
+    throw Error::input("the closed-form head-on collision is the linear spring's",
+                       {"", "contact.normal_law", std::string(dem::normal_law_name(setup.contact.normal_law)),
+                        "linear"});
   const auto y = model_.initial_state();
   const PairKinematics k = model_.kinematics(y.data());
   const double rsum = setup.radius[0] + setup.radius[1];

@@ -387,4 +387,7 @@ TEST_CASE("cross-check input is validated") {
   gap.disc[1].x += 0.01;  // not touching at t = 0
   CHECK_THROWS_AS(HeadOnExact{gap}, Error);
   CHECK_NOTHROW(HeadOnExact{head_on(0.3)});
+  TwoDiscSetup other_law = head_on(0.3);
+  other_law.contact.normal_law = 1;  // not the linear spring: no such closed form
+  CHECK_THROWS_WITH(HeadOnExact{other_law}, doctest::Contains("contact.normal_law"));
 }
