@@ -3,7 +3,8 @@
 //   r = x_j - x_i + shift, d = |r|, n = r / d, t = (-n_y, n_x), delta = R_i + R_j - d;
 //   arms a = R - delta/2 (overlap_midpoint) or R (radius);
 //   v_rel = v_j - v_i - (a_i w_i + a_j w_j) t,  v_n = v_rel . n,  v_t = v_rel . t;
-//   f_n = f(delta) - c v_n (> 0: not clipped; f the normal law, k_n delta by default),  dxi/dt = v_t,  f_t = -k_t xi (sticking);
+//   f_n = f(delta) - c v_n (> 0: not clipped; f the normal law, k_n delta by default, and
+//   c its dashpot at delta),  dxi/dt = v_t,  f_t = -k_t xi (sticking);
 //   force on j: f_n n + f_t t (i gets the opposite), torques -a_i f_t on i, -a_j f_t on j.
 // The engine advances xi by the rectangle rule xi += h v_t; here it is the exact ODE.
 #include "crosscheck/packing_model.hpp"
@@ -200,7 +201,8 @@ PackingModel::Forces PackingModel::contact_forces(const double* y) const {
     const NetworkContact& p = contacts_[c];
     const Geometry g = geometry(p, y);
     const double fn = dem::normal_force<false>(
-        dem::elastic_normal_force(params_.contact, g.delta, radius_[p.i], radius_[p.j]), p.damping,
+        dem::elastic_normal_force(params_.contact, g.delta, radius_[p.i], radius_[p.j]),
+        dem::normal_dashpot(params_.contact, p.damping, g.delta, radius_[p.i], radius_[p.j]),
         g.vn);  // regimes clip (events)
     const double spring = y[xi_index(c)] + spring_lead_ * g.vt;
     const double ft = -k_t * spring;
@@ -265,9 +267,10 @@ void PackingModel::events(const double* y, double* g) const {
   const double k_t = params_.contact.k_t, mu = params_.contact.mu;
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
     const Geometry q = geometry(contacts_[c], y);
+    const double r_i = radius_[contacts_[c].i], r_j = radius_[contacts_[c].j];
     const double fn = dem::normal_force<false>(
-        dem::elastic_normal_force(params_.contact, q.delta, radius_[contacts_[c].i], radius_[contacts_[c].j]),
-        contacts_[c].damping, q.vn);
+        dem::elastic_normal_force(params_.contact, q.delta, r_i, r_j),
+        dem::normal_dashpot(params_.contact, contacts_[c].damping, q.delta, r_i, r_j), q.vn);
     g[3 * c] = q.delta;
     g[3 * c + 1] = fn;
     g[3 * c + 2] = mu * fn - k_t * std::fabs(y[xi_index(c)] + spring_lead_ * q.vt);

@@ -146,7 +146,8 @@ PairKinematics TwoDiscModel::kinematics(const double* y) const {
   k.vn = dvx * k.nx + dvy * k.ny;  // the spin part is tangential
   k.vt_centres = dvx * tx + dvy * ty;
   k.vt = k.vt_centres - spin;
-  k.fn_raw = dem::normal_force<false>(dem::elastic_normal_force(setup_.contact, k.delta, r0, r1), damping_, k.vn);
+  k.fn_raw = dem::normal_force<false>(dem::elastic_normal_force(setup_.contact, k.delta, r0, r1),
+                                      dem::normal_dashpot(setup_.contact, damping_, k.delta, r0, r1), k.vn);
   return k;
 }
 
@@ -190,12 +191,17 @@ void TwoDiscModel::rhs(Mode m, const double* y, double* dydt) const {
 }
 
 double TwoDiscModel::normal_force_rate(const PairKinematics& k) const {
-  // f_n = f(delta) - c v_n with delta' = -v_n and v_n = dv . n, so, with k = df/d delta
-  // the normal law's stiffness and v_n' = (a_1 - a_0) . n + dv . n' = f_n / m_eff + (dv . t)^2 / distance,
-  // f_n' = -k v_n - c v_n'.
+  // f_n = f(delta) - c(delta) v_n with delta' = -v_n and v_n = dv . n, so, with k = df/d delta
+  // the normal law's stiffness, c' its dashpot's slope and
+  // v_n' = (a_1 - a_0) . n + dv . n' = f_n / m_eff + (dv . t)^2 / distance,
+  // f_n' = -k v_n + c' v_n^2 - c v_n'.
+  const dem::ContactParams& p = setup_.contact;
+  const double r0 = setup_.radius[0], r1 = setup_.radius[1];
   const double vn_rate = k.fn_raw / m_eff_ + k.vt_centres * k.vt_centres / k.distance;
-  const double stiffness = dem::normal_stiffness(setup_.contact, k.delta, setup_.radius[0], setup_.radius[1]);
-  return -stiffness * k.vn - damping_ * vn_rate;
+  const double stiffness = dem::normal_stiffness(p, k.delta, r0, r1);
+  const double c = dem::normal_dashpot(p, damping_, k.delta, r0, r1);
+  const double c_slope = dem::normal_dashpot_slope(p, damping_, k.delta, r0, r1);
+  return -stiffness * k.vn + c_slope * k.vn * k.vn - c * vn_rate;
 }
 
 void TwoDiscModel::events(Mode m, const double* y, double* g) const {

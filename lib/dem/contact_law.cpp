@@ -7,7 +7,8 @@
 //
 // Normal force (Kelvin-Voigt):  f_n = f(delta) - c v_n,  v_n = (v_rel . n) > 0 opening,
 //   f the elastic law contact.normal_law (NormalLaws, contact_law_parts.hpp): by default
-//   the linear spring f = k_n delta, the paper's law.
+//   the linear spring f = k_n delta, the paper's law. A law other than the linear one
+//   also scales c with its stiffness (the law's dashpot), keeping the damping ratio.
 //   c = 2 zeta sqrt(k_n m_eff) by default (every pair has damping ratio zeta; zeta = 1 is
 //   the paper's "critical damping"), or c = m_eff gamma_n (LAMMPS, one rate for all pairs).
 //   m_eff = m_i m_j / (m_i + m_j); with a fixed grain m_eff = mass of the mobile grain.
@@ -112,7 +113,7 @@ inline NormalPart<V> contact_law_normal(const LawConstants& p, V nx, V ny, V del
   h.a_j = lever_arm<kMidpointLever>(r_j, delta);
   const ContactVelocity<V> v = contact_velocity(nx, ny, h.a_i, h.a_j, dvx, dvy, w_i, w_j);
   h.fn_elastic = NormalLaw::force(p.k_n, delta, r_i, r_j);
-  h.fn = normal_force<kClip>(h.fn_elastic, damping, v.vn);
+  h.fn = normal_force<kClip>(h.fn_elastic, NormalLaw::dashpot(damping, delta, r_i, r_j), v.vn);
 
   // The stored spring follows the tangent line of the rotated pair (xi along the new t,
   // length kept), then advances by the tangential relative displacement of this step.
@@ -228,6 +229,14 @@ double normal_stiffness(const ContactParams& p, double delta, double r_i, double
 
 double elastic_energy(const ContactParams& p, double delta, double r_i, double r_j) {
   return with_normal_law(p.normal_law, [&]<class Law>() { return Law::energy(p.k_n, delta, r_i, r_j); });
+}
+
+double normal_dashpot(const ContactParams& p, double c, double delta, double r_i, double r_j) {
+  return with_normal_law(p.normal_law, [&]<class Law>() { return Law::dashpot(c, delta, r_i, r_j); });
+}
+
+double normal_dashpot_slope(const ContactParams& p, double c, double delta, double r_i, double r_j) {
+  return with_normal_law(p.normal_law, [&]<class Law>() { return Law::dashpot_slope(c, delta, r_i, r_j); });
 }
 
 namespace {

@@ -92,12 +92,16 @@ double damping_coefficient(const ContactParams& p, double m_eff);
 // Damping ratio c / (2 sqrt(k_n m_eff)) of that pair.
 double damping_ratio(const ContactParams& p, double m_eff);
 
-// The elastic normal force, its stiffness d/d delta and its energy by the law p.normal_law,
+// The elastic normal force, its stiffness d/d delta, its energy and its dashpot by the law
+// p.normal_law,
 // for the evaluators that choose the law at run time (the contact loop chooses it at
 // compile time).
 double elastic_normal_force(const ContactParams& p, double delta, double r_i, double r_j);
 double normal_stiffness(const ContactParams& p, double delta, double r_i, double r_j);
 double elastic_energy(const ContactParams& p, double delta, double r_i, double r_j);
+// The dashpot coefficient at overlap delta of a pair of coefficient c, and its slope.
+double normal_dashpot(const ContactParams& p, double c, double delta, double r_i, double r_j);
+double normal_dashpot_slope(const ContactParams& p, double c, double delta, double r_i, double r_j);
 
 // One candidate pair of the neighbour list with its contact history. Ordered by (i, j),
 // i < j. The history (tangential spring, sliding flag) lives as long as the discs touch.

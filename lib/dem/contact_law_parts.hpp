@@ -82,7 +82,12 @@ inline ContactVelocity<V> contact_velocity(V nx, V ny, V a_i, V a_j, V dvx, V dv
 //                                  lets a contact of its fixed network go into tension);
 //   stiffness(k_n, delta, r_i, r_j)  d force / d delta (the static network's Jacobian, the
 //                                  rate of the normal force at a CVODE event);
-//   energy(k_n, delta, r_i, r_j)   the elastic energy, the integral of force from 0.
+//   energy(k_n, delta, r_i, r_j)   the elastic energy, the integral of force from 0;
+//   dashpot(c, delta, r_i, r_j)    the dashpot coefficient at overlap delta of a pair
+//                                  whose coefficient is c at stiffness k_n:
+//                                  c sqrt(stiffness / k_n), so that the pair keeps its
+//                                  damping ratio at every overlap (for V as force);
+//   dashpot_slope(c, delta, r_i, r_j)  its d / d delta (the CVODE event rates).
 // k_n is the law's stiffness scale (contact.kappa times the pressure). The time step is
 // set from k_n as the linear law's t_c: a law whose stiffness exceeds k_n at the overlaps
 // a scene reaches needs more steps per contact time. tests/dem/test_normal_laws.cpp checks
@@ -95,12 +100,19 @@ struct LinearSpring {
   }
   static double stiffness(double k_n, double, double, double) { return k_n; }
   static double energy(double k_n, double delta, double, double) { return 0.5 * k_n * delta * delta; }
+  template <class V>
+  static V dashpot(V c, V, V, V) {
+    return c;
+  }
+  static double dashpot_slope(double, double, double, double) { return 0.0; }
 };
 
 // Hertz's f ~ delta^(3/2), the overlap measured in the pair's size s = R_i + R_j (the
 // "Hertzian discs" of the jamming literature): f = k_n delta sqrt(|delta| / s), odd in
 // delta. Its stiffness 1.5 k_n sqrt(delta / s) stays below k_n up to delta = 0.44 s, so
-// the time step of the linear law's t_c is on the safe side.
+// the time step of the linear law's t_c is on the safe side. Its dashpot grows as
+// delta^(1/4) (as in Tsuji, Tanaka and Ishida 1992): a restitution independent of the
+// impact speed, and no contact over- or underdamped at small overlaps.
 struct HertzSpring {
   static constexpr std::string_view name = "hertz";
   template <class V>
@@ -112,6 +124,17 @@ struct HertzSpring {
   }
   static double energy(double k_n, double delta, double r_i, double r_j) {
     return 0.4 * delta * force(k_n, delta, r_i, r_j);
+  }
+  template <class V>
+  static V dashpot(V c, V delta, V r_i, V r_j) {
+    return c * square_root(1.5 * square_root(abs_of(delta) / (r_i + r_j)));
+  }
+  // c sqrt(1.5) (|delta| / s)^(1/4) has the slope c sqrt(1.5) / (4 s) (|delta| / s)^(-3/4):
+  // +infinity at the touch (delta = +0), where the dashpot force rises at an unbounded
+  // rate, which is what decides that a closing contact sticks (two_disc_model.cpp).
+  static double dashpot_slope(double c, double delta, double r_i, double r_j) {
+    const double s = r_i + r_j, q = square_root(square_root(abs_of(delta) / s));
+    return std::copysign(c * square_root(1.5) / (4.0 * s * q * q * q), delta);
   }
 };
 

@@ -119,9 +119,11 @@ TEST_CASE("Hertz head-on, undamped: CVODE and the engine against the closed form
 }
 
 TEST_CASE("Hertz oblique with spin and friction: the engine converges to CVODE") {
+  // A gap of 1e-3 closes at t = 1e-3: the Hertz force and dashpot both vanish at the touch,
+  // so the contact is entered by CVODE's event at delta = 0 rather than at t = 0.
   TwoDiscSetup s = hertz_pair(0.3, 0.5e4, 0.5);
   s.disc[0] = {2.0, 1.0, 0.0, 0.5, 0.3, 3.0};
-  s.disc[1] = {3.125, 1.0, 0.0, -0.5, -0.2, -1.0};
+  s.disc[1] = {3.126, 1.0, 0.0, -0.5, -0.2, -1.0};
   const double t_h = closed_form(s, 1.0).duration;
   std::vector<double> times;
   for (int k = 0; k <= 20; ++k) times.push_back(k * t_h / 10.0);

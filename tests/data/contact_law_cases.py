@@ -51,10 +51,13 @@ def disc(x, y, R, vx=0.0, vy=0.0, w=0.0, fixed=False):
 
 
 # The elastic normal laws by the name of the key contact.normal_law, as
-# lib/dem/contact_law_parts.hpp states them: force(k_n, delta, R_i, R_j), exact.
+# lib/dem/contact_law_parts.hpp states them: the force f(k_n, delta, R_i, R_j) and the
+# factor of the dashpot, sqrt(stiffness / k_n).
 NORMAL_LAWS = {
-    "linear": lambda k_n, delta, R_i, R_j: k_n * delta,
-    "hertz": lambda k_n, delta, R_i, R_j: k_n * delta * sqrt(abs(delta) / (R_i + R_j)),
+    "linear": (lambda k_n, delta, R_i, R_j: k_n * delta,
+               lambda delta, R_i, R_j: Q(1)),
+    "hertz": (lambda k_n, delta, R_i, R_j: k_n * delta * sqrt(abs(delta) / (R_i + R_j)),
+              lambda delta, R_i, R_j: sqrt(Q(3, 2) * sqrt(abs(delta) / (R_i + R_j)))),
 }
 
 
@@ -117,8 +120,10 @@ def expected(case):
     v_n, v_t = dot(v_rel, n), dot(v_rel, t)
 
     # Kelvin-Voigt normal force, the total optionally clipped at 0.
-    f_elastic = NORMAL_LAWS[p["normal_law"]](k_n, delta, R_i, R_j)
-    f_n = f_elastic - c * v_n
+    force_law, dashpot_factor = NORMAL_LAWS[p["normal_law"]]
+    f_elastic = force_law(k_n, delta, R_i, R_j)
+    c_delta = c * dashpot_factor(delta, R_i, R_j)
+    f_n = f_elastic - c_delta * v_n
     clipped = p["clip"] and f_n < 0
     if clipped:
         f_n = Q(0)
@@ -153,7 +158,7 @@ def expected(case):
 
     # Scales of the tolerance: the largest terms whose rounding enters each result.
     speed = max(sqrt(dot(v_rel, v_rel)), abs(F(case["vt_previous"])))
-    force_scale = max(f_elastic, c * speed, k_t * (abs(F(case["xi"])) + speed * dt),
+    force_scale = max(f_elastic, c_delta * speed, k_t * (abs(F(case["xi"])) + speed * dt),
                       abs(f_n), abs(f_t), cap)
     spring_scale = max(abs(F(case["xi"])), abs(xi_adv), speed * dt, force_scale / k_n)
     # The static network's frozen regimes: the same f_n with f_t held at the full spring

@@ -1225,11 +1225,11 @@ cases:
     dt_inc: 0.001
     expected:
       touching: true
-      fx: 30.57171820798827
+      fx: 15.60637484640009
       fy: 0.0
       torque_i: 0.0
       torque_j: 0.0
-      f_n: 30.57171820798827
+      f_n: 15.60637484640009
       f_t: 0.0
       xi: 0.0
       sliding: false
@@ -1241,11 +1241,11 @@ cases:
       clipped: false
       xi_advanced: 0.0
       f_t_trial: 0.0
-      f_t_cap: 15.285859103994135
+      f_t_cap: 7.803187423200045
       scale:
-        force: 30.57171820798827
-        torque: 15.285859103994135
-        spring: 0.03057171820798827
+        force: 15.60637484640009
+        torque: 7.803187423200045
+        spring: 0.01560637484640009
   - name: "hertz_oblique_stick"
     why: "the oblique stick with the Hertz spring and unequal discs"
     law:
@@ -1283,11 +1283,11 @@ cases:
     dt_inc: 0.001
     expected:
       touching: true
-      fx: 10.777258523844997
-      fy: 18.0597959362365
+      fx: 10.811999509815582
+      fy: 18.117697579520808
       torque_i: -0.020725503953622947
       torque_j: -0.023238774469056568
-      f_n: 21.031001020798335
+      f_n: 21.09852536012299
       f_t: 0.05026541030867244
       xi: -0.00010053082061734488
       sliding: false
@@ -1299,7 +1299,7 @@ cases:
       clipped: false
       xi_advanced: -0.00010053082061734488
       f_t_trial: 0.05026541030867244
-      f_t_cap: 10.515500510399168
+      f_t_cap: 10.549262680061496
       scale:
         force: 21.22391333661448
         torque: 10.61195666830724
@@ -1341,11 +1341,11 @@ cases:
     dt_inc: 0.001
     expected:
       touching: true
-      fx: 12.360928530222386
-      fy: 18.702252206392007
+      fx: 11.03851466829436
+      fy: 14.735010620607925
       torque_i: 2.7570800076412736
       torque_j: 2.7570800076412736
-      f_n: 21.651383119138487
+      f_n: 17.469543306066498
       f_t: -5.812435010307243
       xi: 0.011624870020614485
       sliding: true

@@ -1,7 +1,8 @@
 // Every elastic normal law of dem::NormalLaws (contact_law_parts.hpp) against its own
 // definition: the stiffness and the energy each evaluator takes from the law agree with
-// the force (central differences), the force vanishes at zero overlap, two pairs in one
-// SSE2 register give each pair's scalar bits, and the run-time dispatch reaches each law.
+// the force (central differences), the dashpot keeps the damping ratio and its slope is
+// its derivative, the force vanishes at zero overlap, two pairs in one SSE2 register give
+// each pair's scalar bits, and the run-time dispatch reaches each law.
 // A law added to the list is tested here without a line of its own.
 #include <doctest/doctest.h>
 
@@ -40,11 +41,21 @@ void check_law() {
         CHECK(f > 0.0);  // a touching contact pushes
         CHECK(Law::stiffness(k_n, delta, r[0], r[1]) > 0.0);
       }
+      // The dashpot keeps the pair's damping ratio: c sqrt(stiffness / k_n); its slope.
+      const double c = 3.0;
+      const double dashpot = Law::dashpot(c, delta, r[0], r[1]);
+      CHECK(dashpot == doctest::Approx(c * std::sqrt(Law::stiffness(k_n, delta, r[0], r[1]) / k_n)).epsilon(1e-12));
+      const double dc = (Law::dashpot(c, delta + h, r[0], r[1]) - Law::dashpot(c, delta - h, r[0], r[1])) / (2 * h);
+      CHECK(Law::dashpot_slope(c, delta, r[0], r[1]) == doctest::Approx(dc).epsilon(1e-7).scale(1e-9 * c));
       // Two pairs at once: each lane the scalar bits.
       const Pack fp = Law::force(k_n, Pack{delta, 0.5 * delta}, Pack{r[0], r[1]}, Pack{r[1], r[0]});
       const double f2 = Law::force(k_n, 0.5 * delta, r[1], r[0]);
       CHECK(std::memcmp(&fp[0], &f, sizeof f) == 0);
       CHECK(std::memcmp(&fp[1], &f2, sizeof f2) == 0);
+      const Pack cp = Law::dashpot(Pack{c, c}, Pack{delta, 0.5 * delta}, Pack{r[0], r[1]}, Pack{r[1], r[0]});
+      const double c2 = Law::dashpot(c, 0.5 * delta, r[1], r[0]);
+      CHECK(std::memcmp(&cp[0], &dashpot, sizeof dashpot) == 0);
+      CHECK(std::memcmp(&cp[1], &c2, sizeof c2) == 0);
     }
   }
   // The run-time dispatch reaches this law.
@@ -58,6 +69,8 @@ void check_law() {
   CHECK(elastic_normal_force(p, 3e-3, 0.5, 0.7) == Law::force(k_n, 3e-3, 0.5, 0.7));
   CHECK(normal_stiffness(p, 3e-3, 0.5, 0.7) == Law::stiffness(k_n, 3e-3, 0.5, 0.7));
   CHECK(elastic_energy(p, 3e-3, 0.5, 0.7) == Law::energy(k_n, 3e-3, 0.5, 0.7));
+  CHECK(normal_dashpot(p, 2.0, 3e-3, 0.5, 0.7) == Law::dashpot(2.0, 3e-3, 0.5, 0.7));
+  CHECK(normal_dashpot_slope(p, 2.0, 3e-3, 0.5, 0.7) == Law::dashpot_slope(2.0, 3e-3, 0.5, 0.7));
 }
 
 template <class... Laws>
@@ -67,7 +80,7 @@ void check_all(LawList<Laws...>) {
 
 }  // namespace
 
-TEST_CASE("every normal law: stiffness and energy agree with its force, packed bits are scalar bits") {
+TEST_CASE("every normal law: stiffness, energy and dashpot agree with its force, packed bits are scalar bits") {
   check_all(NormalLaws{});
 }
 
