@@ -4,17 +4,8 @@
 # has each direction, in the order of the angles.
 # usage: any_directions.sh SOURCE_DIR BUILD_DIR
 set -eu
-src=$1 build=$2
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-cd "$src"
-sed 's/^load_directions_deg:.*/load_directions_deg: [60, -30, 0]/' workflows/ci.yaml > "$dir/w.yaml"
-grep -q '^load_directions_deg: \[60, -30, 0\]' "$dir/w.yaml" || { echo "FAIL: no load_directions_deg line to edit"; exit 1; }
-make -f Makefile.pipeline --no-print-directory WORKFLOW=dirs WORKFLOW_FILE="$dir/w.yaml" SKIP_BUILD=1 \
-  BUILD="$build" RUNS="$dir/runs" report -j2 > "$dir/make.log" 2>&1 ||
-  { tail -20 "$dir/make.log"; echo "FAIL: the three-direction study failed"; exit 1; }
-run=$dir/runs/dirs
-fail() { echo "FAIL: $*"; exit 1; }
+source "$(dirname "$0")/ci_variant.sh" "$1" "$2" dirs load_directions_deg '[60, -30, 0]'
+mk report -j2 > "$dir/make.log" 2>&1 || { tail -20 "$dir/make.log"; fail "the three-direction study failed"; }
 for prep in rain-like grain-by-grain; do
   for tag in m30deg 0deg 60deg; do
     for f in "$prep/profile-$tag.h5" "profiles/$prep-$tag.dat" "fits/$prep-$tag.dat" "fits/$prep-fit-$tag.dat"; do

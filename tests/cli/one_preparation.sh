@@ -4,17 +4,8 @@
 # has; figure10 (the rain-like fit figure) is refused with a message and exit 2.
 # usage: one_preparation.sh SOURCE_DIR BUILD_DIR
 set -eu
-src=$1 build=$2
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-cd "$src"
-sed 's/^preparations:.*/preparations: [grain-by-grain]/' workflows/ci.yaml > "$dir/w.yaml"
-grep -q '^preparations: \[grain-by-grain\]' "$dir/w.yaml" || { echo "FAIL: no preparations line to edit"; exit 1; }
-mk() { make -f Makefile.pipeline --no-print-directory WORKFLOW=gg WORKFLOW_FILE="$dir/w.yaml" SKIP_BUILD=1 \
-  BUILD="$build" RUNS="$dir/runs" "$@"; }
-fail() { echo "FAIL: $*"; exit 1; }
+source "$(dirname "$0")/ci_variant.sh" "$1" "$2" gg preparations '[grain-by-grain]'
 mk study -j2 > "$dir/make.log" 2>&1 || { tail -20 "$dir/make.log"; fail "the grain-by-grain-only study failed"; }
-run=$dir/runs/gg
 for f in report.md report.html figure6.svg figure9.svg figure11.svg angles.md stiffness.md; do
   [ -s "$run/$f" ] || fail "no $f"
 done
