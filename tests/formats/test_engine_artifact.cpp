@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 #include <unistd.h>
 
@@ -141,30 +142,20 @@ TEST_CASE("the default law writes neither the switch nor v_t(t), and reads back 
 TEST_CASE("a model switch out of range is refused with the dataset named") {
   const Packing p = test::grid_packing(30, 10.0, 2.02, 2.1, 0.5, 3);
   const EngineParams e = test::paper_params(p);
-  const fs::path path = temp_file("bad.h5");
-  {
-    gsr::artifact::ArtifactWriter out(path, kCheckpoint, {.stage = "test"});
-    write_engine_params(out, e);
-    out.write<std::uint8_t>("model/tangential_spring", std::vector<std::uint8_t>{2}, "1", "out of range");
-    out.commit();
+  // One past the last choice of each optional switch.
+  const std::pair<std::string, std::uint8_t> bad[] = {{"model/tangential_spring", 2},
+                                                      {"model/normal_law", std::uint8_t(NormalLaws::size)}};
+  for (const auto& [dataset, value] : bad) {
+    CAPTURE(dataset);
+    const fs::path path = temp_file("bad.h5");
+    {
+      gsr::artifact::ArtifactWriter out(path, kCheckpoint, {.stage = "test"});
+      write_engine_params(out, e);
+      out.write<std::uint8_t>(dataset, std::vector<std::uint8_t>{value}, "1", "out of range");
+      out.commit();
+    }
+    const auto in = gsr::artifact::ArtifactReader::open(path, kCheckpoint);
+    CHECK_THROWS_WITH(read_engine_params(in), doctest::Contains(dataset.c_str()));
+    fs::remove(path);
   }
-  const auto in = gsr::artifact::ArtifactReader::open(path, kCheckpoint);
-  CHECK_THROWS_WITH(read_engine_params(in), doctest::Contains("model/tangential_spring"));
-  fs::remove(path);
-}
-
-TEST_CASE("a normal law past dem::NormalLaws is refused with the dataset named") {
-  const Packing p = test::grid_packing(30, 10.0, 2.02, 2.1, 0.5, 3);
-  const EngineParams e = test::paper_params(p);
-  const fs::path path = temp_file("bad-law.h5");
-  {
-    gsr::artifact::ArtifactWriter out(path, kCheckpoint, {.stage = "test"});
-    write_engine_params(out, e);
-    out.write<std::uint8_t>("model/normal_law", std::vector<std::uint8_t>{std::uint8_t(NormalLaws::size)}, "1",
-                            "out of range");
-    out.commit();
-  }
-  const auto in = gsr::artifact::ArtifactReader::open(path, kCheckpoint);
-  CHECK_THROWS_WITH(read_engine_params(in), doctest::Contains("model/normal_law"));
-  fs::remove(path);
 }
