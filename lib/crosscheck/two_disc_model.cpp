@@ -2,8 +2,8 @@
 //
 // The regime changes, and why each event function is what it is:
 //   apart -> contact   delta rises through 0. The dashpot acts at once: f_n = -c v_n > 0
-//                      for an approaching pair (stick, xi = 0; without a dashpot the
-//                      spring pushes at once, stick too), else clipped.
+//                      for an approaching pair (stick, xi = 0; where f_n vanishes at
+//                      the touch it grows at once, stick too), else clipped.
 //   stick/slip -> clipped   k_n delta - c v_n falls through 0 (the unloading dashpot
 //                      cancels the spring before delta = 0). The cap mu f_n is then 0, so
 //                      the engine truncates the spring to 0: no force at all.
@@ -232,9 +232,10 @@ std::array<int, TwoDiscModel::kEvents> TwoDiscModel::event_directions(Mode m) co
 }
 
 Mode TwoDiscModel::enter_contact(double* y) const {
-  // An approaching pair without a dashpot touches at f_n = 0 exactly; the spring pushes at
-  // once (every normal law grows with delta), so it sticks rather than waits clipped for
-  // an event at its own starting point.
+  // An approaching pair whose force vanishes at the touch (no dashpot, or the Hertz law's,
+  // zero at delta = 0) touches at f_n = 0 exactly; the force grows at once (every normal
+  // law grows with delta), so it sticks rather than waits clipped for an event at its own
+  // starting point.
   const PairKinematics k = kinematics(y);
   if (k.fn_raw > 0.0 || (k.fn_raw == 0.0 && k.vn < 0.0)) return enter_stick(0.0, y);
   y[kXi] = 0.0;

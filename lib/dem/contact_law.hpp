@@ -93,9 +93,8 @@ double damping_coefficient(const ContactParams& p, double m_eff);
 double damping_ratio(const ContactParams& p, double m_eff);
 
 // The elastic normal force, its stiffness d/d delta, its energy and its dashpot by the law
-// p.normal_law,
-// for the evaluators that choose the law at run time (the contact loop chooses it at
-// compile time).
+// p.normal_law, for the evaluators that choose the law at run time (the contact loop
+// chooses it at compile time).
 double elastic_normal_force(const ContactParams& p, double delta, double r_i, double r_j);
 double normal_stiffness(const ContactParams& p, double delta, double r_i, double r_j);
 double elastic_energy(const ContactParams& p, double delta, double r_i, double r_j);

@@ -7,8 +7,9 @@
 //   pair_geometry     the distance, unit normal and overlap of a pair from its separation;
 //   lever_arm         the distance from a centre to the contact point;
 //   contact_velocity  v_n (opening > 0) and v_t of the contact points, rotations included;
-//   NormalLaws        the elastic normal force f(delta), its stiffness df/d delta and its
-//                     energy, one type per law (the key contact.normal_law names it);
+//   NormalLaws        the elastic normal force f(delta), its stiffness df/d delta, its
+//                     energy and its dashpot, one type per law (the key
+//                     contact.normal_law names it);
 //   normal_force      the Kelvin-Voigt force f(delta) - c v_n, optionally clipped at 0;
 //   contact_force     the force on j (i gets the opposite) and the torques on both discs
 //                     of a contact with normal force f_n and signed tangential force f_t.
@@ -91,7 +92,7 @@ inline ContactVelocity<V> contact_velocity(V nx, V ny, V a_i, V a_j, V dvx, V dv
 // k_n is the law's stiffness scale (contact.kappa times the pressure). The time step is
 // set from k_n as the linear law's t_c: a law whose stiffness exceeds k_n at the overlaps
 // a scene reaches needs more steps per contact time. tests/dem/test_normal_laws.cpp checks
-// stiffness and energy against force for every law of the list.
+// stiffness, energy and dashpot against force for every law of the list.
 struct LinearSpring {
   static constexpr std::string_view name = "linear";
   template <class V>
@@ -147,7 +148,9 @@ struct LawList {
 // default, is kept out of artifacts, so the first entry stays the linear spring).
 using NormalLaws = LawList<LinearSpring, HertzSpring>;
 
-// f.template operator()<Law>() for the law at `index` of NormalLaws (index < size).
+// f.template operator()<Law>() for the law at `index` of NormalLaws. An index past the
+// list calls nothing (and returns a value-initialised result): ContactParams::validate
+// and the model's reader refuse such an index before any force is computed.
 template <class F, class... Laws>
 decltype(auto) with_normal_law(LawList<Laws...>, std::uint8_t index, F&& f) {
   using Result = decltype(f.template operator()<LinearSpring>());
