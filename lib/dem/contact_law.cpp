@@ -86,9 +86,9 @@ struct LawResult {
 
 // The law for one touching pair (or two), in two halves so that the contact loop can run
 // them in passes of their own (two short chains of dependent operations overlap better
-// than one long one); inlined into the loops below. The four switches of ContactParams
-// are template arguments so the hot loop carries no test for them, and every choice is a
-// select, not a branch.
+// than one long one); inlined into the loops below. The law's parts and switches are one
+// template argument, a ComposedLaw (contact_law_parts.hpp), so the hot loop carries no
+// test for them, and every choice is a select, not a branch.
 template <class V>
 struct NormalPart {
   V a_i, a_j;      // lever arms
@@ -98,46 +98,38 @@ struct NormalPart {
 };
 
 // Lever arms, relative velocity, normal force, the advanced spring. vt_previous and
-// touched (1 if the record was touching before this evaluation, else 0) are read by the
-// trapezoid rule only.
-template <class V, class NormalLaw, bool kMidpointLever, bool kClip, bool kTrapezoid>
+// touched (1 if the record was touching before this evaluation, else 0) are read by a
+// tangential rule that keeps v_t (the trapezoid) only.
+template <class V, class Law>
 inline NormalPart<V> contact_law_normal(const LawConstants& p, V nx, V ny, V delta, V r_i,
                                         V r_j, V dvx, V dvy, V w_i, V w_j, V damping, V xi,
                                         V vt_previous, V touched, double dt_inc) {
   NormalPart<V> h;
-  const V zero = splat<V>(0.0);
 
   // Lever arms, the relative velocity of the contact points, the normal force
   // (contact_law_parts.hpp).
-  h.a_i = lever_arm<kMidpointLever>(r_i, delta);
-  h.a_j = lever_arm<kMidpointLever>(r_j, delta);
+  h.a_i = Law::arm::of(r_i, delta);
+  h.a_j = Law::arm::of(r_j, delta);
   const ContactVelocity<V> v = contact_velocity(nx, ny, h.a_i, h.a_j, dvx, dvy, w_i, w_j);
-  h.fn_elastic = NormalLaw::force(p.k_n, delta, r_i, r_j);
-  h.fn = normal_force<kClip>(h.fn_elastic, NormalLaw::dashpot(damping, delta, r_i, r_j), v.vn);
+  h.fn_elastic = Law::normal::force(p.k_n, delta, r_i, r_j);
+  h.fn = normal_force<Law::clip>(h.fn_elastic, Law::normal::dashpot(damping, delta, r_i, r_j), v.vn);
 
   // The stored spring follows the tangent line of the rotated pair (xi along the new t,
   // length kept), then advances by the tangential relative displacement of this step.
-  const V vt = v.vt;
-  h.vt = vt;
-  if constexpr (kTrapezoid) {
-    // (v_t + v_t) (h/2) = v_t h exactly: a first evaluation gets the rectangle's bits.
-    const V vt_start = touched != zero ? vt_previous : vt;
-    h.xi = xi + (vt_start + vt) * (0.5 * dt_inc);
-  } else {
-    h.xi = xi + vt * dt_inc;
-  }
+  h.vt = v.vt;
+  h.xi = Law::tangential::advance(xi, v.vt, vt_previous, touched, dt_inc);
   return h;
 }
 
 // The Coulomb cap, the forces and torques.
-template <class V, bool kCapOnTotal>
+template <class V, class Law>
 inline LawResult<V> contact_law_tangential(const LawConstants& p, V nx, V ny,
                                            const NormalPart<V>& h) {
   LawResult<V> f;
 
   // Trial elastic tangential force, then the Coulomb cap (slip truncates the spring).
   const V ft_trial = -p.k_t * h.xi;
-  const V fn_cap = kCapOnTotal ? abs_of(h.fn) : h.fn_elastic;
+  const V fn_cap = Law::cap_on_total ? abs_of(h.fn) : h.fn_elastic;
   const V ft_max = p.mu * fn_cap;
   f.slip = abs_of(ft_trial) > ft_max;
   const V ft = min_of(max_of(ft_trial, -ft_max), ft_max);
@@ -156,13 +148,13 @@ inline LawResult<V> contact_law_tangential(const LawConstants& p, V nx, V ny,
   return f;
 }
 
-template <class V, class NormalLaw, bool kMidpointLever, bool kClip, bool kCapOnTotal, bool kTrapezoid>
+template <class V, class Law>
 inline LawResult<V> contact_law(const LawConstants& p, V nx, V ny, V delta, V r_i, V r_j,
                                 V dvx, V dvy, V w_i, V w_j, V damping, V xi, V vt_previous,
                                 V touched, double dt_inc) {
-  const NormalPart<V> h = contact_law_normal<V, NormalLaw, kMidpointLever, kClip, kTrapezoid>(
-      p, nx, ny, delta, r_i, r_j, dvx, dvy, w_i, w_j, damping, xi, vt_previous, touched, dt_inc);
-  return contact_law_tangential<V, kCapOnTotal>(p, nx, ny, h);
+  const NormalPart<V> h = contact_law_normal<V, Law>(p, nx, ny, delta, r_i, r_j, dvx, dvy, w_i,
+                                                     w_j, damping, xi, vt_previous, touched, dt_inc);
+  return contact_law_tangential<V, Law>(p, nx, ny, h);
 }
 
 LawConstants law_constants(const ContactParams& p) { return {p.k_n, p.k_t, p.mu}; }
@@ -252,23 +244,28 @@ decltype(auto) with_flags(F&& f, bool first, Flags... rest) {
   return with_flags<kFlags..., false>(f, rest...);
 }
 
-// Calls f.template operator()<NormalLaw, kMid, kClip, kCapOnTotal, kTrapezoid>() for the
-// law and switches of p: one instantiation of the contact loop per combination. The other
+// Calls f.template operator()<Law>() with Law the ComposedLaw of p's parts and switches:
+// one instantiation of the contact loop per combination. The other
 // evaluators of the law need no switch for the tangential spring: the static network
 // (response/static_network.cpp) solves at rest, where v_t = 0 and both rules add nothing;
 // the CVODE models (crosscheck/packing_model.cpp, two_disc_model.cpp) integrate
 // d xi/dt = v_t exactly, the continuous-time law both rules approximate.
 template <class F>
 decltype(auto) with_law_switches(const ContactParams& p, F&& f) {
-  return with_normal_law(p.normal_law, [&]<class Normal>() {
-    return with_flags([&]<bool... kFlags>() { return f.template operator()<Normal, kFlags...>(); },
-                      p.lever == LeverArm::overlap_midpoint, p.clip_normal,
-                      p.coulomb == CoulombNormal::total,
-                      p.tangential_spring == TangentialSpring::trapezoid);
+  return with_law(NormalLaws{}, p.normal_law, [&]<class Normal>() {
+    return with_law(TangentialRules{}, static_cast<std::uint8_t>(p.tangential_spring), [&]<class Rule>() {
+      return with_law(LeverArms{}, static_cast<std::uint8_t>(p.lever), [&]<class Arm>() {
+        return with_flags(
+            [&]<bool kClip, bool kCapOnTotal>() {
+              return f.template operator()<ComposedLaw<Normal, Rule, Arm, kClip, kCapOnTotal>>();
+            },
+            p.clip_normal, p.coulomb == CoulombNormal::total);
+      });
+    });
   });
 }
 
-template <class NormalLaw, bool kMid, bool kClip, bool kCapOnTotal, bool kTrapezoid>
+template <class Law>
 void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const ContactArrays& a,
                 double dt_inc, ContactEvents& ev);
 
@@ -279,8 +276,8 @@ ContactForce evaluate_contact(const ContactParams& p, double nx, double ny, doub
                               double w_j, double dt_inc, ContactRecord& rec) {
   const double touched = rec.touching ? 1.0 : 0.0;
   const LawResult<double> r =
-      with_law_switches(p, [&]<class Normal, bool kMid, bool kClip, bool kCap, bool kTrap>() {
-        return contact_law<double, Normal, kMid, kClip, kCap, kTrap>(
+      with_law_switches(p, [&]<class Law>() {
+        return contact_law<double, Law>(
             law_constants(p), nx, ny, delta, r_i, r_j, dvx, dvy, w_i, w_j, rec.damping, rec.xi,
             rec.vt_previous, touched, dt_inc);
       });
@@ -292,8 +289,8 @@ ContactForce evaluate_contact(const ContactParams& p, double nx, double ny, doub
 
 void accumulate_contact_forces(const ContactParams& p, std::vector<ContactRecord>& pairs,
                                const ContactArrays& a, double dt_inc, ContactEvents& ev) {
-  with_law_switches(p, [&]<class Normal, bool kMid, bool kClip, bool kCap, bool kTrap>() {
-    accumulate<Normal, kMid, kClip, kCap, kTrap>(p, pairs, a, dt_inc, ev);
+  with_law_switches(p, [&]<class Law>() {
+    accumulate<Law>(p, pairs, a, dt_inc, ev);
   });
 }
 
@@ -366,7 +363,7 @@ inline void separations(const ContactArrays& a, const ContactRecord* rec, BlockA
 }
 
 // Pass 2a for the kLanes<V> pairs rec[0..], into the block's arrays at k.
-template <class V, class NormalLaw, bool kMid, bool kClip, bool kTrap>
+template <class V, class Law>
 inline void law_normal_on_pairs(const LawConstants& law, const ContactArrays& a,
                                 const ContactRecord* rec, BlockArrays& b, std::size_t k,
                                 double dt_inc) {
@@ -378,7 +375,7 @@ inline void law_normal_on_pairs(const LawConstants& law, const ContactArrays& a,
     jj[l] = rec[l].j;
     damping[l] = rec[l].damping;
     xi[l] = rec[l].xi;
-    if constexpr (kTrap) {
+    if constexpr (Law::tangential::keeps_velocity) {
       vt_previous[l] = rec[l].vt_previous;
       touched[l] = double(rec[l].touching);  // 0 or 1; a conversion, not a branch
     }
@@ -388,7 +385,7 @@ inline void law_normal_on_pairs(const LawConstants& law, const ContactArrays& a,
   const V rsum = r_i + r_j;
   store_flags(b.apart + k, dx * dx + dy * dy > rsum * rsum);
   const V inv_d = load<V>(b.inv_d + k);
-  const NormalPart<V> h = contact_law_normal<V, NormalLaw, kMid, kClip, kTrap>(
+  const NormalPart<V> h = contact_law_normal<V, Law>(
       law, dx * inv_d, dy * inv_d, rsum - load<V>(b.d + k), r_i, r_j,
       gather<V>(a.vx, jj) - gather<V>(a.vx, ii), gather<V>(a.vy, jj) - gather<V>(a.vy, ii),
       gather<V>(a.w, ii), gather<V>(a.w, jj), load<V>(damping), load<V>(xi),
@@ -398,16 +395,16 @@ inline void law_normal_on_pairs(const LawConstants& law, const ContactArrays& a,
   store<V>(b.fx + k, h.fn);
   store<V>(b.fy + k, h.fn_elastic);
   store<V>(b.xi + k, h.xi);
-  if constexpr (kTrap) store<V>(b.vt + k, h.vt);
+  if constexpr (Law::tangential::keeps_velocity) store<V>(b.vt + k, h.vt);
 }
 
 // Pass 2b for the kLanes<V> pairs at k of the block's arrays.
-template <class V, bool kCapOnTotal>
+template <class V, class Law>
 inline void law_tangential_on_pairs(const LawConstants& law, BlockArrays& b, std::size_t k) {
   const V inv_d = load<V>(b.inv_d + k);
   const NormalPart<V> h{load<V>(b.t_i + k), load<V>(b.t_j + k), load<V>(b.fx + k),
                         load<V>(b.fy + k), load<V>(b.xi + k), V{}};  // v_t: pass 3 reads b.vt
-  const LawResult<V> f = contact_law_tangential<V, kCapOnTotal>(
+  const LawResult<V> f = contact_law_tangential<V, Law>(
       law, load<V>(b.dx + k) * inv_d, load<V>(b.dy + k) * inv_d, h);
   store<V>(b.fx + k, f.fx);
   store<V>(b.fy + k, f.fy);
@@ -417,7 +414,7 @@ inline void law_tangential_on_pairs(const LawConstants& law, BlockArrays& b, std
   store_flags(b.slip + k, f.slip);
 }
 
-template <class NormalLaw, bool kMid, bool kClip, bool kCapOnTotal, bool kTrap>
+template <class Law>
 void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const ContactArrays& a,
                 double dt_inc, ContactEvents& ev) {
   const LawConstants law = law_constants(p);
@@ -447,11 +444,11 @@ void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const
     if (even < m) separations<double>(a, block + even, b, even);
     // 2a, 2b. the law, in two halves
     for (std::size_t k = 0; k < even; k += 2)
-      law_normal_on_pairs<Pack, NormalLaw, kMid, kClip, kTrap>(law, a, block + k, b, k, dt_inc);
+      law_normal_on_pairs<Pack, Law>(law, a, block + k, b, k, dt_inc);
     if (even < m)
-      law_normal_on_pairs<double, NormalLaw, kMid, kClip, kTrap>(law, a, block + even, b, even, dt_inc);
-    for (std::size_t k = 0; k < even; k += 2) law_tangential_on_pairs<Pack, kCapOnTotal>(law, b, k);
-    if (even < m) law_tangential_on_pairs<double, kCapOnTotal>(law, b, even);
+      law_normal_on_pairs<double, Law>(law, a, block + even, b, even, dt_inc);
+    for (std::size_t k = 0; k < even; k += 2) law_tangential_on_pairs<Pack, Law>(law, b, k);
+    if (even < m) law_tangential_on_pairs<double, Law>(law, b, even);
     // 3. contacts, springs and sums, in (i, j) order
     for (std::size_t k = 0; k < m; ++k) {
       ContactRecord& c = block[k];
@@ -462,7 +459,7 @@ void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const
           c.touching = 0;
           c.sliding = 0;
           c.xi = 0.0;
-          if constexpr (kTrap) c.vt_previous = 0.0;
+          if constexpr (Law::tangential::keeps_velocity) c.vt_previous = 0.0;
         }
         continue;
       }
@@ -475,7 +472,7 @@ void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const
                               {"", "contact", std::to_string(c.i) + "," + std::to_string(c.j), ""});
       c.xi = b.xi[k];
       c.sliding = b.slip[k];
-      if constexpr (kTrap) c.vt_previous = b.vt[k];
+      if constexpr (Law::tangential::keeps_velocity) c.vt_previous = b.vt[k];
       const std::uint32_t i = c.i, j = c.j;
       if (i != cur) {
         flush();

@@ -22,6 +22,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
+#include <tuple>
 #include <type_traits>
 #include <utility>
 
@@ -59,6 +60,41 @@ inline V lever_arm(V radius, V delta) {
 inline double lever_arm(bool midpoint, double radius, double delta) {
   return midpoint ? lever_arm<true>(radius, delta) : lever_arm<false>(radius, delta);
 }
+
+// The lever arms as parts of a law (ContactParams::lever, in the enum's order).
+struct MidpointArm {
+  template <class V>
+  static V of(V radius, V delta) {
+    return lever_arm<true>(radius, delta);
+  }
+};
+struct RadiusArm {
+  template <class V>
+  static V of(V radius, V delta) {
+    return lever_arm<false>(radius, delta);
+  }
+};
+
+// The update of the tangential spring over a step h from the tangential velocity v_t of
+// this evaluation (ContactParams::tangential_spring, in the enum's order); contact_law.cpp
+// states both rules. keeps_velocity: the rule reads v_t(t), which the record then keeps.
+struct RectangleRule {
+  static constexpr bool keeps_velocity = false;
+  template <class V>
+  static V advance(V xi, V vt, V, V, double h) {
+    return xi + vt * h;
+  }
+};
+struct TrapezoidRule {
+  static constexpr bool keeps_velocity = true;
+  // touched: 1 if the record touched before this evaluation, else 0 (a first evaluation
+  // takes v_t(t) = v_t, and (v_t + v_t) (h/2) = v_t h exactly: the rectangle's bits).
+  template <class V>
+  static V advance(V xi, V vt, V vt_previous, V touched, double h) {
+    const V vt_start = touched != splat<V>(0.0) ? vt_previous : vt;
+    return xi + (vt_start + vt) * (0.5 * h);
+  }
+};
 
 template <class V>
 struct ContactVelocity {
@@ -147,27 +183,41 @@ struct LawList {
 // The laws by index: ContactParams::normal_law is the position in this list (0, the
 // default, is kept out of artifacts, so the first entry stays the linear spring).
 using NormalLaws = LawList<LinearSpring, HertzSpring>;
+using LeverArms = LawList<MidpointArm, RadiusArm>;
+using TangentialRules = LawList<RectangleRule, TrapezoidRule>;
 
-// f.template operator()<Law>() for the law at `index` of NormalLaws. An index past the
+// f.template operator()<Part>() for the part at `index` of a LawList. An index past the
 // list calls nothing (and returns a value-initialised result): ContactParams::validate
 // and the model's reader refuse such an index before any force is computed.
 template <class F, class... Laws>
-decltype(auto) with_normal_law(LawList<Laws...>, std::uint8_t index, F&& f) {
-  using Result = decltype(f.template operator()<LinearSpring>());
+decltype(auto) with_law(LawList<Laws...>, std::uint8_t index, F&& f) {
+  using First = std::tuple_element_t<0, std::tuple<Laws...>>;
+  using Result = decltype(f.template operator()<First>());
+  std::uint8_t k = 0;
   if constexpr (std::is_void_v<Result>) {
-    std::uint8_t k = 0;
     ((k++ == index ? (f.template operator()<Laws>(), true) : false) || ...);
   } else {
     Result r{};
-    std::uint8_t k = 0;
     ((k++ == index ? (r = f.template operator()<Laws>(), true) : false) || ...);
     return r;
   }
 }
 template <class F>
 decltype(auto) with_normal_law(std::uint8_t index, F&& f) {
-  return with_normal_law(NormalLaws{}, index, std::forward<F>(f));
+  return with_law(NormalLaws{}, index, std::forward<F>(f));
 }
+
+// A contact law composed of its parts: the normal law, the tangential spring's rule, the
+// lever arm, whether the total normal force is clipped at 0 and whether the Coulomb cap
+// takes the total normal force (else the elastic one). contact_law.cpp evaluates it.
+template <class Normal, class Tangential, class Arm, bool kClip, bool kCapOnTotal>
+struct ComposedLaw {
+  using normal = Normal;
+  using tangential = Tangential;
+  using arm = Arm;
+  static constexpr bool clip = kClip;
+  static constexpr bool cap_on_total = kCapOnTotal;
+};
 
 // The name of the law at `index`, or an empty view past the end.
 inline std::string_view normal_law_name(std::uint8_t index) {
