@@ -21,10 +21,10 @@ enum class DampingModel {
 // Which normal force enters the Coulomb cap |f_t| <= mu f_n.
 enum class CoulombNormal {
   total,    // |spring + dashpot| (after clipping if clipping is on); what LAMMPS does
-  elastic,  // k_n delta only
+  elastic,  // f(delta) only (k_n delta for the linear spring)
 };
 
-// Lever arm from a disc centre to the contact point.
+// Lever arm from a disc centre to the contact point; the order of LeverArms.
 enum class LeverArm {
   overlap_midpoint,  // R - delta/2 for both discs: arms sum to the centre distance, so
                      // angular momentum is conserved to round-off by every contact
@@ -32,7 +32,7 @@ enum class LeverArm {
 };
 
 // How the tangential spring integrates the tangential velocity v_t of the contact points
-// over a step of length h (contact_law.cpp).
+// over a step of length h (contact_law.cpp); the order of TangentialRules.
 enum class TangentialSpring {
   rectangle,  // xi += h v_t(t+h): first order in h whenever a spring is loaded
   trapezoid,  // xi += h (v_t(t) + v_t(t+h)) / 2, v_t(t) kept per contact: second order
@@ -70,8 +70,8 @@ struct ContactParams {
     v.option("damping_model", damping, 2, "damping_model (0 per-pair ratio, 1 single rate)");
     v.option("clip_normal", clip_normal, 2, "clip_normal");
     v.option("coulomb_normal", coulomb, 2, "coulomb_normal (0 total, 1 elastic)");
-    v.option("lever_arm", lever, 2, "lever_arm (0 R - delta/2, 1 R)");
-    v.optional_option("tangential_spring", tangential_spring, 2,
+    v.option("lever_arm", lever, static_cast<int>(LeverArms::size), "lever_arm (0 R - delta/2, 1 R)");
+    v.optional_option("tangential_spring", tangential_spring, static_cast<int>(TangentialRules::size),
                       "tangential spring update (0 rectangle, 1 trapezoid); absent: 0");
     v.optional_option("normal_law", normal_law, static_cast<int>(NormalLaws::size),
                       "elastic normal law: position in dem::NormalLaws (lib/dem/contact_law_parts.hpp); "
