@@ -5,17 +5,21 @@
 // evaluator that calls it computes the part with the same operations in the same order.
 //
 //   pair_geometry     the distance, unit normal and overlap of a pair from its separation;
-//   lever_arm         the distance from a centre to the contact point;
+//   lever_arm         the distance from a centre to the contact point (LeverArms: as
+//                     parts of a law);
+//   TangentialRules   the engine's step rules for the tangential spring;
 //   contact_velocity  v_n (opening > 0) and v_t of the contact points, rotations included;
 //   NormalLaws        the elastic normal force f(delta), its stiffness df/d delta, its
 //                     energy and its dashpot, one type per law (the key
 //                     contact.normal_law names it);
+//   ComposedLaw       one law as the composition of its parts, for the contact loop;
 //   normal_force      the Kelvin-Voigt force f(delta) - c v_n, optionally clipped at 0;
 //   contact_force     the force on j (i gets the opposite) and the torques on both discs
 //                     of a contact with normal force f_n and signed tangential force f_t.
-// The tangential spring's update and its Coulomb cap stay with each evaluator: the engine
-// integrates the spring by a step rule, the static network freezes each contact's regime
-// and the CVODE models integrate d xi/dt = v_t with root finding at every regime change.
+// The Coulomb cap, and how the spring evolves outside the engine, stay with each
+// evaluator: the engine advances the spring by a step rule, the static network freezes
+// each contact's regime and the CVODE models integrate d xi/dt = v_t with root finding at
+// every regime change.
 #pragma once
 
 #include <cmath>
