@@ -5,8 +5,8 @@
 // evaluator that calls it computes the part with the same operations in the same order.
 //
 //   pair_geometry     the distance, unit normal and overlap of a pair from its separation;
-//   lever_arm         the distance from a centre to the contact point (LeverArms: as
-//                     parts of a law);
+//   LeverArms         the distance from a centre to the contact point (lever_arm: the
+//                     choice made at run time);
 //   TangentialRules   the engine's step rules for the tangential spring;
 //   contact_velocity  v_n (opening > 0) and v_t of the contact points, rotations included;
 //   NormalLaws        the elastic normal force f(delta), its stiffness df/d delta, its
@@ -54,30 +54,24 @@ inline PairGeometry<double> pair_geometry(double dx, double dy, double r_i, doub
   return g;
 }
 
-// R - delta/2 (kMidpoint: the arms sum to |x_j - x_i|) or R.
-template <bool kMidpoint, class V>
-inline V lever_arm(V radius, V delta) {
-  if constexpr (kMidpoint) return radius - 0.5 * delta;
-  else return radius;
-}
-// The same with the choice made at run time (the evaluators outside the contact loop).
-inline double lever_arm(bool midpoint, double radius, double delta) {
-  return midpoint ? lever_arm<true>(radius, delta) : lever_arm<false>(radius, delta);
-}
-
-// The lever arms as parts of a law (ContactParams::lever, in the enum's order).
+// The lever arm from a centre to the contact point, as a part of a law (ContactParams::
+// lever, in the enum's order): R - delta/2 (the arms sum to |x_j - x_i|) or R.
 struct MidpointArm {
   template <class V>
   static V of(V radius, V delta) {
-    return lever_arm<true>(radius, delta);
+    return radius - 0.5 * delta;
   }
 };
 struct RadiusArm {
   template <class V>
-  static V of(V radius, V delta) {
-    return lever_arm<false>(radius, delta);
+  static V of(V radius, V) {
+    return radius;
   }
 };
+// The same with the choice made at run time (the evaluators outside the contact loop).
+inline double lever_arm(bool midpoint, double radius, double delta) {
+  return midpoint ? MidpointArm::of(radius, delta) : RadiusArm::of(radius, delta);
+}
 
 // The update of the tangential spring over a step h from the tangential velocity v_t of
 // this evaluation (ContactParams::tangential_spring, in the enum's order); contact_law.cpp

@@ -21,7 +21,6 @@ struct ContactGeometry {
   double length, overlap;
   double a_i, a_j;        // lever arms R - delta/2
   double f_n, f_t;        // f(delta) (no clipping: the network is fixed) and the spring force
-  double stiffness;       // df/d delta of the normal law
   bool capped;            // |k_t xi| > mu f_n: the contact slides, f_t = slip mu f_n
   double slip;            // sign of f_t when capped
 };
@@ -37,10 +36,9 @@ ContactGeometry geometry(const StaticNetwork::Contact& c, const StaticState& s, 
   g.tx = -g.ny;
   g.ty = g.nx;
   g.overlap = pg.delta;
-  g.a_i = dem::lever_arm<true>(r_i, g.overlap);  // the midpoint arm (the constructor checks)
-  g.a_j = dem::lever_arm<true>(r_j, g.overlap);
+  g.a_i = dem::MidpointArm::of(r_i, g.overlap);  // the midpoint arm (the constructor checks)
+  g.a_j = dem::MidpointArm::of(r_j, g.overlap);
   g.f_n = dem::elastic_normal_force(p, g.overlap, r_i, r_j);
-  g.stiffness = dem::normal_stiffness(p, g.overlap, r_i, r_j);
   g.f_t = -p.k_t * s.xi[k];
   // Coulomb, as the engine: a spring beyond the cap slides at the cap. During a polish the
   // regime of each contact is frozen (s.slip: 0 stick, +-1 sliding with that sign of f_t).
@@ -135,7 +133,7 @@ std::shared_ptr<const StaticNetwork::Factorization> StaticNetwork::factor(const 
     const double arm[2] = {g.a_i, g.a_j};
     // Derivatives of f_t: sticking f_t = -k_t xi (dxi = dr.t - a_i dth_i - a_j dth_j);
     // sliding f_t = slip mu f_n (d delta = -n.dr), independent of the rotations.
-    const double k_law = g.stiffness;
+    const double k_law = dem::normal_stiffness(params_.contact, g.overlap, base_.radius[c.i], base_.radius[c.j]);
     double gr[2], gth[2];
     for (int b = 0; b < 2; ++b) {
       gr[b] = g.capped ? -g.slip * params_.contact.mu * k_law * n[b] : -kt * t[b];
