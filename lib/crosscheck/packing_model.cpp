@@ -31,6 +31,7 @@ const char* event_kind_name(EventKind k) {
 
 struct PackingModel::Geometry {
   double nx, ny, delta, arm_i, arm_j, vn, vt;
+  double fn;  // f(delta) - c(delta) v_n, unclipped: the regimes clip (events)
 };
 
 namespace {
@@ -184,6 +185,9 @@ PackingModel::Geometry PackingModel::geometry(const NetworkContact& c, const dou
                             vel(c.i, 5), vel(c.j, 5));
   g.vn = v.vn;
   g.vt = v.vt;
+  const double r_i = radius_[c.i], r_j = radius_[c.j];
+  g.fn = dem::normal_force<false>(dem::elastic_normal_force(params_.contact, g.delta, r_i, r_j),
+                                  dem::normal_dashpot(params_.contact, c.damping, g.delta, r_i, r_j), g.vn);
   return g;
 }
 
@@ -200,10 +204,7 @@ PackingModel::Forces PackingModel::contact_forces(const double* y) const {
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
     const NetworkContact& p = contacts_[c];
     const Geometry g = geometry(p, y);
-    const double fn = dem::normal_force<false>(
-        dem::elastic_normal_force(params_.contact, g.delta, radius_[p.i], radius_[p.j]),
-        dem::normal_dashpot(params_.contact, p.damping, g.delta, radius_[p.i], radius_[p.j]),
-        g.vn);  // regimes clip (events)
+    const double fn = g.fn;
     const double spring = y[xi_index(c)] + spring_lead_ * g.vt;
     const double ft = -k_t * spring;
     dem::add_pair_force(dem::contact_force(fn, ft, g.nx, g.ny, g.arm_i, g.arm_j), p.i, p.j, f.fx, f.fy, f.torque);
@@ -267,10 +268,7 @@ void PackingModel::events(const double* y, double* g) const {
   const double k_t = params_.contact.k_t, mu = params_.contact.mu;
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
     const Geometry q = geometry(contacts_[c], y);
-    const double r_i = radius_[contacts_[c].i], r_j = radius_[contacts_[c].j];
-    const double fn = dem::normal_force<false>(
-        dem::elastic_normal_force(params_.contact, q.delta, r_i, r_j),
-        dem::normal_dashpot(params_.contact, contacts_[c].damping, q.delta, r_i, r_j), q.vn);
+    const double fn = q.fn;
     g[3 * c] = q.delta;
     g[3 * c + 1] = fn;
     g[3 * c + 2] = mu * fn - k_t * std::fabs(y[xi_index(c)] + spring_lead_ * q.vt);

@@ -146,8 +146,8 @@ PairKinematics TwoDiscModel::kinematics(const double* y) const {
   k.vn = dvx * k.nx + dvy * k.ny;  // the spin part is tangential
   k.vt_centres = dvx * tx + dvy * ty;
   k.vt = k.vt_centres - spin;
-  k.fn_raw = dem::normal_force<false>(dem::elastic_normal_force(setup_.contact, k.delta, r0, r1),
-                                      dem::normal_dashpot(setup_.contact, damping_, k.delta, r0, r1), k.vn);
+  k.damping = dem::normal_dashpot(setup_.contact, damping_, k.delta, r0, r1);
+  k.fn_raw = dem::normal_force<false>(dem::elastic_normal_force(setup_.contact, k.delta, r0, r1), k.damping, k.vn);
   return k;
 }
 
@@ -199,9 +199,8 @@ double TwoDiscModel::normal_force_rate(const PairKinematics& k) const {
   const double r0 = setup_.radius[0], r1 = setup_.radius[1];
   const double vn_rate = k.fn_raw / m_eff_ + k.vt_centres * k.vt_centres / k.distance;
   const double stiffness = dem::normal_stiffness(p, k.delta, r0, r1);
-  const double c = dem::normal_dashpot(p, damping_, k.delta, r0, r1);
   const double c_slope = dem::normal_dashpot_slope(p, damping_, k.delta, r0, r1);
-  return -stiffness * k.vn + c_slope * k.vn * k.vn - c * vn_rate;
+  return -stiffness * k.vn + c_slope * k.vn * k.vn - k.damping * vn_rate;
 }
 
 void TwoDiscModel::events(Mode m, const double* y, double* g) const {

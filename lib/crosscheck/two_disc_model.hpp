@@ -66,7 +66,8 @@ struct PairKinematics {
   double vn = 0.0;        // normal relative velocity, > 0 opening
   double vt = 0.0;        // tangential velocity of the contact points (spins included)
   double vt_centres = 0.0;  // tangential relative velocity of the centres
-  double fn_raw = 0.0;    // k_n delta - c v_n before clipping
+  double damping = 0.0;   // the dashpot coefficient at delta (the normal law's)
+  double fn_raw = 0.0;    // f(delta) - c v_n before clipping
 };
 
 class TwoDiscModel {

@@ -57,8 +57,6 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "dem/contact_law_parts.hpp"
-#include "dem/law_values.hpp"
 
 namespace gsr::dem {
 
@@ -173,13 +171,11 @@ void ContactParams::validate() const {
     bad("zeta", zeta, "a finite damping ratio >= 0");
   if (damping == DampingModel::lammps_single && (!(gamma_n >= 0.0) || !std::isfinite(gamma_n)))
     bad("gamma_n", gamma_n, "a finite damping rate >= 0");
-  if (normal_law >= NormalLaws::size) {
-    std::string names;
-    for (std::uint8_t k = 0; k < NormalLaws::size; ++k)
-      names += (k ? ", " : "") + std::to_string(k) + " " + std::string(normal_law_name(k));
+  if (normal_law >= NormalLaws::size)
     throw Error::input("invalid contact parameter",
-                       {"", "contact.normal_law", std::to_string(normal_law), "one of " + names});
-  }
+                       {"", "contact.normal_law", std::to_string(normal_law),
+                        "a position in NormalLaws (" + normal_law_names() + "), below " +
+                            std::to_string(NormalLaws::size)});
 }
 
 ContactParams ContactParams::lammps_hooke_history(double k_n, double k_t, double mu,

@@ -25,6 +25,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <string_view>
 #include <tuple>
 #include <type_traits>
@@ -219,8 +221,21 @@ struct ComposedLaw {
 
 // The name of the law at `index`, or an empty view past the end.
 inline std::string_view normal_law_name(std::uint8_t index) {
-  if (index >= NormalLaws::size) return {};
   return with_normal_law(index, []<class Law>() { return Law::name; });
+}
+
+// The position of the law called `name`, or nothing for an unknown name.
+inline std::optional<std::uint8_t> normal_law_index(std::string_view name) {
+  for (std::uint8_t k = 0; k < NormalLaws::size; ++k)
+    if (normal_law_name(k) == name) return k;
+  return std::nullopt;
+}
+
+// "linear, hertz": the names, for error messages.
+inline std::string normal_law_names() {
+  std::string names;
+  for (std::uint8_t k = 0; k < NormalLaws::size; ++k) names += (k ? ", " : "") + std::string(normal_law_name(k));
+  return names;
 }
 
 // f(delta) - c v_n from the elastic part f(delta); kClip: never below 0 (no attraction).

@@ -18,14 +18,10 @@ double target_width(const GrainsParams& g, const BoxParams& box) {
 
 std::uint8_t normal_law_of(const ContactParams& contact, const std::string& file) {
   if (contact.normal_law.empty()) return 0;  // the key absent: the linear spring
-  std::string known;
-  for (std::uint8_t k = 0; k < dem::NormalLaws::size; ++k) {
-    if (dem::normal_law_name(k) == contact.normal_law) return k;
-    known += (k ? ", " : "") + std::string(dem::normal_law_name(k));
-  }
+  if (const auto k = dem::normal_law_index(contact.normal_law)) return *k;
   throw Error::input("unknown normal law",
                      {.file = file, .key = "contact.normal_law", .value = contact.normal_law,
-                      .expected = "one of " + known});
+                      .expected = "one of " + dem::normal_law_names()});
 }
 
 dem::EngineParams engine_params(const GrainsParams& grains, const ContactParams& contact,

@@ -1,7 +1,6 @@
 #include "report/angle_table.hpp"
 
 #include <cmath>
-#include <tuple>
 
 #include "core/error.hpp"
 
@@ -49,13 +48,14 @@ ProfilePeaks measured_peaks(const std::vector<double>& x, const std::vector<doub
                             const std::vector<double>& xz, const std::vector<double>& xz_se,
                             const std::vector<double>& per_sample_zz, const std::vector<double>& per_sample_xz) {
   ProfilePeaks p{height(zz, zz_se, +1.0), height(xz, xz_se, +1.0), height(xz, xz_se, -1.0)};
-  for (auto [peak, per_sample, sign] : {std::tuple{&p.zz_max, &per_sample_zz, +1.0},
-                                        std::tuple{&p.xz_max, &per_sample_xz, +1.0},
-                                        std::tuple{&p.xz_min, &per_sample_xz, -1.0}}) {
-    const PeakPosition at = peak_position_over_samples(x, *per_sample, sign);
-    peak->x = at.x;
-    peak->x_se = at.x_se;
-  }
+  const auto set_position = [&](Peak& peak, const std::vector<double>& per_sample, double sign) {
+    const PeakPosition at = peak_position_over_samples(x, per_sample, sign);
+    peak.x = at.x;
+    peak.x_se = at.x_se;
+  };
+  set_position(p.zz_max, per_sample_zz, +1.0);
+  set_position(p.xz_max, per_sample_xz, +1.0);
+  set_position(p.xz_min, per_sample_xz, -1.0);
   return p;
 }
 

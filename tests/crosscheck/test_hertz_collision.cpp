@@ -26,10 +26,9 @@ namespace {
 constexpr double kWidth = 16.0;
 
 std::uint8_t hertz_index() {
-  for (std::uint8_t k = 0; k < dem::NormalLaws::size; ++k)
-    if (dem::normal_law_name(k) == "hertz") return k;
-  FAIL("no hertz law in dem::NormalLaws");
-  return 0;
+  const auto k = dem::normal_law_index("hertz");
+  REQUIRE(k.has_value());
+  return *k;
 }
 
 // Radii 0.5 and 0.625, touching at t = 0 on the x axis, approaching at u0 = 1.

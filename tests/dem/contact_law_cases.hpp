@@ -105,10 +105,9 @@ inline std::vector<LawCase> load_contact_law_cases() {
                                      ? TangentialSpring::trapezoid
                                      : TangentialSpring::rectangle;
     const std::string normal = law["normal_law"].as<std::string>();
-    c.params.normal_law = NormalLaws::size;
-    for (std::uint8_t k = 0; k < NormalLaws::size; ++k)
-      if (normal_law_name(k) == normal) c.params.normal_law = k;
-    REQUIRE_MESSAGE(c.params.normal_law < NormalLaws::size, "unknown normal law " << normal);
+    const auto law_index = normal_law_index(normal);
+    REQUIRE_MESSAGE(law_index.has_value(), "unknown normal law " << normal);
+    c.params.normal_law = *law_index;
     c.density = law["density"].as<double>();
     REQUIRE(law["damping"].size() == 1);
     const auto damping = *law["damping"].begin();

@@ -87,14 +87,14 @@ inline bool same_state(const EngineSnapshot& a, const EngineSnapshot& b) {
 }
 
 
-// A continuation check's three engines: the 120-disc pile of grid_packing(120, ...) after
-// 20000 steps of e, then `straight` run n steps further and `first` run n / 2.
+// A continuation check's three engines: packing p after 20000 steps of e, then `straight`
+// run n steps further and `first` run n / 2.
 struct SplitRun {
   std::size_t n;
   Engine straight, first;
 };
-inline SplitRun split_run(const EngineParams& e, std::size_t n = 3000) {
-  Engine base(grid_packing(120, 16.0, 2.02, 2.1, 1.0, 11), e);
+inline SplitRun split_run(const Packing& p, const EngineParams& e, std::size_t n = 3000) {
+  Engine base(p, e);
   base.run(20000);
   SplitRun r{n, base, base};
   r.straight.run(n);

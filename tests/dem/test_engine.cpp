@@ -58,7 +58,7 @@ TEST_CASE("Exact continuation: N steps = N/2 + snapshot + restore + N/2, bit for
     CAPTURE(int(s));
     EngineParams e = test::paper_params(p);
     e.scheme = s;
-    auto [n, straight, first] = test::split_run(e);
+    auto [n, straight, first] = test::split_run(p, e);
     const EngineSnapshot mid = first.snapshot();
     std::printf("continuation (%s): at the snapshot %zu contacts, %zu sliding, %zu rebuilds\n",
                 s == Scheme::gear4 ? "gear" : "vv", first.touching_contacts(),

@@ -59,13 +59,11 @@ void check_law() {
     }
   }
   // The run-time dispatch reaches this law.
-  std::uint8_t index = NormalLaws::size;
-  for (std::uint8_t k = 0; k < NormalLaws::size; ++k)
-    if (normal_law_name(k) == Law::name) index = k;
-  REQUIRE(index < NormalLaws::size);
+  const auto index = normal_law_index(Law::name);
+  REQUIRE(index.has_value());
   ContactParams p;
   p.k_n = k_n;
-  p.normal_law = index;
+  p.normal_law = *index;
   CHECK(elastic_normal_force(p, 3e-3, 0.5, 0.7) == Law::force(k_n, 3e-3, 0.5, 0.7));
   CHECK(normal_stiffness(p, 3e-3, 0.5, 0.7) == Law::stiffness(k_n, 3e-3, 0.5, 0.7));
   CHECK(elastic_energy(p, 3e-3, 0.5, 0.7) == Law::energy(k_n, 3e-3, 0.5, 0.7));
@@ -91,6 +89,7 @@ TEST_CASE("the normal laws: the linear spring first, names unique, an index past
   for (std::uint8_t k = 0; k < NormalLaws::size; ++k) names.insert(std::string(normal_law_name(k)));
   CHECK(names.size() == NormalLaws::size);
   CHECK(normal_law_name(NormalLaws::size).empty());
+  CHECK(!normal_law_index("hookean").has_value());
   ContactParams p;
   p.k_n = 1.0;
   p.normal_law = NormalLaws::size;

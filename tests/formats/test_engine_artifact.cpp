@@ -47,7 +47,7 @@ TEST_CASE("N steps = N/2 + checkpoint artifact + restart + N/2, bit for bit") {
     CAPTURE(int(s));
     EngineParams e = test::paper_params(p);
     e.scheme = s;
-    auto [n, straight, first] = test::split_run(e);
+    auto [n, straight, first] = test::split_run(p, e);
     REQUIRE(first.touching_contacts() > 100);
     REQUIRE(first.sliding_contacts() > 0);
     gsr::RandomStream rng(5);
@@ -92,7 +92,7 @@ TEST_CASE("trapezoid spring: N steps = N/2 + checkpoint artifact + restart + N/2
     EngineParams e = test::paper_params(p);
     e.scheme = s;
     e.contact.tangential_spring = TangentialSpring::trapezoid;
-    auto [n, straight, first] = test::split_run(e);
+    auto [n, straight, first] = test::split_run(p, e);
     REQUIRE(first.touching_contacts() > 100);
     REQUIRE(first.sliding_contacts() > 0);
     std::size_t with_vt = 0;
