@@ -17,3 +17,7 @@ target_link_libraries(speed_accuracy PRIVATE gsr_formats gsr_response gsr_crossc
 # Gear and velocity Verlet against CVODE on an overload of a ci packing (docs/crosscheck.md).
 add_executable(cvode_overload cvode_overload.cpp)
 target_link_libraries(cvode_overload PRIVATE gsr_formats gsr_crosscheck gsr_response gsr_dem gsr_core)
+
+# The injection experiment that calibrates the fits' error bars (docs/error-calibration.md).
+add_executable(error_calibration error_calibration.cpp)
+target_link_libraries(error_calibration PRIVATE gsr_formats gsr_analysis gsr_core)

@@ -42,31 +42,70 @@ std::vector<MeasuredProfile> resampled(const std::vector<SampledProfile>& profil
   return data;
 }
 
-std::vector<double> bootstrap_se(const std::vector<SampledProfile>& profiles, std::int64_t resamples,
-                                 RandomStream& rng, std::size_t numbers, const ProfileFit& fit) {
-  if (resamples < 2) return std::vector<double>(numbers, 0.0);
+Replicates bootstrap_replicates(const std::vector<SampledProfile>& profiles, std::int64_t resamples,
+                                RandomStream& rng, std::size_t numbers, const ProfileFit& fit) {
+  Replicates out(numbers);
+  if (resamples < 2) return out;
   const std::vector<std::int64_t> samples = sample_numbers(profiles);
-  std::vector<double> sum(numbers, 0.0), sum2(numbers, 0.0);
   std::vector<std::int64_t> pick(samples.size());
   for (std::int64_t b = 0; b < resamples; ++b) {
     std::vector<MeasuredProfile> data;
     for (int attempt = 0; data.empty(); ++attempt) {
-      if (attempt == 1000) return std::vector<double>(numbers, std::nan(""));
+      if (attempt == 1000) return Replicates(numbers);
       for (auto& k : pick) k = samples[rng.uniform_index(samples.size())];
       data = resampled(profiles, pick);
     }
     const std::vector<double> v = fit(data);
-    for (std::size_t k = 0; k < numbers; ++k) {
-      sum[k] += v[k];
-      sum2[k] += v[k] * v[k];
-    }
+    for (std::size_t k = 0; k < numbers; ++k) out[k].push_back(v[k]);
   }
-  const double n = static_cast<double>(resamples);
+  return out;
+}
+
+Replicates jackknife_replicates(const std::vector<SampledProfile>& profiles, std::size_t numbers,
+                                const ProfileFit& fit) {
+  const std::vector<std::int64_t> samples = sample_numbers(profiles);
+  Replicates out(numbers);
+  if (samples.size() < 2) return out;
+  for (std::size_t left_out = 0; left_out < samples.size(); ++left_out) {
+    std::vector<std::int64_t> pick;
+    for (std::size_t k = 0; k < samples.size(); ++k)
+      if (k != left_out) pick.push_back(samples[k]);
+    const std::vector<MeasuredProfile> data = resampled(profiles, pick);
+    if (data.empty()) return Replicates(numbers);
+    const std::vector<double> v = fit(data);
+    for (std::size_t k = 0; k < numbers; ++k) out[k].push_back(v[k]);
+  }
+  return out;
+}
+
+double jackknife_se(const std::vector<double>& leave_one_out) {
+  const std::size_t n = leave_one_out.size();
+  if (n < 2) return 0.0;
+  double mean = 0.0;
+  for (double v : leave_one_out) mean += v;
+  mean /= static_cast<double>(n);
+  double ss = 0.0;
+  for (double v : leave_one_out) ss += (v - mean) * (v - mean);
+  return std::sqrt(ss * static_cast<double>(n - 1) / static_cast<double>(n));
+}
+
+double replicate_sd(const std::vector<double>& replicates) {
+  const std::size_t n = replicates.size();
+  if (n < 2) return 0.0;
+  double mean = 0.0;
+  for (double v : replicates) mean += v;
+  mean /= static_cast<double>(n);
+  double ss = 0.0;
+  for (double v : replicates) ss += (v - mean) * (v - mean);
+  return std::sqrt(ss / static_cast<double>(n - 1));
+}
+
+std::vector<double> bootstrap_se(const std::vector<SampledProfile>& profiles, std::int64_t resamples,
+                                 RandomStream& rng, std::size_t numbers, const ProfileFit& fit) {
+  if (resamples < 2) return std::vector<double>(numbers, 0.0);
+  const Replicates r = bootstrap_replicates(profiles, resamples, rng, numbers, fit);
   std::vector<double> se(numbers);
-  for (std::size_t k = 0; k < numbers; ++k) {
-    const double mean = sum[k] / n;
-    se[k] = std::sqrt(std::max(0.0, (sum2[k] / n - mean * mean) * n / (n - 1.0)));
-  }
+  for (std::size_t k = 0; k < numbers; ++k) se[k] = r[k].empty() ? std::nan("") : replicate_sd(r[k]);
   return se;
 }
 

@@ -33,9 +33,27 @@ std::vector<MeasuredProfile> resampled(const std::vector<SampledProfile>& profil
                                        const std::vector<std::int64_t>& pick);
 
 // Draws of as many samples as there are, with replacement; a draw that leaves a direction
-// without overloads is drawn again (at most 1000 times, else every error is NaN). For
-// `resamples` < 2 every error is 0. fit(data) returns `numbers` values.
+// without overloads is drawn again (at most 1000 times, else the replicates are empty).
+// fit(data) returns `numbers` values; the result holds, per number, its value on each
+// draw (`resamples` of them; none for `resamples` < 2).
 using ProfileFit = std::function<std::vector<double>(const std::vector<MeasuredProfile>&)>;
+using Replicates = std::vector<std::vector<double>>;  // [number][draw]
+Replicates bootstrap_replicates(const std::vector<SampledProfile>& profiles, std::int64_t resamples,
+                                RandomStream& rng, std::size_t numbers, const ProfileFit& fit);
+
+// The delete-one-sample jackknife: per number, its value with each sample left out (in
+// sample_numbers order); empty if leaving some sample out empties a direction.
+Replicates jackknife_replicates(const std::vector<SampledProfile>& profiles, std::size_t numbers,
+                                const ProfileFit& fit);
+// The jackknife standard error sqrt((n - 1) / n sum (v_i - mean)^2) of n leave-one-out values.
+double jackknife_se(const std::vector<double>& leave_one_out);
+
+// The standard deviation of replicates (n - 1 in the denominator); 0 for fewer than 2.
+double replicate_sd(const std::vector<double>& replicates);
+
+// The standard deviation of each number's replicates (n - 1 in the denominator): the plain
+// bootstrap error, before uncertainty.hpp's small-sample factor. 0 without replicates
+// (`resamples` < 2), NaN when no draw was possible.
 std::vector<double> bootstrap_se(const std::vector<SampledProfile>& profiles, std::int64_t resamples,
                                  RandomStream& rng, std::size_t numbers, const ProfileFit& fit);
 

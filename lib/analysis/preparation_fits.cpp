@@ -1,5 +1,6 @@
 #include "analysis/preparation_fits.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "analysis/elastic_fit.hpp"
@@ -32,6 +33,14 @@ FitCurve scaled_curve(const MeasuredProfile& p, std::vector<double> zz, std::vec
   return c;
 }
 
+// The calibrated estimate of a bootstrapped number: no error without a bootstrap asked
+// for (resamples < 2), NaN when no draw was possible.
+Estimate estimate_of(double value, const std::vector<double>& replicates, std::size_t samples, std::int64_t resamples) {
+  if (resamples < 2) return {.value = value, .samples = samples};
+  if (replicates.empty()) return {.value = value, .error = std::nan(""), .bias = std::nan(""), .samples = samples};
+  return estimate_from_replicates(value, replicates, samples);
+}
+
 IsotropicFitResult fit_isotropic(const std::string& name, const std::vector<SampledProfile>& chosen,
                                  const std::vector<SampledProfile>& all, const ElasticFitParams& fp,
                                  std::uint64_t seed, const std::string& preparation,
@@ -42,13 +51,14 @@ IsotropicFitResult fit_isotropic(const std::string& name, const std::vector<Samp
                        {.file = first_input, .key = "profile/se_samples_zz",
                         .expected = "at least two overloads in the linear regime"});
   RandomStream rng(derive_seed(seed, {preparation, name, "bootstrap"}));
-  const double se_boot = bootstrap_se(chosen, fp.bootstrap_resamples, rng, 1, [&](const std::vector<MeasuredProfile>& data) {
+  const Replicates boot = bootstrap_replicates(chosen, fp.bootstrap_resamples, rng, 1, [&](const std::vector<MeasuredProfile>& data) {
     return std::vector<double>{fit_nu(data, fp.nu_min, fp.nu_max).nu};
-  })[0];
+  });
+  const Estimate nu = estimate_of(fit.nu, boot[0], sample_numbers(chosen).size(), fp.bootstrap_resamples);
   IsotropicFitResult r;
   r.name = name;
   r.record = {.nu = fit.nu, .nu_2d = nu_2d_from_nu(fit.nu), .se_curvature = fit.se_curvature,
-              .se_bootstrap = se_boot, .chi2 = fit.chi2, .chi2_per_dof = fit.chi2_per_dof,
+              .se_bootstrap = nu.error, .bias_bootstrap = nu.bias, .chi2 = fit.chi2, .chi2_per_dof = fit.chi2_per_dof,
               .points = std::uint64_t{fit.points}, .at_bound = fit.at_bound};
   r.scan_nu = fit.scan_nu;
   r.scan_chi2 = fit.scan_chi2;
@@ -83,14 +93,41 @@ PreparationFits fit_preparation(const std::vector<SampledProfile>& inputs, const
   // Orthotropic elasticity jointly over every direction, from the isotropic joint optimum.
   const std::vector<MeasuredProfile> data = profiles_of(inputs);
   const auto fit = fit_orthotropic(data, isotropic_constants(out.isotropic.back().record.nu));
+  // Per draw: the three ratios, then per direction the raw and the fitted curve's peaks.
+  const auto numbers = [&](const std::vector<MeasuredProfile>& profiles, const OrthotropicConstants& c) {
+    std::vector<double> v{c.c11, c.c13, c.c55};
+    for (const MeasuredProfile& p : profiles) {
+      for (double x : raw_peaks(p).values()) v.push_back(x);
+      for (double x : orthotropic_curve_peaks(p, c).values()) v.push_back(x);
+    }
+    return v;
+  };
+  const std::vector<double> value = numbers(data, fit.c);
   RandomStream rng(derive_seed(seed, {preparation, "orthotropic", "bootstrap"}));
-  const std::vector<double> se = bootstrap_se(inputs, fp.bootstrap_resamples, rng, 3, [&](const std::vector<MeasuredProfile>& resample) {
-    const auto f = fit_orthotropic(resample, fit.c);
-    return std::vector<double>{f.c.c11, f.c.c13, f.c.c55};
-  });
-  out.orthotropic = {.c11 = fit.c.c11, .c13 = fit.c.c13, .c55 = fit.c.c55, .c11_se = se[0], .c13_se = se[1],
-                     .c55_se = se[2], .chi2 = fit.chi2, .chi2_per_dof = fit.chi2_per_dof,
+  const Replicates boot = bootstrap_replicates(inputs, fp.bootstrap_resamples, rng, value.size(),
+                                               [&](const std::vector<MeasuredProfile>& resample) {
+                                                 return numbers(resample, fit_orthotropic(resample, fit.c).c);
+                                               });
+  out.samples = sample_numbers(inputs).size();
+  const auto estimate = [&](std::size_t k) {
+    return estimate_of(value[k], boot[k], out.samples, fp.bootstrap_resamples);
+  };
+  const Estimate c11 = estimate(0), c13 = estimate(1), c55 = estimate(2);
+  out.orthotropic = {.c11 = fit.c.c11, .c13 = fit.c.c13, .c55 = fit.c.c55, .c11_se = c11.error, .c13_se = c13.error,
+                     .c55_se = c55.error, .c11_bias = c11.bias, .c13_bias = c13.bias, .c55_bias = c55.bias,
+                     .chi2 = fit.chi2, .chi2_per_dof = fit.chi2_per_dof,
                      .points = std::uint64_t{fit.points}, .converged = fit.converged};
+  for (std::size_t d = 0; d < data.size(); ++d)
+    for (std::size_t e = 0; e < 2; ++e) {
+      PeakEstimates p{.estimator = e == 0 ? "raw" : "orthotropic", .direction = direction_tag(data[d].theta_deg)};
+      for (std::size_t q = 0; q < 4; ++q) {
+        const std::size_t k = 3 + 8 * d + 4 * e + q;
+        p.numbers[q] = estimate(k);
+        p.replicates[q] = boot[k];
+      }
+      out.peaks.push_back(std::move(p));
+    }
+  const std::vector<double> se{c11.error, c13.error, c55.error};
   OrthotropicProfiles theory(data);
   for (std::size_t k = 0; k < data.size(); ++k) {
     std::vector<double> zz, xz;

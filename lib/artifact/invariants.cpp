@@ -132,6 +132,11 @@ const std::vector<Rule>& rules_of(const std::string& format) {
       // NaN: the directions' profiles have different samples (no paired bootstrap)
       {"nu_vertical_se_bootstrap", Bound::nonnegative, true},
       {"nu_joint_se_bootstrap", Bound::nonnegative, true},
+      {"nu_vertical_bias_bootstrap", Bound::finite, true},
+      {"nu_joint_bias_bootstrap", Bound::finite, true},
+      {"orthotropic_c11_over_c33_bias_bootstrap", Bound::finite, true},
+      {"orthotropic_c13_over_c33_bias_bootstrap", Bound::finite, true},
+      {"orthotropic_c55_over_c33_bias_bootstrap", Bound::finite, true},
       {"chi2_vertical", Bound::nonnegative},
       {"chi2_joint", Bound::nonnegative},
       {"chi2_per_dof_vertical", Bound::nonnegative},
@@ -149,6 +154,7 @@ const std::vector<Rule>& rules_of(const std::string& format) {
       {"orthotropic_converged", Bound::flag},
       {"curves/", Bound::finite},
       {"scan/", Bound::finite},
+      {"peaks/", Bound::finite, true},
   };
   if (format == kDepositType.format) return deposit;
   if (format == kPackingType.format) return packing;

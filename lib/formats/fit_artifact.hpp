@@ -7,12 +7,14 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "analysis/preparation_fits.hpp"
 #include "artifact/reader.hpp"
 #include "artifact/types.hpp"
 #include "artifact/writer.hpp"
+#include "core/error.hpp"
 #include "core/workflow.hpp"
 
 namespace gsr::analysis {
@@ -37,6 +39,7 @@ inline void write_isotropic_fit(artifact::ArtifactWriter& out, const std::string
   out.attribute("nu_2d_" + name, f.nu_2d);
   out.attribute("nu_" + name + "_se_curvature", f.se_curvature);
   out.attribute("nu_" + name + "_se_bootstrap", f.se_bootstrap);
+  out.attribute("nu_" + name + "_bias_bootstrap", f.bias_bootstrap);
   out.attribute("chi2_" + name, f.chi2);
   out.attribute("chi2_per_dof_" + name, f.chi2_per_dof);
   out.attribute("points_" + name, f.points);
@@ -44,12 +47,13 @@ inline void write_isotropic_fit(artifact::ArtifactWriter& out, const std::string
 }
 
 inline void write_orthotropic_fit(artifact::ArtifactWriter& out, const OrthotropicFitRecord& f) {
-  const std::pair<const char*, std::pair<double, double>> ratios[] = {
-      {"c11", {f.c11, f.c11_se}}, {"c13", {f.c13, f.c13_se}}, {"c55", {f.c55, f.c55_se}}};
-  for (const auto& [name, value] : ratios) {
+  const std::tuple<const char*, double, double, double> ratios[] = {
+      {"c11", f.c11, f.c11_se, f.c11_bias}, {"c13", f.c13, f.c13_se, f.c13_bias}, {"c55", f.c55, f.c55_se, f.c55_bias}};
+  for (const auto& [name, value, se, bias] : ratios) {
     const std::string key = std::string("orthotropic_") + name + "_over_c33";
-    out.attribute(key, value.first);
-    out.attribute(key + "_se_bootstrap", value.second);
+    out.attribute(key, value);
+    out.attribute(key + "_se_bootstrap", se);
+    out.attribute(key + "_bias_bootstrap", bias);
   }
   out.attribute("chi2_orthotropic", f.chi2);
   out.attribute("chi2_per_dof_orthotropic", f.chi2_per_dof);
@@ -68,6 +72,33 @@ inline void write_fit_curve(artifact::ArtifactWriter& out, const std::string& fi
   out.write(g + "h_sigma_xz", h_sigma_xz, "1", theory + " h sigma_xz / F0 on the profile's x grid");
 }
 
+// The group of one direction's peaks by one estimator ("raw", "orthotropic").
+inline std::string peaks_group(const std::string& estimator, const std::string& direction) {
+  return "peaks/" + estimator + "/" + direction + "/";
+}
+
+// What every *_se_bootstrap of a fit artifact is (docs/error-calibration.md).
+inline const char* const kFitErrorMethod =
+    "bootstrap over samples (the same draws for every direction), standard deviation of the replicates "
+    "times sqrt(n / (n - 3)) for n samples, calibrated by bench/error_calibration; bias = mean of the "
+    "replicates - value";
+
+inline void write_peaks(artifact::ArtifactWriter& out, const PeakEstimates& p) {
+  const std::string g = peaks_group(p.estimator, p.direction);
+  std::vector<double> value, error, bias, replicates;
+  for (std::size_t q = 0; q < 4; ++q) {
+    value.push_back(p.numbers[q].value);
+    error.push_back(p.numbers[q].error);
+    bias.push_back(p.numbers[q].bias);
+    replicates.insert(replicates.end(), p.replicates[q].begin(), p.replicates[q].end());
+  }
+  const std::string what = p.estimator == "raw" ? "of the mean profile" : "of the orthotropic fit's curve";
+  out.write(g + "value", value, "1", "peaks " + what + ": max |h sigma_xz / F0|, its x / h, max h sigma_zz / F0, its x / h");
+  out.write(g + "se", error, "1", "calibrated bootstrap error of each peak number (attribute error_method)");
+  out.write(g + "bias", bias, "1", "bootstrap bias of each peak number (mean of the replicates - value)");
+  out.write(g + "replicates", replicates, "1", "each peak number on every bootstrap draw, number by number (4 x draws)");
+}
+
 // Every fit of `fits` and its curves, in the artifact's order (the attributes "preparation"
 // and "errors_<direction>" are the caller's: they describe the inputs).
 inline void write_fits(artifact::ArtifactWriter& out, const PreparationFits& fits) {
@@ -80,6 +111,35 @@ inline void write_fits(artifact::ArtifactWriter& out, const PreparationFits& fit
   write_orthotropic_fit(out, fits.orthotropic);
   for (const FitCurve& c : fits.orthotropic_curves)
     write_fit_curve(out, "orthotropic", c.direction, c.x_over_h, c.h_sigma_zz, c.h_sigma_xz);
+  out.attribute("error_method", std::string(kFitErrorMethod));
+  out.attribute("error_samples", std::uint64_t{fits.samples});
+  for (const PeakEstimates& p : fits.peaks) write_peaks(out, p);
+}
+
+// One direction's peaks by one estimator, read back (direction: a tag of the caller's own
+// profiles, never a name taken from the file). Throws a bad-input error naming the file
+// and dataset when the group is missing or its extents disagree.
+inline PeakEstimates read_peaks(const artifact::ArtifactReader& in, const std::string& estimator,
+                                const std::string& direction) {
+  const std::string g = peaks_group(estimator, direction);
+  PeakEstimates p{.estimator = estimator, .direction = direction};
+  const auto value = in.doubles(g + "value"), se = in.doubles(g + "se"), bias = in.doubles(g + "bias"),
+             replicates = in.doubles(g + "replicates");
+  for (const auto& [name, v] : {std::pair{"value", &value}, {"se", &se}, {"bias", &bias}})
+    if (v->size() != 4)
+      throw Error::input("a peaks dataset of the wrong length", {.file = in.path().string(), .key = g + name,
+                                                                 .value = std::to_string(v->size()), .expected = "4"});
+  if (replicates.size() % 4 != 0)
+    throw Error::input("peak replicates not 4 x draws", {.file = in.path().string(), .key = g + "replicates",
+                                                          .value = std::to_string(replicates.size()),
+                                                          .expected = "a multiple of 4"});
+  const std::size_t draws = replicates.size() / 4;
+  const std::uint64_t samples = in.unsigned_integer("error_samples");
+  for (std::size_t q = 0; q < 4; ++q) {
+    p.numbers[q] = {.value = value[q], .error = se[q], .bias = bias[q], .samples = samples};
+    p.replicates[q].assign(replicates.begin() + q * draws, replicates.begin() + (q + 1) * draws);
+  }
+  return p;
 }
 
 struct FitArtifact {
@@ -95,6 +155,7 @@ inline IsotropicFitRecord read_isotropic_fit(const artifact::ArtifactReader& in,
   f.nu_2d = in.number("nu_2d_" + name);
   f.se_curvature = in.number("nu_" + name + "_se_curvature");
   f.se_bootstrap = in.number("nu_" + name + "_se_bootstrap");
+  f.bias_bootstrap = in.number("nu_" + name + "_bias_bootstrap");
   f.chi2 = in.number("chi2_" + name);
   f.chi2_per_dof = in.number("chi2_per_dof_" + name);
   f.points = in.unsigned_integer("points_" + name);
@@ -115,6 +176,9 @@ inline FitArtifact read_fit(const artifact::ArtifactReader& in) {
   o.c11_se = in.number("orthotropic_c11_over_c33_se_bootstrap");
   o.c13_se = in.number("orthotropic_c13_over_c33_se_bootstrap");
   o.c55_se = in.number("orthotropic_c55_over_c33_se_bootstrap");
+  o.c11_bias = in.number("orthotropic_c11_over_c33_bias_bootstrap");
+  o.c13_bias = in.number("orthotropic_c13_over_c33_bias_bootstrap");
+  o.c55_bias = in.number("orthotropic_c55_over_c33_bias_bootstrap");
   o.chi2 = in.number("chi2_orthotropic");
   o.chi2_per_dof = in.number("chi2_per_dof_orthotropic");
   o.points = in.unsigned_integer("points_orthotropic");

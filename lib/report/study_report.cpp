@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/verdict.hpp"
 #include "artifact/reader.hpp"
 #include "core/error.hpp"
 #include "core/sha256.hpp"
@@ -16,6 +17,7 @@
 #include "formats/fit_artifact.hpp"
 #include "report/angle_table.hpp"
 #include "report/packing_table.hpp"
+#include "report/gg_rl_claim.hpp"
 #include "report/paper_values.hpp"
 
 namespace gsr::report {
@@ -28,37 +30,33 @@ std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0, double 
   return s;
 }
 
+// A profile's overload counts (its peaks come with the fit: formats/fit_artifact.hpp).
 struct ProfileSummary {
-  double xz_max = 0.0, xz_max_se = 0.0;  // largest |h sigma_xz / F0| and its error bar
-  double zz0 = 0.0, zz0_se = 0.0;        // h sigma_zz / F0 at the grid point nearest x = 0
-  // x / h of the maximum of sigma_xz (signed), per sample: mean and standard error.
-  double xz_peak = 0.0, xz_peak_se = 0.0;
   std::uint64_t used = 0, total = 0;
 };
 
-// The agreement column: the measured mean m +- e against the paper's value, "0.820(2)"
-// (error in the last digits) or "about 1.1" (no error): the difference in units of the
-// combined error, "yes" within 2 of them. "-" where the paper gives no number.
-std::string agreement(const std::string& paper, double m, double e) {
-  double value = 0.0, error = 0.0;
-  bool approximate = false;
-  if (paper.rfind("about ", 0) == 0) {
-    value = std::strtod(paper.c_str() + 6, nullptr);
-    approximate = true;
-  } else {
-    const auto open = paper.find('('), close = paper.find(')');
-    if (open == std::string::npos || close == std::string::npos || close < open) return "-";
-    const std::string digits = paper.substr(0, open);
-    value = std::strtod(digits.c_str(), nullptr);
-    const auto point = digits.find('.');
-    const std::size_t decimals = point == std::string::npos ? 0 : digits.size() - point - 1;
-    // "0.820(2)": 2e-3, read as text (strtod rounds correctly; no libm pow on a number of the report)
-    error = std::strtod((paper.substr(open + 1, close - open - 1) + "e-" + std::to_string(decimals)).c_str(), nullptr);
-  }
-  const double combined = std::sqrt(error * error + e * e);
-  if (!(combined > 0.0) || !std::isfinite(m)) return "-";
-  const double z = std::round(10.0 * (m - value) / combined) / 10.0;  // decided as printed
-  return fmt(std::fabs(z) <= 2.0 ? "yes (%+.1f)" : "no (%+.1f)", z) + (approximate ? ", the paper gives no error" : "");
+// A paper value "0.820(2)" (error in the last digits) as value and error; false for text
+// without a number and error ("about 1.1", "-", a qualitative statement).
+bool paper_number(const std::string& paper, double& value, double& error) {
+  const auto open = paper.find('('), close = paper.find(')');
+  if (open == std::string::npos || close == std::string::npos || close < open) return false;
+  const std::string digits = paper.substr(0, open);
+  value = std::strtod(digits.c_str(), nullptr);
+  const auto point = digits.find('.');
+  const std::size_t decimals = point == std::string::npos ? 0 : digits.size() - point - 1;
+  // "0.820(2)": 2e-3, read as text (strtod rounds correctly; no libm pow on a number of the report)
+  error = std::strtod((paper.substr(open + 1, close - open - 1) + "e-" + std::to_string(decimals)).c_str(), nullptr);
+  return true;
+}
+
+// The verdict column: the measured m +- e against the paper's value for this preparation
+// (the claim) and for the other one (the alternative it must be told apart from).
+std::string verdict_of(const std::string& paper, const std::string& other, double m, double e) {
+  double value = 0.0, error = 0.0, alt = 0.0, alt_error = 0.0;
+  if (!paper_number(paper, value, error)) return "-";
+  if (!paper_number(other, alt, alt_error)) return "-";
+  const analysis::Comparison c = analysis::compare({.value = m, .error = e}, value, error, alt, alt_error);
+  return analysis::comparison_text(c, "the paper", "the other preparation's " + other);
 }
 
 // The load directions are keyed "45 deg", "-30 deg" (the report's row labels).
@@ -101,6 +99,7 @@ std::string study_report(const StudyInputs& in) {
   std::vector<std::filesystem::path> packings;
   std::map<std::string, std::map<std::string, ProfileSummary, ByAngle>> profiles;  // prep -> dir -> summary
   std::map<std::string, analysis::FitArtifact> fits;
+  std::map<std::string, std::filesystem::path> fit_paths;
   std::string checksums;
   for (const auto& path : in.artifacts) {
     const auto a = artifact::ArtifactReader::open_any(path);
@@ -113,25 +112,6 @@ std::string study_report(const StudyInputs& in) {
     if (format == artifact::kPackingType.format) packings.push_back(path);
     if (format == artifact::kProfileType.format) {
       ProfileSummary p;
-      const auto xz = a.doubles("profile/h_sigma_xz"), se = a.doubles("profile/h_se_xz");
-      for (std::size_t k = 0; k < xz.size(); ++k)
-        if (std::fabs(xz[k]) > p.xz_max) {
-          p.xz_max = std::fabs(xz[k]);
-          p.xz_max_se = se[k];
-        }
-      const auto x = a.doubles("profile/x_over_h"), zz = a.doubles("profile/h_sigma_zz"),
-                 zz_se = a.doubles("profile/h_se_zz");
-      std::size_t centre = 0;
-      for (std::size_t k = 1; k < x.size(); ++k)
-        if (std::fabs(x[k]) < std::fabs(x[centre])) centre = k;
-      if (centre < zz.size() && centre < zz_se.size()) {
-        p.zz0 = zz[centre];
-        p.zz0_se = zz_se[centre];
-      }
-      const PeakPosition at = peak_position_over_samples(x, a.doubles("samples/sigma_xz"), +1.0, a.path().string(),
-                                                         "samples/sigma_xz");
-      p.xz_peak = at.x;
-      p.xz_peak_se = at.x_se;
       p.used = a.unsigned_integer("overloads");
       p.total = a.unsigned_integer("overloads_total");
       const double dir = a.number("direction_deg");
@@ -145,6 +125,7 @@ std::string study_report(const StudyInputs& in) {
     if (format == artifact::kFitType.format) {
       const analysis::FitArtifact fit = analysis::read_fit(a);
       const std::string prep = fit.preparation;
+      fit_paths[prep] = path;
       if (fits.contains(prep))
         throw Error::input("a second fit of the same preparation",
                            {.file = path.string(), .key = "preparation", .value = prep, .expected = "one fit.h5 each"});
@@ -160,135 +141,135 @@ std::string study_report(const StudyInputs& in) {
     if (!profiles.contains(prep))
       throw Error::input("a fit without profiles", {.key = "--in", .value = prep, .expected = "its profile-<dir>.h5 among the inputs"});
 
+  // Each preparation's peaks by both estimators, for the directions of its own profiles.
+  std::map<std::string, PeaksByDirection> peaks;
+  for (const auto& [prep, dirs] : profiles) {
+    const auto a = artifact::ArtifactReader::open(fit_paths[prep], artifact::kFitType);
+    for (const auto& [dir, unused] : dirs)
+      for (const std::string estimator : {"raw", "orthotropic"})
+        peaks[prep][estimator][dir] =
+            analysis::read_peaks(a, estimator, direction_tag(std::strtod(dir.c_str(), nullptr)));
+  }
+
   std::string r = title(in);
   r += "Atman et al. 2005, *Sensitivity of the stress response function to packing preparation*, "
-       "reproduced. Numbers are mean +- standard error over samples unless said otherwise; nu is the "
-       "plane-strain Poisson ratio of the fit (curvature error, bootstrap error over samples).\n\n";
-  r += "## Paper vs measured\n\nThe agreement column: the difference from the paper in units of the combined "
-       "error (the paper's and ours), \"yes\" within 2.\n\n"
-       "| quantity | preparation | paper | measured | agreement |\n|---|---|---|---|---|\n";
+       "reproduced. Every error is a standard error over samples (the packing is the independent unit), "
+       "calibrated as docs/error-calibration.md describes: for a mean, s / sqrt(n) times sqrt((n - 1) / (n - 3)); "
+       "for a fitted or derived number, the bootstrap over samples times sqrt(n / (n - 3)). nu is the "
+       "plane-strain Poisson ratio of the fit.\n\n";
+  r += "## Paper vs measured\n\nThe verdict column: the measured value against the paper's for this preparation "
+       "and against the paper's for the other preparation (the difference the paper reports), each within 2 "
+       "combined errors or not: agrees (this one, not the other), undecided (both), disagrees (not this one). A "
+       "fit whose chi2/dof exceeds what the right model gives (" +
+       fmt("%.2f", analysis::kChi2PerDofRejected) +
+       ", docs/error-calibration.md) rejects its model: its constant is not a measurement and is not judged.\n\n"
+       "| quantity | preparation | paper | measured | verdict |\n|---|---|---|---|---|\n";
   std::vector<std::string> warnings;
+  const auto other_of = [](const std::string& prep) {
+    return prep == "rain-like" ? std::string("grain-by-grain") : std::string("rain-like");
+  };
   const auto row = [&](const std::string& quantity, const std::string& prep, const std::string& paper,
-                       const std::string& measured, double m, double e) {
-    r += "| " + quantity + " | " + prep + " | " + paper + " | " + measured + " | " +
-         (paper == "-" ? std::string("-") : agreement(paper, m, e)) + " |\n";
+                       const std::string& measured, const std::string& verdict) {
+    r += "| " + quantity + " | " + prep + " | " + paper + " | " + measured + " | " + (paper == "-" ? std::string("-") : verdict) +
+         " |\n";
+  };
+  const auto judged = [&](const std::string& quantity, const std::string& prep, const std::string& paper,
+                          const std::string& other, const std::string& measured, double m, double e) {
+    const std::string v = verdict_of(paper, other, m, e);
+    if (v.rfind("disagrees", 0) == 0)
+      warnings.push_back(prep + ", " + quantity + ": " + measured + " disagrees with the paper's " + paper + " (" +
+                         v.substr(v.find('(') + 1, v.find(" errors") - v.find('(') - 1) + " errors)");
+    row(quantity, prep, paper, measured, v);
   };
   const auto summaries = summarize_packings(packings);
   for (const auto& [prep, s] : summaries) {
-    row("solid fraction (bulk)", prep, paper_values(prep).phi,
-        fmt("%.4f +- %.4f (%g samples)", s.phi.mean, s.phi.error, double(s.samples)), s.phi.mean, s.phi.error);
-    row("contacts per grain Z", prep, paper_values(prep).z, fmt("%.3f +- %.3f", s.z.mean, s.z.error), s.z.mean,
-        s.z.error);
-    row("contact anisotropy a2", prep, "-", fmt("%.3f +- %.3f", s.a2.mean, s.a2.error), 0, 0);
-    row("contact anisotropy a4", prep, "-", fmt("%.3f +- %.3f", s.a4.mean, s.a4.error), 0, 0);
-    if (s.samples < 3)
+    const PaperPreparationValues mine = paper_values(prep), theirs = paper_values(other_of(prep));
+    judged("solid fraction (bulk)", prep, mine.phi, theirs.phi,
+           fmt("%.4f +- %.4f (%g samples)", s.phi.mean, s.phi.error, double(s.samples)), s.phi.mean, s.phi.error);
+    judged("contacts per grain Z", prep, mine.z, theirs.z, fmt("%.3f +- %.3f", s.z.mean, s.z.error), s.z.mean,
+           s.z.error);
+    row("contact anisotropy a2", prep, "-", fmt("%.3f +- %.3f", s.a2.mean, s.a2.error), "-");
+    row("contact anisotropy a4", prep, "-", fmt("%.3f +- %.3f", s.a4.mean, s.a4.error), "-");
+    if (s.samples < 4)
       warnings.push_back(prep + ": " + std::to_string(s.samples) +
-                         " samples; the standard errors over samples are not reliable with fewer than 3");
+                         " samples; a calibrated error needs at least 4 (docs/error-calibration.md)");
   }
+  // An isotropic fit's nu: a measurement only where the model is not rejected.
+  const auto nu_text = [](const analysis::IsotropicFitRecord& f) {
+    if (analysis::model_rejected(f.chi2_per_dof, analysis::kChi2PerDofRejected))
+      return fmt("%.3f, model rejected (chi2/dof %.2f): no error stated", f.nu, f.chi2_per_dof);
+    return fmt("%.3f +- %.3f (bias %+.3f), chi2/dof %.2f", f.nu, f.se_bootstrap, f.bias_bootstrap, f.chi2_per_dof);
+  };
   for (const auto& [prep, f] : fits) {
-    if (const auto& v = f.vertical)
-      row("nu, vertical load", prep, paper_values(prep).nu,
-          fmt("%.3f +- %.4f +- %.4f, chi2/dof %.2f", v->nu, v->se_curvature, v->se_bootstrap, v->chi2_per_dof), v->nu,
-          v->se_bootstrap);
+    if (const auto& v = f.vertical) {
+      if (analysis::model_rejected(v->chi2_per_dof, analysis::kChi2PerDofRejected))
+        row("nu, vertical load", prep, paper_values(prep).nu, nu_text(*v), "not judged: model rejected");
+      else
+        judged("nu, vertical load", prep, paper_values(prep).nu, paper_values(other_of(prep)).nu, nu_text(*v), v->nu,
+               v->se_bootstrap);
+    }
     std::vector<std::string> fitted;  // the directions of this preparation's profiles
     if (profiles.contains(prep))
       for (const auto& [dir, unused] : profiles[prep]) fitted.push_back(dir);
-    row("nu, " + degrees_list(fitted) + " deg jointly", prep, "-",
-        fmt("%.3f +- %.4f +- %.4f, chi2/dof %.2f", f.joint.nu, f.joint.se_curvature, f.joint.se_bootstrap,
-            f.joint.chi2_per_dof),
-        0, 0);
+    row("nu, " + degrees_list(fitted) + " deg jointly", prep, "-", nu_text(f.joint), "-");
     const auto check_fit = [&](const std::string& which, const analysis::IsotropicFitRecord& fit) {
-      const double chi = fit.chi2_per_dof;
       if (std::isnan(fit.se_bootstrap))
-        warnings.push_back(prep + ", nu " + which + ": no bootstrap error (nan): the directions' profiles rest on "
-                           "different samples (a sample without a linear overload in one direction)");
+        warnings.push_back(prep + ", nu " + which + ": no bootstrap error (nan): fewer than 4 samples, or the "
+                           "directions' profiles rest on different samples (a sample without a linear overload in one "
+                           "direction)");
       if (fit.at_bound)
         warnings.push_back(prep + ", nu " + which + ": the fit sits on a bound of elastic_fit.nu_min .. nu_max; "
                            "the best nu may lie outside the range");
-      if (chi > 3.0)
-        warnings.push_back(prep + ", nu " + which + ": chi2/dof = " + fmt("%.3g", chi) +
-                           ": isotropic elasticity misses the profiles by more than their error bars");
+      if (analysis::model_rejected(fit.chi2_per_dof, analysis::kChi2PerDofRejected))
+        warnings.push_back(prep + ", nu " + which + ": chi2/dof = " + fmt("%.3g", fit.chi2_per_dof) +
+                           " rejects isotropic elasticity (the right model gives at most " +
+                           fmt("%.2f", analysis::kChi2PerDofRejected) + ")");
     };
     if (f.vertical) check_fit("vertical", *f.vertical);
     check_fit("joint", f.joint);
     const analysis::OrthotropicFitRecord& o = f.orthotropic;
-    row("orthotropic C11 / C33, all directions", prep, "-", fmt("%.3f +- %.3f", o.c11, o.c11_se), 0, 0);
-    row("orthotropic C13 / C33, all directions", prep, "-", fmt("%.3f +- %.3f", o.c13, o.c13_se), 0, 0);
+    const bool rejected = analysis::model_rejected(o.chi2_per_dof, analysis::kChi2PerDofRejected);
+    const auto c_text = [&](double v, double e, double bias) {
+      return rejected ? fmt("%.3f (model rejected)", v) : fmt("%.3f +- %.3f (bias %+.3f)", v, e, bias);
+    };
+    row("orthotropic C11 / C33, all directions", prep, "-", c_text(o.c11, o.c11_se, o.c11_bias), "-");
+    row("orthotropic C13 / C33, all directions", prep, "-", c_text(o.c13, o.c13_se, o.c13_bias), "-");
     row("orthotropic C55 / C33, all directions", prep, "-",
-        fmt("%.3f +- %.3f, chi2/dof %.2f", o.c55, o.c55_se, o.chi2_per_dof), 0, 0);
+        c_text(o.c55, o.c55_se, o.c55_bias) + fmt(", chi2/dof %.2f", o.chi2_per_dof), "-");
+    if (rejected)
+      warnings.push_back(prep + ", orthotropic fit: chi2/dof = " + fmt("%.3g", o.chi2_per_dof) +
+                         " rejects orthotropic elasticity (the right model gives at most " +
+                         fmt("%.2f", analysis::kChi2PerDofRejected) + ")");
     if (!o.converged)
       warnings.push_back(prep + ", orthotropic fit: the simplex did not converge within its budget");
   }
+  const auto peak_text = [](const analysis::Estimate& e, const char* spec) {
+    return std::isfinite(e.error) ? fmt(spec, e.value, e.error) + fmt(" (bias %+.3f)", e.bias)
+                                  : fmt("%.3f (no error: fewer than 4 samples)", e.value);
+  };
   for (const auto& [prep, dirs] : profiles)
     for (const auto& [dir, p] : dirs) {
-      row("h sigma_zz(0) / F0, " + dir, prep, "-", fmt("%.3f +- %.3f", p.zz0, p.zz0_se), 0, 0);
-      row("max abs(h sigma_xz / F0), " + dir, prep, "-",
-          fmt("%.3f +- %.3f (%g of %g overloads linear)", p.xz_max, p.xz_max_se, double(p.used), double(p.total)), 0,
-          0);
-      row("x / h of the sigma_xz maximum, " + dir, prep, "-",
-          std::isnan(p.xz_peak_se) && !std::isnan(p.xz_peak)
-              ? fmt("%.2f (one sample's maximum)", p.xz_peak)
-              : fmt("%.2f +- %.2f (per-sample maxima)", p.xz_peak, p.xz_peak_se),
-          0, 0);
-      if (p.total > 0 && 2 * p.used < p.total)
-        warnings.push_back(prep + ", " + dir + ": only " + std::to_string(p.used) + " of " + std::to_string(p.total) +
-                           " overloads stayed linear; the profile rests on a minority of the load points");
-    }
-  // The shear-maximum ratio at the paper's directions, for the section on its claim.
-  std::vector<std::pair<std::string, std::pair<double, double>>> shear_ratios;
-  if (profiles.contains("rain-like") && profiles.contains("grain-by-grain"))
-    for (const auto& [dir, rl] : profiles["rain-like"]) {
-      if (!profiles["grain-by-grain"].contains(dir)) continue;
-      const ProfileSummary& gg = profiles["grain-by-grain"][dir];
-      // The ratio of two means and its error from their relative errors, as sqrt of a sum of
-      // squares, not std::hypot: libm's hypot need not give the same bits everywhere, and
-      // these numbers reach report.md.
-      const auto ratio_row = [&](const std::string& quantity, double g, double g_se, double r_, double r_se,
-                                 const std::string& paper) {
-        const double ratio = g / r_;
-        const double a = g_se / g, b = r_se / r_;
-        const double err = std::fabs(ratio) * std::sqrt(a * a + b * b);
-        row(quantity + dir, "both", paper, fmt("%.3f +- %.3f", ratio, err), ratio, err);
-        return std::pair{ratio, err};
-      };
-      // The paper's statements are about its two directions only.
-      const bool papers = dir == "0 deg" || dir == "45 deg";
-      const auto shear = ratio_row("sigma_xz maxima GG / RL, ", gg.xz_max, gg.xz_max_se, rl.xz_max, rl.xz_max_se,
-                                   papers ? kPaperShearMaximumRatio : "-");
-      if (papers) shear_ratios.push_back({dir, shear});
-      ratio_row("h sigma_zz(0) GG / RL, ", gg.zz0, gg.zz0_se, rl.zz0, rl.zz0_se,
-                papers ? kPaperNormalStressComparison : "-");
-    }
-  if (!shear_ratios.empty()) {
-    // The paper's claim, stated plainly: each ratio against 1 (no difference) and against
-    // 1.1, in its standard errors, decided on the printed (rounded) values.
-    r += "\n## The paper's GG / RL claim\n\n\"The amplitude of the shear maximum is typically 10 % larger in the "
-         "more anisotropic case (GG)\" (Atman et al. 2005). The ratio of the sigma_xz maxima, its error from the "
-         "standard errors over samples of both maxima:\n\n";
-    int reproduced = 0, judged = 0;
-    for (const auto& [dir, v] : shear_ratios) {
-      const auto [ratio, err] = v;
-      if (!(err > 0.0) || !std::isfinite(err)) {
-        r += "- " + dir + ": " + fmt("%.3f", ratio) + ", without an error bar (fewer than two samples): no verdict.\n";
-        continue;
+      for (const std::string estimator : {"raw", "orthotropic"}) {
+        const analysis::PeakEstimates& pk = peaks[prep][estimator][dir];
+        const std::string by = estimator == "raw" ? "mean profile" : "orthotropic curve";
+        row("max abs(h sigma_xz / F0), " + dir + ", " + by, prep, "-",
+            peak_text(pk.numbers[0], "%.3f +- %.3f") +
+                (estimator == "raw" ? fmt(" (%g of %g overloads linear)", double(p.used), double(p.total)) : ""),
+            "-");
+        row("x / h of the sigma_xz maximum, " + dir + ", " + by, prep, "-", peak_text(pk.numbers[1], "%.3f +- %.3f"),
+            "-");
+        row("max h sigma_zz / F0, " + dir + ", " + by, prep, "-", peak_text(pk.numbers[2], "%.3f +- %.3f"), "-");
       }
-      const double from_one = std::round(10.0 * (ratio - 1.0) / err) / 10.0;
-      const double from_paper = std::round(10.0 * (ratio - 1.1) / err) / 10.0;
-      const bool holds = std::fabs(from_paper) <= 2.0;
-      reproduced += holds ? 1 : 0;
-      ++judged;
-      r += "- " + dir + ": " + fmt("%.3f +- %.3f", ratio, err) + ", " + fmt("%+.1f", from_one) +
-           " errors from 1 and " + fmt("%+.1f", from_paper) + " from 1.1: " +
-           (holds ? "consistent with the paper's 10 %" : "the paper's 10 % is excluded at more than 2 errors") +
-           (std::fabs(from_one) > 2.0 ? "; GG and RL differ by more than 2 errors" : "; no GG / RL difference beyond 2 errors") +
-           ".\n";
+      if (p.total > 0 && p.used < p.total)
+        warnings.push_back(prep + ", " + dir + ": " + std::to_string(p.total - p.used) + " of " +
+                           std::to_string(p.total) + " overloads left out as nonlinear (overload.linearity_tolerance)" +
+                           (2 * p.used <= p.total ? "; the profile rests on at most half of the load points" : ""));
     }
-    if (judged > 0)
-      r += "\nSo the paper's 10 % " +
-         std::string(reproduced == judged ? "holds at every load direction of the paper measured here."
-                     : reproduced == 0 ? "is not reproduced at any load direction of the paper measured here."
-                                       : "holds at some of the paper's load directions only.") +
-         "\n";
+  if (peaks.contains("rain-like") && peaks.contains("grain-by-grain")) {
+    std::vector<std::string> paper_dirs;  // the paper's statements are about its two directions only
+    for (const std::string d : {"0 deg", "45 deg"})
+      if (profiles["rain-like"].contains(d) && profiles["grain-by-grain"].contains(d)) paper_dirs.push_back(d);
+    r += gg_rl_claim_section(peaks["grain-by-grain"], peaks["rain-like"], paper_dirs);
   }
   if (!fits.empty()) {
     // Does anisotropy explain a poor isotropic fit? The same data, one model with one
@@ -344,6 +325,24 @@ std::string study_report(const StudyInputs& in) {
     r += "- `" + std::filesystem::relative(p, in.relative_to).string() + "` sha256 " + sha256_file_hex(p) + "\n";
   r += "\n## Inputs (content_sha256 of each artifact)\n\n```\n" + checksums + "```\n";
   return r;
+}
+
+std::string headline_of_fits(const std::vector<std::filesystem::path>& fits) {
+  std::map<std::string, PeaksByDirection> peaks;
+  for (const auto& path : fits) {
+    const auto a = artifact::ArtifactReader::open(path, artifact::kFitType);
+    const std::string prep = a.choice("preparation", gsr::kPreparations);
+    for (const auto& [tag, key] : {std::pair{"0deg", "0 deg"}, {"45deg", "45 deg"}})
+      if (a.attributes().contains(std::string("errors_") + tag))
+        for (const std::string estimator : {"raw", "orthotropic"}) peaks[prep][estimator][key] = analysis::read_peaks(a, estimator, tag);
+  }
+  if (!peaks.contains("rain-like") || !peaks.contains("grain-by-grain"))
+    throw Error::input("the headline needs the fits of both preparations",
+                       {.key = "--in", .expected = "rain-like/fit.h5 and grain-by-grain/fit.h5"});
+  const std::string line =
+      headline_line(shear_claim_verdicts(peaks["grain-by-grain"], peaks["rain-like"], {"0 deg", "45 deg"}));
+  if (line.empty()) throw Error::input("no direction of the paper (0 or 45 degrees) in both fits", {.key = "--in"});
+  return line;
 }
 
 }  // namespace gsr::report

@@ -1,0 +1,36 @@
+// The peak quantities of a bottom stress profile (docs/error-calibration.md), by two
+// estimators: "raw", the maximum of the measured mean profile (at 0 degrees first
+// symmetrised, sigma_zz(x) and -sigma_xz(-x) averaged with sigma_zz(-x) and sigma_xz(x),
+// as the vertical load's response is), and "fitted", the maximum of the fitted theory's
+// curve. Heights are h sigma / F0 (the largest |sigma_xz|, the largest sigma_zz), positions
+// x / h, each refined by the parabola through the highest grid point and its neighbours.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "analysis/elastic_fit.hpp"
+#include "analysis/orthotropic_layer.hpp"
+
+namespace gsr::analysis {
+
+struct Peaks {
+  double xz_height = 0.0, xz_x = 0.0;  // max |h sigma_xz / F0| and its x / h (signed)
+  double zz_height = 0.0, zz_x = 0.0;  // max h sigma_zz / F0 and its x / h
+  std::array<double, 4> values() const { return {xz_height, xz_x, zz_height, zz_x}; }
+};
+inline const std::array<const char*, 4> kPeakNames = {"xz_height", "xz_x", "zz_height", "zz_x"};
+
+// The raw estimator on a profile's own grid (x and sigma / F0 as MeasuredProfile holds them).
+Peaks raw_peaks(const MeasuredProfile& p);
+
+// The fitted estimator: orthotropic theory at `c` on a fine grid (step h / 200) over the
+// profile's x range.
+Peaks orthotropic_curve_peaks(const MeasuredProfile& p, const OrthotropicConstants& c);
+
+// The peaks of a curve (zz, xz) on grid x, for a layer of thickness h; no symmetrising.
+Peaks curve_peaks(const std::vector<double>& x, const std::vector<double>& zz, const std::vector<double>& xz,
+                  double h);
+
+}  // namespace gsr::analysis

@@ -1,0 +1,142 @@
+#include "report/gg_rl_claim.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace gsr::report {
+
+namespace {
+
+using analysis::Estimate;
+using analysis::PeakEstimates;
+
+constexpr double kClaimedRatio = 1.1;  // "typically 10 % larger"; the paper gives no error
+
+const char* estimator_words(const std::string& e) {
+  return e == "raw" ? "raw maximum of the mean profile" : "maximum of the orthotropic fit's curve";
+}
+
+std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0) {
+  char s[160];
+  std::snprintf(s, sizeof s, f, a, b, c);
+  return s;
+}
+
+// GG / RL of peak number q, resampled as a ratio (independent draws of the two sets).
+Estimate ratio_of(const PeakEstimates& gg, const PeakEstimates& rl, std::size_t q) {
+  return analysis::ratio_estimate(gg.numbers[q].value, gg.replicates[q], gg.numbers[q].samples, rl.numbers[q].value,
+                                  rl.replicates[q], rl.numbers[q].samples);
+}
+
+std::string with_error(const Estimate& e, const char* spec = "%.3f +- %.3f") {
+  if (!std::isfinite(e.error)) return fmt("%.3f", e.value) + " (no error: fewer than 4 samples)";
+  return fmt(spec, e.value, e.error);
+}
+
+const PeakEstimates* find(const PeaksByDirection& p, const std::string& estimator, const std::string& dir) {
+  const auto e = p.find(estimator);
+  if (e == p.end()) return nullptr;
+  const auto d = e->second.find(dir);
+  return d == e->second.end() ? nullptr : &d->second;
+}
+
+}  // namespace
+
+std::vector<ClaimVerdict> shear_claim_verdicts(const PeaksByDirection& gg, const PeaksByDirection& rl,
+                                               const std::vector<std::string>& paper_directions) {
+  std::vector<ClaimVerdict> out;
+  for (const std::string& dir : paper_directions)
+    for (const std::string estimator : {"raw", "orthotropic"}) {
+      const PeakEstimates* g = find(gg, estimator, dir);
+      const PeakEstimates* r = find(rl, estimator, dir);
+      if (!g || !r) continue;
+      const Estimate ratio = ratio_of(*g, *r, 0);
+      out.push_back({dir, estimator, ratio, analysis::compare(ratio, kClaimedRatio, 0.0, 1.0, 0.0)});
+    }
+  return out;
+}
+
+std::string gg_rl_claim_section(const PeaksByDirection& gg, const PeaksByDirection& rl,
+                                const std::vector<std::string>& paper_directions) {
+  const std::vector<ClaimVerdict> verdicts = shear_claim_verdicts(gg, rl, paper_directions);
+  if (verdicts.empty()) return "";
+  std::string s =
+      "\n## The paper's GG / RL claim\n\n\"The amplitude of the shear maximum is typically 10 % larger in the more "
+      "anisotropic case (GG)\" (Atman et al. 2005). The ratio GG / RL of the largest |h sigma_xz / F0| by two "
+      "estimators, each resampled as a ratio (bootstrap over the samples of each preparation); the error is the "
+      "calibrated one, the bias the bootstrap's (not subtracted; docs/error-calibration.md). Verdict: against the "
+      "claim 1.1 and the alternative 1 (no difference), each within 2 errors or not: agrees (1.1 and not 1), "
+      "undecided (both), disagrees (not 1.1).\n\n"
+      "| direction | estimator | GG / RL | bias | verdict |\n|---|---|---|---|---|\n";
+  for (const ClaimVerdict& v : verdicts)
+    s += "| " + v.direction + " | " + estimator_words(v.estimator) + " | " + with_error(v.ratio) + " | " +
+         fmt("%+.3f", v.ratio.bias) + " | " + analysis::comparison_text(v.comparison, "1.1", "1") + " |\n";
+
+  // The other peak numbers by both estimators, and the estimators' difference.
+  s += "\nThe other peak numbers, GG / RL, same method (positions x / h of the maxima; no claim of the paper "
+       "to judge them by, except \"distinct but close\" for sigma_zz):\n\n"
+       "| direction | estimator | sigma_xz maximum at x / h, GG / RL | sigma_zz maximum, GG / RL | "
+       "its x / h, GG - RL |\n|---|---|---|---|---|\n";
+  std::string differences;
+  for (const std::string& dir : paper_directions)
+    for (const std::string estimator : {"raw", "orthotropic"}) {
+      const PeakEstimates* g = find(gg, estimator, dir);
+      const PeakEstimates* r = find(rl, estimator, dir);
+      if (!g || !r) continue;
+      // A position near 0 makes a ratio meaningless: the sigma_zz maximum's shift is a difference.
+      std::vector<double> shift;
+      for (std::size_t k = 0; k < std::min(g->replicates[3].size(), r->replicates[3].size()); ++k)
+        shift.push_back(g->replicates[3][k] - r->replicates[3][k]);
+      const Estimate zz_shift = analysis::estimate_from_replicates(
+          g->numbers[3].value - r->numbers[3].value, shift,
+          std::min(g->numbers[3].samples, r->numbers[3].samples));
+      s += "| " + dir + " | " + estimator_words(estimator) + " | " + with_error(ratio_of(*g, *r, 1)) + " | " +
+           with_error(ratio_of(*g, *r, 2)) + " | " + with_error(zz_shift, "%+.3f +- %.3f") + " |\n";
+    }
+  for (const std::string& dir : paper_directions) {
+    const PeakEstimates *graw = find(gg, "raw", dir), *rraw = find(rl, "raw", dir);
+    const PeakEstimates *gfit = find(gg, "orthotropic", dir), *rfit = find(rl, "orthotropic", dir);
+    if (!graw || !rraw || !gfit || !rfit) continue;
+    // Both estimators on the same draws: the difference of the two ratios, draw by draw.
+    std::vector<double> d;
+    const std::size_t n = std::min({graw->replicates[0].size(), rraw->replicates[0].size(),
+                                    gfit->replicates[0].size(), rfit->replicates[0].size()});
+    for (std::size_t k = 0; k < n; ++k)
+      d.push_back(graw->replicates[0][k] / rraw->replicates[0][k] - gfit->replicates[0][k] / rfit->replicates[0][k]);
+    const Estimate raw = ratio_of(*graw, *rraw, 0), fit = ratio_of(*gfit, *rfit, 0);
+    const Estimate diff = analysis::estimate_from_replicates(raw.value - fit.value, d, raw.samples);
+    const double z = std::round(10.0 * diff.value / diff.error) / 10.0;
+    differences += "- " + dir + ": raw - fitted = " + with_error(diff, "%+.3f +- %.3f") +
+                   (!std::isfinite(z) ? std::string(": no error") : fmt(" (%+.1f errors): ", z) +
+                   (std::fabs(z) > 2.0 ? "the estimators disagree; the fitted curve smooths over what the mean profile "
+                                         "shows, or the fitted model misses the peak"
+                                       : "the estimators agree")) + ".\n";
+  }
+  if (!differences.empty()) s += "\nThe two estimators of the shear-maximum ratio, compared on the same draws:\n\n" + differences;
+
+  int agrees = 0, disagrees = 0;
+  for (const ClaimVerdict& v : verdicts) {
+    agrees += v.comparison.verdict == analysis::Verdict::agrees;
+    disagrees += v.comparison.verdict == analysis::Verdict::disagrees;
+  }
+  const int n = static_cast<int>(verdicts.size());
+  s += "\nSo the paper's 10 % " +
+       std::string(agrees == n      ? "is reproduced: every direction and estimator agrees with 1.1 and not with 1."
+                   : disagrees == n ? "is not reproduced: every direction and estimator excludes 1.1."
+                   : agrees + disagrees == 0
+                       ? "is undecided: every direction and estimator is consistent with 1.1 and with 1 alike; "
+                         "more samples would be needed to tell them apart."
+                       : fmt("is not settled: of %g verdicts, %g agree, %g disagree and the rest are undecided.",
+                             double(n), double(agrees), double(disagrees))) +
+       "\n";
+  return s;
+}
+
+std::string headline_line(const std::vector<ClaimVerdict>& verdicts) {
+  if (verdicts.empty()) return "";
+  const ClaimVerdict& v = verdicts.front();
+  return "GG / RL shear maximum, " + v.direction + " (" + estimator_words(v.estimator) + "): " + with_error(v.ratio) +
+         "; against the paper's 1.1: " + analysis::comparison_text(v.comparison, "1.1", "1");
+}
+
+}  // namespace gsr::report
