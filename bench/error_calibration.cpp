@@ -3,9 +3,12 @@
 // the real per-sample rows of --in (one preparation's profile-<dir>.h5 files), fitted as
 // elastic-fit fits them; per case (model, samples, directions) the bias and the pull
 // standard deviation of every fitted number for each error recipe:
-//   bootstrap       the standard deviation of the bootstrap replicates (plain)
+//   bootstrap       the standard deviation of the bootstrap replicates, error bars kept
 //   jackknife       the delete-one-sample jackknife
-//   calibrated      uncertainty.hpp's error (what elastic-fit states)
+//   bootstrap x t   the bootstrap times sqrt(n / (n - 3)) (uncertainty.hpp's plain statistics)
+//   redrawn         the bootstrap with each draw's error bars (the fit's weights) redrawn
+//   redrawn x t     the same times sqrt(n / (n - 3))
+// elastic-fit states "redrawn" for its fits and "bootstrap x t" for the raw peaks.
 // Usage: error_calibration --in runs/paper/rain-like/profile-*.h5 [--realisations 150]
 //        [--resamples 200] [--samples 8,24] [--directions 0,45] [--model isotropic|orthotropic|both]
 //        [--seed 1]
@@ -23,6 +26,7 @@
 #include "analysis/elastic_fit.hpp"
 #include "analysis/error_calibration.hpp"
 #include "analysis/orthotropic_fit.hpp"
+#include "analysis/profile_peaks.hpp"
 #include "analysis/uncertainty.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
@@ -140,14 +144,33 @@ int main(int argc, char** argv) {
         truth = orthotropic_theory(noise, kTrueC);
         numbers.names = {"C11/C33", "C13/C33", "C55/C33"};
         numbers.truth = {kTrueC.c11, kTrueC.c13, kTrueC.c55};
+        // The shear maximum of each direction by both estimators (profile_peaks.hpp); the
+        // raw estimator's truth is its value on the noiseless theory.
+        for (std::size_t d = 0; d < noise.geometry.size(); ++d) {
+          MeasuredProfile exact = noise.geometry[d];
+          exact.zz = truth.zz[d];
+          exact.xz = truth.xz[d];
+          const std::string tag = params::format_number(noise.geometry[d].theta_deg) + " deg";
+          numbers.names.push_back("raw shear max " + tag);
+          numbers.truth.push_back(raw_peaks(exact).xz_height);
+          numbers.names.push_back("fitted shear max " + tag);
+          numbers.truth.push_back(orthotropic_curve_peaks(exact, kTrueC).xz_height);
+        }
         numbers.fit = [](const std::vector<MeasuredProfile>& d) {
           const auto f = fit_orthotropic(d, isotropic_constants(fit_nu(d, 0.0, 0.49).nu));
-          return std::vector<double>{f.c.c11, f.c.c13, f.c.c55, f.chi2_per_dof};
+          std::vector<double> v{f.c.c11, f.c.c13, f.c.c55};
+          for (const MeasuredProfile& p : d) {
+            v.push_back(raw_peaks(p).xz_height);
+            v.push_back(orthotropic_curve_peaks(p, f.c).xz_height);
+          }
+          v.push_back(f.chi2_per_dof);
+          return v;
         };
       }
       const std::size_t count = numbers.names.size();
-      const char* recipes[] = {"bootstrap", "jackknife", "calibrated"};
-      std::vector<std::vector<std::vector<double>>> errors(3, std::vector<std::vector<double>>(count));
+      const char* recipes[] = {"bootstrap", "jackknife", "bootstrap x t", "redrawn", "redrawn x t"};
+      constexpr int kRecipes = 5;
+      std::vector<std::vector<std::vector<double>>> errors(kRecipes, std::vector<std::vector<double>>(count));
       std::vector<std::vector<double>> fitted(count);
       std::vector<double> chi2_per_dof;
       const auto start = std::chrono::steady_clock::now();
@@ -161,18 +184,22 @@ int main(int argc, char** argv) {
         chi2_per_dof.push_back(value[count]);
         const Replicates boot = bootstrap_replicates(synthetic, resamples, boot_rng, count + 1, numbers.fit);
         const Replicates jack = jackknife_replicates(synthetic, count + 1, numbers.fit);
+        RandomStream redraw_rng(derive_seed(seed, {c.model, std::to_string(c.samples), std::to_string(r), "bootstrap"}));
+        const Replicates redrawn = bootstrap_replicates(synthetic, resamples, redraw_rng, count + 1, numbers.fit, true);
         for (std::size_t k = 0; k < count; ++k) {
           fitted[k].push_back(value[k]);
           errors[0][k].push_back(replicate_sd(boot[k]));
           errors[1][k].push_back(jackknife_se(jack[k]));
-          errors[2][k].push_back(estimate_from_replicates(value[k], boot[k], c.samples).error);
+          errors[2][k].push_back(small_sample_factor(c.samples) * replicate_sd(boot[k]));
+          errors[3][k].push_back(replicate_sd(redrawn[k]));
+          errors[4][k].push_back(small_sample_factor(c.samples) * replicate_sd(redrawn[k]));
         }
       }
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       std::string dirs;
       for (double d : c.directions) dirs += (dirs.empty() ? "" : " ") + params::format_number(d);
       for (std::size_t k = 0; k < count; ++k)
-        for (int m = 0; m < 3; ++m) {
+        for (int m = 0; m < kRecipes; ++m) {
           const PullSummary s = summarize_pulls(fitted[k], errors[m][k], numbers.truth[k]);
           std::printf("| %s | %zu | %s | %s | %s | %zu | %+.2f | %.2f +- %.2f | %.2f | %.4f | %.4f |\n", c.model.c_str(),
                       c.samples, dirs.c_str(), numbers.names[k].c_str(), recipes[m], s.realisations, s.bias_in_errors,

@@ -43,3 +43,6 @@ add_subdirectory(cli)
 # (77) where the cluster cannot be started.
 add_test(NAME slurm.ci-study COMMAND ${CMAKE_SOURCE_DIR}/tests/slurm/test_slurm.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(slurm.ci-study PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+
+# The docs' result numbers against the generated reports the goldens pin.
+add_test(NAME docs.numbers-from-runs COMMAND ${CMAKE_SOURCE_DIR}/tests/docs/numbers_from_runs.sh ${CMAKE_SOURCE_DIR})

@@ -14,7 +14,7 @@ std::vector<std::int64_t> sample_numbers(const std::vector<SampledProfile>& prof
 }
 
 std::vector<MeasuredProfile> resampled(const std::vector<SampledProfile>& profiles,
-                                       const std::vector<std::int64_t>& pick) {
+                                       const std::vector<std::int64_t>& pick, bool redraw_errors) {
   std::vector<MeasuredProfile> data;
   for (const SampledProfile& in : profiles) {
     MeasuredProfile p = in.profile;
@@ -22,10 +22,12 @@ std::vector<MeasuredProfile> resampled(const std::vector<SampledProfile>& profil
     std::fill(p.zz.begin(), p.zz.end(), 0.0);
     std::fill(p.xz.begin(), p.xz.end(), 0.0);
     double w = 0.0;
+    std::vector<std::size_t> rows;  // the drawn rows of this direction, repeats included
     for (std::int64_t number : pick) {
       const auto row = std::find(in.sample_number.begin(), in.sample_number.end(), number);
       if (row == in.sample_number.end()) continue;
       const auto k = static_cast<std::size_t>(row - in.sample_number.begin());
+      rows.push_back(k);
       w += in.sample_weight[k];
       for (std::size_t i = 0; i < g; ++i) {
         p.zz[i] += in.sample_weight[k] * in.sample_zz[k][i];
@@ -37,13 +39,30 @@ std::vector<MeasuredProfile> resampled(const std::vector<SampledProfile>& profil
       p.zz[i] /= w;
       p.xz[i] /= w;
     }
+    if (redraw_errors) {
+      const double n = static_cast<double>(rows.size());
+      for (std::size_t i = 0; i < g; ++i) {
+        double mz = 0.0, mx = 0.0, sz = 0.0, sx = 0.0;
+        for (std::size_t k : rows) {
+          mz += in.sample_zz[k][i] / n;
+          mx += in.sample_xz[k][i] / n;
+        }
+        for (std::size_t k : rows) {
+          sz += (in.sample_zz[k][i] - mz) * (in.sample_zz[k][i] - mz);
+          sx += (in.sample_xz[k][i] - mx) * (in.sample_xz[k][i] - mx);
+        }
+        // A point the original profile leaves out (error 0) stays out.
+        p.se_zz[i] = in.profile.se_zz[i] > 0.0 && n > 1.0 ? std::sqrt(sz / (n - 1.0) / n) : 0.0;
+        p.se_xz[i] = in.profile.se_xz[i] > 0.0 && n > 1.0 ? std::sqrt(sx / (n - 1.0) / n) : 0.0;
+      }
+    }
     data.push_back(std::move(p));
   }
   return data;
 }
 
 Replicates bootstrap_replicates(const std::vector<SampledProfile>& profiles, std::int64_t resamples,
-                                RandomStream& rng, std::size_t numbers, const ProfileFit& fit) {
+                                RandomStream& rng, std::size_t numbers, const ProfileFit& fit, bool redraw_errors) {
   Replicates out(numbers);
   if (resamples < 2) return out;
   const std::vector<std::int64_t> samples = sample_numbers(profiles);
@@ -53,7 +72,7 @@ Replicates bootstrap_replicates(const std::vector<SampledProfile>& profiles, std
     for (int attempt = 0; data.empty(); ++attempt) {
       if (attempt == 1000) return Replicates(numbers);
       for (auto& k : pick) k = samples[rng.uniform_index(samples.size())];
-      data = resampled(profiles, pick);
+      data = resampled(profiles, pick, redraw_errors);
     }
     const std::vector<double> v = fit(data);
     for (std::size_t k = 0; k < numbers; ++k) out[k].push_back(v[k]);

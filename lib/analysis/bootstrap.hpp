@@ -29,8 +29,11 @@ std::vector<std::int64_t> sample_numbers(const std::vector<SampledProfile>& prof
 // The profiles of every direction averaged (weighted by overloads) over the drawn sample
 // numbers `pick` (repeats count again; a sample a direction lacks adds nothing there),
 // error bars kept; empty if some direction got no overload.
+// With `redraw_errors`, the error bars are those of the draw itself (the standard error over
+// the drawn rows, repeats counted, as coarse-grain computes them over samples): the fit's
+// weights are then resampled with its data.
 std::vector<MeasuredProfile> resampled(const std::vector<SampledProfile>& profiles,
-                                       const std::vector<std::int64_t>& pick);
+                                       const std::vector<std::int64_t>& pick, bool redraw_errors = false);
 
 // Draws of as many samples as there are, with replacement; a draw that leaves a direction
 // without overloads is drawn again (at most 1000 times, else the replicates are empty).
@@ -39,7 +42,8 @@ std::vector<MeasuredProfile> resampled(const std::vector<SampledProfile>& profil
 using ProfileFit = std::function<std::vector<double>(const std::vector<MeasuredProfile>&)>;
 using Replicates = std::vector<std::vector<double>>;  // [number][draw]
 Replicates bootstrap_replicates(const std::vector<SampledProfile>& profiles, std::int64_t resamples,
-                                RandomStream& rng, std::size_t numbers, const ProfileFit& fit);
+                                RandomStream& rng, std::size_t numbers, const ProfileFit& fit,
+                                bool redraw_errors = false);
 
 // The delete-one-sample jackknife: per number, its value with each sample left out (in
 // sample_numbers order); empty if leaving some sample out empties a direction.

@@ -76,20 +76,19 @@ Peaks raw_peaks(const MeasuredProfile& p) {
 }
 
 Peaks orthotropic_curve_peaks(const MeasuredProfile& p, const OrthotropicConstants& c) {
+  // A fine grid symmetric about 0 (so that the vertical load's curve is symmetrised as the
+  // raw estimator's profile is) within the profile's x range.
   MeasuredProfile fine = p;
   fine.x.clear();
-  const double lo = p.x.front(), hi = p.x.back(), step = p.h / 200.0;
-  const auto n = static_cast<std::size_t>(std::floor((hi - lo) / step));
-  for (std::size_t i = 0; i <= n; ++i) fine.x.push_back(lo + step * static_cast<double>(i));
-  fine.zz.assign(fine.x.size(), 0.0);
-  fine.xz.assign(fine.x.size(), 0.0);
+  const double step = p.h / 200.0, reach = std::fmin(-p.x.front(), p.x.back());
+  const auto n = static_cast<long>(std::floor(reach / step));
+  for (long i = -n; i <= n; ++i) fine.x.push_back(step * static_cast<double>(i));
   fine.se_zz.assign(fine.x.size(), 0.0);
   fine.se_xz.assign(fine.x.size(), 0.0);
   const std::vector<MeasuredProfile> one{fine};
   OrthotropicProfiles theory(one);
-  std::vector<double> zz, xz;
-  theory.evaluate(0, c, zz, xz);
-  return curve_peaks(fine.x, zz, xz, p.h);
+  theory.evaluate(0, c, fine.zz, fine.xz);
+  return raw_peaks(fine);
 }
 
 }  // namespace gsr::analysis

@@ -25,8 +25,8 @@ inline const std::array<const char*, 4> kPeakNames = {"xz_height", "xz_x", "zz_h
 // The raw estimator on a profile's own grid (x and sigma / F0 as MeasuredProfile holds them).
 Peaks raw_peaks(const MeasuredProfile& p);
 
-// The fitted estimator: orthotropic theory at `c` on a fine grid (step h / 200) over the
-// profile's x range.
+// The fitted estimator: orthotropic theory at `c` on a fine grid (step h / 200, symmetric
+// about 0) within the profile's x range, its peaks taken as raw_peaks takes them.
 Peaks orthotropic_curve_peaks(const MeasuredProfile& p, const OrthotropicConstants& c);
 
 // The peaks of a curve (zz, xz) on grid x, for a layer of thickness h; no symmetrising.

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "artifact/reader.hpp"
+#include "analysis/uncertainty.hpp"
 #include "core/error.hpp"
 #include "core/workflow.hpp"
 #include "report/paper_values.hpp"
@@ -31,11 +32,14 @@ MeanError mean_error(const std::vector<double>& values) {
   if (values.empty()) return m;
   for (double v : values) m.mean += v;
   m.mean /= static_cast<double>(values.size());
+  m.error = std::nan("");
   if (values.size() > 1) {
     double ss = 0.0;
     for (double v : values) ss += (v - m.mean) * (v - m.mean);
     const double n = static_cast<double>(values.size());
-    m.error = std::sqrt(ss / (n - 1.0) / n);
+    // The calibrated error of a mean (analysis/uncertainty.hpp): s / sqrt(n) times
+    // sqrt((n - 1) / (n - 3)), the limit of the calibrated bootstrap; NaN below 4 samples.
+    m.error = std::sqrt(ss / (n - 1.0) / n) * std::sqrt((n - 1.0) / n) * analysis::small_sample_factor(values.size());
   }
   return m;
 }

@@ -13,7 +13,7 @@ namespace gsr::report {
 
 struct MeanError {
   double mean = 0.0;
-  double error = 0.0;  // standard error of the mean over samples (0 for one sample)
+  double error = 0.0;  // calibrated standard error of the mean over samples (NaN below 4 samples)
 };
 MeanError mean_error(const std::vector<double>& values);
 
