@@ -5,10 +5,11 @@
 // standard deviation of every fitted number for each error recipe:
 //   bootstrap       the standard deviation of the bootstrap replicates, error bars kept
 //   jackknife       the delete-one-sample jackknife
-//   bootstrap x t   the bootstrap times sqrt(n / (n - 3)) (uncertainty.hpp's plain statistics)
+//   bootstrap x t   the bootstrap times sqrt(n / (n - 3)) (a mean's Student factor, applied)
 //   redrawn         the bootstrap with each draw's error bars (the fit's weights) redrawn
 //   redrawn x t     the same times sqrt(n / (n - 3))
-// elastic-fit states "redrawn" for its fits and "bootstrap x t" for the raw peaks.
+// elastic-fit states "redrawn" (uncertainty.hpp); the raw peaks do not use the error bars,
+// so for them "redrawn" and "bootstrap" are the same.
 // Usage: error_calibration --in runs/paper/rain-like/profile-*.h5 [--realisations 150]
 //        [--resamples 200] [--samples 8,24] [--directions 0,45] [--model isotropic|orthotropic|both]
 //        [--seed 1]
@@ -190,9 +191,9 @@ int main(int argc, char** argv) {
           fitted[k].push_back(value[k]);
           errors[0][k].push_back(replicate_sd(boot[k]));
           errors[1][k].push_back(jackknife_se(jack[k]));
-          errors[2][k].push_back(small_sample_factor(c.samples) * replicate_sd(boot[k]));
+          errors[2][k].push_back(std::sqrt(double(c.samples) / double(c.samples - 3)) * replicate_sd(boot[k]));
           errors[3][k].push_back(replicate_sd(redrawn[k]));
-          errors[4][k].push_back(small_sample_factor(c.samples) * replicate_sd(redrawn[k]));
+          errors[4][k].push_back(std::sqrt(double(c.samples) / double(c.samples - 3)) * replicate_sd(redrawn[k]));
         }
       }
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

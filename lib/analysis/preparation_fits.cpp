@@ -35,11 +35,10 @@ FitCurve scaled_curve(const MeasuredProfile& p, std::vector<double> zz, std::vec
 
 // The calibrated estimate of a bootstrapped number: no error without a bootstrap asked
 // for (resamples < 2), NaN when no draw was possible.
-Estimate estimate_of(double value, const std::vector<double>& replicates, std::size_t samples, std::int64_t resamples,
-                     Statistic kind) {
+Estimate estimate_of(double value, const std::vector<double>& replicates, std::size_t samples, std::int64_t resamples) {
   if (resamples < 2) return {.value = value, .samples = samples};
   if (replicates.empty()) return {.value = value, .error = std::nan(""), .bias = std::nan(""), .samples = samples};
-  return estimate_from_replicates(value, replicates, samples, kind);
+  return estimate_from_replicates(value, replicates, samples);
 }
 
 // Every bootstrap of a fit redraws the error bars it is weighted by (bootstrap.hpp).
@@ -59,8 +58,7 @@ IsotropicFitResult fit_isotropic(const std::string& name, const std::vector<Samp
       chosen, fp.bootstrap_resamples, rng, 1,
       [&](const std::vector<MeasuredProfile>& data) { return std::vector<double>{fit_nu(data, fp.nu_min, fp.nu_max).nu}; },
       kRedrawErrors);
-  const Estimate nu = estimate_of(fit.nu, boot[0], sample_numbers(chosen).size(), fp.bootstrap_resamples,
-                                  Statistic::weighted_fit);
+  const Estimate nu = estimate_of(fit.nu, boot[0], sample_numbers(chosen).size(), fp.bootstrap_resamples);
   IsotropicFitResult r;
   r.name = name;
   r.record = {.nu = fit.nu, .nu_2d = nu_2d_from_nu(fit.nu), .se_curvature = fit.se_curvature,
@@ -116,13 +114,7 @@ PreparationFits fit_preparation(const std::vector<SampledProfile>& inputs, const
                                                },
                                                kRedrawErrors);
   out.samples = sample_numbers(inputs).size();
-  // The raw peaks are plain statistics of the draw; the ratios and the fitted curve's peaks
-  // come from the weighted fit.
-  const auto estimate = [&](std::size_t k) {
-    const bool raw = k >= 3 && (k - 3) % 8 < 4;
-    return estimate_of(value[k], boot[k], out.samples, fp.bootstrap_resamples,
-                       raw ? Statistic::plain : Statistic::weighted_fit);
-  };
+  const auto estimate = [&](std::size_t k) { return estimate_of(value[k], boot[k], out.samples, fp.bootstrap_resamples); };
   const Estimate c11 = estimate(0), c13 = estimate(1), c55 = estimate(2);
   out.orthotropic = {.c11 = fit.c.c11, .c13 = fit.c.c13, .c55 = fit.c.c55, .c11_se = c11.error, .c13_se = c13.error,
                      .c55_se = c55.error, .c11_bias = c11.bias, .c13_bias = c13.bias, .c55_bias = c55.bias,
@@ -134,7 +126,6 @@ PreparationFits fit_preparation(const std::vector<SampledProfile>& inputs, const
       for (std::size_t q = 0; q < 4; ++q) {
         const std::size_t k = 3 + 8 * d + 4 * e + q;
         p.numbers[q] = estimate(k);
-        p.kind = e == 0 ? Statistic::plain : Statistic::weighted_fit;
         p.replicates[q] = boot[k];
       }
       out.peaks.push_back(std::move(p));

@@ -60,7 +60,6 @@ struct PeakEstimates {
   std::string estimator, direction;
   std::array<Estimate, 4> numbers;                // in kPeakNames order
   std::array<std::vector<double>, 4> replicates;  // per number, one value per draw
-  Statistic kind = Statistic::plain;              // raw: plain; orthotropic: weighted_fit
 };
 
 struct PreparationFits {

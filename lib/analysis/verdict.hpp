@@ -37,8 +37,10 @@ std::string comparison_text(const Comparison& c, const std::string& claim, const
 // the injection experiment gives for the right model (docs/error-calibration.md).
 bool model_rejected(double chi2_per_dof, double threshold);
 
-// The threshold of the report: the largest chi2 / dof of the right model over every case of
-// the injection experiment (docs/error-calibration.md), rounded up.
-inline constexpr double kChi2PerDofRejected = 3.0;
+// The threshold of the report: the largest 99th percentile of chi2 / dof that the right
+// model gives over the cases of the injection experiment (docs/error-calibration.md),
+// rounded up to a half. The error bars weighting chi2 come from as few as 8 samples, so
+// the right model's chi2 / dof has a long tail.
+inline constexpr double kChi2PerDofRejected = 4.5;
 
 }  // namespace gsr::analysis

@@ -80,9 +80,8 @@ inline std::string peaks_group(const std::string& estimator, const std::string& 
 // What every *_se_bootstrap of a fit artifact is (docs/error-calibration.md).
 inline const char* const kFitErrorMethod =
     "bootstrap over samples (the same draws for every direction; each draw refitted with its own error bars "
-    "as weights), standard deviation of the replicates; times sqrt(n / (n - 3)) for n samples for the raw "
-    "peaks of the mean profile; calibrated by bench/error_calibration (docs/error-calibration.md); bias = "
-    "mean of the replicates - value";
+    "as weights): standard deviation of the replicates (NaN below 4 samples), calibrated by "
+    "bench/error_calibration (docs/error-calibration.md); bias = mean of the replicates - value";
 
 inline void write_peaks(artifact::ArtifactWriter& out, const PeakEstimates& p) {
   const std::string g = peaks_group(p.estimator, p.direction);
@@ -123,8 +122,7 @@ inline void write_fits(artifact::ArtifactWriter& out, const PreparationFits& fit
 inline PeakEstimates read_peaks(const artifact::ArtifactReader& in, const std::string& estimator,
                                 const std::string& direction) {
   const std::string g = peaks_group(estimator, direction);
-  PeakEstimates p{.estimator = estimator, .direction = direction,
-                  .kind = estimator == "raw" ? Statistic::plain : Statistic::weighted_fit};
+  PeakEstimates p{.estimator = estimator, .direction = direction};
   const auto value = in.doubles(g + "value"), se = in.doubles(g + "se"), bias = in.doubles(g + "bias"),
              replicates = in.doubles(g + "replicates");
   for (const auto& [name, v] : {std::pair{"value", &value}, {"se", &se}, {"bias", &bias}})

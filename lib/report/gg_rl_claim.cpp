@@ -25,7 +25,7 @@ std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0) {
 // GG / RL of peak number q, resampled as a ratio (independent draws of the two sets).
 Estimate ratio_of(const PeakEstimates& gg, const PeakEstimates& rl, std::size_t q) {
   return analysis::ratio_estimate(gg.numbers[q].value, gg.replicates[q], gg.numbers[q].samples, rl.numbers[q].value,
-                                  rl.replicates[q], rl.numbers[q].samples, gg.kind);
+                                  rl.replicates[q], rl.numbers[q].samples);
 }
 
 std::string with_error(const Estimate& e, const char* spec = "%.3f +- %.3f") {
@@ -89,7 +89,7 @@ std::string gg_rl_claim_section(const PeaksByDirection& gg, const PeaksByDirecti
         shift.push_back(g->replicates[3][k] - r->replicates[3][k]);
       const Estimate zz_shift = analysis::estimate_from_replicates(
           g->numbers[3].value - r->numbers[3].value, shift,
-          std::min(g->numbers[3].samples, r->numbers[3].samples), g->kind);
+          std::min(g->numbers[3].samples, r->numbers[3].samples));
       s += "| " + dir + " | " + estimator_words(estimator) + " | " + with_error(ratio_of(*g, *r, 1)) + " | " +
            with_error(ratio_of(*g, *r, 2)) + " | " + with_error(zz_shift, "%+.3f +- %.3f") + " |\n";
     }
@@ -104,7 +104,6 @@ std::string gg_rl_claim_section(const PeaksByDirection& gg, const PeaksByDirecti
     for (std::size_t k = 0; k < n; ++k)
       d.push_back(graw->replicates[0][k] / rraw->replicates[0][k] - gfit->replicates[0][k] / rfit->replicates[0][k]);
     const Estimate raw = ratio_of(*graw, *rraw, 0), fit = ratio_of(*gfit, *rfit, 0);
-    // Dominated by the raw ratio's spread: the plain statistic's factor.
     const Estimate diff = analysis::estimate_from_replicates(raw.value - fit.value, d, raw.samples);
     const double z = std::round(10.0 * diff.value / diff.error) / 10.0;
     differences += "- " + dir + ": raw - fitted = " + with_error(diff, "%+.3f +- %.3f") +
@@ -127,8 +126,9 @@ std::string gg_rl_claim_section(const PeaksByDirection& gg, const PeaksByDirecti
                    : agrees + disagrees == 0
                        ? "is undecided: every direction and estimator is consistent with 1.1 and with 1 alike; "
                          "more samples would be needed to tell them apart."
-                       : fmt("is not settled: of %g verdicts, %g agree, %g disagree and the rest are undecided.",
-                             double(n), double(agrees), double(disagrees))) +
+                       : fmt("is not settled by these samples: of %g verdicts, %g agree, %g disagree", double(n),
+                             double(agrees), double(disagrees)) +
+                             fmt(" and %g are undecided.", double(n - agrees - disagrees))) +
        "\n";
   return s;
 }

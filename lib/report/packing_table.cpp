@@ -38,8 +38,8 @@ MeanError mean_error(const std::vector<double>& values) {
     for (double v : values) ss += (v - m.mean) * (v - m.mean);
     const double n = static_cast<double>(values.size());
     // The calibrated error of a mean (analysis/uncertainty.hpp): s / sqrt(n) times
-    // sqrt((n - 1) / (n - 3)), the limit of the calibrated bootstrap; NaN below 4 samples.
-    m.error = std::sqrt(ss / (n - 1.0) / n) * std::sqrt((n - 1.0) / n) * analysis::small_sample_factor(values.size());
+    // sqrt((n - 1) / (n - 3)); NaN below 4 samples.
+    m.error = std::sqrt(ss / (n - 1.0) / n) * analysis::mean_error_factor(values.size());
   }
   return m;
 }

@@ -155,8 +155,8 @@ std::string study_report(const StudyInputs& in) {
   r += "Atman et al. 2005, *Sensitivity of the stress response function to packing preparation*, "
        "reproduced. Every error is a standard error over samples (the packing is the independent unit), "
        "calibrated as docs/error-calibration.md describes: for a mean, s / sqrt(n) times sqrt((n - 1) / (n - 3)); "
-       "for a fitted or derived number, the bootstrap over samples times sqrt(n / (n - 3)). nu is the "
-       "plane-strain Poisson ratio of the fit.\n\n";
+       "for a fitted or derived number, the spread of its bootstrap over samples (each draw refitted with its own "
+       "error bars), with the bootstrap's bias beside it. nu is the plane-strain Poisson ratio of the fit.\n\n";
   r += "## Paper vs measured\n\nThe verdict column: the measured value against the paper's for this preparation "
        "and against the paper's for the other preparation (the difference the paper reports), each within 2 "
        "combined errors or not: agrees (this one, not the other), undecided (both), disagrees (not this one). A "

@@ -77,7 +77,7 @@ TEST_CASE("error calibration: nu of 8 samples, 2 directions: pull sd about 1 wit
     const Replicates redrawn = bootstrap_replicates(synthetic, 80, boot_rng, 1, fit, true);
     const Replicates kept = bootstrap_replicates(synthetic, 80, kept_rng, 1, fit, false);
     fitted.push_back(nu);
-    calibrated.push_back(estimate_from_replicates(nu, redrawn[0], 8, Statistic::weighted_fit).error);
+    calibrated.push_back(estimate_from_replicates(nu, redrawn[0], 8).error);
     plain.push_back(replicate_sd(kept[0]));
   }
   const PullSummary c = summarize_pulls(fitted, calibrated, 0.28);

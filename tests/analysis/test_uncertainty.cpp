@@ -10,23 +10,20 @@
 
 using namespace gsr::analysis;
 
-TEST_CASE("uncertainty: error = factor * replicate sd, bias = replicate mean - value") {
+TEST_CASE("uncertainty: error = replicate sd, bias = replicate mean - value") {
   const std::vector<double> reps{1.0, 2.0, 3.0, 4.0};  // mean 2.5, sd sqrt(5/3)
   const Estimate e = estimate_from_replicates(2.0, reps, 8);
   CHECK(e.bias == doctest::Approx(0.5));
-  CHECK(e.error == doctest::Approx(small_sample_factor(8) * std::sqrt(5.0 / 3.0)));
+  CHECK(e.error == doctest::Approx(std::sqrt(5.0 / 3.0)));
   CHECK(e.samples == 8);
   CHECK(estimate_from_replicates(2.0, {}, 8).error == 0.0);
   CHECK(std::isnan(estimate_from_replicates(2.0, reps, 3).error));  // too few samples for a calibrated error
 }
 
-TEST_CASE("uncertainty: for a mean, the factor turns the bootstrap sd into Student's t spread") {
-  // The bootstrap sd of a mean tends to s sqrt((n - 1) / n) / sqrt(n); times the factor it is
-  // s / sqrt(n) sqrt((n - 1) / (n - 3)), the standard deviation of the t-distributed pull.
-  for (std::size_t n : {4u, 8u, 24u}) {
-    const double nn = static_cast<double>(n);
-    CHECK(small_sample_factor(n) * std::sqrt((nn - 1.0) / nn) == doctest::Approx(std::sqrt((nn - 1.0) / (nn - 3.0))));
-  }
+TEST_CASE("uncertainty: a mean's factor is Student's sqrt((n - 1) / (n - 3)), none below 4 samples") {
+  CHECK(mean_error_factor(8) == doctest::Approx(std::sqrt(7.0 / 5.0)));
+  CHECK(mean_error_factor(24) == doctest::Approx(std::sqrt(23.0 / 21.0)));
+  CHECK(std::isnan(mean_error_factor(3)));
 }
 
 TEST_CASE("uncertainty: the pull of a mean of 8 normal samples has sd 1 with the calibrated error") {
@@ -40,7 +37,7 @@ TEST_CASE("uncertainty: the pull of a mean of 8 normal samples has sd 1 with the
     for (double v : x) m += v / 8.0;
     double ss = 0.0;
     for (double v : x) ss += (v - m) * (v - m);
-    const double se = std::sqrt(ss / 7.0 / 8.0) * std::sqrt(7.0 / 5.0);  // s / sqrt(n) sqrt((n-1)/(n-3))
+    const double se = std::sqrt(ss / 7.0 / 8.0) * mean_error_factor(8);
     sum2 += (m / se) * (m / se);
   }
   // 20000 pulls of a t_7 / 1.18 variable: the sd is known to about 1.5 %.
@@ -51,7 +48,7 @@ TEST_CASE("uncertainty: a ratio is resampled as a ratio") {
   const Estimate r = ratio_estimate(2.0, {2.0, 2.2, 1.8}, 8, 1.0, {1.0, 1.1, 0.9}, 24);
   CHECK(r.value == doctest::Approx(2.0));
   CHECK(r.error == doctest::Approx(0.0));  // every paired draw gives 2
-  CHECK(r.samples == 8);                   // the smaller set's factor
+  CHECK(r.samples == 8);                   // the smaller set's
 }
 
 TEST_CASE("peaks: the parabola finds a quadratic's vertex between grid points") {
