@@ -9,6 +9,7 @@
 set -euo pipefail
 cd "$1"
 fail=0
+shopt -s nullglob
 for f in docs/generated/report-*.md; do
   w=${f#docs/generated/report-}; w=${w%.md}
   want=$(awk '$2 == "./report.md" {print $1}' "golden/$w/FILES_SHA256" 2>/dev/null || true)
