@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Side by side: the "Paper vs measured" table of two runs' report.md (e.g. the fast model
 # against the exact procedure), with each difference in units of the combined error
-# sqrt(e_a^2 + e_b^2). The error of a row is its standard error over samples; for nu the
-# bootstrap error over samples (the last "+-"), not the curvature error of one fit.
+# sqrt(e_a^2 + e_b^2). The error of a row is its calibrated standard error over samples
+# (docs/error-calibration.md); a row without one (a rejected model, fewer than 4 samples)
+# has error 0 and no distance.
 # usage: scripts/compare-reports.sh REPORT_A REPORT_B   (markdown on stdout; exit 2 on bad input)
 set -euo pipefail
 [ $# = 2 ] || { echo "usage: $0 REPORT_A REPORT_B" >&2; exit 2; }
@@ -13,7 +14,7 @@ table() {  # quantity|preparation|value|error, one line per row of the table
   awk -F' [|] ' '/^## Paper vs measured/ {on = 1; next} /^## / {on = 0}
     on && /^\| / && !/^\| quantity/ && !/^\|---/ {
       q = substr($1, 3); p = $2; m = $4; sub(/ \|$/, "", m)
-      n = split(m, part, / \+- /); v = part[1] + 0; e = part[n]; sub(/[ ,(].*/, "", e)
+      n = split(m, part, / \+- /); v = part[1] + 0; e = n > 1 ? part[n] : "0"; sub(/[ ,(].*/, "", e)
       print q "|" p "|" v "|" (e + 0) }' "$1"
 }
 echo "| quantity | preparation | A | B | B - A | combined error | (B - A) / error |"

@@ -181,15 +181,20 @@ std::string study_report(const StudyInputs& in) {
                          v.substr(v.find('(') + 1, v.find(" errors") - v.find('(') - 1) + " errors)");
     row(quantity, prep, paper, measured, v);
   };
+  // "0.8196 +- 0.0003", or the mean alone where no error is calibrated (fewer than 4 samples).
+  const auto mean_text = [](const MeanError& m, const char* spec) {
+    return std::isfinite(m.error) ? fmt(spec, m.mean, m.error)
+                                  : fmt(std::string(spec).substr(0, std::string(spec).find(' ')).c_str(), m.mean) +
+                                        " (no error: fewer than 4 samples)";
+  };
   const auto summaries = summarize_packings(packings);
   for (const auto& [prep, s] : summaries) {
     const PaperPreparationValues mine = paper_values(prep), theirs = paper_values(other_of(prep));
     judged("solid fraction (bulk)", prep, mine.phi, theirs.phi,
-           fmt("%.4f +- %.4f (%g samples)", s.phi.mean, s.phi.error, double(s.samples)), s.phi.mean, s.phi.error);
-    judged("contacts per grain Z", prep, mine.z, theirs.z, fmt("%.3f +- %.3f", s.z.mean, s.z.error), s.z.mean,
-           s.z.error);
-    row("contact anisotropy a2", prep, "-", fmt("%.3f +- %.3f", s.a2.mean, s.a2.error), "-");
-    row("contact anisotropy a4", prep, "-", fmt("%.3f +- %.3f", s.a4.mean, s.a4.error), "-");
+           mean_text(s.phi, "%.4f +- %.4f") + fmt(" (%g samples)", double(s.samples)), s.phi.mean, s.phi.error);
+    judged("contacts per grain Z", prep, mine.z, theirs.z, mean_text(s.z, "%.3f +- %.3f"), s.z.mean, s.z.error);
+    row("contact anisotropy a2", prep, "-", mean_text(s.a2, "%.3f +- %.3f"), "-");
+    row("contact anisotropy a4", prep, "-", mean_text(s.a4, "%.3f +- %.3f"), "-");
     if (s.samples < 4)
       warnings.push_back(prep + ": " + std::to_string(s.samples) +
                          " samples; a calibrated error needs at least 4 (docs/error-calibration.md)");
