@@ -42,6 +42,23 @@ const PeakEstimates* find(const PeaksByDirection& p, const std::string& estimato
 
 }  // namespace
 
+std::string conclusion(const std::vector<ClaimVerdict>& verdicts) {
+  int agrees = 0, disagrees = 0;
+  for (const ClaimVerdict& v : verdicts) {
+    agrees += v.comparison.verdict == analysis::Verdict::agrees;
+    disagrees += v.comparison.verdict == analysis::Verdict::disagrees;
+  }
+  const int n = static_cast<int>(verdicts.size());
+  if (agrees == n) return "is reproduced: every direction and estimator agrees with 1.1 and not with 1.";
+  if (disagrees == n) return "is not reproduced: every direction and estimator excludes 1.1.";
+  if (agrees + disagrees == 0)
+    return "is undecided: every direction and estimator is consistent with 1.1 and with 1 alike; more samples "
+           "would be needed to tell them apart.";
+  return fmt("is not settled by these samples: of %g verdicts, %g agree, %g disagree", double(n), double(agrees),
+             double(disagrees)) +
+         fmt(" and %g are undecided.", double(n - agrees - disagrees));
+}
+
 std::vector<ClaimVerdict> shear_claim_verdicts(const PeaksByDirection& gg, const PeaksByDirection& rl,
                                                const std::vector<std::string>& paper_directions) {
   std::vector<ClaimVerdict> out;
@@ -114,30 +131,17 @@ std::string gg_rl_claim_section(const PeaksByDirection& gg, const PeaksByDirecti
   }
   if (!differences.empty()) s += "\nThe two estimators of the shear-maximum ratio, compared on the same draws:\n\n" + differences;
 
-  int agrees = 0, disagrees = 0;
-  for (const ClaimVerdict& v : verdicts) {
-    agrees += v.comparison.verdict == analysis::Verdict::agrees;
-    disagrees += v.comparison.verdict == analysis::Verdict::disagrees;
-  }
-  const int n = static_cast<int>(verdicts.size());
-  s += "\nSo the paper's 10 % " +
-       std::string(agrees == n      ? "is reproduced: every direction and estimator agrees with 1.1 and not with 1."
-                   : disagrees == n ? "is not reproduced: every direction and estimator excludes 1.1."
-                   : agrees + disagrees == 0
-                       ? "is undecided: every direction and estimator is consistent with 1.1 and with 1 alike; "
-                         "more samples would be needed to tell them apart."
-                       : fmt("is not settled by these samples: of %g verdicts, %g agree, %g disagree", double(n),
-                             double(agrees), double(disagrees)) +
-                             fmt(" and %g are undecided.", double(n - agrees - disagrees))) +
-       "\n";
+  s += "\nSo the paper's 10 % " + conclusion(verdicts) + "\n";
   return s;
 }
 
 std::string headline_line(const std::vector<ClaimVerdict>& verdicts) {
   if (verdicts.empty()) return "";
-  const ClaimVerdict& v = verdicts.front();
-  return "GG / RL shear maximum, " + v.direction + " (" + estimator_words(v.estimator) + "): " + with_error(v.ratio) +
-         "; against the paper's 1.1: " + analysis::comparison_text(v.comparison, "1.1", "1");
+  std::string text;
+  for (const ClaimVerdict& v : verdicts)
+    text += "GG / RL shear maximum, " + v.direction + ", " + estimator_words(v.estimator) + ": " + with_error(v.ratio) +
+            "; " + analysis::comparison_text(v.comparison, "1.1", "1") + "\n";
+  return text + "So the paper's 10 % (GG / RL = 1.1) " + conclusion(verdicts);
 }
 
 }  // namespace gsr::report

@@ -34,8 +34,11 @@ std::vector<ClaimVerdict> shear_claim_verdicts(const PeaksByDirection& gg, const
 std::string gg_rl_claim_section(const PeaksByDirection& gg, const PeaksByDirection& rl,
                                 const std::vector<std::string>& paper_directions);
 
-// One line for the end of `make figure9`: the headline ratio (raw estimator, first paper
-// direction) and its verdict, or "" without both preparations.
+// What the verdicts say together: "is reproduced: ...", "is undecided: ...", ...
+std::string conclusion(const std::vector<ClaimVerdict>& verdicts);
+
+// The end of `make figure9`: one line per verdict (direction and estimator: the ratio, its
+// error and verdict), then the conclusion; "" without verdicts.
 std::string headline_line(const std::vector<ClaimVerdict>& verdicts);
 
 }  // namespace gsr::report

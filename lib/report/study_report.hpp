@@ -21,9 +21,9 @@ struct StudyInputs {
 
 std::string study_report(const StudyInputs& in);
 
-// The headline of `make figure9` from the two preparations' fit.h5: the GG / RL ratio of
-// the shear maxima at the first of the paper's directions (0, 45 degrees) the fits have,
-// and its verdict against the paper's 10 % (gg_rl_claim.hpp).
+// The headline of `make figure9` from the two preparations' fit.h5: the GG / RL ratios of
+// the shear maxima at the paper's directions (0, 45 degrees) the fits have, by both
+// estimators, with their verdicts against the paper's 10 % (gg_rl_claim.hpp).
 std::string headline_of_fits(const std::vector<std::filesystem::path>& fits);
 
 }  // namespace gsr::report
