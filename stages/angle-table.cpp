@@ -14,6 +14,7 @@
 #include "artifact/reader.hpp"
 #include "artifact/types.hpp"
 #include "core/det_math.hpp"
+#include "analysis/verdict.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/params.hpp"
@@ -171,10 +172,23 @@ int main(int argc, char** argv) {
         const Fit& f = fits[prep];
         const auto& iso = f.numbers.joint;
         const auto& o = f.numbers.orthotropic;
-        std::cout << "Both fits over the " << f.directions << " directions: isotropic nu = "
-                  << value_se(iso.nu, iso.se_bootstrap) << ", chi2/dof " << fmt("%.2f", iso.chi2_per_dof)
-                  << "; orthotropic C11/C33 = " << value_se(o.c11, o.c11_se) << ", C13/C33 = " << value_se(o.c13, o.c13_se)
-                  << ", C55/C33 = " << value_se(o.c55, o.c55_se) << ", chi2/dof " << fmt("%.2f", o.chi2_per_dof) << ".\n\n";
+        // A fit whose chi2/dof rejects its model has constants without an error (docs/error-calibration.md).
+        const auto constant = [](double v, double se, double chi2_per_dof) {
+          return gsr::analysis::model_rejected(chi2_per_dof, gsr::analysis::kChi2PerDofRejected) ? fmt("%.3f", v)
+                                                                                               : value_se(v, se);
+        };
+        const auto verdict = [](double chi2_per_dof) {
+          return gsr::analysis::model_rejected(chi2_per_dof, gsr::analysis::kChi2PerDofRejected)
+                     ? std::string(" (model rejected)")
+                     : std::string();
+        };
+        std::cout << "Both fits over the " << f.directions << " directions (errors: bootstrap over samples, "
+                  << "docs/error-calibration.md): isotropic nu = " << constant(iso.nu, iso.se_bootstrap, iso.chi2_per_dof)
+                  << ", chi2/dof " << fmt("%.2f", iso.chi2_per_dof) << verdict(iso.chi2_per_dof)
+                  << "; orthotropic C11/C33 = " << constant(o.c11, o.c11_se, o.chi2_per_dof)
+                  << ", C13/C33 = " << constant(o.c13, o.c13_se, o.chi2_per_dof)
+                  << ", C55/C33 = " << constant(o.c55, o.c55_se, o.chi2_per_dof) << ", chi2/dof "
+                  << fmt("%.2f", o.chi2_per_dof) << verdict(o.chi2_per_dof) << ".\n\n";
       }
       std::cout << "| theta | overloads linear | h sigma_zz max | iso | ortho | h sigma_xz max | iso | ortho | "
                    "h sigma_xz min | iso | ortho |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
