@@ -23,5 +23,6 @@ fi
   echo
   "$bin/error_calibration" --in $inputs "${args[@]}" --realisations 150 --resamples 200 --samples 8,24
 } > "$rundir/error-calibration.md.tmp"
+{ echo; echo "## Summary"; echo; awk -f "$(dirname "$0")/calibration-summary.awk" "$rundir/error-calibration.md.tmp"; } >> "$rundir/error-calibration.md.tmp"
 mv "$rundir/error-calibration.md.tmp" "$rundir/error-calibration.md"
 echo "error-calibration: wrote $rundir/error-calibration.md"

@@ -1,22 +1,25 @@
 #!/usr/bin/env bash
 # The docs' numbers come from runs (docs/error-calibration.md, "Numbers in the docs"):
-# 1. every docs/generated/report-<workflow>.md is that workflow's report.md as its goldens
-#    pin it (the line ./report.md of golden/<workflow>/FILES_SHA256);
+# 1. every file docs/generated/<workflow>/<name> that golden/<workflow>/FILES_SHA256 lists
+#    (as ./<name>) has the bytes it pins: it is that run's own output; the others there
+#    (benchmark outputs such as error-calibration.md) are dated measurements, not pinned;
 # 2. in every docs/*.md, each passage between
-#      <!-- numbers from docs/generated/report-<workflow>.md -->  and  <!-- end numbers -->
-#    quotes only numbers (digits with a decimal point) that the named report prints.
+#      <!-- numbers from docs/generated/<workflow>/<name> -->  and  <!-- end numbers -->
+#    quotes only numbers (digits with a decimal point) that the named file prints.
 # usage: numbers_from_runs.sh SOURCE_DIR
 set -euo pipefail
 cd "$1"
 fail=0
 shopt -s nullglob
-for f in docs/generated/report-*.md; do
-  w=${f#docs/generated/report-}; w=${w%.md}
-  want=$(awk '$2 == "./report.md" {print $1}' "golden/$w/FILES_SHA256" 2>/dev/null || true)
+pinned=0
+for f in docs/generated/*/*; do
+  rest=${f#docs/generated/}; w=${rest%%/*}; name=${rest#*/}
+  [ -f "golden/$w/FILES_SHA256" ] || { echo "$f: no golden/$w/FILES_SHA256" >&2; fail=1; continue; }
+  want=$(awk -v n="./$name" '$2 == n {print $1}' "golden/$w/FILES_SHA256")
+  [ -n "$want" ] || continue
   have=$(sha256sum "$f" | cut -c1-64)
-  if [ -z "$want" ]; then echo "$f: golden/$w/FILES_SHA256 pins no ./report.md" >&2; fail=1
-  elif [ "$want" != "$have" ]; then echo "$f: sha256 $have, golden/$w pins $want (copy runs/$w/report.md after a bless)" >&2; fail=1
-  fi
+  if [ "$want" != "$have" ]; then echo "$f: sha256 $have, golden/$w pins $want (copy runs/$w/$name after a bless)" >&2; fail=1
+  else pinned=$((pinned + 1)); fi
 done
 checked=0
 for doc in docs/*.md; do
@@ -33,5 +36,5 @@ for doc in docs/*.md; do
     done
   done < "$doc"
 done
-[ $fail = 0 ] && echo "numbers_from_runs: $checked numbers checked, every generated report pinned"
+[ $fail = 0 ] && echo "numbers_from_runs: $pinned generated files as their goldens pin them, $checked numbers checked"
 exit $fail
