@@ -145,10 +145,15 @@ std::string study_report(const StudyInputs& in) {
   std::map<std::string, PeaksByDirection> peaks;
   for (const auto& [prep, dirs] : profiles) {
     const auto a = artifact::ArtifactReader::open(fit_paths[prep], artifact::kFitType);
+    const std::vector<std::string> names = a.dataset_names();
     for (const auto& [dir, unused] : dirs)
-      for (const std::string estimator : {"raw", "orthotropic"})
-        peaks[prep][estimator][dir] =
-            analysis::read_peaks(a, estimator, direction_tag(std::strtod(dir.c_str(), nullptr)));
+      for (const std::string estimator : {"raw", "orthotropic"}) {
+        const std::string tag = direction_tag(std::strtod(dir.c_str(), nullptr));
+        // A direction the fit did not use (a sweep profile beside the load directions' fit)
+        // has no peaks there: its rows are left out.
+        if (std::find(names.begin(), names.end(), analysis::peaks_group(estimator, tag) + "value") == names.end()) continue;
+        peaks[prep][estimator][dir] = analysis::read_peaks(a, estimator, tag);
+      }
   }
 
   std::string r = title(in);
@@ -255,6 +260,7 @@ std::string study_report(const StudyInputs& in) {
   for (const auto& [prep, dirs] : profiles)
     for (const auto& [dir, p] : dirs) {
       for (const std::string estimator : {"raw", "orthotropic"}) {
+        if (!peaks[prep][estimator].contains(dir)) continue;
         const analysis::PeakEstimates& pk = peaks[prep][estimator][dir];
         const std::string by = estimator == "raw" ? "mean profile" : "orthotropic curve";
         row("max abs(h sigma_xz / F0), " + dir + ", " + by, prep, "-",

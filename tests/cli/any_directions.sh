@@ -14,12 +14,14 @@ for prep in rain-like grain-by-grain; do
   done
   grep -q "| nu, -30, 0 and 60 deg jointly | $prep |" "$run/report.md" || fail "no joint-fit row for $prep over the three directions"
 done
-# Report rows in the order of the angles; the paper's GG/RL value only where the paper has it.
-rows=$(grep -o '^| sigma_xz maxima GG / RL, [-0-9]* deg | both | [^|]*|' "$run/report.md")
-expected='| sigma_xz maxima GG / RL, -30 deg | both | - |
-| sigma_xz maxima GG / RL, 0 deg | both | about 1.1 |
-| sigma_xz maxima GG / RL, 60 deg | both | - |'
-[ "$rows" = "$expected" ] || fail "GG/RL rows: $rows"
+# Report rows in the order of the angles; the GG / RL verdicts only at the paper's directions.
+rows=$(grep -o '^| max abs(h sigma_xz / F0), [-0-9]* deg, mean profile | rain-like |' "$run/report.md")
+expected='| max abs(h sigma_xz / F0), -30 deg, mean profile | rain-like |
+| max abs(h sigma_xz / F0), 0 deg, mean profile | rain-like |
+| max abs(h sigma_xz / F0), 60 deg, mean profile | rain-like |'
+[ "$rows" = "$expected" ] || fail "peak rows: $rows"
+claims=$(grep -o '^| [-0-9]* deg | [a-z]* maximum of the [a-z ]*' "$run/report.md" | cut -d'|' -f2 | sort -u | tr -d ' ')
+[ "$claims" = "0deg" ] || fail "GG/RL verdicts at: $claims (expected the paper's 0 deg only)"
 # One panel per direction in each profile figure, titled by its angle.
 for fig in figure8 figure9 figure10 figure11; do
   for title in 'vertical F' 'F.*at -30' 'F.*at 60'; do
