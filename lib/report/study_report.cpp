@@ -30,9 +30,11 @@ std::string fmt(const char* f, double a, double b = 0.0, double c = 0.0, double 
   return s;
 }
 
-// A profile's overload counts (its peaks come with the fit: formats/fit_artifact.hpp).
+// A profile's overload counts and the samples it rests on (its peaks come with the fit:
+// formats/fit_artifact.hpp).
 struct ProfileSummary {
   std::uint64_t used = 0, total = 0;
+  std::vector<std::int64_t> samples;  // the samples with at least one linear overload
 };
 
 // A paper value "0.820(2)" (error in the last digits) as value and error; false for text
@@ -114,6 +116,7 @@ std::string study_report(const StudyInputs& in) {
       ProfileSummary p;
       p.used = a.unsigned_integer("overloads");
       p.total = a.unsigned_integer("overloads_total");
+      p.samples = a.int64s("samples/sample");
       const double dir = a.number("direction_deg");
       auto& of_prep = profiles[a.choice("preparation", gsr::kPreparations)];
       if (of_prep.contains(fmt("%g deg", dir)))
@@ -270,6 +273,16 @@ std::string study_report(const StudyInputs& in) {
         row("x / h of the sigma_xz maximum, " + dir + ", " + by, prep, "-", peak_text(pk.numbers[1], "%.3f +- %.3f"),
             "-");
         row("max h sigma_zz / F0, " + dir + ", " + by, prep, "-", peak_text(pk.numbers[2], "%.3f +- %.3f"), "-");
+      }
+      if (summaries.contains(prep) && p.samples.size() < summaries.at(prep).samples) {
+        std::string missing;  // the packings' sample numbers are 1 .. n
+        for (std::int64_t k = 1; k <= static_cast<std::int64_t>(summaries.at(prep).samples); ++k)
+          if (std::find(p.samples.begin(), p.samples.end(), k) == p.samples.end())
+            missing += (missing.empty() ? "s" : ", s") + fmt(k < 10 ? "0%g" : "%g", double(k));
+        warnings.push_back(prep + ", " + dir + ": the profile rests on " + std::to_string(p.samples.size()) + " of " +
+                           std::to_string(summaries.at(prep).samples) + " samples; " +
+                           (missing.empty() ? std::string("some samples are not among the packings given")
+                                            : missing + " had no linear overload in this direction"));
       }
       if (p.total > 0 && p.used < p.total)
         warnings.push_back(prep + ", " + dir + ": " + std::to_string(p.total - p.used) + " of " +
