@@ -122,7 +122,8 @@ PreparationFits fit_preparation(const std::vector<SampledProfile>& inputs, const
                      .points = std::uint64_t{fit.points}, .converged = fit.converged};
   for (std::size_t d = 0; d < data.size(); ++d)
     for (std::size_t e = 0; e < 2; ++e) {
-      PeakEstimates p{.estimator = e == 0 ? "raw" : "orthotropic", .direction = direction_tag(data[d].theta_deg)};
+      PeakEstimates p{.estimator = e == 0 ? "raw" : "orthotropic", .direction = direction_tag(data[d].theta_deg),
+                      .model_chi2_per_dof = e == 0 ? 0.0 : fit.chi2_per_dof};
       for (std::size_t q = 0; q < 4; ++q) {
         const std::size_t k = 3 + 8 * d + 4 * e + q;
         p.numbers[q] = estimate(k);

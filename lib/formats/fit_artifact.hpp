@@ -122,7 +122,8 @@ inline void write_fits(artifact::ArtifactWriter& out, const PreparationFits& fit
 inline PeakEstimates read_peaks(const artifact::ArtifactReader& in, const std::string& estimator,
                                 const std::string& direction) {
   const std::string g = peaks_group(estimator, direction);
-  PeakEstimates p{.estimator = estimator, .direction = direction};
+  PeakEstimates p{.estimator = estimator, .direction = direction,
+                  .model_chi2_per_dof = estimator == "raw" ? 0.0 : in.number("chi2_per_dof_orthotropic")};
   const auto value = in.doubles(g + "value"), se = in.doubles(g + "se"), bias = in.doubles(g + "bias"),
              replicates = in.doubles(g + "replicates");
   for (const auto& [name, v] : {std::pair{"value", &value}, {"se", &se}, {"bias", &bias}})

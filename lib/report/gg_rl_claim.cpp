@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 namespace gsr::report {
 
@@ -43,12 +44,14 @@ const PeakEstimates* find(const PeaksByDirection& p, const std::string& estimato
 }  // namespace
 
 std::string conclusion(const std::vector<ClaimVerdict>& verdicts) {
-  int agrees = 0, disagrees = 0;
+  int agrees = 0, disagrees = 0, n = 0;
   for (const ClaimVerdict& v : verdicts) {
+    if (!v.not_judged.empty()) continue;
+    ++n;
     agrees += v.comparison.verdict == analysis::Verdict::agrees;
     disagrees += v.comparison.verdict == analysis::Verdict::disagrees;
   }
-  const int n = static_cast<int>(verdicts.size());
+  if (n == 0) return "is not judged: no verdict rests on a model that is not rejected.";
   if (agrees == n) return "is reproduced: every direction and estimator agrees with 1.1 and not with 1.";
   if (disagrees == n) return "is not reproduced: every direction and estimator excludes 1.1.";
   if (agrees + disagrees == 0)
@@ -68,7 +71,12 @@ std::vector<ClaimVerdict> shear_claim_verdicts(const PeaksByDirection& gg, const
       const PeakEstimates* r = find(rl, estimator, dir);
       if (!g || !r) continue;
       const Estimate ratio = ratio_of(*g, *r, 0);
-      out.push_back({dir, estimator, ratio, analysis::compare(ratio, kClaimedRatio, 0.0, 1.0, 0.0)});
+      std::string not_judged;
+      for (const auto& [prep, p] : {std::pair{"GG", g}, {"RL", r}})
+        if (analysis::model_rejected(p->model_chi2_per_dof, analysis::kChi2PerDofRejected))
+          not_judged += (not_judged.empty() ? "" : "; ") + std::string(prep) +
+                        fmt("'s orthotropic fit is rejected (chi2/dof %.2f)", p->model_chi2_per_dof);
+      out.push_back({dir, estimator, ratio, analysis::compare(ratio, kClaimedRatio, 0.0, 1.0, 0.0), not_judged});
     }
   return out;
 }
@@ -87,7 +95,11 @@ std::string gg_rl_claim_section(const PeaksByDirection& gg, const PeaksByDirecti
       "| direction | estimator | GG / RL | bias | verdict |\n|---|---|---|---|---|\n";
   for (const ClaimVerdict& v : verdicts)
     s += "| " + v.direction + " | " + estimator_words(v.estimator) + " | " + with_error(v.ratio) + " | " +
-         fmt("%+.3f", v.ratio.bias) + " | " + analysis::comparison_text(v.comparison, "1.1", "1") + " |\n";
+         fmt("%+.3f", v.ratio.bias) + " | " +
+         (v.not_judged.empty() ? analysis::comparison_text(v.comparison, "1.1", "1")
+                               : "not judged: " + v.not_judged + "; " + analysis::comparison_text(v.comparison, "1.1", "1") +
+                                     " on that model") +
+         " |\n";
 
   // The other peak numbers by both estimators, and the estimators' difference.
   s += "\nThe other peak numbers, GG / RL, same method (positions x / h of the maxima; no claim of the paper "
@@ -131,7 +143,10 @@ std::string gg_rl_claim_section(const PeaksByDirection& gg, const PeaksByDirecti
   }
   if (!differences.empty()) s += "\nThe two estimators of the shear-maximum ratio, compared on the same draws:\n\n" + differences;
 
-  s += "\nSo the paper's 10 % " + conclusion(verdicts) + "\n";
+  int unjudged = 0;
+  for (const ClaimVerdict& v : verdicts) unjudged += !v.not_judged.empty();
+  s += "\nSo the paper's 10 % " + conclusion(verdicts) +
+       (unjudged > 0 ? fmt(" (%g verdicts on a rejected model are not counted.)", double(unjudged)) : std::string()) + "\n";
   return s;
 }
 
@@ -140,7 +155,8 @@ std::string headline_line(const std::vector<ClaimVerdict>& verdicts) {
   std::string text;
   for (const ClaimVerdict& v : verdicts)
     text += "GG / RL shear maximum, " + v.direction + ", " + estimator_words(v.estimator) + ": " + with_error(v.ratio) +
-            "; " + analysis::comparison_text(v.comparison, "1.1", "1") + "\n";
+            "; " + (v.not_judged.empty() ? "" : "not judged (" + v.not_judged + "): ") +
+            analysis::comparison_text(v.comparison, "1.1", "1") + "\n";
   return text + "So the paper's 10 % (GG / RL = 1.1) " + conclusion(verdicts);
 }
 

@@ -23,6 +23,9 @@ struct ClaimVerdict {
   std::string direction, estimator;
   analysis::Estimate ratio;
   analysis::Comparison comparison;
+  // Empty, or why the verdict is not counted: the fitted estimator of a preparation whose
+  // orthotropic fit rejects its model (analysis::kChi2PerDofRejected).
+  std::string not_judged;
 };
 
 // The verdicts on the shear-maximum ratio at the directions both preparations have among
@@ -34,7 +37,7 @@ std::vector<ClaimVerdict> shear_claim_verdicts(const PeaksByDirection& gg, const
 std::string gg_rl_claim_section(const PeaksByDirection& gg, const PeaksByDirection& rl,
                                 const std::vector<std::string>& paper_directions);
 
-// What the verdicts say together: "is reproduced: ...", "is undecided: ...", ...
+// What the judged verdicts say together: "is reproduced: ...", "is undecided: ...", ...
 std::string conclusion(const std::vector<ClaimVerdict>& verdicts);
 
 // The end of `make figure9`: one line per verdict (direction and estimator: the ratio, its

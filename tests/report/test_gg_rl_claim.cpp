@@ -50,3 +50,16 @@ TEST_CASE("GG / RL claim: equal maxima with a small error disagree with 1.1; the
   CHECK(s.find("is not reproduced: every direction and estimator excludes 1.1.") != std::string::npos);
   CHECK(report::headline_line(v).find("So the paper's 10 % (GG / RL = 1.1) is not reproduced") != std::string::npos);
 }
+
+TEST_CASE("GG / RL claim: the fitted estimator of a rejected orthotropic fit is not judged") {
+  auto gg = peaks(0.33, 0.01);
+  gg["orthotropic"]["0 deg"].model_chi2_per_dof = 7.07;  // above analysis::kChi2PerDofRejected
+  const auto v = report::shear_claim_verdicts(gg, peaks(0.30, 0.01, true), {"0 deg"});
+  REQUIRE(v.size() == 2);
+  CHECK(v[0].not_judged.empty());
+  CHECK(v[1].not_judged == "GG's orthotropic fit is rejected (chi2/dof 7.07)");
+  CHECK(report::conclusion(v).rfind("is reproduced", 0) == 0);  // the raw verdict alone is counted
+  const std::string s = report::gg_rl_claim_section(gg, peaks(0.30, 0.01, true), {"0 deg"});
+  CHECK(s.find("| not judged: GG's orthotropic fit is rejected (chi2/dof 7.07); agrees") != std::string::npos);
+  CHECK(s.find("(1 verdicts on a rejected model are not counted.)") != std::string::npos);
+}
