@@ -52,11 +52,11 @@ std::string conclusion(const std::vector<ClaimVerdict>& verdicts) {
     disagrees += v.comparison.verdict == analysis::Verdict::disagrees;
   }
   if (n == 0) return "is not judged: no verdict rests on a model that is not rejected.";
-  if (agrees == n) return "is reproduced: every direction and estimator agrees with 1.1 and not with 1.";
-  if (disagrees == n) return "is not reproduced: every direction and estimator excludes 1.1.";
+  if (agrees == n) return "is reproduced: every verdict judged agrees with 1.1 and not with 1.";
+  if (disagrees == n) return "is not reproduced: every verdict judged excludes 1.1.";
   if (agrees + disagrees == 0)
-    return "is undecided: every direction and estimator is consistent with 1.1 and with 1 alike; more samples "
-           "would be needed to tell them apart.";
+    return "is undecided: every verdict judged is consistent with 1.1 and with 1 alike; more samples would be "
+           "needed to tell them apart.";
   return fmt("is not settled by these samples: of %g verdicts, %g agree, %g disagree", double(n), double(agrees),
              double(disagrees)) +
          fmt(" and %g are undecided.", double(n - agrees - disagrees));

@@ -47,7 +47,7 @@ TEST_CASE("GG / RL claim: equal maxima with a small error disagree with 1.1; the
   CHECK(v[1].comparison.verdict == analysis::Verdict::disagrees);
   const std::string s = report::gg_rl_claim_section(peaks(0.30, 0.01), peaks(0.30, 0.01, true), {"0 deg"});
   CHECK(s.find("| 0 deg | raw maximum of the mean profile | 1.000 +- ") != std::string::npos);
-  CHECK(s.find("is not reproduced: every direction and estimator excludes 1.1.") != std::string::npos);
+  CHECK(s.find("is not reproduced: every verdict judged excludes 1.1.") != std::string::npos);
   CHECK(report::headline_line(v).find("So the paper's 10 % (GG / RL = 1.1) is not reproduced") != std::string::npos);
 }
 
