@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The grain-by-grain / rain-like comparison of the paper with enough statistics, for both
 # placement rules (docs/results-response.md): the reports of workflows gg-ratio-drop and
-# gg-ratio-surface-contact, then RUNS/gg-ratio.md with their numbers side by side and the
-# GG / RL ratios against 1 and against the paper's "about 1.1".
+# gg-ratio-surface-contact, then RUNS/gg-ratio.md with their numbers side by side and each
+# report's verdicts on the paper's "typically 10 % larger" (agrees / undecided / disagrees).
 # The two workflows share their rain-like keys, so the second takes the first's rain-like
 # packings (copied when its parameter files for them are the same bytes) instead of
 # recomputing them.
@@ -58,20 +58,14 @@ out="$runs/gg-ratio.md"
   echo "|---|---|---|---|---|"
   join -t'#' <(rows "$runs/$a/report.md" | awk -F'|' '{print $1 "@" $2 "#" $3 "#" $4}' | sort -t'#' -k1,1) \
              <(rows "$runs/$b/report.md" | awk -F'|' '{print $1 "@" $2 "#" $4}' | sort -t'#' -k1,1) |
-    grep -E '^(solid fraction|contacts per grain|contact anisotropy|h sigma_zz\(0\) / F0|max abs|sigma_xz maxima|h sigma_zz\(0\) GG)' |
+    grep -E '^(solid fraction|contacts per grain|contact anisotropy|max abs|max h sigma_zz)' |
     awk -F'#' '{ split($1, k, "@"); printf "| %s | %s | %s | %s | %s |\n", k[1], k[2], $2, $3, $4 }'
-  echo
-  echo "The GG / RL ratios in standard errors from 1 (no difference) and, for the shear maxima,"
-  echo "from 1.1 (the paper's \"typically 10 % larger\"; computed from the printed values):"
-  echo
-  echo "| ratio | rule | value | (value - 1) / error | (value - 1.1) / error |"
-  echo "|---|---|---|---|---|"
+  # Each rule's verdicts on the paper's claim, as its report states them (the ratios
+  # resampled as ratios, calibrated errors, both estimators; docs/error-calibration.md).
   for w in $a $b; do
-    rows "$runs/$w/report.md" | grep -E '^(sigma_xz maxima|h sigma_zz\(0\) GG)' |
-      awk -F'|' -v rule="${w#gg-ratio-}" '{ split($4, p, / \+- /); v = p[1] + 0; e = p[2] + 0
-        shear = ($1 ~ /^sigma_xz/)  # the paper claims 10 % for the shear maxima only
-        printf "| %s | %s | %s | %s | %s |\n", $1, rule, $4, (e > 0 ? sprintf("%+.1f", (v - 1) / e) : "-"),
-               (e > 0 && shear ? sprintf("%+.1f", (v - 1.1) / e) : "-") }'
+    echo
+    echo "### ${w#gg-ratio-}: the paper's GG / RL claim"
+    awk '/^## The paper.s GG \/ RL claim/ {on = 1; next} /^## / {on = 0} on' "$runs/$w/report.md"
   done
 } > "$out.tmp" && mv "$out.tmp" "$out"
 cat "$out"
