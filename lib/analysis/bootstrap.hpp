@@ -28,8 +28,7 @@ std::vector<std::int64_t> sample_numbers(const std::vector<SampledProfile>& prof
 
 // The profiles of every direction averaged (weighted by overloads) over the drawn sample
 // numbers `pick` (repeats count again; a sample a direction lacks adds nothing there),
-// error bars kept; empty if some direction got no overload.
-// With `redraw_errors`, the error bars are those of the draw itself (the standard error over
+// error bars kept; empty if some direction got no overload. With `redraw_errors`, the error bars are those of the draw itself (the standard error over
 // the drawn rows, repeats counted, as coarse-grain computes them over samples): the fit's
 // weights are then resampled with its data.
 std::vector<MeasuredProfile> resampled(const std::vector<SampledProfile>& profiles,
@@ -55,9 +54,9 @@ double jackknife_se(const std::vector<double>& leave_one_out);
 // The standard deviation of replicates (n - 1 in the denominator); 0 for fewer than 2.
 double replicate_sd(const std::vector<double>& replicates);
 
-// The standard deviation of each number's replicates (n - 1 in the denominator): the plain
-// bootstrap error, before uncertainty.hpp's small-sample factor. 0 without replicates
-// (`resamples` < 2), NaN when no draw was possible.
+// The standard deviation of each number's replicates (n - 1 in the denominator), the error
+// bars kept: the bootstrap error without uncertainty.hpp's estimate (bias, fewer than 4
+// samples). 0 without replicates (`resamples` < 2), NaN when no draw was possible.
 std::vector<double> bootstrap_se(const std::vector<SampledProfile>& profiles, std::int64_t resamples,
                                  RandomStream& rng, std::size_t numbers, const ProfileFit& fit);
 
