@@ -97,17 +97,6 @@ Replicates jackknife_replicates(const std::vector<SampledProfile>& profiles, std
   return out;
 }
 
-double jackknife_se(const std::vector<double>& leave_one_out) {
-  const std::size_t n = leave_one_out.size();
-  if (n < 2) return 0.0;
-  double mean = 0.0;
-  for (double v : leave_one_out) mean += v;
-  mean /= static_cast<double>(n);
-  double ss = 0.0;
-  for (double v : leave_one_out) ss += (v - mean) * (v - mean);
-  return std::sqrt(ss * static_cast<double>(n - 1) / static_cast<double>(n));
-}
-
 double replicate_sd(const std::vector<double>& replicates) {
   const std::size_t n = replicates.size();
   if (n < 2) return 0.0;
@@ -117,6 +106,12 @@ double replicate_sd(const std::vector<double>& replicates) {
   double ss = 0.0;
   for (double v : replicates) ss += (v - mean) * (v - mean);
   return std::sqrt(ss / static_cast<double>(n - 1));
+}
+
+double jackknife_se(const std::vector<double>& leave_one_out) {
+  // sqrt((n - 1) / n sum (v_i - mean)^2) = (n - 1) / sqrt(n) times the replicates' sd.
+  const double n = static_cast<double>(leave_one_out.size());
+  return leave_one_out.size() < 2 ? 0.0 : replicate_sd(leave_one_out) * (n - 1.0) / std::sqrt(n);
 }
 
 std::vector<double> bootstrap_se(const std::vector<SampledProfile>& profiles, std::int64_t resamples,

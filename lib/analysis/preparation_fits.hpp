@@ -58,7 +58,7 @@ struct IsotropicFitResult {
 // Peaks, each with its calibrated error and bias, and their bootstrap replicates.
 struct PeakEstimates {
   std::string estimator, direction;
-  std::array<Estimate, 4> numbers;                // in kPeakNames order
+  std::array<Estimate, 4> numbers;                // in Peaks::values() order
   std::array<std::vector<double>, 4> replicates;  // per number, one value per draw
   double model_chi2_per_dof = 0.0;                // "orthotropic": the fit's chi2/dof; "raw": 0
 };

@@ -20,7 +20,6 @@ struct Peaks {
   double zz_height = 0.0, zz_x = 0.0;  // max h sigma_zz / F0 and its x / h
   std::array<double, 4> values() const { return {xz_height, xz_x, zz_height, zz_x}; }
 };
-inline const std::array<const char*, 4> kPeakNames = {"xz_height", "xz_x", "zz_height", "zz_x"};
 
 // The raw estimator on a profile's own grid (x and sigma / F0 as MeasuredProfile holds them).
 Peaks raw_peaks(const MeasuredProfile& p);
