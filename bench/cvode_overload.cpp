@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "formats/schemas.hpp"
 #include "artifact/types.hpp"
 #include "core/error.hpp"
 #include "crosscheck/packing_cvode.hpp"
@@ -108,7 +109,7 @@ int main(int argc, char** argv) {
   if (gsr::stage::answered_help_or_version(argc, argv, kUsage)) return 0;
   try {
     const Options o = parse(argc, argv);
-    const auto packing = artifact::ArtifactReader::open(o.packing, artifact::kPackingType);
+    const auto packing = gsr::formats::open(o.packing, artifact::kPackingType);
     const dem::EngineParams params = dem::read_engine_params(packing);
     const dem::EngineSnapshot snapshot = dem::read_snapshot(packing);
     const response::Reference ref = response::make_reference(snapshot, params, 1e-10);  // as stages/overload.cpp

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "formats/schemas.hpp"
 #include "artifact/reader.hpp"
 #include "artifact/types.hpp"
 #include "core/error.hpp"
@@ -187,7 +188,7 @@ response::Reference retimed_reference(const response::Reference& ref, double dt,
 }
 
 int overload(const std::string& file) {
-  const auto in = artifact::ArtifactReader::open(file, artifact::kPackingType);
+  const auto in = gsr::formats::open(file, artifact::kPackingType);
   const dem::EngineParams model = dem::read_engine_params(in);
   const dem::EngineSnapshot packing = dem::read_snapshot(in);
   const response::Reference ref = response::make_reference(packing, model, 1e-10);  // factorized

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "formats/schemas.hpp"
 #include "artifact/reader.hpp"
 #include "artifact/types.hpp"
 #include "core/error.hpp"
@@ -79,7 +80,7 @@ Trial run_trial(const EngineSnapshot& base, const EngineParams& model, double dt
 }
 
 int measure_packing(const std::string& file, std::size_t steps, const std::vector<double>& zetas) {
-  const auto in = gsr::artifact::ArtifactReader::open(file, gsr::artifact::kPackingType);
+  const auto in = gsr::formats::open(file, gsr::artifact::kPackingType);
   const EngineParams stored = read_engine_params(in);
   const EngineSnapshot packing = read_snapshot(in);
   const ParticleState masses = disc_properties(packing, stored.density);

@@ -5,7 +5,7 @@ function(gsr_add_stage name source)
 endfunction()
 
 gsr_add_stage(plan plan.cpp gsr_pipeline gsr_prep)
-gsr_add_stage(artifact-check artifact-check.cpp gsr_artifact)
+gsr_add_stage(artifact-check artifact-check.cpp gsr_schemas)
 gsr_add_stage(prepare prepare.cpp gsr_prep gsr_formats)
 gsr_add_stage(equilibrate equilibrate.cpp gsr_equilibrium gsr_formats)
 gsr_add_stage(packing-summary packing-summary.cpp gsr_report)

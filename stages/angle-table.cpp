@@ -11,6 +11,7 @@
 #include <iostream>
 #include <map>
 
+#include "formats/schemas.hpp"
 #include "artifact/reader.hpp"
 #include "artifact/types.hpp"
 #include "core/det_math.hpp"
@@ -89,7 +90,7 @@ int main(int argc, char** argv) {
     };
     std::vector<gsr::artifact::ArtifactReader> readers;
     readers.reserve(ctx.inputs.size());
-    for (const auto& path : ctx.inputs) readers.push_back(gsr::artifact::ArtifactReader::open_any(path));
+    for (const auto& path : ctx.inputs) readers.push_back(gsr::formats::open_any(path));
 
     for (const auto& in : readers) {
       const std::string format = in.format();

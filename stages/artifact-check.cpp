@@ -8,6 +8,7 @@
 #include <iostream>
 #include <string>
 
+#include "formats/schemas.hpp"
 #include "artifact/fingerprint.hpp"
 #include "artifact/reader.hpp"
 #include "core/error.hpp"
@@ -75,9 +76,9 @@ int main(int argc, char** argv) {
       throw gsr::Error::input("--against compares exactly one --in artifact",
                               {.key = "--in", .value = std::to_string(ctx.inputs.size()), .expected = "1"});
     for (const auto& path : ctx.inputs) {
-      const auto artifact = gsr::artifact::ArtifactReader::open_any(path);
+      const auto artifact = gsr::formats::open_any(path, gsr::formats::UnknownFormat::checksums_only);
       if (!against.empty()) {
-        if (!report_differences(artifact, gsr::artifact::ArtifactReader::open_any(against))) status = 1;
+        if (!report_differences(artifact, gsr::formats::open_any(against, gsr::formats::UnknownFormat::checksums_only))) status = 1;
       } else if (datasets) {
         for (const auto& f : gsr::artifact::fingerprints(artifact))
           std::cout << f.sha256 << ' ' << f.count << ' ' << exact(f.sum_abs) << ' ' << exact(f.max_abs) << ' '

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "formats/schemas.hpp"
 #include "analysis/coarse_grain.hpp"
 #include "artifact/types.hpp"
 #include "core/error.hpp"
@@ -34,7 +35,7 @@ int main(int argc, char** argv) {
     std::uint64_t excluded = 0, total = 0;
     std::vector<std::int64_t> sample_numbers;
     for (std::size_t f = 0; f < ctx.inputs.size(); ++f) {
-      const auto in = gsr::artifact::ArtifactReader::open(ctx.inputs[f], gsr::response::kResponseType);
+      const auto in = gsr::formats::open(ctx.inputs[f], gsr::response::kResponseType);
       const auto r = gsr::response::read_response(in);
       const std::string prep = in.choice("preparation", gsr::kPreparations);
       if (f == 0) {

@@ -4,6 +4,7 @@
 // which tests still fail and by how much.
 #include <cstdio>
 
+#include "formats/schemas.hpp"
 #include "artifact/types.hpp"
 #include "core/error.hpp"
 #include "core/workflow.hpp"
@@ -23,7 +24,7 @@ int main(int argc, char** argv) {
                   " --in runs/quick/rain-like/s01/deposit.h5 --out runs/quick/rain-like/s01/packing.h5"};
   return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {
     const auto params = ctx.load_params<gsr::EquilibrateParams>().equilibrium;
-    const auto deposit = gsr::artifact::ArtifactReader::open(ctx.inputs[0], gsr::artifact::kDepositType);
+    const auto deposit = gsr::formats::open(ctx.inputs[0], gsr::artifact::kDepositType);
     const gsr::dem::EngineParams model = gsr::dem::read_engine_params(deposit);
     gsr::dem::Engine engine(gsr::dem::read_snapshot(deposit), model);
     const auto thresholds = gsr::equilibrium::thresholds_for(params, engine);

@@ -2,6 +2,7 @@
 // gives <out>/grains.csv and <out>/contacts.csv (with the contact forces); a profile gives
 // <out>/profile.csv. Several inputs go to one folder each under --out, named after the
 // input's sample folder and file (e.g. s01-packing/).
+#include "formats/schemas.hpp"
 #include "artifact/reader.hpp"
 #include "artifact/types.hpp"
 #include "core/error.hpp"
@@ -21,7 +22,7 @@ int main(int argc, char** argv) {
                               .example = "export --in runs/quick/rain-like/s01/packing.h5 --out /tmp/packing"};
   return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {
     for (const auto& path : ctx.inputs) {
-      const auto in = gsr::artifact::ArtifactReader::open_any(path);
+      const auto in = gsr::formats::open_any(path);
       std::filesystem::path folder = ctx.output;
       if (ctx.inputs.size() > 1)
         folder /= path.parent_path().filename().string() + "-" + path.stem().string();

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "formats/schemas.hpp"
 #include "artifact/types.hpp"
 #include "core/error.hpp"
 #include "core/workflow.hpp"
@@ -31,7 +32,7 @@ int main(int argc, char** argv) {
   return gsr::stage::run(argc, argv, spec, [&](gsr::stage::Context& ctx) {
     const auto params = ctx.load_params<gsr::OverloadStageParams>();
     const std::string file = ctx.inputs[0].string();
-    const auto packing = gsr::artifact::ArtifactReader::open(ctx.inputs[0], gsr::artifact::kPackingType);
+    const auto packing = gsr::formats::open(ctx.inputs[0], gsr::artifact::kPackingType);
     const gsr::dem::EngineParams model = gsr::dem::read_engine_params(packing);
     const gsr::dem::EngineSnapshot snapshot = gsr::dem::read_snapshot(packing);
     if (threads < 1 || threads > 1024)

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "formats/schemas.hpp"
 #include "artifact/reader.hpp"
 #include "artifact/types.hpp"
 #include "core/error.hpp"
@@ -77,7 +78,7 @@ int main(int argc, char** argv) {
     std::string fits;
     for (const auto& path : ctx.inputs) {
       // Read and verified once; the format decides which table it feeds.
-      const auto in = gsr::artifact::ArtifactReader::open_any(path);
+      const auto in = gsr::formats::open_any(path);
       const bool fit = in.format() == gsr::artifact::kFitType.format;
       if ((!fit && in.format() != gsr::artifact::kProfileType.format) || in.format_version() != 1)
         throw gsr::Error::input("not a profile or fit artifact",

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "formats/schemas.hpp"
 #include "core/det_math.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
@@ -71,11 +72,11 @@ int main(int argc, char** argv) {
       .example = "response-summary --in runs/quick/*/s0*/response-*.h5"};
   return gsr::stage::run(argc, argv, spec, [&](gsr::stage::Context& ctx) {
     if (!figure7.empty())
-      write_figure7(gsr::artifact::ArtifactReader::open(ctx.inputs[0], gsr::response::kResponseType), figure7);
+      write_figure7(gsr::formats::open(ctx.inputs[0], gsr::response::kResponseType), figure7);
     std::printf("%-28s %5s %6s %4s %4s %4s %4s %4s %9s %5s %7s %9s %9s %6s %s\n", "file", "F0/w", "dir", "lp", "made",
                 "brok", "gain", "lost", "fmax/w", "slid", "steps", "sum_x", "sum_y", "linear", "static:open/at-cap/new");
     for (const auto& path : ctx.inputs) {
-      const auto in = gsr::artifact::ArtifactReader::open(path, gsr::response::kResponseType);
+      const auto in = gsr::formats::open(path, gsr::response::kResponseType);
       const double w = in.number("mean_grain_weight"), f0 = in.number("force");
       const auto made = in.uint64s("load_points/contacts_made"), broken = in.uint64s("load_points/contacts_broken");
       const auto gained = in.uint64s("load_points/network_gained"), lost = in.uint64s("load_points/network_lost");

@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <system_error>
 
-#include "artifact/invariants.hpp"
 #include "core/error.hpp"
 
 namespace gsr::artifact {
@@ -264,7 +263,6 @@ void ArtifactReader::load(const ArtifactType& expected) {
   if (content_digest(digests, attributes_) != stored_content)
     throw Error::input("content_sha256 mismatch: root attributes or the list of datasets were altered",
                        at(path_, attr::content_sha256));
-  check_invariants(*this);
 }
 
 std::vector<std::string> ArtifactReader::dataset_names() const {

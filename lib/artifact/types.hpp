@@ -1,5 +1,5 @@
 // The artifact formats of the pipeline, by name and version: the one place their names
-// are written. docs/artifacts.md describes each; invariants.cpp checks each.
+// are written. docs/artifacts.md describes each; formats/schemas.cpp declares what each holds.
 #pragma once
 
 #include "artifact/writer.hpp"

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "formats/schemas.hpp"
 #include "analysis/bootstrap.hpp"
 #include "analysis/coarse_grain.hpp"
 #include "analysis/elastic_fit.hpp"
@@ -58,7 +59,7 @@ struct ProfileForFit {
 // With fewer than two samples there is no spread between samples: the error bars fall back
 // to the spread between overloads (treated as independent), and `errors` says so.
 inline ProfileForFit read_profile_for_fit(const std::filesystem::path& path) {
-  const auto in = artifact::ArtifactReader::open(path, artifact::kProfileType);
+  const auto in = gsr::formats::open(path, artifact::kProfileType);
   ProfileForFit r;
   r.preparation = in.choice("preparation", kPreparations);
   SampledProfile& sp = r.sampled;

@@ -1,3 +1,4 @@
+#include "formats/schemas.hpp"
 #include "artifact/types.hpp"
 #include "report/packing_table.hpp"
 
@@ -52,7 +53,7 @@ std::map<std::string, PreparationSummary> summarize_packings(const std::vector<s
   };
   std::map<std::string, Columns> columns;
   for (const auto& path : packings) {
-    const auto in = artifact::ArtifactReader::open(path, artifact::kPackingType);
+    const auto in = gsr::formats::open(path, artifact::kPackingType);
     Columns& c = columns[in.choice("preparation", gsr::kPreparations)];
     c.phi.push_back(scalar(in, "microstructure/phi_bulk"));
     c.z.push_back(scalar(in, "microstructure/z_all"));

@@ -1,3 +1,4 @@
+#include "formats/schemas.hpp"
 #include "report/stiffness_table.hpp"
 
 #include <algorithm>
@@ -41,7 +42,7 @@ std::string stiffness_table(const std::vector<std::filesystem::path>& inputs,
   out << "| sample | C33 / P | C11/C33 | C13/C33 | C31/C33 | C55/C33 | free grains | measured contacts | "
                "polish iterations | at Coulomb | opened |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& path : inputs) {
-    const auto in = gsr::artifact::ArtifactReader::open_any(path);
+    const auto in = gsr::formats::open_any(path);
     if (in.format() == gsr::artifact::kProfileType.format) {
       profiles[in.choice("preparation", gsr::kPreparations)].push_back(gsr::analysis::read_measured_profile(in));
       continue;

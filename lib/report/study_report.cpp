@@ -1,3 +1,4 @@
+#include "formats/schemas.hpp"
 #include "artifact/types.hpp"
 #include "report/study_report.hpp"
 
@@ -104,7 +105,7 @@ std::string study_report(const StudyInputs& in) {
   std::map<std::string, std::filesystem::path> fit_paths;
   std::string checksums;
   for (const auto& path : in.artifacts) {
-    const auto a = artifact::ArtifactReader::open_any(path);
+    const auto a = gsr::formats::open_any(path);
     checksums += a.content_sha256() + "  " + std::filesystem::relative(path, in.relative_to).string() + "\n";
     const std::string format = a.format();
     if (format != artifact::kPackingType.format && format != artifact::kProfileType.format && format != artifact::kFitType.format)
@@ -147,7 +148,7 @@ std::string study_report(const StudyInputs& in) {
   // Each preparation's peaks by both estimators, for the directions of its own profiles.
   std::map<std::string, PeaksByDirection> peaks;
   for (const auto& [prep, dirs] : profiles) {
-    const auto a = artifact::ArtifactReader::open(fit_paths[prep], artifact::kFitType);
+    const auto a = gsr::formats::open(fit_paths[prep], artifact::kFitType);
     const std::vector<std::string> names = a.dataset_names();
     for (const auto& [dir, unused] : dirs)
       for (const std::string estimator : {"raw", "orthotropic"}) {
@@ -354,7 +355,7 @@ std::string study_report(const StudyInputs& in) {
 std::string headline_of_fits(const std::vector<std::filesystem::path>& fits) {
   std::map<std::string, PeaksByDirection> peaks;
   for (const auto& path : fits) {
-    const auto a = artifact::ArtifactReader::open(path, artifact::kFitType);
+    const auto a = gsr::formats::open(path, artifact::kFitType);
     const std::string prep = a.choice("preparation", gsr::kPreparations);
     for (const auto& [tag, key] : {std::pair{"0deg", "0 deg"}, {"45deg", "45 deg"}})
       if (a.attributes().contains(std::string("errors_") + tag))

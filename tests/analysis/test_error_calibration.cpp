@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "formats/schemas.hpp"
 #include "analysis/bootstrap.hpp"
 #include "analysis/elastic_fit.hpp"
 #include "analysis/error_calibration.hpp"
@@ -41,7 +42,7 @@ std::string golden_content(const std::string& name) {
 
 TEST_CASE("error calibration: the noise rows are the paper run's own artifacts") {
   for (const std::string name : {"profile-0deg.h5", "profile-45deg.h5"}) {
-    const auto a = artifact::ArtifactReader::open(kData + name, artifact::kProfileType);
+    const auto a = gsr::formats::open(kData + name, artifact::kProfileType);
     CHECK(a.content_sha256() == golden_content(name));
   }
 }

@@ -1,0 +1,263 @@
+#include "formats/schemas.hpp"
+
+#include <numeric>
+#include <string>
+
+#include "artifact/reader.hpp"
+#include "artifact/types.hpp"
+#include "core/error.hpp"
+
+namespace gsr::formats {
+namespace {
+
+using artifact::AttributeRule;
+using artifact::AttributeType;
+using artifact::Bound;
+using artifact::DatasetRule;
+using artifact::Schema;
+using artifact::fixed;
+using artifact::sized;
+using E = artifact::ElementType;
+
+template <class T>
+std::vector<T> joined(std::vector<T> a, const std::vector<T>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+// What ArtifactWriter stamps on every artifact.
+const std::vector<AttributeRule> kProvenance = {
+    {"format", AttributeType::text},           {"format_version", AttributeType::i64, Bound::any},
+    {"stage", AttributeType::text},            {"program_version", AttributeType::text},
+    {"parameters", AttributeType::text},       {"parameters_sha256", AttributeType::text},
+    {"seed", AttributeType::u64, Bound::any},  {"input_sha256sums", AttributeType::text},
+    {"content_sha256", AttributeType::text},
+};
+
+// The engine state and model of deposits and packings (formats/engine_artifact.cpp):
+// `grains` discs, `pairs` candidate pairs, `history` Gear derivatives per coordinate.
+const std::vector<DatasetRule> kEngine = {
+    {"engine/counters", E::u64, {fixed(6)}, Bound::any},
+    {"engine/scalars", E::f64, {fixed(3)}, Bound::positive},  // dt, periodic width, blow-up energy reference
+    {"engine/scheme", E::u8, {fixed(1)}, Bound::flag},
+    {"engine/radius", E::f64, {sized("grains")}, Bound::positive},
+    {"engine/fixed", E::u8, {sized("grains")}, Bound::flag},
+    {"engine/{x|y|theta}", E::f64, {sized("history"), sized("grains")}},
+    {"engine/{force_x|force_y|torque|external_fx|external_fy|x_ref|y_ref}", E::f64, {sized("grains")}},
+    {"engine/pairs/{i|j}", E::u64, {sized("pairs")}, Bound::any, false, true, false, "grains"},
+    {"engine/pairs/{shift|xi}", E::f64, {sized("pairs")}},
+    {"engine/pairs/damping", E::f64, {sized("pairs")}, Bound::nonnegative},
+    {"engine/pairs/vt_previous", E::f64, {sized("pairs")}, Bound::finite, false, false},
+    {"engine/pairs/{touching|sliding}", E::u8, {sized("pairs")}, Bound::flag},
+    {"model/{damping_ratio|density|dt|gamma_n|gravity|k_n|k_t|mu|skin}", E::f64, {fixed(1)}},
+    {"model/switches", E::u8, {sized("model_switches")}, Bound::any},
+    {"model/{tangential_spring|normal_law}", E::u8, {fixed(1)}, Bound::any, false, false},
+};
+
+const std::vector<AttributeRule> kSampleAttributes = {
+    {"preparation", AttributeType::text},
+    {"sample", AttributeType::i64, Bound::count},
+};
+
+const Schema kDeposit{
+    .format = "gsr.deposit",
+    .datasets = kEngine,
+    .attributes = joined(joined(kProvenance, kSampleAttributes), {{"deposition_steps", AttributeType::u64, Bound::any}}),
+};
+
+const Schema kPacking{
+    .format = "gsr.packing",
+    .datasets = joined(kEngine,
+                       {
+                           {"microstructure/angle_bin_centers", E::f64, {sized("angle_bins")}, Bound::finite, false, true, true},
+                           {"microstructure/{contact_angle_density|force_angle_density|force_angle_density_weighted}",
+                            E::f64, {sized("angle_bins")}, Bound::nonnegative},
+                           {"microstructure/contact_counts", E::u64, {fixed(5)}, Bound::any},
+                           {"microstructure/fabric", E::f64, {fixed(8)}},
+                           {"microstructure/{h|d_mean}", E::f64, {fixed(1)}, Bound::positive},
+                           // NaN: a layer too thin for a bulk slab
+                           {"microstructure/phi_bulk", E::f64, {fixed(1)}, Bound::fraction, true},
+                           {"microstructure/{z_all|z_bulk_all|z_nonrattler}", E::f64, {fixed(1)}, Bound::nonnegative, true},
+                           {"microstructure/{bulk_hi|bulk_lo|h_equiv|y_bottom|y_top}", E::f64, {fixed(1)}, Bound::finite, true},
+                       }),
+    .attributes = joined(joined(kProvenance, kSampleAttributes),
+                         {
+                             {"deposition_steps", AttributeType::u64, Bound::any},
+                             {"relaxation_steps", AttributeType::u64, Bound::any},
+                             {"steps_to_equilibrium", AttributeType::u64, Bound::any, false, false},
+                         }),
+};
+
+// The loaded layer that responses and profiles both describe.
+const std::vector<AttributeRule> kLayer = {
+    {"preparation", AttributeType::text},
+    {"width", AttributeType::f64, Bound::positive},
+    {"layer_thickness", AttributeType::f64, Bound::positive},
+    {"mean_diameter", AttributeType::f64, Bound::positive},
+    {"direction_deg", AttributeType::f64, Bound::angle},
+};
+
+// One sample's overloads: `points` load points, `bottom` bottom grains, `contacts` the
+// contact forces of figure 7, `audited` load points run again by the dynamic method.
+const Schema kResponse{
+    .format = "gsr.response",
+    .datasets =
+        {
+            {"bottom/{before_fx|before_fy|x|y}", E::f64, {sized("bottom")}},
+            {"bottom/disc", E::u64, {sized("bottom")}, Bound::any},
+            {"linearity/{half_delta_fx|half_delta_fy}", E::f64, {sized("bottom")}},
+            {"figure7/{f_n_after|f_n_before|f_t_after|f_t_before|x_i|x_j|y_i|y_j}", E::f64, {sized("contacts")}},
+            {"figure7/{i|j}", E::u64, {sized("contacts")}, Bound::any},
+            {"load_points/{x|y|force_x|force_y|largest_changed_force|polish_residual}", E::f64, {sized("points")}},
+            {"load_points/linear", E::u8, {sized("points")}, Bound::flag},
+            {"load_points/{contacts_broken|contacts_made|disc|network_gained|network_lost|polish_at_coulomb|"
+             "polish_iterations|polish_new_overlaps|polish_opened|ramp_steps|relaxation_steps|"
+             "sliding_contact_steps|sliding_contacts}",
+             E::u64, {sized("points")}, Bound::any},
+            {"response/{after_fx|after_fy|delta_fx|delta_fy|offset_x}", E::f64, {sized("points"), sized("bottom")}},
+            {"response/{sum_delta_fx|sum_delta_fy}", E::f64, {sized("points")}},
+            {"dynamic_audit/load_point", E::u64, {sized("audited")}, Bound::any, false, false, false, "points"},
+            {"dynamic_audit/linear", E::u8, {sized("audited")}, Bound::flag, false, false},
+            {"dynamic_audit/relative_difference", E::f64, {sized("audited")}, Bound::nonnegative, true, false},
+            {"dynamic_audit/{contacts_broken|contacts_made|relaxation_steps|sliding_contacts}", E::u64,
+             {sized("audited")}, Bound::any, false, false},
+        },
+    .attributes = joined(joined(kProvenance, kLayer),
+                         {
+                             {"sample", AttributeType::i64, Bound::count},
+                             {"method", AttributeType::text},
+                             {"force", AttributeType::f64, Bound::positive},
+                             {"force_over_mean_weight", AttributeType::f64, Bound::positive},
+                             {"mean_grain_weight", AttributeType::f64, Bound::positive},
+                             {"load_point_count", AttributeType::u64, Bound::count, false, true, "points"},
+                             {"nonlinear_count", AttributeType::u64, Bound::any},
+                             {"figure7_load_point", AttributeType::u64, Bound::any, false, true, {}, "points"},
+                             {"linearity_load_point", AttributeType::u64, Bound::any, false, true, {}, "points"},
+                             {"linearity_half_linear", AttributeType::i64, Bound::flag},
+                             {"linearity_holds", AttributeType::i64, Bound::flag},
+                             {"linearity_relative_difference", AttributeType::f64, Bound::nonnegative, true},
+                             {"linearity_tolerance", AttributeType::f64, Bound::nonnegative},
+                             {"reference_at_coulomb", AttributeType::u64, Bound::any},
+                             {"reference_polish_iterations", AttributeType::u64, Bound::any},
+                             {"reference_polish_residual", AttributeType::f64, Bound::nonnegative, true},
+                         }),
+    .relations = [](const artifact::ArtifactReader& a) {
+      if (a.unsigned_integer("nonlinear_count") > a.unsigned_integer("load_point_count"))
+        throw Error::input("more nonlinear overloads than load points",
+                           {.file = a.path().string(), .key = "attribute 'nonlinear_count'",
+                            .value = std::to_string(a.unsigned_integer("nonlinear_count")),
+                            .expected = "at most load_point_count (" +
+                                        std::to_string(a.unsigned_integer("load_point_count")) + ")"});
+    },
+};
+
+// The mean bottom stresses: `grid` points of x, `samples` rows of per-sample means.
+const Schema kProfile{
+    .format = "gsr.profile",
+    .datasets =
+        {
+            {"profile/x", E::f64, {sized("grid")}, Bound::finite, false, true, true},
+            {"profile/{x_over_h|sigma_zz|sigma_xz|h_sigma_zz|h_sigma_xz}", E::f64, {sized("grid")}},
+            {"profile/{se_samples_zz|se_samples_xz|se_overloads_zz|se_overloads_xz|h_se_zz|h_se_xz}", E::f64,
+             {sized("grid")}, Bound::nonnegative},
+            {"samples/{sigma_zz|sigma_xz}", E::f64, {sized("samples"), sized("grid")}},
+            {"samples/overloads", E::u64, {sized("samples")}, Bound::count},
+            {"samples/sample", E::i64, {sized("samples")}, Bound::count},
+        },
+    .attributes = joined(joined(kProvenance, kLayer),
+                         {
+                             {"window", AttributeType::f64, Bound::positive},
+                             {"samples", AttributeType::u64, Bound::count, false, true, "samples"},
+                             {"overloads", AttributeType::u64, Bound::count},
+                             {"overloads_excluded", AttributeType::u64, Bound::any},
+                             {"overloads_total", AttributeType::u64, Bound::count},
+                             {"nonlinear_included", AttributeType::i64, Bound::flag},
+                         }),
+    .relations = [](const artifact::ArtifactReader& a) {
+      std::uint64_t sum = 0;
+      bool overflow = false;
+      for (std::uint64_t c : a.uint64s("samples/overloads")) overflow = overflow || __builtin_add_overflow(sum, c, &sum);
+      const std::uint64_t overloads = a.unsigned_integer("overloads"), total = a.unsigned_integer("overloads_total");
+      if (overflow || sum != overloads || overloads > total || a.unsigned_integer("overloads_excluded") > total)
+        throw Error::input("overload counts that do not add up",
+                           {.file = a.path().string(), .key = "attribute 'overloads'", .value = std::to_string(overloads),
+                            .expected = "the sum of dataset 'samples/overloads' (" + std::to_string(sum) +
+                                        "), at most overloads_total (" + std::to_string(total) +
+                                        "), and overloads_excluded at most overloads_total"});
+    },
+};
+
+// The elasticity fits: curves on `curve_points` points, the nu scan on `scan` points,
+// four peak numbers per estimator and direction with `draws` bootstrap replicates each.
+const Schema kFit{
+    .format = "gsr.fit",
+    .datasets =
+        {
+            {"curves/{vertical|joint|orthotropic}/{dir}/x_over_h", E::f64, {sized("curve_points")}, Bound::finite, false,
+             false, true},
+            {"curves/{vertical|joint|orthotropic}/{dir}/{h_sigma_zz|h_sigma_xz}", E::f64, {sized("curve_points")},
+             Bound::finite, false, false},
+            {"scan/{vertical|joint}/nu", E::f64, {sized("scan")}, Bound::poisson, false, false},
+            {"scan/{vertical|joint}/chi2", E::f64, {sized("scan")}, Bound::nonnegative, false, false},
+            {"peaks/{raw|orthotropic}/{dir}/{value|bias}", E::f64, {fixed(4)}, Bound::finite, true, false},
+            {"peaks/{raw|orthotropic}/{dir}/se", E::f64, {fixed(4)}, Bound::nonnegative, true, false},
+            {"peaks/{raw|orthotropic}/{dir}/replicates", E::f64, {sized("draws", 4)}, Bound::finite, true, false},
+        },
+    .attributes = joined(kProvenance,
+                         {
+                             {"preparation", AttributeType::text},
+                             {"nu_{vertical|joint}", AttributeType::f64, Bound::poisson, false, false},
+                             {"nu_2d_{vertical|joint}", AttributeType::f64, Bound::poisson_2d, false, false},
+                             {"nu_{vertical|joint}_se_curvature", AttributeType::f64, Bound::nonnegative, false, false},
+                             // NaN: the directions' profiles have different samples (no paired bootstrap)
+                             {"nu_{vertical|joint}_se_bootstrap", AttributeType::f64, Bound::nonnegative, true, false},
+                             {"nu_{vertical|joint}_bias_bootstrap", AttributeType::f64, Bound::finite, true, false},
+                             {"nu_{vertical|joint}_at_bound", AttributeType::i64, Bound::flag, false, false},
+                             {"chi2_{vertical|joint|orthotropic}", AttributeType::f64, Bound::nonnegative, false, false},
+                             {"chi2_per_dof_{vertical|joint|orthotropic}", AttributeType::f64, Bound::nonnegative, false,
+                              false},
+                             {"points_{vertical|joint|orthotropic}", AttributeType::u64, Bound::any, false, false},
+                             {"orthotropic_{c11_over_c33|c55_over_c33}", AttributeType::f64, Bound::positive, false, false},
+                             {"orthotropic_c13_over_c33", AttributeType::f64, Bound::finite, false, false},
+                             {"orthotropic_{c11_over_c33|c13_over_c33|c55_over_c33}_se_bootstrap", AttributeType::f64,
+                              Bound::nonnegative, true, false},
+                             {"orthotropic_{c11_over_c33|c13_over_c33|c55_over_c33}_bias_bootstrap", AttributeType::f64,
+                              Bound::finite, true, false},
+                             {"orthotropic_converged", AttributeType::i64, Bound::flag, false, false},
+                             {"errors_{dir}", AttributeType::text, Bound::any, false, false},
+                             {"error_method", AttributeType::text, Bound::any, false, false},
+                             {"error_samples", AttributeType::u64, Bound::any, false, false},
+                         }),
+};
+
+}  // namespace
+
+const artifact::Schema* schema_of(std::string_view format) {
+  for (const Schema* s : {&kDeposit, &kPacking, &kResponse, &kProfile, &kFit})
+    if (s->format == format) return s;
+  return nullptr;
+}
+
+artifact::ArtifactReader open(const std::filesystem::path& path, const artifact::ArtifactType& kind) {
+  artifact::ArtifactReader reader = artifact::ArtifactReader::open(path, kind);
+  check(reader);
+  return reader;
+}
+
+artifact::ArtifactReader open_any(const std::filesystem::path& path, UnknownFormat unknown) {
+  artifact::ArtifactReader reader = artifact::ArtifactReader::open_any(path);
+  if (unknown == UnknownFormat::checksums_only && !schema_of(reader.format())) return reader;
+  check(reader);
+  return reader;
+}
+
+void check(const artifact::ArtifactReader& reader) {
+  const Schema* schema = schema_of(reader.format());
+  if (!schema)
+    throw Error::input("an artifact format without a schema",
+                       {.file = reader.path().string(), .key = "attribute 'format'", .value = "'" + reader.format() + "'",
+                        .expected = "gsr.deposit, gsr.packing, gsr.response, gsr.profile or gsr.fit"});
+  artifact::check_schema(reader, *schema);
+}
+
+}  // namespace gsr::formats
