@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
       .inputs_help = "profile-<dir>.h5, fit-sweep.h5 and response-<dir>.h5 files of the sweep",
       .min_inputs = 1,
       .needs_params = false,
-      .output_help = "folder for the gnuplot tables",
+      .output_help = "folder for the gnuplot tables", .output_is_folder = true,
       .example = "angle-table --in runs/ci/*/profile-*.h5 runs/ci/*/fit-sweep.h5 runs/ci/*/s*/response-*.h5"
                  " --out runs/ci/angles > runs/ci/angles.md"};
   return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {

@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
                               .inputs_help = "deposit.h5, packing.h5 or profile-<dir>.h5 files",
                               .min_inputs = 1,
                               .needs_params = false,
-                              .output_help = "the output folder (one subfolder per input when there are several)",
+                              .output_help = "the output folder (one subfolder per input when there are several)", .output_is_folder = true,
                               .example = "export --in runs/quick/rain-like/s01/packing.h5 --out /tmp/packing"};
   return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {
     for (const auto& path : ctx.inputs) {

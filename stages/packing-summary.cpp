@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
                               .inputs_help = "packing.h5 files",
                               .min_inputs = 1,
                               .needs_params = false,
+      .output_is_folder = true,
       .example = "packing-summary --in runs/quick/*/s0*/packing.h5"
                   " --out runs/quick/summary > runs/quick/packings.md"};
   return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {

@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
       .summary = "turn workflows/W.yaml (--params) into runs/W/params/*.yaml and runs/W/plan.mk (--out = runs/W)",
       .max_inputs = 0,
       .params_help = "the workflow file (workflows/W.yaml)",
-      .output_help = "the run folder (runs/W): params/*.yaml and plan.mk",
+      .output_help = "the run folder (runs/W): params/*.yaml and plan.mk", .output_is_folder = true,
       .example = "plan --params workflows/quick.yaml --out runs/quick"};
   return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {
     const gsr::Workflow workflow = gsr::load_workflow(ctx.params_file);

@@ -70,6 +70,7 @@ int main(int argc, char** argv) {
                               .inputs_help = "profile-<dir>.h5 files",
                               .min_inputs = 1,
                               .needs_params = false,
+      .output_is_folder = true,
       .example = "profile-table --in runs/quick/*/profile-*.h5"
                   " --out runs/quick/profiles > runs/quick/profiles.md"};
   return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {

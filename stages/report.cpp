@@ -47,6 +47,12 @@ int main(int argc, char** argv) {
         if (e.path().extension() == ".yaml") in.parameter_files.push_back(e.path());
       std::sort(in.parameter_files.begin(), in.parameter_files.end());
     }
+    ctx.check_output_path(ctx.output, "--out", false, in.parameter_files);
+    if (!html.empty()) {
+      ctx.check_output_path(html, "--html", false, in.parameter_files);
+      if (std::filesystem::weakly_canonical(html) == std::filesystem::weakly_canonical(ctx.output))
+        throw gsr::Error::input("--html names the --out file", {.key = "--html", .value = html, .expected = "another file"});
+    }
     const std::string report = gsr::report::study_report(in);
     if (!html.empty()) {
       gsr::write_text(html, gsr::report::report_html(report));

@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
                               },
       .example = "response-summary --in runs/quick/*/s0*/response-*.h5"};
   return gsr::stage::run(argc, argv, spec, [&](gsr::stage::Context& ctx) {
+    if (!figure7.empty()) ctx.check_output_path(figure7, "--figure7");
     if (!figure7.empty())
       write_figure7(gsr::formats::open(ctx.inputs[0], gsr::response::kResponseType), figure7);
     std::printf("%-28s %5s %6s %4s %4s %4s %4s %4s %9s %5s %7s %9s %9s %6s %s\n", "file", "F0/w", "dir", "lp", "made",

@@ -12,6 +12,8 @@
 namespace gsr::artifact {
 namespace {
 
+constexpr double kMaxDampingRatio = 10.0;  // as core/workflow.hpp's contact.damping_ratio
+
 const char* expected_text(Bound b) {
   switch (b) {
     case Bound::any: return "any value";
@@ -24,6 +26,7 @@ const char* expected_text(Bound b) {
     case Bound::angle: return "an angle in [-180, 180] degrees";
     case Bound::flag: return "0 or 1";
     case Bound::count: return "an integer >= 1";
+    case Bound::damping_ratio: return "a damping ratio in [0, 10]";
   }
   return "";
 }
@@ -40,6 +43,7 @@ bool holds(Bound b, double v) {
     case Bound::angle: return std::isfinite(v) && v >= -180.0 && v <= 180.0;
     case Bound::flag: return v == 0.0 || v == 1.0;
     case Bound::count: return v >= 1.0;
+    case Bound::damping_ratio: return std::isfinite(v) && v >= 0.0 && v <= kMaxDampingRatio;
   }
   return false;
 }
@@ -123,8 +127,9 @@ class Checker {
       matched.emplace_back(rule, name);
     }
     for (const DatasetRule& r : s_.datasets)
-      for (const std::string& name : r.required ? expansions(r.name) : std::vector<std::string>{})
+      for (const std::string& name : r.required && !in_variable_group(r) ? expansions(r.name) : std::vector<std::string>{})
         if (!a_.has(name)) fail("missing dataset", "dataset '" + name + "'", "", "present (schema of " + format() + ")");
+    check_groups_complete(names);
     // Values last, once every size is known.
     for (const auto& [rule, name] : matched) check_values(*rule, name);
     for (const auto& [name, value] : a_.attributes()) check_attribute_index(name, value);
@@ -193,6 +198,33 @@ class Checker {
     if (u && *u >= it->second)
       fail("index out of range", "attribute '" + name + "'", std::to_string(*u),
            "below " + std::to_string(it->second) + " (the size '" + std::string(r->below) + "')");
+  }
+
+  // Is the rule's group a pattern ("curves/joint/{dir}", "scan/{vertical|joint}")?
+  static bool in_variable_group(const DatasetRule& r) {
+    const std::size_t slash = r.name.rfind('/');
+    return slash != std::string_view::npos && r.name.substr(0, slash).find('{') != std::string_view::npos;
+  }
+
+  // A required rule in a variable group is required in every such group the file has,
+  // and only there: a curve, a peak set or a scan comes whole or not at all.
+  void check_groups_complete(const std::vector<std::string>& names) {
+    for (const DatasetRule& r : s_.datasets) {
+      if (!r.required || !in_variable_group(r)) continue;
+      const std::string_view pattern = r.name;
+      const std::size_t slash = pattern.rfind('/');
+      const std::string_view group = pattern.substr(0, slash), leaf = pattern.substr(slash + 1);
+      for (const std::string& name : names) {
+        const std::size_t cut = name.rfind('/');
+        if (cut == std::string::npos || !name_matches(group, std::string_view(name).substr(0, cut))) continue;
+        for (const std::string& sibling : expansions(leaf)) {
+          const std::string wanted = name.substr(0, cut + 1) + sibling;
+          if (!a_.has(wanted))
+            fail("an incomplete group", "dataset '" + wanted + "'", "missing",
+                 "present beside dataset '" + name + "' (schema of " + format() + ")");
+        }
+      }
+    }
   }
 
   void check_shape(const DatasetRule& r, const std::string& name) {

@@ -29,6 +29,7 @@ enum class Bound {
   angle,        // load direction in degrees: finite, in [-180, 180]
   flag,         // 0 or 1
   count,        // an integer >= 1
+  damping_ratio,  // finite, in [0, 10] (core/workflow.hpp: the explicit integrators' stable range)
 };
 
 // One extent of a dataset: `factor` times the named size (`size` empty: the fixed

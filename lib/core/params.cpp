@@ -8,6 +8,9 @@
 #include <set>
 #include <sstream>
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include "core/error.hpp"
 
 namespace gsr::params {
@@ -354,11 +357,59 @@ void refuse_duplicate_keys(const YAML::Node& node, const std::string& name, cons
   }
 }
 
+// Reads the text as a stream of parser events, before any node is built: anchors and
+// aliases are refused (the pipeline's files have none, and an alias can make a node graph
+// that refers to itself or expands exponentially), and so is nesting deeper than any
+// parameter file needs. Linear in the text, no recursion.
+class StructureGuard : public YAML::EventHandler {
+ public:
+  explicit StructureGuard(const std::string& name) : name_(name) {}
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { node(mark, anchor); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { refuse(mark, "an alias (*name)"); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, const std::string&) override {
+    node(mark, anchor);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    open(mark, anchor);
+  }
+  void OnSequenceEnd() override { --depth_; }
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+    open(mark, anchor);
+  }
+  void OnMapEnd() override { --depth_; }
+
+ private:
+  static constexpr int kMaxDepth = 16;  // a workflow file nests 3 levels
+  void node(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    if (anchor != YAML::NullAnchor) refuse(mark, "an anchor (&name)");
+  }
+  void open(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    node(mark, anchor);
+    if (++depth_ > kMaxDepth)
+      throw Error::input("YAML nested too deeply", {.file = at_line(name_, mark), .value = std::to_string(depth_) + " levels",
+                                                    .expected = "at most " + std::to_string(kMaxDepth)});
+  }
+  [[noreturn]] void refuse(const YAML::Mark& mark, const std::string& what) const {
+    throw Error::input("YAML " + what + " (anchors and aliases are not accepted: write each value out)",
+                       {.file = at_line(name_, mark), .expected = "plain keys and values"});
+  }
+  const std::string& name_;
+  int depth_ = 0;
+};
+
 }  // namespace
 
 YAML::Node load_yaml_text(const std::string& text, const std::string& name) {
   std::vector<YAML::Node> documents;
   try {
+    std::istringstream stream(text);
+    YAML::Parser parser(stream);
+    StructureGuard guard(name);
+    while (parser.HandleNextDocument(guard)) {
+    }
     documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw Error::input("malformed YAML: " + e.msg,

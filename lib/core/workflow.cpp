@@ -1,6 +1,8 @@
 #include "core/workflow.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 #include "core/error.hpp"
 
@@ -45,16 +47,40 @@ Workflow load_workflow(const std::filesystem::path& file) {
                            {.file = name, .key = "overload.dynamic_audit.directions_deg[" + std::to_string(i) + "]",
                             .value = params::format_number(d), .expected = "one of load_directions_deg"});
     }
+  // Two directions the tables and the report could not tell apart are refused here, not
+  // after the whole run: the same file tag, the same label as the report prints it (%g),
+  // or closer than a thousandth of a degree.
+  const auto label = [](double d) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", d);
+    return std::string(text);
+  };
   const auto check_distinct = [&](const std::vector<double>& list, const std::string& key) {
     for (std::size_t i = 0; i < list.size(); ++i)
       for (std::size_t j = 0; j < i; ++j)
-        if (list[i] == list[j] || direction_tag(list[i]) == direction_tag(list[j]))  // -0 == 0
+        if (list[i] == list[j] || direction_tag(list[i]) == direction_tag(list[j]) ||  // -0 == 0
+            label(list[i]) == label(list[j]) || std::abs(list[i] - list[j]) < kMinDirectionSeparationDeg)
           throw Error::input("duplicate load direction",
                              {.file = name, .key = key + "[" + std::to_string(i) + "]",
-                              .value = params::format_number(list[i]), .expected = "distinct directions"});
+                              .value = params::format_number(list[i]) + " (against " + key + "[" + std::to_string(j) +
+                                       "] = " + params::format_number(list[j]) + ")",
+                              .expected = "distinct directions, at least " +
+                                          params::format_number(kMinDirectionSeparationDeg) + " degree apart"});
   };
   check_distinct(w.load_directions_deg, "load_directions_deg");
   check_distinct(w.sweep_directions_deg, "sweep_directions_deg");
+  // The sweep runs the load directions too: a sweep direction is one of them or apart from all.
+  for (std::size_t i = 0; i < w.sweep_directions_deg.size(); ++i)
+    for (std::size_t j = 0; j < w.load_directions_deg.size(); ++j) {
+      const double s = w.sweep_directions_deg[i], l = w.load_directions_deg[j];
+      if (direction_tag(s) != direction_tag(l) && (label(s) == label(l) || std::abs(s - l) < kMinDirectionSeparationDeg))
+        throw Error::input("a sweep direction too close to a load direction",
+                           {.file = name, .key = "sweep_directions_deg[" + std::to_string(i) + "]",
+                            .value = params::format_number(s) + " (against load_directions_deg[" + std::to_string(j) +
+                                     "] = " + params::format_number(l) + ")",
+                            .expected = "the same direction, or at least " +
+                                        params::format_number(kMinDirectionSeparationDeg) + " degree apart"});
+    }
   return w;
 }
 

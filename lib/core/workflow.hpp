@@ -63,7 +63,9 @@ struct ContactParams {
     v("kt_over_kn", kt_over_kn, params::between(0.0, 10.0));
     v("mu", mu, params::at_least(0.0));
     v("damping", damping, params::Choices{{"critical-per-pair", "lammps-single"}});
-    v("damping_ratio", damping_ratio, params::at_least(0.0));
+    // At most 10: an explicit step is stable for dt omega (zeta + sqrt(zeta^2 + 1)) < 2,
+    // zeta < 16 for one contact at t_c/50; a grain's several contacts stiffen it.
+    v("damping_ratio", damping_ratio, params::between(0.0, 10.0));
     v("tangential_spring", tangential_spring, params::Choices{{"rectangle", "trapezoid"}});
     v("normal_law", normal_law, params::safe_name());
   }
@@ -368,6 +370,8 @@ std::string sample_tag(std::int64_t sample);
 
 // Short name of a load direction for file names: 0 -> "0deg", 45 -> "45deg", 22.5 -> "22.5deg".
 std::string direction_tag(double degrees);
+// Load directions closer than this are one direction to the tables and the report.
+inline constexpr double kMinDirectionSeparationDeg = 1e-3;
 
 // The directions of the load-angle sweep: the load directions and the sweep's, once each,
 // in the order of their angles.

@@ -49,7 +49,10 @@ const std::vector<DatasetRule> kEngine = {
     {"engine/pairs/damping", E::f64, {sized("pairs")}, Bound::nonnegative},
     {"engine/pairs/vt_previous", E::f64, {sized("pairs")}, Bound::finite, false, false},
     {"engine/pairs/{touching|sliding}", E::u8, {sized("pairs")}, Bound::flag},
-    {"model/{damping_ratio|density|dt|gamma_n|gravity|k_n|k_t|mu|skin}", E::f64, {fixed(1)}},
+    // The ranges EngineParams::validate() and the plan enforce, so that the refusal names the dataset.
+    {"model/{density|dt|k_n|skin}", E::f64, {fixed(1)}, Bound::positive},
+    {"model/{gamma_n|gravity|k_t|mu}", E::f64, {fixed(1)}, Bound::nonnegative},
+    {"model/damping_ratio", E::f64, {fixed(1)}, Bound::damping_ratio},
     {"model/switches", E::u8, {sized("model_switches")}, Bound::any},
     {"model/{tangential_spring|normal_law}", E::u8, {fixed(1)}, Bound::any, false, false},
 };
@@ -193,15 +196,15 @@ const Schema kFit{
     .format = "gsr.fit",
     .datasets =
         {
+            // Required: in every direction's group that the file has (a curve comes whole).
             {"curves/{vertical|joint|orthotropic}/{dir}/x_over_h", E::f64, {sized("curve_points")}, Bound::finite, false,
-             false, true},
-            {"curves/{vertical|joint|orthotropic}/{dir}/{h_sigma_zz|h_sigma_xz}", E::f64, {sized("curve_points")},
-             Bound::finite, false, false},
-            {"scan/{vertical|joint}/nu", E::f64, {sized("scan")}, Bound::poisson, false, false},
-            {"scan/{vertical|joint}/chi2", E::f64, {sized("scan")}, Bound::nonnegative, false, false},
-            {"peaks/{raw|orthotropic}/{dir}/{value|bias}", E::f64, {fixed(4)}, Bound::finite, true, false},
-            {"peaks/{raw|orthotropic}/{dir}/se", E::f64, {fixed(4)}, Bound::nonnegative, true, false},
-            {"peaks/{raw|orthotropic}/{dir}/replicates", E::f64, {sized("draws", 4)}, Bound::finite, true, false},
+             true, true},
+            {"curves/{vertical|joint|orthotropic}/{dir}/{h_sigma_zz|h_sigma_xz}", E::f64, {sized("curve_points")}},
+            {"scan/{vertical|joint}/nu", E::f64, {sized("scan")}, Bound::poisson},
+            {"scan/{vertical|joint}/chi2", E::f64, {sized("scan")}, Bound::nonnegative},
+            {"peaks/{raw|orthotropic}/{dir}/{value|bias}", E::f64, {fixed(4)}, Bound::finite, true},
+            {"peaks/{raw|orthotropic}/{dir}/se", E::f64, {fixed(4)}, Bound::nonnegative, true},
+            {"peaks/{raw|orthotropic}/{dir}/replicates", E::f64, {sized("draws", 4)}, Bound::finite, true},
         },
     .attributes = joined(kProvenance,
                          {

@@ -20,8 +20,8 @@ int fail(const Spec& spec, const std::string& message, int code) {
   return code;
 }
 
-// The output is checked before any work: a name, short enough for its temporary
-// (OUT.tmp), and none of the inputs (a stage never overwrites what it reads).
+// --out is checked before any work: a name, short enough for its temporary (OUT.tmp),
+// and nothing the stage reads (Context::check_output_path).
 void check_output(const Context& context) {
   std::filesystem::path out = context.output;
   if (out.filename().empty()) out = out.parent_path();  // "runs/ci/" names the folder runs/ci
@@ -32,15 +32,42 @@ void check_output(const Context& context) {
     throw Error::input("output name too long", {.key = "--out", .value = out.filename().string(),
                                                 .expected = "at most " + std::to_string(kNameMax - 4) +
                                                             " characters (the temporary adds .tmp)"});
+  context.check_output_path(out, "--out", context.spec.output_is_folder);
+}
+
+// Same file: device and inode, through symlinks; false when either does not exist.
+bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
   std::error_code ec;
-  const auto target = std::filesystem::weakly_canonical(out, ec);
-  for (const auto& in : context.inputs)
-    if (!ec && std::filesystem::weakly_canonical(in, ec) == target && !ec)
-      throw Error::input("the output is one of the inputs", {.key = "--out", .value = out.string(),
-                                                              .expected = "a file that is not read by the stage"});
+  const bool same = std::filesystem::equivalent(a, b, ec);
+  return !ec && same;
 }
 
 }  // namespace
+
+void Context::check_output_path(const std::filesystem::path& path, const std::string& option, bool folder,
+                                const std::vector<std::filesystem::path>& also_read) const {
+  std::vector<std::filesystem::path> read = inputs;
+  read.insert(read.end(), also_read.begin(), also_read.end());
+  if (!params_file.empty()) read.push_back(params_file);
+  std::filesystem::path temp = path;
+  temp += ".tmp";
+  for (const auto& in : read) {
+    if (same_file(path, in) || same_file(temp, in) ||
+        std::filesystem::weakly_canonical(path) == std::filesystem::weakly_canonical(in))
+      throw Error::input("the output would overwrite a file the stage reads",
+                         {.key = option, .value = path.string() + (same_file(temp, in) ? " (its temporary .tmp)" : ""),
+                          .expected = "a path that is none of the inputs or the parameter file (" + in.string() + ")"});
+  }
+  std::error_code ec;
+  const auto status = std::filesystem::symlink_status(path, ec);
+  if (ec || !std::filesystem::exists(status)) return;
+  const auto target = std::filesystem::status(path, ec);
+  const bool fits = folder ? std::filesystem::is_directory(target) : std::filesystem::is_regular_file(target);
+  if (!fits)
+    throw Error::input(folder ? "the output exists and is not a folder" : "the output exists and is not a regular file",
+                       {.key = option, .value = path.string(),
+                        .expected = folder ? "a folder or a new name" : "a regular file or a new name"});
+}
 
 int run(int argc, char** argv, const Spec& spec, const std::function<void(Context&)>& body) {
   po::options_description options("Options");

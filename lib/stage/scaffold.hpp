@@ -38,6 +38,7 @@ struct Spec {
   std::function<void(po::options_description&)> add_options;
   std::string params_help = "stage parameter file (YAML, written by the plan)";
   std::string output_help = "output artifact (written to OUT.tmp, then renamed)";
+  bool output_is_folder = false;  // --out names a folder the stage writes files into
   std::string example;  // one command line for --help
 };
 
@@ -48,6 +49,15 @@ struct Context {
   std::filesystem::path output;
   Logger log;
   po::variables_map options;
+
+  // Refuses (bad input, exit 2) an output path that would destroy something: one of the
+  // inputs or the --params file, or the temporary PATH.tmp being one (by identity: device
+  // and inode, through symlinks), or an existing path that is not a regular file (not a
+  // folder, for `folder`). --out is checked before the body runs; a stage checks its other
+  // outputs (--html, --figure7), and files it reads besides --in and --params
+  // (`also_read`), with this before it writes anything.
+  void check_output_path(const std::filesystem::path& path, const std::string& option, bool folder = false,
+                         const std::vector<std::filesystem::path>& also_read = {}) const;
 
   // The stage's parameter struct from --params (validated).
   template <class Params>

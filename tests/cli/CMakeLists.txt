@@ -158,6 +158,17 @@ add_test(NAME cli.artifact.resealed-values
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resealed_artifacts.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
                  $<TARGET_FILE:reseal_artifact>)
 set_tests_properties(cli.artifact.resealed-values PROPERTIES TIMEOUT 300)
+# Every edit of every dataset and attribute of every kind (values and shapes), resealed,
+# through every consumer in the DAG: refused naming the file and the dataset, or harmless.
+# Every 6th dataset and attribute here; `make -f Makefile.pipeline schema-sweep` runs all.
+add_test(NAME cli.artifact.schema-sweep
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/schema_sweep.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                 $<TARGET_FILE:reseal_artifact> 6)
+set_tests_properties(cli.artifact.schema-sweep PROPERTIES TIMEOUT 900)
+# Outputs that would overwrite an input, a parameter file or a non-regular file: refused.
+add_test(NAME cli.stage.outputs-never-inputs
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outputs_never_inputs.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(cli.stage.outputs-never-inputs PROPERTIES TIMEOUT 300)
 # The whole ci study with every stage under strace: nothing written outside its outputs.
 # Any list of load directions runs end to end (three, one negative, no 45 degrees).
 add_test(NAME cli.pipeline.any-directions

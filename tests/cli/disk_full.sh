@@ -46,6 +46,6 @@ fails_cleanly older.dat 0 "cannot write file" -- \
 fails_cleanly report.md 0 "cannot write" -- \
   "$B/report" --params "$R/params/report.yaml" --in "$R"/*/s0*/packing.h5 "$R"/*/profile-*.h5 "$R"/*/fit.h5 \
   --out "$full/report.md"
-fails_cleanly figure6.svg 0 "the SVG is incomplete|gnuplot failed|no PNG|cannot rename" -- \
+fails_cleanly figure6.svg 0 "the SVG is incomplete|the PNG is incomplete|gnuplot failed|no PNG|cannot rename" -- \
   "$src/scripts/plot.sh" "$full/figure6" "$src/scripts/plot-figure6.gp" "dir='$R/summary'"
 echo ok

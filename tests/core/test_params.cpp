@@ -2,6 +2,7 @@
 // stage's parameter hash.
 #include <doctest/doctest.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -137,6 +138,61 @@ TEST_CASE("malformed YAML reports the line") {
     CHECK(std::string(e.what()).find("bad.yaml:") != std::string::npos);
     CHECK(std::string(e.what()).find("malformed YAML") != std::string::npos);
   }
+}
+
+TEST_CASE("anchors, aliases and deep nesting are refused before any node is built, in well under a second") {
+  const auto refused = [](const std::string& yaml) {
+    const auto start = std::chrono::steady_clock::now();
+    std::string message;
+    try {
+      gsr::params::load_yaml_text(yaml, "hostile.yaml");
+    } catch (const gsr::Error& e) {
+      CHECK(e.exit_code() == 2);
+      message = e.what();
+    }
+    // Not a timing assertion on speed: an unbounded expansion takes seconds to hours.
+    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(1));
+    return message;
+  };
+  CHECK(refused("z: &z [*z]\n").find("hostile.yaml:1") != std::string::npos);
+  CHECK(refused("a: &x 1\nb: *x\n").find("hostile.yaml:1") != std::string::npos);
+  CHECK(refused("a: 1\nb: *x\n").find("hostile.yaml") != std::string::npos);  // an alias to nothing
+  std::string billion = "a: &a [x, x, x, x, x, x, x, x, x]\n";
+  for (int level = 1; level <= 8; ++level) {
+    const std::string prev = level == 1 ? "a" : "b" + std::to_string(level - 1);
+    billion += "b" + std::to_string(level) + ": &b" + std::to_string(level) + " [";
+    for (int k = 0; k < 9; ++k) billion += (k ? ", *" : "*") + prev;
+    billion += "]\n";
+  }
+  CHECK(refused(billion).find("anchor") != std::string::npos);
+  CHECK(refused("a: " + std::string(40, '[') + std::string(40, ']') + "\n").find("nested too deeply") !=
+        std::string::npos);
+  // An '&' or '*' inside a value is text, not an anchor.
+  CHECK_NOTHROW(gsr::params::load_yaml_text("name: \"a&b*c\"\n", "fine.yaml"));
+}
+
+TEST_CASE("load directions the report could not tell apart are refused by the plan") {
+  const auto workflow_error = [](const std::string& yaml) -> std::string {
+    const auto path = std::filesystem::temp_directory_path() / "gsr-test-directions.yaml";
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    std::fputs(("name: gsr-test-directions\n" + yaml).c_str(), f);
+    std::fclose(f);
+    std::string message;
+    try {
+      gsr::load_workflow(path);
+    } catch (const gsr::Error& e) {
+      CHECK(e.exit_code() == 2);
+      message = e.what();
+    }
+    std::filesystem::remove(path);
+    return message;
+  };
+  CHECK(workflow_error("load_directions_deg: [0, 45, 45.0000001]\n").find("load_directions_deg[2]") != std::string::npos);
+  CHECK(workflow_error("load_directions_deg: [0, 45, 45.0000001]\n").find("0.001 degree apart") != std::string::npos);
+  CHECK(workflow_error("load_directions_deg: [0, -0.0]\n").find("duplicate load direction") != std::string::npos);
+  CHECK(workflow_error("load_directions_deg: [0, 45]\nsweep_directions_deg: [45.0004]\n").find("sweep_directions_deg[0]") !=
+        std::string::npos);
+  CHECK(workflow_error("load_directions_deg: [0, 45, 45.01]\nsweep_directions_deg: [45, 60]\n").empty());
 }
 
 TEST_CASE("stage parameter files carry only what the stage reads") {
