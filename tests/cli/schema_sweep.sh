@@ -3,16 +3,19 @@
 # and root attributes of every artifact kind of a fresh ci run, each run through every
 # stage of the DAG that reads that artifact (found in `make -n`, so a new consumer is
 # swept without changing this script). Each (edit, consumer) is
-#   refused    exit 2 with a message naming the file and the edited dataset or attribute
-#   identical  exit 0, every output byte-identical to the unedited run's
+#   refused    exit 2, nothing written, a message naming the file and the edited dataset
+#              or attribute; for a value the schema accepts, the consumer's own check may
+#              refuse it naming the file and what failed (a packing out of equilibrium)
+#   identical  exit 0, every output the same as the unedited run's (artifacts compared by
+#              content_sha256, which leaves out the inputs' stamps)
 #   in range   exit 0, other outputs, from a value edit the schema accepts (NaN where
 #              NaN means "not available", a negative force, zero, a huge finite number)
-#   blow-up    exit 1 from the engine's blow-up check, nothing written, from a value edit
-#              the schema accepts (a density of 1e300): the run stops as it would for such
-#              parameters in a workflow
+#   stopped    exit 1, nothing written, from a value edit the schema accepts, with the
+#              engine's own message: a blow-up (a density of 1e300) or no equilibrium
+#              within the step limit (friction 0): what a workflow with such parameters does
 #   bad        anything else: a crash, another exit code, a refusal that does not name
-#              what was edited, or a reshaped, retyped or deleted dataset accepted with
-#              other outputs
+#              the file (or, for an edit the schema refuses, the edited name), or a
+#              reshaped, retyped or deleted dataset accepted with other outputs
 # and the table (kind x consumer x edit) is printed; exit 1 when any is bad.
 # usage: schema_sweep.sh SOURCE_DIR BUILD_DIR RESEAL_ARTIFACT [STRIDE]
 #   STRIDE k: every k-th dataset and attribute of each kind (1 = all of them)
@@ -81,7 +84,7 @@ kinds="rain-like/s01/deposit.h5 rain-like/s01/packing.h5 rain-like/s01/response-
 provenance=" format format_version stage program_version parameters parameters_sha256 seed input_sha256sums content_sha256 "
 value_edits="nan inf -1 0 1e300"
 shape_edits="empty shorter longer doubled rank retype delete"
-printf '%-26s %-18s %-6s %8s %10s %9s %8s %4s\n' kind consumer edit refused identical "in range" blow-up bad > "$dir/table"
+printf '%-26s %-18s %-6s %8s %10s %9s %8s %4s\n' kind consumer edit refused identical "in range" stopped bad > "$dir/table"
 bad_total=0 runs=0
 for kind in $kinds; do
   file=$run/$kind
@@ -123,15 +126,20 @@ for kind in $kinds; do
       verdict=bad
       written=0
       [ -e "$dir/try/out" ] && written=1
-      if [ $code = 2 ] && [ $written = 0 ] && grep -Fq -- "$edited" <<< "$msg" && grep -Fq -- "$name" <<< "$msg"; then
+      names_file=0 names_it=0
+      grep -Fq -- "$edited" <<< "$msg" && names_file=1
+      grep -Fq -- "$name" <<< "$msg" && names_it=1
+      in_range=0
+      [ "$class" = value ] && [ $accepted_by_schema = 1 ] && in_range=1
+      if [ $code = 2 ] && [ $written = 0 ] && [ $names_file = 1 ] && { [ $names_it = 1 ] || [ $in_range = 1 ]; }; then
         verdict=refused
-      elif [ $code = 1 ] && [ $written = 0 ] && [ "$class" = value ] && [ $accepted_by_schema = 1 ] &&
-           grep -q 'internal error: .*blow-up' <<< "$msg"; then
-        verdict=blowup
       elif [ $code = 0 ] && same_outputs "$dir/base-$c" "$dir/try"; then
         verdict=identical
-      elif [ $code = 0 ] && [ "$class" = value ] && [ $accepted_by_schema = 1 ]; then
+      elif [ $code = 0 ] && [ $in_range = 1 ]; then
         verdict=inrange
+      elif [ $code = 1 ] && [ $written = 0 ] && [ $in_range = 1 ] &&
+           grep -Eq 'internal error: .*(blow-up|no equilibrium within)' <<< "$msg"; then
+        verdict=stopped
       fi
       if [ $verdict = bad ]; then
         bad_total=$((bad_total + 1))
@@ -146,7 +154,7 @@ for kind in $kinds; do
     [[ $key == *\|*\|* ]] && continue
     IFS='|' read -r consumer class <<< "$key"
     printf '%-26s %-18s %-6s %8d %10d %9d %8d %4d\n' "$kind" "$consumer" "$class" "${counts[$key|refused]:-0}" \
-      "${counts[$key|identical]:-0}" "${counts[$key|inrange]:-0}" "${counts[$key|blowup]:-0}" "${counts[$key|bad]:-0}" >> "$dir/table"
+      "${counts[$key|identical]:-0}" "${counts[$key|inrange]:-0}" "${counts[$key|stopped]:-0}" "${counts[$key|bad]:-0}" >> "$dir/table"
   done
   unset counts
 done
