@@ -2,8 +2,8 @@
 # Side by side: the "Paper vs measured" table of two runs' report.md (e.g. the fast model
 # against the exact procedure), with each difference in units of the combined error
 # sqrt(e_a^2 + e_b^2). The error of a row is its calibrated standard error over samples
-# (docs/error-calibration.md); a row without one (a rejected model, fewer than 4 samples)
-# has error 0 and no distance.
+# (docs/error-calibration.md); a row without one in either report (a rejected model, fewer
+# than 4 samples) is shown "(no error)" and has no distance.
 # usage: scripts/compare-reports.sh REPORT_A REPORT_B   (markdown on stdout; exit 2 on bad input)
 set -euo pipefail
 [ $# = 2 ] || { echo "usage: $0 REPORT_A REPORT_B" >&2; exit 2; }
@@ -22,6 +22,8 @@ echo "|---|---|---|---|---|---|---|"
 join -t'#' <(table "$1" | sed 's/|/#/' | sed 's/|/#/' | awk -F'#' '{print $1 "@" $2 "#" $3}' | sort) \
            <(table "$2" | sed 's/|/#/' | sed 's/|/#/' | awk -F'#' '{print $1 "@" $2 "#" $3}' | sort) |
   awk -F'#' '{ split($2, a, "|"); split($3, b, "|"); split($1, k, "@")
-    d = b[1] - a[1]; e = sqrt(a[2] * a[2] + b[2] * b[2])
-    printf "| %s | %s | %.4g +- %.2g | %.4g +- %.2g | %+.4g | %.2g | %s |\n", k[1], k[2], a[1], a[2], b[1], b[2], d, e,
-           (e > 0 ? sprintf("%+.1f", d / e) : "-") }'
+    d = b[1] - a[1]; e = (a[2] > 0 && b[2] > 0) ? sqrt(a[2] * a[2] + b[2] * b[2]) : 0
+    printf "| %s | %s | %s | %s | %+.4g | %s | %s |\n", k[1], k[2], shown(a[1], a[2]), shown(b[1], b[2]), d,
+           (e > 0 ? sprintf("%.2g", e) : "-"), (e > 0 ? sprintf("%+.1f", d / e) : "-") }
+    # A row without an error (a rejected model, fewer than 4 samples) is printed without one.
+    function shown(v, err) { return err > 0 ? sprintf("%.4g +- %.2g", v, err) : sprintf("%.4g (no error)", v) }'

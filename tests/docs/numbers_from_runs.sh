@@ -4,8 +4,13 @@
 #    (as ./<name>) has the bytes it pins: it is that run's own output; the others there
 #    (benchmark outputs such as error-calibration.md) are dated measurements, not pinned;
 # 2. in every docs/*.md, each passage between
-#      <!-- numbers from docs/generated/<workflow>/<name> -->  and  <!-- end numbers -->
-#    quotes only numbers (digits with a decimal point) that the named file prints.
+#      <!-- numbers from docs/generated/<workflow>/<name> ... -->  and  <!-- end numbers -->
+#    quotes only numbers (digits with a decimal point) that one of the named files prints;
+#    a file docs/generated/<A>/compared-with-<B>.md is what scripts/compare-reports.sh
+#    prints for the two generated reports (checked here);
+# 3. each passage between
+#      <!-- output of scripts/compare-reports.sh A B -->  and  <!-- end output -->
+#    is exactly what that command prints (A and B: generated reports of step 1).
 # usage: numbers_from_runs.sh SOURCE_DIR
 set -euo pipefail
 cd "$1"
@@ -21,20 +26,39 @@ for f in docs/generated/*/*; do
   if [ "$want" != "$have" ]; then echo "$f: sha256 $have, golden/$w pins $want (copy runs/$w/$name after a bless)" >&2; fail=1
   else pinned=$((pinned + 1)); fi
 done
+for f in docs/generated/*/compared-with-*.md; do
+  rest=${f#docs/generated/}; a=${rest%%/*}; b=${rest#*/compared-with-}; b=${b%.md}
+  if [ "$(cat "$f")" != "$(bash scripts/compare-reports.sh "docs/generated/$a/report.md" "docs/generated/$b/report.md")" ]; then
+    echo "$f: not what scripts/compare-reports.sh docs/generated/$a/report.md docs/generated/$b/report.md prints" >&2; fail=1
+  else pinned=$((pinned + 1)); fi
+done
 checked=0
 for doc in docs/*.md; do
   source="" line_no=0
   while IFS= read -r line; do
     line_no=$((line_no + 1))
-    if [[ $line =~ \<!--\ numbers\ from\ ([^ ]+)\ --\> ]]; then source=${BASH_REMATCH[1]}; continue; fi
+    if [[ $line =~ \<!--\ numbers\ from\ (.+)\ --\> ]]; then source=${BASH_REMATCH[1]}; continue; fi
     if [[ $line == *"<!-- end numbers -->"* ]]; then source=""; continue; fi
     [ -n "$source" ] || continue
-    [ -f "$source" ] || { echo "$doc:$line_no: no file $source" >&2; fail=1; continue; }
+    read -ra files <<< "$source"
+    for s in "${files[@]}"; do [ -f "$s" ] || { echo "$doc:$line_no: no file $s" >&2; fail=1; }; done
     for n in $(grep -oE '[0-9]+\.[0-9]+' <<< "$line" || true); do
       checked=$((checked + 1))
-      grep -qF -- "$n" "$source" || { echo "$doc:$line_no: $n is not printed by $source" >&2; fail=1; }
+      grep -qF -- "$n" "${files[@]}" 2>/dev/null || { echo "$doc:$line_no: $n is not printed by $source" >&2; fail=1; }
     done
   done < "$doc"
 done
-[ $fail = 0 ] && echo "numbers_from_runs: $pinned generated files as their goldens pin them, $checked numbers checked"
+outputs=0
+for doc in docs/*.md; do
+  while IFS=: read -r start command; do
+    read -ra words <<< "$command"
+    [ "${words[0]}" = scripts/compare-reports.sh ] && [ ${#words[@]} = 3 ] ||
+      { echo "$doc:$start: not a compare-reports.sh command: $command" >&2; fail=1; continue; }
+    quoted=$(awk -v s="$start" 'NR > s && /<!-- end output -->/ {exit} NR > s' "$doc")
+    if [ "$quoted" != "$(bash "${words[@]}")" ]; then
+      echo "$doc:$start: the passage is not what '$command' prints now (paste its output)" >&2; fail=1
+    else outputs=$((outputs + 1)); fi
+  done < <(grep -n -o '<!-- output of .* -->' "$doc" | sed -E 's/<!-- output of (.*) -->/\1/')
+done
+[ $fail = 0 ] && echo "numbers_from_runs: $pinned generated files as their goldens pin them, $checked numbers checked, $outputs command outputs as quoted"
 exit $fail
