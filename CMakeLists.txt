@@ -22,6 +22,13 @@ add_compile_options(-Wno-restrict)
 if(GSR_WERROR)
   add_compile_options(-Werror)
 endif()
+# AddressSanitizer and UndefinedBehaviorSanitizer (make -f Makefile.pipeline sanitize): the
+# same optimisation, so the same numbers; any error stops the program.
+option(GSR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(GSR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <map>
 
+#include "formats/profile_artifact.hpp"
 #include "formats/schemas.hpp"
 #include "artifact/reader.hpp"
 #include "artifact/types.hpp"
@@ -96,13 +97,13 @@ int main(int argc, char** argv) {
       const std::string format = in.format();
       const std::string prep = in.choice("preparation", gsr::kPreparations);
       if (format == gsr::artifact::kProfileType.format) {
-        const auto x = in.doubles("profile/x_over_h"), zz = in.doubles("profile/h_sigma_zz"),
-                   zz_se = in.doubles("profile/h_se_zz"), xz = in.doubles("profile/h_sigma_xz"),
-                   xz_se = in.doubles("profile/h_se_xz");
+        const auto scaled = gsr::analysis::read_scaled_profile(in);
+        const auto& x = scaled.x_over_h;
+        const auto &zz = scaled.h_sigma_zz, &zz_se = scaled.h_se_zz, &xz = scaled.h_sigma_xz, &xz_se = scaled.h_se_xz;
+        const auto rows = gsr::analysis::read_sample_rows(in);
         const double theta = in.number("direction_deg");
         Direction& d = sweep[prep][theta];
-        d.measured = gsr::report::measured_peaks(x, zz, zz_se, xz, xz_se, in.doubles("samples/sigma_zz"),
-                                                 in.doubles("samples/sigma_xz"));
+        d.measured = gsr::report::measured_peaks(x, zz, zz_se, xz, xz_se, rows.sigma_zz, rows.sigma_xz);
         d.overloads = in.unsigned_integer("overloads");
         d.total = in.unsigned_integer("overloads_total");
         std::string table = "# " + prep + ", load " + gsr::direction_tag(theta) + ": x/h  h*sigma_zz/F0  se  h*sigma_xz/F0  se\n";
@@ -119,7 +120,8 @@ int main(int argc, char** argv) {
         fit_files.push_back(&in);
         fits[prep].numbers = gsr::analysis::read_fit(in);
       } else if (format == gsr::response::kResponseType.format) {
-        Response r{gsr::response::read_response(in), in.uint64s("load_points/disc"), in.number("linearity_tolerance")};
+        gsr::response::ResponseData data = gsr::response::read_response(in);
+        Response r{data, data.load_disc, data.linearity_tolerance};
         const double theta = r.data.direction_deg;
         responses[prep][in.integer("sample")][theta] = std::move(r);
       } else {

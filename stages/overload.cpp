@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "formats/packing_artifact.hpp"
 #include "formats/schemas.hpp"
 #include "artifact/types.hpp"
 #include "core/error.hpp"
@@ -67,8 +68,9 @@ int main(int argc, char** argv) {
     out.attribute("force_over_mean_weight", params.overload.force_over_mean_weight);
     out.attribute("mean_grain_weight", r.ref.mean_weight);
     out.attribute("width", r.ref.snapshot.width);
-    out.attribute("layer_thickness", packing.doubles("microstructure/h").at(0));
-    out.attribute("mean_diameter", packing.doubles("microstructure/d_mean").at(0));
+    const gsr::equilibrium::PackingMicrostructure micro = gsr::equilibrium::read_microstructure(packing);
+    out.attribute("layer_thickness", micro.h);
+    out.attribute("mean_diameter", micro.d_mean);
     gsr::response::write_response(out, r.ref, r.loads, r.half, r.linearity);
     if (params.overload.dynamic_audit) gsr::response::write_dynamic_audit(out, r.audited, r.audit_difference, r.dynamic);
     out.commit();

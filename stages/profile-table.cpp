@@ -7,7 +7,9 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
 
+#include "formats/profile_artifact.hpp"
 #include "formats/schemas.hpp"
 #include "artifact/reader.hpp"
 #include "artifact/types.hpp"
@@ -22,8 +24,8 @@ namespace {
 
 // The theory curves of a fit.h5 as <prep>-fit-<dir>.dat (x/h, joint h sigma_zz, h sigma_xz,
 // vertical-fit h sigma_zz, h sigma_xz, then nu of the joint and the vertical fit) and its
-// rows of the fit table.
-std::string fit_tables(const gsr::artifact::ArtifactReader& in, const std::filesystem::path& out) {
+// rows of the fit table; the tables go into `tables` (file name -> text).
+std::string fit_tables(const gsr::artifact::ArtifactReader& in, std::map<std::string, std::string>& tables) {
   const gsr::analysis::FitArtifact fit = gsr::analysis::read_fit(in);
   const std::string& prep = fit.preparation;
   const bool has_vertical = fit.vertical.has_value();
@@ -48,7 +50,7 @@ std::string fit_tables(const gsr::artifact::ArtifactReader& in, const std::files
                     nu_joint, nu_vertical);
       table += line;
     }
-    gsr::write_text_if_changed(out / (prep + "-fit-" + dir + ".dat"), table);
+    tables[prep + "-fit-" + dir + ".dat"] = table;
   }
   std::string rows;
   const auto add_row = [&](const std::string& name, const gsr::analysis::IsotropicFitRecord& f) {
@@ -77,6 +79,9 @@ int main(int argc, char** argv) {
     std::cout << "| preparation | load | overloads used | excluded | h | l | max h sigma_zz/F0 | max |h sigma_xz/F0| |\n"
                  "|---|---|---|---|---|---|---|---|\n";
     std::string fits;
+    // The gnuplot tables, written only once every input has been read and checked: a bad
+    // input leaves the folder as it was.
+    std::map<std::string, std::string> tables;
     for (const auto& path : ctx.inputs) {
       // Read and verified once; the format decides which table it feeds.
       const auto in = gsr::formats::open_any(path);
@@ -86,12 +91,12 @@ int main(int argc, char** argv) {
                                 {.file = path.string(), .key = "format", .value = in.format(),
                                  .expected = "gsr.profile or gsr.fit, version 1"});
       if (fit) {
-        fits += fit_tables(in, ctx.output);
+        fits += fit_tables(in, tables);
         continue;
       }
-      const auto x = in.doubles("profile/x_over_h"), zz = in.doubles("profile/h_sigma_zz"),
-                 ezz = in.doubles("profile/h_se_zz"), xz = in.doubles("profile/h_sigma_xz"),
-                 exz = in.doubles("profile/h_se_xz");
+      const auto scaled = gsr::analysis::read_scaled_profile(in);
+      const auto &x = scaled.x_over_h, &zz = scaled.h_sigma_zz, &ezz = scaled.h_se_zz, &xz = scaled.h_sigma_xz,
+                 &exz = scaled.h_se_xz;
       const std::string prep = in.choice("preparation", gsr::kPreparations);
       const std::string dir = gsr::direction_tag(in.number("direction_deg"));
       std::string table = "# " + prep + ", load " + dir + ": x/h  h*sigma_zz/F0  se  h*sigma_xz/F0  se\n";
@@ -100,7 +105,7 @@ int main(int argc, char** argv) {
         std::snprintf(line, sizeof line, "%.6g %.6g %.6g %.6g %.6g\n", x[k], zz[k], ezz[k], xz[k], exz[k]);
         table += line;
       }
-      gsr::write_text_if_changed(ctx.output / (prep + "-" + dir + ".dat"), table);
+      tables[prep + "-" + dir + ".dat"] = table;
       double xz_max = 0.0;
       for (double v : xz) xz_max = std::max(xz_max, std::abs(v));
       std::snprintf(line, sizeof line, "| %s | %s | %llu | %llu | %.2f | %.2f | %.3f | %.3f |\n", prep.c_str(),
@@ -109,6 +114,7 @@ int main(int argc, char** argv) {
                     in.number("window"), *std::max_element(zz.begin(), zz.end()), xz_max);
       std::cout << line;
     }
+    for (const auto& [name, text] : tables) gsr::write_text_if_changed(ctx.output / name, text);
     if (!fits.empty())
       std::cout << "\n| preparation | fit | nu (plane strain) | +- curvature | +- bootstrap | nu_2d | chi2/dof | points |\n"
                    "|---|---|---|---|---|---|---|---|\n"

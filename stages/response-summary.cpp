@@ -22,17 +22,9 @@ namespace {
 // 4 mean diameters away, head on the load grain).
 void write_figure7(const gsr::artifact::ArtifactReader& in, const std::filesystem::path& file) {
   const std::string source = in.path().parent_path().filename().string() + "/" + in.path().filename().string();
-  const auto xi = in.doubles("figure7/x_i"), yi = in.doubles("figure7/y_i"), xj = in.doubles("figure7/x_j"),
-             yj = in.doubles("figure7/y_j"), fn0 = in.doubles("figure7/f_n_before"),
-             fn1 = in.doubles("figure7/f_n_after");
-  const double f0 = in.number("force"), width = in.number("width");
-  const auto point = in.unsigned_integer("figure7_load_point");
-  const auto load_x = in.doubles("load_points/x"), load_y = in.doubles("load_points/y");
-  if (point >= load_x.size() || point >= load_y.size())
-    throw gsr::Error::input("no such load point", {.file = in.path().string(), .key = "figure7_load_point",
-                                                   .value = std::to_string(point),
-                                                   .expected = "below " + std::to_string(load_x.size())});
-  const double shift = 0.5 * width - load_x[point];
+  const gsr::response::Figure7Data f = gsr::response::read_figure7(in);
+  const double width = f.width;
+  const double shift = 0.5 * width - f.load_x;
   const auto centred = [&](double x) {
     const double u = x + shift;
     return u - width * std::floor(u / width);
@@ -40,16 +32,16 @@ void write_figure7(const gsr::artifact::ArtifactReader& in, const std::filesyste
   std::string text = "# x_i y_i dx dy (f_n after - before)/F0   -- figure 7 data of " + source +
                      ", the load grain moved to x = W/2\n";
   char line[200];
-  for (std::size_t k = 0; k < xi.size(); ++k) {
-    std::snprintf(line, sizeof line, "%.6g %.6g %.6g %.6g %.6g\n", centred(xi[k]), yi[k], xj[k] - xi[k], yj[k] - yi[k],
-                  (fn1[k] - fn0[k]) / f0);
+  for (std::size_t k = 0; k < f.x_i.size(); ++k) {
+    std::snprintf(line, sizeof line, "%.6g %.6g %.6g %.6g %.6g\n", centred(f.x_i[k]), f.y_i[k], f.x_j[k] - f.x_i[k],
+                  f.y_j[k] - f.y_i[k], (f.f_n_after[k] - f.f_n_before[k]) / f.force);
     text += line;
   }
-  const double angle = in.number("direction_deg") * (gsr::dem::pi / 180.0);
-  const double length = 4.0 * in.number("mean_diameter");
+  const double angle = f.direction_deg * (gsr::dem::pi / 180.0);
+  const double length = 4.0 * f.mean_diameter;
   const double dx = length * gsr::det::sin(angle), dy = -length * gsr::det::cos(angle);
   std::snprintf(line, sizeof line, "\n\n# the applied force F0: tail x y, dx dy\n%.6g %.6g %.6g %.6g\n",
-                centred(load_x[point]) - dx, load_y[point] - dy, dx, dy);
+                centred(f.load_x) - dx, f.load_y - dy, dx, dy);
   text += line;
   gsr::write_text(file, text);
 }
@@ -78,41 +70,26 @@ int main(int argc, char** argv) {
                 "brok", "gain", "lost", "fmax/w", "slid", "steps", "sum_x", "sum_y", "linear", "static:open/at-cap/new");
     for (const auto& path : ctx.inputs) {
       const auto in = gsr::formats::open(path, gsr::response::kResponseType);
-      const double w = in.number("mean_grain_weight"), f0 = in.number("force");
-      const auto made = in.uint64s("load_points/contacts_made"), broken = in.uint64s("load_points/contacts_broken");
-      const auto gained = in.uint64s("load_points/network_gained"), lost = in.uint64s("load_points/network_lost");
-      const auto fmax = in.doubles("load_points/largest_changed_force");
-      const auto slid = in.uint64s("load_points/sliding_contacts");
-      const auto ramp = in.uint64s("load_points/ramp_steps"), relax = in.uint64s("load_points/relaxation_steps");
-      const auto fx = in.doubles("load_points/force_x"), fy = in.doubles("load_points/force_y");
-      const auto sx = in.doubles("response/sum_delta_fx"), sy = in.doubles("response/sum_delta_fy");
-      const auto linear = in.uint8s("load_points/linear");
-      const auto opened = in.uint64s("load_points/polish_opened"), coulomb = in.uint64s("load_points/polish_at_coulomb");
-      const auto overlaps = in.uint64s("load_points/polish_new_overlaps");
+      const gsr::response::ResponseAudit a = gsr::response::read_response_audit(in);
+      const double w = a.mean_grain_weight, f0 = a.force;
       const std::string name = path.parent_path().filename().string() + "/" + path.filename().string();
-      for (std::size_t k = 0; k < linear.size(); ++k)
+      for (std::size_t k = 0; k < a.linear.size(); ++k)
         std::printf("%-28s %5.2f %6.1f %4zu %4llu %4llu %4llu %4llu %9.2e %5llu %7llu %9.1e %9.1e %6d %llu/%llu/%llu\n", name.c_str(),
-                    f0 / w, in.number("direction_deg"), k, (unsigned long long)made[k], (unsigned long long)broken[k],
-                    (unsigned long long)gained[k], (unsigned long long)lost[k], fmax[k] / w,
-                    (unsigned long long)slid[k], (unsigned long long)(ramp[k] + relax[k]), (sx[k] - fx[k]) / f0,
-                    (sy[k] - fy[k]) / f0, int(linear[k]), (unsigned long long)opened[k],
-                    (unsigned long long)coulomb[k], (unsigned long long)overlaps[k]);
+                    f0 / w, a.direction_deg, k, (unsigned long long)a.contacts_made[k],
+                    (unsigned long long)a.contacts_broken[k], (unsigned long long)a.network_gained[k],
+                    (unsigned long long)a.network_lost[k], a.largest_changed_force[k] / w,
+                    (unsigned long long)a.sliding_contacts[k], (unsigned long long)(a.ramp_steps[k] + a.relaxation_steps[k]),
+                    (a.sum_delta_fx[k] - a.force_x[k]) / f0, (a.sum_delta_fy[k] - a.force_y[k]) / f0, int(a.linear[k]),
+                    (unsigned long long)a.polish_opened[k], (unsigned long long)a.polish_at_coulomb[k],
+                    (unsigned long long)a.polish_new_overlaps[k]);
       std::printf("# %s: linearity check %.3e (tolerance %.3e), %llu of %zu load points left the linear regime\n",
-                  name.c_str(), in.number("linearity_relative_difference"), in.number("linearity_tolerance"),
-                  (unsigned long long)in.unsigned_integer("nonlinear_count"), linear.size());
-      if (in.has("dynamic_audit/load_point")) {  // static method with its dynamic audit
-        const auto point = in.uint64s("dynamic_audit/load_point");
-        const auto diff = in.doubles("dynamic_audit/relative_difference");
-        const auto d_linear = in.uint8s("dynamic_audit/linear");
-        const auto d_made = in.uint64s("dynamic_audit/contacts_made"), d_broken = in.uint64s("dynamic_audit/contacts_broken");
-        const auto d_slid = in.uint64s("dynamic_audit/sliding_contacts");
-        for (std::size_t k = 0; k < point.size() && k < diff.size() && k < d_linear.size() && k < d_made.size() &&
-                                k < d_broken.size() && k < d_slid.size();
-             ++k)
-          std::printf("# %s: dynamic audit of load point %llu: differs by %.3e, made %llu, broken %llu, sliding %llu, linear %d\n",
-                      name.c_str(), (unsigned long long)point[k], diff[k], (unsigned long long)d_made[k],
-                      (unsigned long long)d_broken[k], (unsigned long long)d_slid[k], int(d_linear[k]));
-      }
+                  name.c_str(), a.linearity_relative_difference, a.linearity_tolerance,
+                  (unsigned long long)a.nonlinear_count, a.linear.size());
+      for (const auto& d : a.dynamic_audit)  // static method with its dynamic audit
+        std::printf("# %s: dynamic audit of load point %llu: differs by %.3e, made %llu, broken %llu, sliding %llu, linear %d\n",
+                    name.c_str(), (unsigned long long)d.load_point, d.relative_difference,
+                    (unsigned long long)d.contacts_made, (unsigned long long)d.contacts_broken,
+                    (unsigned long long)d.sliding_contacts, int(d.linear));
     }
   });
 }

@@ -15,7 +15,7 @@ function(gsr_add_doctest name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} doctest::doctest)
   target_compile_definitions(${name} PRIVATE GSR_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data"
                                              GSR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  doctest_discover_tests(${name})
+  doctest_discover_tests(${name} PROPERTIES LABELS unit)
   if(T_NO_FMA_TOO)
     add_test(NAME ${name}.no-fma COMMAND ${GSR_NO_FMA} $<TARGET_FILE:${name}>)
     set_tests_properties(${name}.no-fma PROPERTIES SKIP_RETURN_CODE 77)
@@ -45,4 +45,5 @@ add_test(NAME slurm.ci-study COMMAND ${CMAKE_SOURCE_DIR}/tests/slurm/test_slurm.
 set_tests_properties(slurm.ci-study PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 
 # The docs' result numbers against the generated reports the goldens pin.
+add_test(NAME docs.readers-in-one-module COMMAND ${CMAKE_SOURCE_DIR}/tests/docs/readers_in_one_module.sh ${CMAKE_SOURCE_DIR})
 add_test(NAME docs.numbers-from-runs COMMAND ${CMAKE_SOURCE_DIR}/tests/docs/numbers_from_runs.sh ${CMAKE_SOURCE_DIR})

@@ -50,6 +50,30 @@ inline MeasuredProfile read_measured_profile(const artifact::ArtifactReader& in)
   return p;
 }
 
+// The profile as the tables and figures show it: scaled by h, with the error bars over
+// samples (all of one length: the schema checks it).
+struct ScaledProfile {
+  std::vector<double> x_over_h, h_sigma_zz, h_se_zz, h_sigma_xz, h_se_xz;
+};
+inline ScaledProfile read_scaled_profile(const artifact::ArtifactReader& in) {
+  return {.x_over_h = in.doubles("profile/x_over_h"), .h_sigma_zz = in.doubles("profile/h_sigma_zz"),
+          .h_se_zz = in.doubles("profile/h_se_zz"), .h_sigma_xz = in.doubles("profile/h_sigma_xz"),
+          .h_se_xz = in.doubles("profile/h_se_xz")};
+}
+
+// The per-sample rows (sample x grid point) of sigma_zz / F0 and sigma_xz / F0.
+struct SampleRows {
+  std::vector<double> sigma_zz, sigma_xz;
+};
+inline SampleRows read_sample_rows(const artifact::ArtifactReader& in) {
+  return {.sigma_zz = in.doubles("samples/sigma_zz"), .sigma_xz = in.doubles("samples/sigma_xz")};
+}
+
+// The sample number of each per-sample row.
+inline std::vector<std::int64_t> read_sample_numbers(const artifact::ArtifactReader& in) {
+  return in.int64s("samples/sample");
+}
+
 struct ProfileForFit {
   std::string preparation;
   std::string errors;  // what the error bars are: "samples", or "overloads" (fewer than two samples)

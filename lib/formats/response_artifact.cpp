@@ -189,6 +189,8 @@ ResponseData read_response(const artifact::ArtifactReader& in) {
   d.delta_fx = in.doubles("response/delta_fx");
   d.delta_fy = in.doubles("response/delta_fy");
   d.linear = in.uint8s("load_points/linear");
+  d.load_disc = in.uint64s("load_points/disc");
+  d.linearity_tolerance = in.number("linearity_tolerance");
   d.load_points = d.linear.size();
   d.bottom_grains = in.doubles("bottom/x").size();
   const std::size_t cells = d.load_points * d.bottom_grains;
@@ -197,6 +199,62 @@ ResponseData read_response(const artifact::ArtifactReader& in) {
                        {in.path().string(), "response/delta_fx", std::to_string(d.delta_fx.size()),
                         std::to_string(cells) + " = load points x bottom grains"});
   return d;
+}
+
+ResponseAudit read_response_audit(const artifact::ArtifactReader& in) {
+  ResponseAudit a;
+  a.mean_grain_weight = in.number("mean_grain_weight");
+  a.force = in.number("force");
+  a.direction_deg = in.number("direction_deg");
+  a.linearity_relative_difference = in.number("linearity_relative_difference");
+  a.linearity_tolerance = in.number("linearity_tolerance");
+  a.nonlinear_count = in.unsigned_integer("nonlinear_count");
+  a.contacts_made = in.uint64s("load_points/contacts_made");
+  a.contacts_broken = in.uint64s("load_points/contacts_broken");
+  a.network_gained = in.uint64s("load_points/network_gained");
+  a.network_lost = in.uint64s("load_points/network_lost");
+  a.sliding_contacts = in.uint64s("load_points/sliding_contacts");
+  a.ramp_steps = in.uint64s("load_points/ramp_steps");
+  a.relaxation_steps = in.uint64s("load_points/relaxation_steps");
+  a.polish_opened = in.uint64s("load_points/polish_opened");
+  a.polish_at_coulomb = in.uint64s("load_points/polish_at_coulomb");
+  a.polish_new_overlaps = in.uint64s("load_points/polish_new_overlaps");
+  a.largest_changed_force = in.doubles("load_points/largest_changed_force");
+  a.force_x = in.doubles("load_points/force_x");
+  a.force_y = in.doubles("load_points/force_y");
+  a.sum_delta_fx = in.doubles("response/sum_delta_fx");
+  a.sum_delta_fy = in.doubles("response/sum_delta_fy");
+  a.linear = in.uint8s("load_points/linear");
+  if (in.has("dynamic_audit/load_point")) {
+    const auto point = in.uint64s("dynamic_audit/load_point");
+    const auto difference = in.doubles("dynamic_audit/relative_difference");
+    const auto linear = in.uint8s("dynamic_audit/linear");
+    const auto made = in.uint64s("dynamic_audit/contacts_made"), broken = in.uint64s("dynamic_audit/contacts_broken");
+    const auto sliding = in.uint64s("dynamic_audit/sliding_contacts");
+    for (std::size_t k = 0; k < point.size(); ++k)
+      a.dynamic_audit.push_back({.load_point = point[k], .contacts_made = made[k], .contacts_broken = broken[k],
+                                 .sliding_contacts = sliding[k], .relative_difference = difference[k],
+                                 .linear = linear[k] != 0});
+  }
+  return a;
+}
+
+Figure7Data read_figure7(const artifact::ArtifactReader& in) {
+  Figure7Data f;
+  f.x_i = in.doubles("figure7/x_i");
+  f.y_i = in.doubles("figure7/y_i");
+  f.x_j = in.doubles("figure7/x_j");
+  f.y_j = in.doubles("figure7/y_j");
+  f.f_n_before = in.doubles("figure7/f_n_before");
+  f.f_n_after = in.doubles("figure7/f_n_after");
+  f.force = in.number("force");
+  f.width = in.number("width");
+  f.direction_deg = in.number("direction_deg");
+  f.mean_diameter = in.number("mean_diameter");
+  const auto point = in.unsigned_integer("figure7_load_point");  // below the load points: the schema
+  f.load_x = in.doubles("load_points/x")[point];
+  f.load_y = in.doubles("load_points/y")[point];
+  return f;
 }
 
 }  // namespace gsr::response

@@ -1,11 +1,13 @@
 #include "formats/schemas.hpp"
 
+#include <algorithm>
 #include <numeric>
 #include <string>
 
 #include "artifact/reader.hpp"
 #include "artifact/types.hpp"
 #include "core/error.hpp"
+#include "core/params.hpp"
 
 namespace gsr::formats {
 namespace {
@@ -57,6 +59,25 @@ const std::vector<DatasetRule> kEngine = {
     {"model/{tangential_spring|normal_law}", E::u8, {fixed(1)}, Bound::any, false, false},
 };
 
+// What dem::Engine refuses when it restores a state, said here with the file and datasets:
+// the model's time step is the state's, and the periodic width holds two of the largest
+// discs and the skin (the minimum image is unique).
+void engine_relations(const artifact::ArtifactReader& a) {
+  const double dt = a.doubles("model/dt")[0], state_dt = a.doubles("engine/scalars")[0];
+  if (dt != state_dt)
+    throw Error::input("a model time step other than the state's",
+                       {.file = a.path().string(), .key = "dataset 'model/dt'", .value = params::format_number(dt),
+                        .expected = params::format_number(state_dt) + " (dataset 'engine/scalars' element 0)"});
+  double r_max = 0.0;
+  for (double r : a.doubles("engine/radius")) r_max = std::max(r_max, r);
+  const double width = a.doubles("engine/scalars")[1], skin = a.doubles("model/skin")[0];
+  if (!(width > 2.0 * (2.0 * r_max + skin)))
+    throw Error::input("a periodic width too small for the largest discs and the skin",
+                       {.file = a.path().string(), .key = "dataset 'model/skin'", .value = params::format_number(skin),
+                        .expected = "below width / 2 - 2 R_max = " + params::format_number(width / 2.0 - 2.0 * r_max) +
+                                    " (dataset 'engine/scalars' element 1, 'engine/radius')"});
+}
+
 const std::vector<AttributeRule> kSampleAttributes = {
     {"preparation", AttributeType::text},
     {"sample", AttributeType::i64, Bound::count},
@@ -66,6 +87,7 @@ const Schema kDeposit{
     .format = "gsr.deposit",
     .datasets = kEngine,
     .attributes = joined(joined(kProvenance, kSampleAttributes), {{"deposition_steps", AttributeType::u64, Bound::any}}),
+    .relations = engine_relations,
 };
 
 const Schema kPacking{
@@ -89,6 +111,7 @@ const Schema kPacking{
                              {"relaxation_steps", AttributeType::u64, Bound::any},
                              {"steps_to_equilibrium", AttributeType::u64, Bound::any, false, false},
                          }),
+    .relations = engine_relations,
 };
 
 // The loaded layer that responses and profiles both describe.
@@ -209,27 +232,27 @@ const Schema kFit{
     .attributes = joined(kProvenance,
                          {
                              {"preparation", AttributeType::text},
-                             {"nu_{vertical|joint}", AttributeType::f64, Bound::poisson, false, false},
-                             {"nu_2d_{vertical|joint}", AttributeType::f64, Bound::poisson_2d, false, false},
-                             {"nu_{vertical|joint}_se_curvature", AttributeType::f64, Bound::nonnegative, false, false},
+                             {"nu_{vertical|joint}", AttributeType::f64, Bound::poisson, false, true},
+                             {"nu_2d_{vertical|joint}", AttributeType::f64, Bound::poisson_2d, false, true},
+                             {"nu_{vertical|joint}_se_curvature", AttributeType::f64, Bound::nonnegative, false, true},
                              // NaN: the directions' profiles have different samples (no paired bootstrap)
-                             {"nu_{vertical|joint}_se_bootstrap", AttributeType::f64, Bound::nonnegative, true, false},
-                             {"nu_{vertical|joint}_bias_bootstrap", AttributeType::f64, Bound::finite, true, false},
-                             {"nu_{vertical|joint}_at_bound", AttributeType::i64, Bound::flag, false, false},
-                             {"chi2_{vertical|joint|orthotropic}", AttributeType::f64, Bound::nonnegative, false, false},
+                             {"nu_{vertical|joint}_se_bootstrap", AttributeType::f64, Bound::nonnegative, true, true},
+                             {"nu_{vertical|joint}_bias_bootstrap", AttributeType::f64, Bound::finite, true, true},
+                             {"nu_{vertical|joint}_at_bound", AttributeType::i64, Bound::flag, false, true},
+                             {"chi2_{vertical|joint|orthotropic}", AttributeType::f64, Bound::nonnegative, false, true},
                              {"chi2_per_dof_{vertical|joint|orthotropic}", AttributeType::f64, Bound::nonnegative, false,
-                              false},
-                             {"points_{vertical|joint|orthotropic}", AttributeType::u64, Bound::any, false, false},
-                             {"orthotropic_{c11_over_c33|c55_over_c33}", AttributeType::f64, Bound::positive, false, false},
-                             {"orthotropic_c13_over_c33", AttributeType::f64, Bound::finite, false, false},
+                              true},
+                             {"points_{vertical|joint|orthotropic}", AttributeType::u64, Bound::any, false, true},
+                             {"orthotropic_{c11_over_c33|c55_over_c33}", AttributeType::f64, Bound::positive, false, true},
+                             {"orthotropic_c13_over_c33", AttributeType::f64, Bound::finite, false, true},
                              {"orthotropic_{c11_over_c33|c13_over_c33|c55_over_c33}_se_bootstrap", AttributeType::f64,
-                              Bound::nonnegative, true, false},
+                              Bound::nonnegative, true, true},
                              {"orthotropic_{c11_over_c33|c13_over_c33|c55_over_c33}_bias_bootstrap", AttributeType::f64,
-                              Bound::finite, true, false},
-                             {"orthotropic_converged", AttributeType::i64, Bound::flag, false, false},
+                              Bound::finite, true, true},
+                             {"orthotropic_converged", AttributeType::i64, Bound::flag, false, true},
                              {"errors_{dir}", AttributeType::text, Bound::any, false, false},
-                             {"error_method", AttributeType::text, Bound::any, false, false},
-                             {"error_samples", AttributeType::u64, Bound::any, false, false},
+                             {"error_method", AttributeType::text, Bound::any, false, true},
+                             {"error_samples", AttributeType::u64, Bound::any, false, true},
                          }),
 };
 

@@ -4,6 +4,7 @@
 
 #include "core/error.hpp"
 #include "core/params.hpp"
+#include "formats/profile_artifact.hpp"
 
 namespace gsr::report {
 namespace {
@@ -37,11 +38,9 @@ std::string contacts_csv(const dem::Engine& e) {
 }
 
 std::string profile_csv(const artifact::ArtifactReader& p) {
-  const auto x = p.doubles("profile/x_over_h"), zz = p.doubles("profile/h_sigma_zz"), ezz = p.doubles("profile/h_se_zz"),
-             xz = p.doubles("profile/h_sigma_xz"), exz = p.doubles("profile/h_se_xz");
-  if (zz.size() != x.size() || ezz.size() != x.size() || xz.size() != x.size() || exz.size() != x.size())
-    throw Error::input("profile datasets of different lengths",
-                       {.file = p.path().string(), .key = "profile/", .expected = "one value per x_over_h"});
+  const auto scaled = analysis::read_scaled_profile(p);
+  const auto &x = scaled.x_over_h, &zz = scaled.h_sigma_zz, &ezz = scaled.h_se_zz, &xz = scaled.h_sigma_xz,
+             &exz = scaled.h_se_xz;
   std::string out = "x_over_h,h_sigma_zz,h_se_zz,h_sigma_xz,h_se_xz\n";
   for (std::size_t k = 0; k < x.size(); ++k)
     out += number(x[k]) + "," + number(zz[k]) + "," + number(ezz[k]) + "," + number(xz[k]) + "," + number(exz[k]) + "\n";

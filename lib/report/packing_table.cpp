@@ -8,17 +8,12 @@
 #include "artifact/reader.hpp"
 #include "analysis/uncertainty.hpp"
 #include "core/error.hpp"
+#include "formats/packing_artifact.hpp"
 #include "core/workflow.hpp"
 #include "report/paper_values.hpp"
 
 namespace gsr::report {
 namespace {
-
-double scalar(const artifact::ArtifactReader& in, const std::string& name) {
-  const auto v = in.doubles(name);
-  if (v.size() != 1) throw Error::input("expected one value", {.file = in.path().string(), .key = name});
-  return v[0];
-}
 
 std::string format(const MeanError& m, const char* spec) {
   char buffer[64];
@@ -55,23 +50,21 @@ std::map<std::string, PreparationSummary> summarize_packings(const std::vector<s
   for (const auto& path : packings) {
     const auto in = gsr::formats::open(path, artifact::kPackingType);
     Columns& c = columns[in.choice("preparation", gsr::kPreparations)];
-    c.phi.push_back(scalar(in, "microstructure/phi_bulk"));
-    c.z.push_back(scalar(in, "microstructure/z_all"));
-    c.h.push_back(scalar(in, "microstructure/h"));
+    const equilibrium::PackingMicrostructure m = equilibrium::read_microstructure(in);
+    c.phi.push_back(m.phi_bulk);
+    c.z.push_back(m.z_all);
+    c.h.push_back(m.h);
     c.steps.push_back(static_cast<double>(in.unsigned_integer("steps_to_equilibrium")));
-    const auto fabric = in.doubles("microstructure/fabric");
-    if (fabric.size() != 8) throw Error::input("expected 8 values", {.file = path.string(), .key = "microstructure/fabric"});
-    c.a2.push_back(fabric[4]);
-    c.a4.push_back(fabric[6]);
-    const auto angles = in.doubles("microstructure/angle_bin_centers");
-    const auto contact = in.doubles("microstructure/contact_angle_density");
-    const auto force = in.doubles("microstructure/force_angle_density");
+    c.a2.push_back(m.a2);
+    c.a4.push_back(m.a4);
+    const auto& angles = m.angle_bin_centers;
+    const auto &contact = m.contact_angle_density, &force = m.force_angle_density;
     if (c.angles.empty()) {
       c.angles = angles;
       c.contact.resize(angles.size());
       c.force.resize(angles.size());
     }
-    if (angles != c.angles || contact.size() != angles.size() || force.size() != angles.size())
+    if (angles != c.angles)
       throw Error::input("angle bins differ between packings", {.file = path.string(), .key = "microstructure/angle_bin_centers"});
     for (std::size_t k = 0; k < angles.size(); ++k) {
       c.contact[k].push_back(contact[k]);

@@ -1,3 +1,4 @@
+#include "formats/profile_artifact.hpp"
 #include "formats/schemas.hpp"
 #include "artifact/types.hpp"
 #include "report/study_report.hpp"
@@ -117,7 +118,7 @@ std::string study_report(const StudyInputs& in) {
       ProfileSummary p;
       p.used = a.unsigned_integer("overloads");
       p.total = a.unsigned_integer("overloads_total");
-      p.samples = a.int64s("samples/sample");
+      p.samples = analysis::read_sample_numbers(a);
       const double dir = a.number("direction_deg");
       auto& of_prep = profiles[a.choice("preparation", gsr::kPreparations)];
       if (of_prep.contains(fmt("%g deg", dir)))

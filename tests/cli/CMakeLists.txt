@@ -141,7 +141,7 @@ gsr_cli_test(artifact-check.empty-out 2 "--out: empty output name"
 string(REPEAT "a" 252 GSR_LONG_NAME)
 gsr_cli_test(artifact-check.out-name-too-long 2 "--out: output name too long"
              $<TARGET_FILE:artifact-check> --in ${BAD}/unknown-key.yaml --out ${CMAKE_CURRENT_BINARY_DIR}/${GSR_LONG_NAME})
-gsr_cli_test(artifact-check.out-is-input 2 "--out: the output is one of the inputs"
+gsr_cli_test(artifact-check.out-is-input 2 "--out: the output would overwrite a file the stage reads"
              $<TARGET_FILE:artifact-check> --in ${BAD}/unknown-key.yaml --out ${BAD}/unknown-key.yaml)
 add_test(NAME cli.pipeline.one-make-at-a-time
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/one_make_at_a_time.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
@@ -220,3 +220,10 @@ set_tests_properties(cli.prepare.fast-deposition-reproducible PROPERTIES TIMEOUT
 add_test(NAME cli.pipeline.one-preparation
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/one_preparation.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.pipeline.one-preparation PROPERTIES TIMEOUT 600)
+
+# The tests of bad input, short enough to run under the sanitizers in CI
+# (make -f Makefile.pipeline sanitize-fast: these and the unit tests).
+set_tests_properties(cli.artifact-check.corrupted-dataset cli.equilibrate.bad-input cli.overload.bad-input
+                     cli.coarse-grain.bad-input cli.report.bad-input cli.sweep.bad-input
+                     cli.artifact.resealed-values cli.stage.outputs-never-inputs
+                     PROPERTIES LABELS input)

@@ -18,7 +18,8 @@
 #              reshaped, retyped or deleted dataset accepted with other outputs
 # and the table (kind x consumer x edit) is printed; exit 1 when any is bad.
 # usage: schema_sweep.sh SOURCE_DIR BUILD_DIR RESEAL_ARTIFACT [STRIDE]
-#   STRIDE k: every k-th dataset and attribute of each kind (1 = all of them)
+#   STRIDE k: every k-th dataset and attribute of each kind, every 4k-th of the fit-sweep
+#   (1 = all of them)
 set -u
 reseal=$3
 stride=${4:-1}
@@ -95,8 +96,12 @@ for kind in $kinds; do
   for c in "${!lines[@]}"; do
     run_consumer "${lines[$c]}" "$file" "$file" "$dir/base-$c" || { echo "FAIL: $kind: consumer fails on the unedited file: ${lines[$c]}"; cat "$dir/base-$c/stderr"; exit 1; }
   done
-  datasets=$(h5ls -r "$file" | awk '$2 == "Dataset" {print substr($1, 2)}' | awk -v s="$stride" 'NR % s == 0')
-  attributes=$(h5dump -H -A "$file" | awk '/^   ATTRIBUTE/ {gsub(/"/, "", $2); print $2}' | grep -vxF -f <(tr ' ' '\n' <<< "$provenance" | grep .) | awk -v s="$stride" 'NR % s == 0')
+  # The fit-sweep repeats the fit's groups once per direction, and its one consumer reads
+  # every artifact of the sweep: a sample of it (4 x STRIDE) unless every edit is asked for.
+  kind_stride=$stride
+  [ "$kind" = rain-like/fit-sweep.h5 ] && [ "$stride" -gt 1 ] && kind_stride=$((4 * stride))
+  datasets=$(h5ls -r "$file" | awk '$2 == "Dataset" {print substr($1, 2)}' | awk -v s="$kind_stride" 'NR % s == 0')
+  attributes=$(h5dump -H -A "$file" | awk '/^   ATTRIBUTE/ {gsub(/"/, "", $2); print $2}' | grep -vxF -f <(tr ' ' '\n' <<< "$provenance" | grep .) | awk -v s="$kind_stride" 'NR % s == 0')
   declare -A counts=()
   edits=()
   for d in $datasets; do
@@ -124,8 +129,9 @@ for kind in $kinds; do
       runs=$((runs + 1))
       msg=$(cat "$dir/try/stderr")
       verdict=bad
-      written=0
-      [ -e "$dir/try/out" ] && written=1
+      written=0  # an output file, or an output folder with something in it
+      if [ -d "$dir/try/out" ]; then [ -n "$(ls -A "$dir/try/out")" ] && written=1
+      elif [ -e "$dir/try/out" ]; then written=1; fi
       names_file=0 names_it=0
       grep -Fq -- "$edited" <<< "$msg" && names_file=1
       grep -Fq -- "$name" <<< "$msg" && names_it=1
@@ -159,5 +165,5 @@ for kind in $kinds; do
   unset counts
 done
 cat "$dir/table"
-echo "$runs consumer runs, $bad_total bad (every ${stride}th dataset and attribute of each kind)"
+echo "$runs consumer runs, $bad_total bad (every ${stride}th dataset and attribute of each kind$([ "$stride" -gt 1 ] && echo ", every $((4 * stride))th of the fit-sweep"))"
 [ $bad_total = 0 ]
