@@ -50,7 +50,8 @@ int main(int argc, char** argv) {
     ctx.check_output_path(ctx.output, "--out", false, in.parameter_files);
     if (!html.empty()) {
       ctx.check_output_path(html, "--html", false, in.parameter_files);
-      if (std::filesystem::weakly_canonical(html) == std::filesystem::weakly_canonical(ctx.output))
+      std::error_code a, b;
+      if (std::filesystem::weakly_canonical(html, a) == std::filesystem::weakly_canonical(ctx.output, b) && !a && !b)
         throw gsr::Error::input("--html names the --out file", {.key = "--html", .value = html, .expected = "another file"});
     }
     const std::string report = gsr::report::study_report(in);

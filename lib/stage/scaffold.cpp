@@ -51,9 +51,12 @@ void Context::check_output_path(const std::filesystem::path& path, const std::st
   if (!params_file.empty()) read.push_back(params_file);
   std::filesystem::path temp = path;
   temp += ".tmp";
+  std::error_code path_ec;
+  const auto canonical_path = std::filesystem::weakly_canonical(path, path_ec);
   for (const auto& in : read) {
-    if (same_file(path, in) || same_file(temp, in) ||
-        std::filesystem::weakly_canonical(path) == std::filesystem::weakly_canonical(in))
+    std::error_code in_ec;  // an input such as /dev/fd/63 (a shell's <(...)) has no canonical path
+    const auto canonical_in = std::filesystem::weakly_canonical(in, in_ec);
+    if (same_file(path, in) || same_file(temp, in) || (!path_ec && !in_ec && canonical_path == canonical_in))
       throw Error::input("the output would overwrite a file the stage reads",
                          {.key = option, .value = path.string() + (same_file(temp, in) ? " (its temporary .tmp)" : ""),
                           .expected = "a path that is none of the inputs or the parameter file (" + in.string() + ")"});

@@ -32,13 +32,16 @@ make -f Makefile.pipeline --no-print-directory -n -B WORKFLOW=ci SKIP_BUILD=1 BU
   sort -u > "$dir/commands"
 
 # consumers FILE: the first DAG command of each stage that reads FILE, one per line (the
-# others run the same stage with other parameters).
+# others run the same stage with other parameters; the stage that writes it is none).
 consumers() {
   local file=$1 seen=" "
   grep -F -- " $file" "$dir/commands" | while read -r line; do
-    local words=() w hit=0 stage=${line%% *}
+    local words=() w prev="" hit=0 stage=${line%% *}
     read -ra words <<< "$line"
-    for w in "${words[@]}"; do [ "$w" = "$file" ] && hit=1; done
+    for w in "${words[@]}"; do  # an input, not the command that writes FILE (--out FILE)
+      [ "$w" = "$file" ] && [ "$prev" != --out ] && hit=1
+      prev=$w
+    done
     [ $hit = 1 ] && [[ $seen != *" $stage "* ]] && { echo "$line"; seen="$seen$stage "; }
   done
 }
