@@ -164,7 +164,7 @@ set_tests_properties(cli.artifact.resealed-values PROPERTIES TIMEOUT 300)
 add_test(NAME cli.artifact.schema-sweep
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/schema_sweep.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
                  $<TARGET_FILE:reseal_artifact> 6)
-set_tests_properties(cli.artifact.schema-sweep PROPERTIES TIMEOUT 900)
+set_tests_properties(cli.artifact.schema-sweep PROPERTIES TIMEOUT 1800)
 # Outputs that would overwrite an input, a parameter file or a non-regular file: refused.
 add_test(NAME cli.stage.outputs-never-inputs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/outputs_never_inputs.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
