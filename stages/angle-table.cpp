@@ -41,12 +41,6 @@ struct Fit {
   std::size_t directions = 0;  // with curves of both fits
 };
 
-struct Response {
-  gsr::response::ResponseData data;
-  std::vector<std::uint64_t> discs;  // load_points/disc
-  double tolerance = 0.0;
-};
-
 std::string fmt(const char* f, double a, double b = 0.0) {
   char s[96];
   std::snprintf(s, sizeof s, f, a, b);
@@ -82,7 +76,7 @@ int main(int argc, char** argv) {
   return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {
     std::map<std::string, std::map<double, Direction>> sweep;  // prep -> theta -> peaks
     std::map<std::string, Fit> fits;
-    std::map<std::string, std::map<std::int64_t, std::map<double, Response>>> responses;  // prep -> sample -> theta
+    std::map<std::string, std::map<std::int64_t, std::map<double, gsr::response::ResponseData>>> responses;  // prep -> sample -> theta
     std::vector<const gsr::artifact::ArtifactReader*> fit_files;
     // The gnuplot tables, written only once every input has been read and checked.
     std::map<std::string, std::string> tables;
@@ -120,9 +114,8 @@ int main(int argc, char** argv) {
         fit_files.push_back(&in);
         fits[prep].numbers = gsr::analysis::read_fit(in);
       } else if (format == gsr::response::kResponseType.format) {
-        gsr::response::ResponseData data = gsr::response::read_response(in);
-        Response r{data, data.load_disc, data.linearity_tolerance};
-        const double theta = r.data.direction_deg;
+        gsr::response::ResponseData r = gsr::response::read_response(in);
+        const double theta = r.direction_deg;
         responses[prep][in.integer("sample")][theta] = std::move(r);
       } else {
         throw gsr::Error::input("not an input of angle-table", {.file = in.path().string(), .key = "format",
@@ -229,22 +222,22 @@ int main(int argc, char** argv) {
           const auto minus = by_theta.find(-theta);
           if (minus == by_theta.end()) continue;
           const auto& v = vertical->second;
-          if (plus.discs != v.discs || minus->second.discs != v.discs)
+          if (plus.load_disc != v.load_disc || minus->second.load_disc != v.load_disc)
             throw gsr::Error::input("responses of one sample at different load points",
                                     {.key = "load_points/disc", .value = prep + " sample " + std::to_string(sample),
                                      .expected = "the same load points in every direction"});
           const double c = gsr::det::cos(theta * (gsr::det::pi / 180.0));
-          const std::size_t nb = v.data.bottom_grains;
-          for (std::size_t p = 0; p < v.data.load_points; ++p) {
+          const std::size_t nb = v.bottom_grains;
+          for (std::size_t p = 0; p < v.load_points; ++p) {
             const auto row = [&](const std::vector<double>& a) {
               return std::vector<double>(a.begin() + p * nb, a.begin() + (p + 1) * nb);
             };
             const double r = gsr::report::superposition_residual(
-                row(plus.data.delta_fx), row(plus.data.delta_fy), row(minus->second.data.delta_fx),
-                row(minus->second.data.delta_fy), row(v.data.delta_fx), row(v.data.delta_fy), c);
-            const bool linear = plus.data.linear[p] && minus->second.data.linear[p] && v.data.linear[p];
+                row(plus.delta_fx), row(plus.delta_fy), row(minus->second.delta_fx),
+                row(minus->second.delta_fy), row(v.delta_fx), row(v.delta_fy), c);
+            const bool linear = plus.linear[p] && minus->second.linear[p] && v.linear[p];
             residuals[theta].push_back({r, linear});
-            if (!(r <= v.tolerance) && listed < 12) {
+            if (!(r <= v.linearity_tolerance) && listed < 12) {
               ++listed;
               flagged_list += "- " + prep + ", sample " + std::to_string(sample) + ", load point " + std::to_string(p) +
                               ", theta +-" + gsr::params::format_number(theta) + ": residual " + fmt("%.3g", r) +
@@ -253,7 +246,7 @@ int main(int argc, char** argv) {
           }
         }
       }
-      const double tolerance = by_sample.begin()->second.begin()->second.tolerance;
+      const double tolerance = by_sample.begin()->second.begin()->second.linearity_tolerance;
       for (auto& [theta, list] : residuals) {
         std::vector<double> all;
         std::size_t flagged = 0, linear = 0, flagged_linear = 0;

@@ -193,12 +193,7 @@ ResponseData read_response(const artifact::ArtifactReader& in) {
   d.linearity_tolerance = in.number("linearity_tolerance");
   d.load_points = d.linear.size();
   d.bottom_grains = in.doubles("bottom/x").size();
-  const std::size_t cells = d.load_points * d.bottom_grains;
-  if (d.offset_x.size() != cells || d.delta_fx.size() != cells || d.delta_fy.size() != cells)
-    throw Error::input("response datasets disagree in size",
-                       {in.path().string(), "response/delta_fx", std::to_string(d.delta_fx.size()),
-                        std::to_string(cells) + " = load points x bottom grains"});
-  return d;
+  return d;  // every response/ dataset is load points x bottom grains: the schema checked it
 }
 
 ResponseAudit read_response_audit(const artifact::ArtifactReader& in) {

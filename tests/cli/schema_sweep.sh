@@ -159,7 +159,7 @@ for kind in $kinds; do
       counts[$key]=1
     done
   done
-  for key in "${!counts[@]}"; do
+  for key in $(printf '%s\n' "${!counts[@]}" | LC_ALL=C sort); do  # rows in a fixed order
     [[ $key == *\|*\|* ]] && continue
     IFS='|' read -r consumer class <<< "$key"
     printf '%-26s %-18s %-6s %8d %10d %9d %8d %4d\n' "$kind" "$consumer" "$class" "${counts[$key|refused]:-0}" \
