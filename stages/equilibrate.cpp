@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
     const auto params = ctx.load_params<gsr::EquilibrateParams>().equilibrium;
     const auto deposit = gsr::formats::open(ctx.inputs[0], gsr::artifact::kDepositType);
     const gsr::dem::EngineParams model = gsr::dem::read_engine_params(deposit);
-    gsr::dem::Engine engine(gsr::dem::read_snapshot(deposit), model);
+    gsr::dem::Engine engine = gsr::dem::read_engine(deposit);
     const auto thresholds = gsr::equilibrium::thresholds_for(params, engine);
 
     // No ETA: the relaxation ends when the five tests hold, which no count of steps

@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
         folder /= path.parent_path().filename().string() + "-" + path.stem().string();
       const std::string format = in.format();
       if (format == gsr::artifact::kDepositType.format || format == gsr::artifact::kPackingType.format) {
-        const gsr::dem::Engine engine(gsr::dem::read_snapshot(in), gsr::dem::read_engine_params(in));
+        const gsr::dem::Engine engine = gsr::dem::read_engine(in);
         gsr::write_text_if_changed(folder / "grains.csv", gsr::report::grains_csv(engine));
         gsr::write_text_if_changed(folder / "contacts.csv", gsr::report::contacts_csv(engine));
       } else if (format == gsr::artifact::kProfileType.format) {

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
     const auto packing = gsr::formats::open(ctx.inputs[0], gsr::artifact::kPackingType);
     const gsr::dem::EngineParams model = gsr::dem::read_engine_params(packing);
     const gsr::dem::EngineSnapshot snapshot = gsr::dem::read_snapshot(packing);
+    (void)gsr::dem::read_engine(packing);  // the engine's checks of the snapshot, naming the file, before any work
     if (threads < 1 || threads > 1024)
       throw gsr::Error::input("thread count out of range",
                               {.key = "--threads", .value = std::to_string(threads), .expected = "1 to 1024"});

@@ -24,6 +24,7 @@ endfunction()
 
 # One folder per library of lib/ (its unit and physics tests), and cli/ (the stages and
 # the pipeline as a user runs them), slurm/ (the cluster path).
+add_subdirectory(support)
 add_subdirectory(core)
 add_subdirectory(artifact)
 add_subdirectory(stage)
@@ -37,6 +38,7 @@ add_subdirectory(response)
 add_subdirectory(report)
 add_subdirectory(crosscheck)
 add_subdirectory(cli)
+add_subdirectory(fuzz)
 
 # The pipeline on a local one-node SLURM cluster (make test-slurm; root, which CI is):
 # the ci study with every stage a job against golden/ci, and a cancelled job. Skipped

@@ -120,7 +120,14 @@ std::vector<std::string> list_datasets(hid_t file) {
 // earlier reads left in its recycled memory. A forked child, whose memory is an exact copy
 // of ours, reads the file first: it does exactly what we would do, so if it survives, so
 // will we, and if it crashes, the file is refused as bad input instead of killing the stage.
+namespace {
+bool crash_guard = true;
+}  // namespace
+
+void ArtifactReader::set_crash_guard(bool on) { crash_guard = on; }
+
 void ArtifactReader::survive_reading(const std::filesystem::path& path, const ArtifactType& expected) {
+  if (!crash_guard) return;
   std::fflush(nullptr);
   const pid_t child = ::fork();
   if (child < 0) return;  // no process to spare: read it directly

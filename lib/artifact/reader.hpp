@@ -29,6 +29,10 @@ class ArtifactReader {
   // Opens and verifies; `expected` empty format = accept any artifact format.
   static ArtifactReader open(const std::filesystem::path& path, const ArtifactType& expected);
   static ArtifactReader open_any(const std::filesystem::path& path);
+  // open() first reads the file in a forked child, so that a crash of the HDF5 library on
+  // a damaged file is bad input, not a crash of the stage (on by default). The readers'
+  // fuzzers turn it off: they must see a crash, not survive it.
+  static void set_crash_guard(bool on);
 
   const std::filesystem::path& path() const { return path_; }
   std::string format() const { return text(attr::format); }

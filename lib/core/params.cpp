@@ -364,7 +364,7 @@ void refuse_duplicate_keys(const YAML::Node& node, const std::string& name, cons
 class StructureGuard : public YAML::EventHandler {
  public:
   explicit StructureGuard(const std::string& name) : name_(name) {}
-  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentStart(const YAML::Mark& mark) override { document_mark = mark; }
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { node(mark, anchor); }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { refuse(mark, "an alias (*name)"); }
@@ -398,34 +398,39 @@ class StructureGuard : public YAML::EventHandler {
   }
   const std::string& name_;
   int depth_ = 0;
+
+ public:
+  YAML::Mark document_mark;  // where the last document began
 };
 
 }  // namespace
 
 YAML::Node load_yaml_text(const std::string& text, const std::string& name) {
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
   try {
     std::istringstream stream(text);
     YAML::Parser parser(stream);
     StructureGuard guard(name);
-    while (parser.HandleNextDocument(guard)) {
-    }
-    documents = YAML::LoadAll(text);
+    // Stopped at the second document: yaml-cpp 0.7 reads a stray ',' at the top level as
+    // an endless stream of empty documents (its issue 1040), so the loop must not wait
+    // for the stream's end, and LoadAll may not run at all.
+    for (int documents = 0; parser.HandleNextDocument(guard);)
+      if (++documents > 1)
+        throw Error::input("more than one YAML document ('---', or a stray ',' at the top level)",
+                           {.file = at_line(name, guard.document_mark), .expected = "one document"});
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw Error::input("malformed YAML: " + e.msg,
                        {.file = e.mark.is_null() ? name
                                                  : name + ":" + std::to_string(e.mark.line + 1) + ":" +
                                                        std::to_string(e.mark.column + 1)});
   }
-  if (documents.empty() || documents[0].IsNull())
+  if (root.IsNull())
     throw Error::input("empty YAML file", {.file = name, .expected = "a mapping of keys (use {} for all defaults)"});
-  if (documents.size() > 1)
-    throw Error::input("more than one YAML document ('---')",
-                       {.file = at_line(name, documents[1].Mark()), .expected = "one document"});
-  if (!documents[0].IsMap())
-    throw Error::input("not a mapping of keys", {.file = at_line(name, documents[0].Mark()), .expected = "key: value lines"});
-  refuse_duplicate_keys(documents[0], name, "");
-  return documents[0];
+  if (!root.IsMap())
+    throw Error::input("not a mapping of keys", {.file = at_line(name, root.Mark()), .expected = "key: value lines"});
+  refuse_duplicate_keys(root, name, "");
+  return root;
 }
 
 }  // namespace gsr::params

@@ -247,6 +247,19 @@ EngineParams read_engine_params(const artifact::ArtifactReader& in, const std::s
   return e;
 }
 
+Engine read_engine(const artifact::ArtifactReader& in) {
+  const EngineParams params = read_engine_params(in);
+  const EngineSnapshot snapshot = read_snapshot(in);
+  try {
+    return Engine(snapshot, params);
+  } catch (const Error& e) {
+    if (e.kind() != ErrorKind::bad_input || !e.context().file.empty()) throw;
+    ErrorContext where = e.context();
+    where.file = in.path().string();
+    throw Error::input(e.message(), where);
+  }
+}
+
 void write_random_stream(artifact::ArtifactWriter& out, const std::string& name, const RandomStream& rng) {
   const auto& st = rng.state();
   out.write<std::uint64_t>(name, std::vector<std::uint64_t>(st.begin(), st.end()), "1",

@@ -27,6 +27,12 @@ void write_engine_params(artifact::ArtifactWriter& out, const EngineParams& para
                          const std::string& group = "model");
 EngineParams read_engine_params(const artifact::ArtifactReader& in, const std::string& group = "model");
 
+// The engine of a deposit or packing artifact (its snapshot and model). The engine's own
+// checks of the snapshot against the model -- a pair index out of range, a fixed disc that
+// moves, a time step above the stability limit, a period too narrow -- are bad input that
+// names the file; every consumer of those kinds builds (or first checks) its engine here.
+Engine read_engine(const artifact::ArtifactReader& in);
+
 void write_random_stream(artifact::ArtifactWriter& out, const std::string& name, const RandomStream& rng);
 RandomStream read_random_stream(const artifact::ArtifactReader& in, const std::string& name);
 

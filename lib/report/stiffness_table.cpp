@@ -53,6 +53,7 @@ std::string stiffness_table(const std::vector<std::filesystem::path>& inputs,
                                                                     .expected = "gsr.packing or gsr.profile"});
     const gsr::dem::EngineParams model = gsr::dem::read_engine_params(in);
     const gsr::dem::EngineSnapshot snapshot = gsr::dem::read_snapshot(in);
+    (void)gsr::dem::read_engine(in);  // the engine's checks of the snapshot, naming the file
     const std::string prep = in.choice("preparation", gsr::kPreparations);
     const std::string name = prep + " " + gsr::sample_tag(in.integer("sample"));  // not the path: the table is pinned
     gsr::response::NetworkStiffness k;

@@ -153,7 +153,7 @@ add_test(NAME cli.artifact.flip-sweep
 set_tests_properties(cli.artifact.flip-sweep PROPERTIES TIMEOUT 600)
 # Artifacts whose values were edited and checksums recomputed: refused by their consumers.
 add_executable(reseal_artifact reseal_artifact.cpp)
-target_link_libraries(reseal_artifact PRIVATE gsr_artifact)
+target_link_libraries(reseal_artifact PRIVATE gsr_test_support)
 add_test(NAME cli.artifact.resealed-values
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resealed_artifacts.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
                  $<TARGET_FILE:reseal_artifact>)

@@ -5,20 +5,21 @@
 // NAME is a dataset or a root attribute; VALUE is a number ("nan", "inf" accepted),
 // converted to the element's type. EDIT: empty, shorter, longer, doubled, rank, retype,
 // delete. The input is read without its schema (it may itself be an edited copy).
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <string>
 #include <variant>
 #include <vector>
 
-#include "artifact/reader.hpp"
-#include "artifact/writer.hpp"
+#include "support/artifact_copy.hpp"
 #include "core/error.hpp"
 #include "stage/tool_help.hpp"
 
 namespace {
 
 namespace art = gsr::artifact;
+using gsr::test_support::DatasetCopy;
 
 struct Edit {
   std::string target;
@@ -28,48 +29,54 @@ struct Edit {
   std::string text;
 };
 
-template <class T>
-void copy_dataset(art::ArtifactWriter& out, const std::string& name, std::vector<T> values, const art::DatasetInfo& info,
-                  const Edit& e) {
-  std::vector<std::uint64_t> shape = info.shape;
-  if (name == e.target) {
-    const std::uint64_t row = shape.size() > 1 ? values.size() / std::max<std::uint64_t>(shape[0], 1) : 1;
-    if (e.kind == "value") {
-      if (e.index >= values.size()) throw std::runtime_error("index beyond the dataset");
-      values[e.index] = static_cast<T>(e.value);
-    } else if (e.kind == "empty") {
-      values.clear();
-      shape[0] = 0;
-    } else if (e.kind == "shorter") {
-      if (shape[0] == 0) throw std::runtime_error("an empty dataset has no shorter form");
-      values.resize(values.size() - row);
-      shape[0] -= 1;
-    } else if (e.kind == "longer") {
-      values.insert(values.end(), values.end() - static_cast<std::ptrdiff_t>(std::min<std::size_t>(row, values.size())),
-                    values.end());
-      if (values.size() == 0) values.push_back(T{});
-      shape[0] += 1;
-    } else if (e.kind == "doubled") {
-      const std::vector<T> copy = values;
-      values.insert(values.end(), copy.begin(), copy.end());
-      shape[0] *= 2;
-    } else if (e.kind == "rank") {
-      shape.insert(shape.begin(), 1);  // the same values with one more dimension
-    } else if (e.kind == "retype") {
-      std::vector<double> as_double(values.begin(), values.end());
-      std::vector<std::int64_t> as_int(values.begin(), values.end());
-      if constexpr (std::is_same_v<T, double>)
-        out.write<std::int64_t>(name, std::span<const std::int64_t>(as_int), shape, info.units, info.description);
-      else
-        out.write<double>(name, std::span<const double>(as_double), shape, info.units, info.description);
-      return;
-    } else if (e.kind == "delete") {
-      return;
-    } else {
-      throw std::runtime_error("unknown edit '" + e.kind + "'");
-    }
+// Applies `e` to dataset `d`; false: delete it.
+bool edit_dataset(DatasetCopy& d, const Edit& e) {
+  if (e.kind == "delete") return false;
+  if (e.kind == "retype") {
+    d.values = std::visit(
+        [](const auto& v) -> gsr::test_support::Values {
+          using T = typename std::decay_t<decltype(v)>::value_type;
+          if constexpr (std::is_same_v<T, double>) return std::vector<std::int64_t>(v.begin(), v.end());
+          else return std::vector<double>(v.begin(), v.end());
+        },
+        d.values);
+    return true;
   }
-  out.write<T>(name, std::span<const T>(values), shape, info.units, info.description);
+  if (e.kind == "rank") {
+    d.shape.insert(d.shape.begin(), 1);  // the same values with one more dimension
+    return true;
+  }
+  std::visit(
+      [&](auto& values) {
+        using T = typename std::decay_t<decltype(values)>::value_type;
+        std::vector<std::uint64_t>& shape = d.shape;
+        const std::uint64_t row = shape.size() > 1 ? values.size() / std::max<std::uint64_t>(shape[0], 1) : 1;
+        if (e.kind == "value") {
+          if (e.index >= values.size()) throw std::runtime_error("index beyond the dataset");
+          values[e.index] = static_cast<T>(e.value);
+        } else if (e.kind == "empty") {
+          values.clear();
+          shape[0] = 0;
+        } else if (e.kind == "shorter") {
+          if (shape[0] == 0) throw std::runtime_error("an empty dataset has no shorter form");
+          values.resize(values.size() - row);
+          shape[0] -= 1;
+        } else if (e.kind == "longer") {
+          const std::vector<T> last(values.end() - static_cast<std::ptrdiff_t>(std::min<std::size_t>(row, values.size())),
+                                    values.end());
+          values.insert(values.end(), last.begin(), last.end());
+          if (values.empty()) values.push_back(T{});
+          shape[0] += 1;
+        } else if (e.kind == "doubled") {
+          const std::vector<T> copy = values;
+          values.insert(values.end(), copy.begin(), copy.end());
+          shape[0] *= 2;
+        } else {
+          throw std::runtime_error("unknown edit '" + e.kind + "'");
+        }
+      },
+      d.values);
+  return true;
 }
 
 art::AttributeValue edited_attribute(const art::AttributeValue& v, const Edit& e) {
@@ -108,35 +115,22 @@ int main(int argc, char** argv) {
       e.value = std::strtod(argv[5], nullptr);
       e.text = argv[5];
     }
-    const auto in = art::ArtifactReader::open_any(argv[1]);
-    art::ArtifactWriter out(argv[2], {in.format(), in.format_version()},
-                            {.stage = in.text("stage"), .parameters = in.text("parameters"),
-                             .seed = in.unsigned_integer("seed")});
+    gsr::test_support::ArtifactCopy copy = gsr::test_support::read_copy(argv[1]);
     bool found = false;
-    for (const std::string& name : in.dataset_names()) {
-      const auto& info = in.info(name);
-      found = found || name == e.target;
-      switch (info.type) {
-        case art::ElementType::f64: copy_dataset(out, name, in.doubles(name), info, e); break;
-        case art::ElementType::i64: copy_dataset(out, name, in.int64s(name), info, e); break;
-        case art::ElementType::u64: copy_dataset(out, name, in.uint64s(name), info, e); break;
-        case art::ElementType::u8: copy_dataset(out, name, in.uint8s(name), info, e); break;
-      }
-    }
-    for (const auto& [name, v] : in.attributes()) {
-      if (name == "format" || name == "format_version" || name == "stage" || name == "program_version" ||
-          name == "parameters" || name == "parameters_sha256" || name == "seed" || name == "input_sha256sums" ||
-          name == "content_sha256")
-        continue;
-      if (name != e.target) {
-        out.attribute(name, v);
-        continue;
-      }
+    std::erase_if(copy.datasets, [&](DatasetCopy& d) {
+      if (d.name != e.target) return false;
       found = true;
-      if (e.kind != "delete") out.attribute(name, edited_attribute(v, e));
-    }
+      return !edit_dataset(d, e);
+    });
+    std::erase_if(copy.attributes, [&](auto& attribute) {
+      if (attribute.first != e.target) return false;
+      found = true;
+      if (e.kind == "delete") return true;
+      attribute.second = edited_attribute(attribute.second, e);
+      return false;
+    });
     if (!found) throw std::runtime_error("no dataset or attribute '" + e.target + "'");
-    out.commit();
+    gsr::test_support::write_copy(copy, argv[2]);
   } catch (const std::exception& ex) {
     std::cerr << "reseal_artifact: " << ex.what() << '\n';
     return 1;

@@ -167,6 +167,10 @@ TEST_CASE("anchors, aliases and deep nesting are refused before any node is buil
   CHECK(refused(billion).find("anchor") != std::string::npos);
   CHECK(refused("a: " + std::string(40, '[') + std::string(40, ']') + "\n").find("nested too deeply") !=
         std::string::npos);
+  // A stray ',' at the top level, which yaml-cpp 0.7 reads as endless empty documents
+  // (a fuzzer's finding: the plan hung).
+  CHECK(refused("{},,\n").find("more than one YAML document") != std::string::npos);
+  CHECK(refused(",\n").find("hostile.yaml") != std::string::npos);
   // An '&' or '*' inside a value is text, not an anchor.
   CHECK_NOTHROW(gsr::params::load_yaml_text("name: \"a&b*c\"\n", "fine.yaml"));
 }

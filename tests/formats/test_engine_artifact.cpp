@@ -145,7 +145,9 @@ TEST_CASE("a model switch out of range is refused with the dataset named") {
   // One past the last choice of each optional switch.
   const std::pair<std::string, std::uint8_t> bad[] = {{"model/tangential_spring", 2},
                                                       {"model/normal_law", std::uint8_t(NormalLaws::size)}};
-  for (const auto& [dataset, value] : bad) {
+  for (const auto& entry : bad) {
+    const std::string& dataset = entry.first;  // not a structured binding: clang 14 cannot capture one
+    const std::uint8_t value = entry.second;
     CAPTURE(dataset);
     const fs::path path = temp_file("bad.h5");
     {
