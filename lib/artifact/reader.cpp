@@ -1,11 +1,13 @@
 #include "artifact/reader.hpp"
 
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <system_error>
 
@@ -144,12 +146,30 @@ void ArtifactReader::survive_reading(const std::filesystem::path& path, const Ar
     ::_exit(code);
   }
   int status = 0;
-  while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {
+  for (;;) {
+    if (::waitpid(child, &status, WUNTRACED) < 0) {
+      if (errno == EINTR) continue;
+      return;  // nothing to wait for: read it directly
+    }
+    // Stopped from outside (kill -STOP): nobody else knows of this process to resume it.
+    if (WIFSTOPPED(status)) {
+      ::kill(child, SIGCONT);
+      continue;
+    }
+    break;
   }
-  if (WIFSIGNALED(status))
-    throw Error::input("damaged HDF5 file: the HDF5 library crashes reading it (signal " +
-                           std::to_string(WTERMSIG(status)) + ")",
+  if (!WIFSIGNALED(status)) return;
+  const int signal = WTERMSIG(status);
+  // Only a signal of the reading itself says the file is damaged; a process killed from
+  // outside (SIGKILL by hand or by the kernel's out-of-memory killer, SIGTERM) has not
+  // judged the file.
+  if (signal == SIGSEGV || signal == SIGBUS || signal == SIGILL || signal == SIGFPE || signal == SIGABRT)
+    throw Error::input("damaged HDF5 file: the HDF5 library crashes reading it (signal " + std::to_string(signal) + ")",
                        at(path));
+  throw Error::internal("the process that checks the file before reading it was killed from outside (signal " +
+                            std::to_string(signal) +
+                            "; SIGKILL is also the kernel's out-of-memory killer): the file was not judged",
+                        at(path));
 }
 
 ArtifactReader ArtifactReader::open(const std::filesystem::path& path, const ArtifactType& expected) {
@@ -170,6 +190,14 @@ void ArtifactReader::load(const ArtifactType& expected) {
     throw Error::input("no such artifact", at(path_));
   const std::uint64_t file_size = std::filesystem::file_size(path_, ec);
   if (ec || file_size == 0) throw Error::input("empty file, not an artifact", at(path_));
+  // The bytes the file occupies on disk. A sparse file (holes that read as zeros) can
+  // declare gigabytes in a few kilobytes; the writer never makes one. A filesystem that
+  // compresses may store less than the apparent size, hence the slack; one that reports
+  // no blocks at all is not judged.
+  struct stat status {};
+  const std::uint64_t stored = ::stat(path_.c_str(), &status) == 0 ? std::uint64_t(status.st_blocks) * 512 : 0;
+  const std::uint64_t most_declared = stored == 0 ? file_size : std::min(file_size, 4 * stored + (std::uint64_t{16} << 20));
+  std::uint64_t declared = 0;
   if (H5Fis_hdf5(path_.c_str()) <= 0)
     throw Error::input("not an HDF5 file (no HDF5 signature)", at(path_));
 
@@ -241,6 +269,10 @@ void ArtifactReader::load(const ArtifactType& expected) {
                                 " bytes can hold");
         count *= extent;
       }
+      declared += count * element_size(*element);
+      if (declared > most_declared)
+        throw Error::internal("its datasets declare " + std::to_string(declared) + " bytes and only " +
+                              std::to_string(stored) + " are stored on disk (a sparse file?)");
       d.bytes.resize(count * element_size(*element));
       if (count > 0)
         checked_status(H5Dread(set.get(), memory_type_of(*element), H5S_ALL, H5S_ALL, H5P_DEFAULT,

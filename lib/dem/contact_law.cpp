@@ -49,8 +49,6 @@
 //     step adds. With dt_inc = 0 (a force read without advancing) both rules add nothing.
 #include "dem/contact_law.hpp"
 
-#include <emmintrin.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -333,9 +331,8 @@ template <class V> void store(double* v, V x) { std::memcpy(v, &x, sizeof x); }
 // One 0/1 byte per lane of a comparison's result.
 inline void store_flags(std::uint8_t* out, bool m) { out[0] = m ? 1 : 0; }
 inline void store_flags(std::uint8_t* out, PackBits m) {
-  const int bits = _mm_movemask_pd((__m128d)m);
-  out[0] = bits & 1;
-  out[1] = (bits >> 1) & 1;
+  out[0] = m[0] != 0 ? 1 : 0;
+  out[1] = m[1] != 0 ? 1 : 0;
 }
 
 // Pass 1 for the kLanes<V> pairs rec[0..], into the block's arrays at k.

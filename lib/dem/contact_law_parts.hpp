@@ -195,10 +195,10 @@ decltype(auto) with_law(LawList<Laws...>, std::uint8_t index, F&& f) {
   using Result = decltype(f.template operator()<First>());
   std::uint8_t k = 0;
   if constexpr (std::is_void_v<Result>) {
-    ((k++ == index ? (f.template operator()<Laws>(), true) : false) || ...);
+    (void)((k++ == index ? (f.template operator()<Laws>(), true) : false) || ...);
   } else {
     Result r{};
-    ((k++ == index ? (r = f.template operator()<Laws>(), true) : false) || ...);
+    (void)((k++ == index ? (r = f.template operator()<Laws>(), true) : false) || ...);
     return r;
   }
 }

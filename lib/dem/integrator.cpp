@@ -45,19 +45,38 @@ namespace baseline {
 #include "dem/integrator_loops.inc"
 }  // namespace baseline
 
+// The wider loops exist on x86-64 only (vector_width.cpp offers them there); GCC takes the
+// target from a pragma, Clang (which ignores that pragma) from an attribute on every function.
+#if defined(__x86_64__)
+#if defined(__clang__)
+#pragma clang attribute push(__attribute__((target("avx2"))), apply_to = function)
+#else
 #pragma GCC push_options
 #pragma GCC target("avx2")
+#endif
 namespace avx2 {
 #include "dem/integrator_loops.inc"
 }  // namespace avx2
+#if defined(__clang__)
+#pragma clang attribute pop
+#pragma clang attribute push(__attribute__((target("avx512f"))), apply_to = function)
+#else
 #pragma GCC pop_options
-
 #pragma GCC push_options
 #pragma GCC target("avx512f")
+#endif
 namespace avx512 {
 #include "dem/integrator_loops.inc"
 }  // namespace avx512
+#if defined(__clang__)
+#pragma clang attribute pop
+#else
 #pragma GCC pop_options
+#endif
+#else
+namespace avx2 = baseline;
+namespace avx512 = baseline;
+#endif
 
 }  // namespace
 

@@ -1,17 +1,16 @@
 // The value types the contact law is written for: double (one pair) or Pack (two pairs in
-// one SSE2 register, the x86-64 baseline), with the few operations the law needs given the
-// same semantics on both. Packed IEEE operations round exactly as the scalar ones, and
-// sqrt is correctly rounded, so a pair gets the same bits either way and on every machine.
+// one 128-bit register: SSE2 on x86-64, NEON on aarch64, through the compiler's vector
+// extension), with the few operations the law needs given the same semantics on both.
+// Packed IEEE operations round exactly as the scalar ones, and sqrt is correctly rounded,
+// so a pair gets the same bits either way and on every machine.
 #pragma once
 
+#if defined(__SSE2__)
 #include <emmintrin.h>
+#endif
 
 #include <cmath>
 #include <cstdint>
-
-#if !defined(__SSE2__)
-#error "the contact loop needs SSE2 (the x86-64 baseline)"
-#endif
 
 namespace gsr::dem {
 
@@ -32,6 +31,10 @@ template <class V> V min_of(V a, V b) { return b < a ? b : a; }
 template <class V> V max_of(V a, V b) { return a < b ? b : a; }
 
 inline double square_root(double v) { return std::sqrt(v); }
+#if defined(__SSE2__)
 inline Pack square_root(Pack v) { return (Pack)_mm_sqrt_pd((__m128d)v); }
+#else
+inline Pack square_root(Pack v) { return Pack{std::sqrt(v[0]), std::sqrt(v[1])}; }
+#endif
 
 }  // namespace gsr::dem

@@ -1,9 +1,8 @@
 #include "dem/neighbor_list.hpp"
 
-#include <emmintrin.h>
-
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include "core/error.hpp"
@@ -19,19 +18,26 @@ bool NeighborList::needs_rebuild(const ParticleState& s) const {
   const double* yr = y_ref_.data();
   // Two discs at a time, in blocks without an exit inside a block (this runs every step;
   // the answer is the same as disc by disc).
+  // The compiler's 128-bit vectors (SSE2, NEON): the same comparisons as disc by disc.
+  using Pack = double __attribute__((vector_size(16)));
+  using PackBits = decltype(Pack{} < Pack{});
+  const auto load = [](const double* p) {
+    Pack v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  };
   const std::size_t n = s.size();
-  const __m128d limit = _mm_set1_pd(limit2);
+  const Pack limit = {limit2, limit2};
   constexpr std::size_t block = 256;
   std::size_t i = 0;
   for (; i + block <= n; i += block) {
-    __m128d moved = _mm_setzero_pd();
+    PackBits moved = {0, 0};
     for (std::size_t k = i; k < i + block; k += 2) {
-      const __m128d dx = _mm_sub_pd(_mm_loadu_pd(x + k), _mm_loadu_pd(xr + k));
-      const __m128d dy = _mm_sub_pd(_mm_loadu_pd(y + k), _mm_loadu_pd(yr + k));
-      const __m128d d2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
-      moved = _mm_or_pd(moved, _mm_cmpgt_pd(d2, limit));
+      const Pack dx = load(x + k) - load(xr + k);
+      const Pack dy = load(y + k) - load(yr + k);
+      moved |= (dx * dx + dy * dy) > limit;
     }
-    if (_mm_movemask_pd(moved)) return true;
+    if (moved[0] | moved[1]) return true;
   }
   for (; i < n; ++i) {
     const double dx = x[i] - xr[i], dy = y[i] - yr[i];

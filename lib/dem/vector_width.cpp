@@ -17,9 +17,11 @@ const char* vector_width_name(VectorWidth w) {
 
 std::vector<VectorWidth> supported_vector_widths() {
   std::vector<VectorWidth> widths{VectorWidth::baseline};
+#if defined(__x86_64__)
   __builtin_cpu_init();
   if (__builtin_cpu_supports("avx2")) widths.push_back(VectorWidth::avx2);
   if (__builtin_cpu_supports("avx512f")) widths.push_back(VectorWidth::avx512);
+#endif  // elsewhere (aarch64: NEON) the baseline is the one width
   return widths;
 }
 

@@ -227,7 +227,7 @@ std::string study_report(const StudyInputs& in) {
     if (profiles.contains(prep))
       for (const auto& [dir, unused] : profiles[prep]) fitted.push_back(dir);
     row("nu, " + degrees_list(fitted) + " deg jointly", prep, "-", nu_text(f.joint), "-");
-    const auto check_fit = [&](const std::string& which, const analysis::IsotropicFitRecord& fit) {
+    const auto check_fit = [&, prep = prep](const std::string& which, const analysis::IsotropicFitRecord& fit) {
       if (std::isnan(fit.se_bootstrap))
         warnings.push_back(prep + ", nu " + which + ": no bootstrap error (nan): fewer than 4 samples, or the "
                            "directions' profiles rest on different samples (a sample without a linear overload in one "

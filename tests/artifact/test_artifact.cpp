@@ -2,6 +2,7 @@
 // bad-input error (exit code 2) for every kind of damaged or foreign file.
 #include <doctest/doctest.h>
 #include <hdf5.h>
+#include <sys/stat.h>
 
 #include <bit>
 #include <cmath>
@@ -262,6 +263,25 @@ TEST_CASE("attributes that hold arrays and datasets larger than the file are ref
     H5Fclose(file);
     const std::string message = open_error(path);
     CHECK(message.find("declares more values than the file") != std::string::npos);
+    CHECK(message.find("dataset 'huge'") != std::string::npos);
+  }
+  SUBCASE("the same in a sparse file as large as the dataset: refused before gigabytes are read") {
+    hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hsize_t n = hsize_t{1} << 28;
+    hid_t space = H5Screate_simple(1, &n, nullptr);
+    hid_t set = H5Dcreate2(file, "huge", H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dclose(set);
+    H5Sclose(space);
+    H5Fclose(file);
+    fs::resize_file(path, (std::uintmax_t{1} << 31) + (std::uintmax_t{1} << 20));  // a hole, no blocks
+    struct stat status {};
+    REQUIRE(::stat(path.c_str(), &status) == 0);
+    if (std::uint64_t(status.st_blocks) * 512 > (std::uint64_t{1} << 24)) {
+      MESSAGE("this filesystem stores no holes: nothing to test");
+      return;
+    }
+    const std::string message = open_error(path);
+    CHECK(message.find("sparse file") != std::string::npos);
     CHECK(message.find("dataset 'huge'") != std::string::npos);
   }
 }

@@ -229,7 +229,9 @@ TEST_CASE("On a settled pile the largest accepted time step is stable; far past 
   const std::pair<Scheme, VerletVelocity> schemes[] = {{Scheme::gear4, VerletVelocity::extrapolated},
                                                        {Scheme::velocity_verlet, VerletVelocity::extrapolated},
                                                        {Scheme::velocity_verlet, VerletVelocity::half_step}};
-  for (const auto& [scheme, vv] : schemes) {
+  for (const auto& entry : schemes) {
+    const Scheme scheme = entry.first;  // not a structured binding: clang 14 cannot capture one
+    const VerletVelocity vv = entry.second;
     for (double zeta : {0.0, 0.1, 1.0}) {
       CAPTURE(int(scheme));
       CAPTURE(int(vv));

@@ -50,12 +50,14 @@ void check_law() {
       // Two pairs at once: each lane the scalar bits.
       const Pack fp = Law::force(k_n, Pack{delta, 0.5 * delta}, Pack{r[0], r[1]}, Pack{r[1], r[0]});
       const double f2 = Law::force(k_n, 0.5 * delta, r[1], r[0]);
-      CHECK(std::memcmp(&fp[0], &f, sizeof f) == 0);
-      CHECK(std::memcmp(&fp[1], &f2, sizeof f2) == 0);
+      const double fp0 = fp[0], fp1 = fp[1];  // a vector element has no address (clang)
+      CHECK(std::memcmp(&fp0, &f, sizeof f) == 0);
+      CHECK(std::memcmp(&fp1, &f2, sizeof f2) == 0);
       const Pack cp = Law::dashpot(Pack{c, c}, Pack{delta, 0.5 * delta}, Pack{r[0], r[1]}, Pack{r[1], r[0]});
       const double c2 = Law::dashpot(c, 0.5 * delta, r[1], r[0]);
-      CHECK(std::memcmp(&cp[0], &dashpot, sizeof dashpot) == 0);
-      CHECK(std::memcmp(&cp[1], &c2, sizeof c2) == 0);
+      const double cp0 = cp[0], cp1 = cp[1];
+      CHECK(std::memcmp(&cp0, &dashpot, sizeof dashpot) == 0);
+      CHECK(std::memcmp(&cp1, &c2, sizeof c2) == 0);
     }
   }
   // The run-time dispatch reaches this law.
