@@ -160,10 +160,11 @@ add_test(NAME cli.artifact.resealed-values
 set_tests_properties(cli.artifact.resealed-values PROPERTIES TIMEOUT 300)
 # Every edit of every dataset and attribute of every kind (values and shapes), resealed,
 # through every consumer in the DAG: refused naming the file and the dataset, or harmless.
-# Every 6th dataset and attribute here; `make -f Makefile.pipeline schema-sweep` runs all.
+# Every 12th dataset and attribute here (the readers' fuzzers make the same edits in
+# process, far faster: docs/fuzzing.md); `make -f Makefile.pipeline schema-sweep` runs all.
 add_test(NAME cli.artifact.schema-sweep
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/schema_sweep.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
-                 $<TARGET_FILE:reseal_artifact> 6)
+                 $<TARGET_FILE:reseal_artifact> 12)
 set_tests_properties(cli.artifact.schema-sweep PROPERTIES TIMEOUT 1800)
 # Outputs that would overwrite an input, a parameter file or a non-regular file: refused.
 add_test(NAME cli.stage.outputs-never-inputs
