@@ -1,5 +1,7 @@
 #include "response/static_network.hpp"
 
+#include <Eigen/SparseCore>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -179,22 +181,15 @@ std::shared_ptr<const StaticNetwork::Factorization> StaticNetwork::factor(const 
   }
   Matrix J(ndof, ndof);
   J.setFromTriplets(triplets.begin(), triplets.end());
+  J.makeCompressed();
   auto f = std::make_shared<Factorization>();
-  f->lu.compute(J);
-  if (f->lu.info() != Eigen::Success)
-    throw Error::internal("the stiffness matrix of the contact network is singular (" + f->lu.lastErrorMessage() +
-                          "): a grain or a group of grains is not held by its contacts");
+  f->lu = std::make_unique<SparseLu>(ndof, J.outerIndexPtr(), J.innerIndexPtr(), J.valuePtr());
   return f;
 }
 
 void StaticNetwork::solve(const Factorization& f, std::vector<double>& rhs) const {
-  Eigen::Map<Eigen::VectorXd> b(rhs.data(), static_cast<Eigen::Index>(rhs.size()));
-  Eigen::VectorXd d;
-  {
-    std::lock_guard<std::mutex> guard(f.lock);  // one solve at a time on a shared factorization
-    d = f.lu.solve(b);
-  }
-  b = d;
+  std::lock_guard<std::mutex> guard(f.lock);  // one solve at a time on a shared factorization
+  f.lu->solve(rhs);
 }
 
 void StaticNetwork::factorize(const StaticState& s) { reference_lu_ = factor(s); }

@@ -14,9 +14,6 @@
 //   net.write_back(s, snapshot);             // a snapshot at rest in that state
 #pragma once
 
-#include <Eigen/SparseCore>
-#include <Eigen/SparseLU>
-
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -25,6 +22,7 @@
 #include <vector>
 
 #include "dem/engine.hpp"
+#include "response/sparse_lu.hpp"
 
 namespace gsr::response {
 
@@ -111,7 +109,7 @@ class StaticNetwork {
 
  private:
   struct Factorization {
-    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+    std::unique_ptr<SparseLu> lu;
     mutable std::mutex lock;
   };
   std::shared_ptr<const Factorization> factor(const StaticState& s) const;  // J at s

@@ -1,0 +1,38 @@
+// The sparse LU factorization of the static solve (Eigen's SparseLU, COLAMD ordering)
+// behind an interface of plain arrays, in a translation unit of its own. Its supernodes
+// reach Eigen's dense kernels, whose SIMD form differs per instruction set (SSE2 on
+// x86-64; NEON fuses multiply-adds and blocks by 32 registers), so a vectorised build gives
+// other last bits on aarch64. Built with GSR_PORTABLE_SOLVE, this one unit uses Eigen's
+// scalar kernels instead, the same operations in the same order on every machine (docs/
+// reproducibility.md); Eigen is then compiled there under another namespace, so that its
+// scalar templates never meet the vectorised ones of the other units (one definition each).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace gsr::response {
+
+class SparseLu {
+ public:
+  // Factorizes the n x n matrix stored by columns (Eigen's compressed storage): column c
+  // holds rows[starts[c] .. starts[c + 1]) with those values. A singular matrix is an
+  // internal gsr::Error with SparseLU's message.
+  SparseLu(std::int64_t n, const int* starts, const int* rows, const double* values);
+  ~SparseLu();
+  SparseLu(const SparseLu&) = delete;
+  SparseLu& operator=(const SparseLu&) = delete;
+
+  // rhs := A^-1 rhs.
+  void solve(std::vector<double>& rhs) const;
+
+  // "vectorised" or "scalar (portable)": how this build's kernels are compiled.
+  static const char* kernels();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gsr::response
