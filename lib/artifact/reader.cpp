@@ -116,18 +116,16 @@ std::vector<std::string> list_datasets(hid_t file) {
   return names;
 }
 
+bool crash_guard = true;  // ArtifactReader::set_crash_guard
+
 }  // namespace
+
+void ArtifactReader::set_crash_guard(bool on) { crash_guard = on; }
 
 // libhdf5 1.10 can crash (not fail) on some damaged object headers, depending on what
 // earlier reads left in its recycled memory. A forked child, whose memory is an exact copy
 // of ours, reads the file first: it does exactly what we would do, so if it survives, so
 // will we, and if it crashes, the file is refused as bad input instead of killing the stage.
-namespace {
-bool crash_guard = true;
-}  // namespace
-
-void ArtifactReader::set_crash_guard(bool on) { crash_guard = on; }
-
 void ArtifactReader::survive_reading(const std::filesystem::path& path, const ArtifactType& expected) {
   if (!crash_guard) return;
   std::fflush(nullptr);

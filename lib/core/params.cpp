@@ -364,7 +364,10 @@ void refuse_duplicate_keys(const YAML::Node& node, const std::string& name, cons
 class StructureGuard : public YAML::EventHandler {
  public:
   explicit StructureGuard(const std::string& name) : name_(name) {}
-  void OnDocumentStart(const YAML::Mark& mark) override { document_mark = mark; }
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    document_mark = mark;
+    at_document_start_ = true;
+  }
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { node(mark, anchor); }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { refuse(mark, "an alias (*name)"); }
@@ -384,6 +387,8 @@ class StructureGuard : public YAML::EventHandler {
  private:
   static constexpr int kMaxDepth = 16;  // a workflow file nests 3 levels
   void node(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    if (at_document_start_) document_mark = mark;  // a document is where its first node is
+    at_document_start_ = false;
     if (anchor != YAML::NullAnchor) refuse(mark, "an anchor (&name)");
   }
   void open(const YAML::Mark& mark, YAML::anchor_t anchor) {
@@ -398,6 +403,7 @@ class StructureGuard : public YAML::EventHandler {
   }
   const std::string& name_;
   int depth_ = 0;
+  bool at_document_start_ = false;
 
  public:
   YAML::Mark document_mark;  // where the last document began

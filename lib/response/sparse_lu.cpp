@@ -19,11 +19,17 @@ namespace gsr::response {
 
 namespace {
 
-// The blocking of this unit's Eigen (its own, under GSR_PORTABLE_SOLVE) pinned as in
-// core/eigen_blocking.hpp, before its first dense product.
+// The blocking pinned before the first dense product (core/eigen_blocking.hpp). Under
+// GSR_PORTABLE_SOLVE this unit's Eigen is its own and is pinned here, once; otherwise it is
+// the program's one Eigen, pinned once for all (a test may then set other sizes after the
+// pin, to show that they would change bits).
 void pin_this_units_blocking() {
+#if defined(GSR_PORTABLE_SOLVE)
   static std::once_flag once;
   std::call_once(once, [] { Eigen::setCpuCacheSizes(pinned_l1_cache, pinned_l2_cache, pinned_l3_cache); });
+#else
+  pin_eigen_blocking();
+#endif
 }
 
 }  // namespace
