@@ -418,8 +418,8 @@ YAML::Node load_yaml_text(const std::string& text, const std::string& name) {
     YAML::Parser parser(stream);
     StructureGuard guard(name);
     // Stopped at the second document: yaml-cpp 0.7 reads a stray ',' at the top level as
-    // an endless stream of empty documents (its issue 1040), so the loop must not wait
-    // for the stream's end, and LoadAll may not run at all.
+    // an endless stream of empty documents (later releases stop), so the loop must not
+    // wait for the stream's end, and LoadAll may not run at all.
     for (int documents = 0; parser.HandleNextDocument(guard);)
       if (++documents > 1)
         throw Error::input("more than one YAML document ('---', or a stray ',' at the top level)",

@@ -87,6 +87,17 @@ haddr_t data_offset(const fs::path& path, const char* dataset) {
   return offset;
 }
 
+// Adds a dataset "huge" of 2^28 doubles that is declared, never written.
+void declare_huge_dataset(const fs::path& path) {
+  hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const hsize_t n = hsize_t{1} << 28;
+  hid_t space = H5Screate_simple(1, &n, nullptr);
+  hid_t set = H5Dcreate2(file, "huge", H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Dclose(set);
+  H5Sclose(space);
+  H5Fclose(file);
+}
+
 void flip_byte(const fs::path& path, std::streamoff offset) {
   std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
   f.seekg(offset);
@@ -254,25 +265,13 @@ TEST_CASE("attributes that hold arrays and datasets larger than the file are ref
     CHECK(open_error(path).find("4000 values where one is expected") != std::string::npos);
   }
   SUBCASE("a dataset of 2^28 values declared in a small file") {
-    hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    const hsize_t n = hsize_t{1} << 28;
-    hid_t space = H5Screate_simple(1, &n, nullptr);
-    hid_t set = H5Dcreate2(file, "huge", H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    H5Dclose(set);
-    H5Sclose(space);
-    H5Fclose(file);
+    declare_huge_dataset(path);
     const std::string message = open_error(path);
     CHECK(message.find("declares more values than the file") != std::string::npos);
     CHECK(message.find("dataset 'huge'") != std::string::npos);
   }
   SUBCASE("the same in a sparse file as large as the dataset: refused before gigabytes are read") {
-    hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
-    const hsize_t n = hsize_t{1} << 28;
-    hid_t space = H5Screate_simple(1, &n, nullptr);
-    hid_t set = H5Dcreate2(file, "huge", H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    H5Dclose(set);
-    H5Sclose(space);
-    H5Fclose(file);
+    declare_huge_dataset(path);
     fs::resize_file(path, (std::uintmax_t{1} << 31) + (std::uintmax_t{1} << 20));  // a hole, no blocks
     struct stat status {};
     REQUIRE(::stat(path.c_str(), &status) == 0);

@@ -23,6 +23,7 @@
 #include "formats/response_artifact.hpp"
 #include "formats/schemas.hpp"
 #include "fuzz/edit_program.hpp"
+#include "fuzz/finding.hpp"
 
 #ifndef GSR_FUZZ_FORMAT
 #error "GSR_FUZZ_FORMAT names the artifact format this target fuzzes"
@@ -41,10 +42,7 @@ struct Base {
 std::vector<Base> bases;
 std::filesystem::path work_file;
 
-[[noreturn]] void finding(const std::string& what) {
-  std::fprintf(stderr, "FINDING (%s): %s\n", GSR_FUZZ_FORMAT, what.c_str());
-  std::abort();
-}
+[[noreturn]] void finding(const std::string& what) { gsr::fuzz::finding(GSR_FUZZ_FORMAT, what); }
 
 std::vector<std::string> peak_directions_of(const gsr::test_support::ArtifactCopy& copy) {
   std::vector<std::string> dirs;
@@ -119,14 +117,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const std::exception&) {
     return 0;  // not writable as an artifact (a name HDF5 refuses, a clash): nothing to read
   }
-  try {
-    read_as_consumers_do(work_file, base);
-  } catch (const gsr::Error& e) {
-    if (e.kind() != gsr::ErrorKind::bad_input) finding("an internal error on bad input: " + std::string(e.what()));
-    if (e.context().file.find(work_file.string()) != 0)
-      finding("a refusal that does not name the file: " + std::string(e.what()));
-  } catch (const std::exception& e) {
-    finding("an exception that is not a refusal: " + std::string(e.what()));
-  }
+  gsr::fuzz::expect_accepted_or_refused(GSR_FUZZ_FORMAT, work_file, [&] { read_as_consumers_do(work_file, base); });
   return 0;
 }

@@ -16,15 +16,11 @@
 #include "core/params.hpp"
 #include "core/workflow.hpp"
 #include "pipeline/plan.hpp"
+#include "fuzz/finding.hpp"
 
 namespace {
 
 std::filesystem::path work_file;
-
-[[noreturn]] void finding(const std::string& what) {
-  std::fprintf(stderr, "FINDING (yaml): %s\n", what.c_str());
-  std::abort();
-}
 
 // Accepted parameters write a canonical text that reads back as the same parameters.
 template <class Params>
@@ -35,9 +31,9 @@ void check_round_trip(const Params& p) {
     again = gsr::params::canonical_text(
         gsr::params::from_yaml<Params>(gsr::params::load_yaml_text(text.empty() ? "{}" : text, "canonical"), "canonical"));
   } catch (const gsr::Error& e) {
-    finding("canonical text refused when read back: " + std::string(e.what()) + "\n" + text);
+    gsr::fuzz::finding("yaml", "canonical text refused when read back: " + std::string(e.what()) + "\n" + text);
   }
-  if (again != text) finding("canonical text does not read back as itself:\n" + text + "---\n" + again);
+  if (again != text) gsr::fuzz::finding("yaml", "canonical text does not read back as itself:\n" + text + "---\n" + again);
 }
 
 #ifdef GSR_FUZZ_YAML_WORKFLOW
@@ -82,14 +78,6 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  try {
-    read_text(text);
-  } catch (const gsr::Error& e) {
-    if (e.kind() != gsr::ErrorKind::bad_input) finding("an internal error on bad input: " + std::string(e.what()));
-    if (e.context().file.find(work_file.string()) != 0)
-      finding("a refusal that does not name the file: " + std::string(e.what()));
-  } catch (const std::exception& e) {
-    finding("an exception that is not a refusal: " + std::string(e.what()));
-  }
+  gsr::fuzz::expect_accepted_or_refused("yaml", work_file, [&] { read_text(text); });
   return 0;
 }
