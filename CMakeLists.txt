@@ -32,9 +32,9 @@ if(GSR_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 # The static solve's sparse LU with Eigen's scalar kernels (lib/response/sparse_lu.hpp):
-# the same bits on x86-64 and aarch64, other last bits than golden/ (which the default,
-# vectorised kernels give).
-option(GSR_PORTABLE_SOLVE "Build the static solve's sparse LU with scalar kernels" OFF)
+# the same bits on x86-64 and aarch64, those golden/ pins. OFF: Eigen's vectorised
+# kernels, whose last bits depend on the vector width (SSE2 and NEON differ).
+option(GSR_PORTABLE_SOLVE "Build the static solve's sparse LU with scalar kernels" ON)
 # The readers' fuzzers (tests/fuzz): clang's libFuzzer, coverage instrumentation in every
 # library, AddressSanitizer and UndefinedBehaviorSanitizer.
 option(GSR_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)

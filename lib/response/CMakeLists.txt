@@ -3,7 +3,7 @@
 add_library(gsr_response STATIC static_network.cpp sparse_lu.cpp load_points.cpp overload.cpp network_stiffness.cpp
             response_study.cpp)
 # GSR_PORTABLE_SOLVE: the sparse LU with Eigen's scalar kernels, the same bits on every
-# instruction set (sparse_lu.hpp). Off: Eigen's SIMD kernels, the bits of golden/.
+# instruction set, the bits of golden/ (sparse_lu.hpp). Off: Eigen's SIMD kernels.
 if(GSR_PORTABLE_SOLVE)
   set_source_files_properties(sparse_lu.cpp PROPERTIES COMPILE_DEFINITIONS GSR_PORTABLE_SOLVE)
 endif()

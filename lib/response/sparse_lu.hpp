@@ -2,8 +2,8 @@
 // behind an interface of plain arrays, in a translation unit of its own. Its supernodes
 // reach Eigen's dense kernels, whose SIMD form differs per instruction set (SSE2 on
 // x86-64; NEON fuses multiply-adds and blocks by 32 registers), so a vectorised build gives
-// other last bits on aarch64. Built with GSR_PORTABLE_SOLVE, this one unit uses Eigen's
-// scalar kernels instead, the same operations in the same order on every machine (docs/
+// other last bits on aarch64. With GSR_PORTABLE_SOLVE (the default), this one unit uses
+// Eigen's scalar kernels instead, the same operations in the same order on every machine (docs/
 // reproducibility.md); Eigen is then compiled there under another namespace, so that its
 // scalar templates never meet the vectorised ones of the other units (one definition each).
 #pragma once
