@@ -1,16 +1,22 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages the project needs -- only those missing, so a machine
 # that has them all does nothing. Needs root for apt-get; otherwise prints the exact
-# command and exits 2. Extra packages (e.g. lammps for the benchmark) may be passed as
-# arguments.
+# command and exits 2. --tests: also what the test suite needs. Extra packages (e.g.
+# lammps for the benchmark) may be passed as arguments.
 set -euo pipefail
+# What the build and a study need.
 packages=(cmake g++ make pkg-config libeigen3-dev libsundials-dev libhdf5-dev hdf5-tools
           libyaml-cpp-dev libboost-program-options-dev doctest-dev libssl-dev libsleef-dev
-          gnuplot-nox qemu-user strace slurm-wlm munge python3 "$@")
-# qemu-user: the tests run the static solve on other emulated CPUs (tests/response/emulate_machine.sh);
-# strace: a test traces every stage to show it writes nothing outside its outputs;
-# slurm-wlm, munge: a test runs the pipeline on a local SLURM cluster (scripts/local-slurm.sh);
-# python3: a test runs the Python example of docs/export.md.
+          gnuplot-nox)
+if [ "${1-}" = --tests ]; then
+  shift
+  # qemu-user: the tests run the static solve on other emulated CPUs (tests/response/emulate_machine.sh);
+  # strace: a test traces every stage to show it writes nothing outside its outputs;
+  # slurm-wlm, munge: a test runs the pipeline on a local SLURM cluster (scripts/local-slurm.sh);
+  # python3: a test runs the Python example of docs/export.md.
+  packages+=(qemu-user strace slurm-wlm munge python3)
+fi
+packages+=("$@")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
