@@ -18,8 +18,38 @@ function(gsr_add_doctest name)
   doctest_discover_tests(${name} PROPERTIES LABELS unit)
   if(T_NO_FMA_TOO)
     add_test(NAME ${name}.no-fma COMMAND ${GSR_NO_FMA} $<TARGET_FILE:${name}>)
-    set_tests_properties(${name}.no-fma PROPERTIES SKIP_RETURN_CODE 77)
+    set_tests_properties(${name}.no-fma PROPERTIES SKIP_RETURN_CODE 77 LABELS unit)
   endif()
+endfunction()
+
+# Labels the tests of the calling folder by what they run (ctest -L LABEL; the doctest
+# cases carry "unit" already): golden (a study against the goldens), pipeline (stages and
+# the DAG as a user runs them), docs, fuzz. Called at the end of every folder that adds
+# tests with add_test.
+function(gsr_label_tests)
+  get_property(tests DIRECTORY PROPERTY TESTS)
+  foreach(t IN LISTS tests)
+    if(t MATCHES "^golden[.]")
+      set(label golden)
+    elseif(t MATCHES "^docs[.]")
+      set(label docs)
+    elseif(t MATCHES "^fuzz[.]")
+      set(label fuzz)
+    else()
+      set(label pipeline)
+    endif()
+    set_property(TEST ${t} APPEND PROPERTY LABELS ${label})
+  endforeach()
+endfunction()
+
+# The tests ARGN need a whole ci run: they copy the one the fixture fixture.ci-study makes
+# (tests/cli/ci_study_fixture.sh) instead of each rerunning the study.
+set(GSR_CI_STUDY ${CMAKE_BINARY_DIR}/test-fixtures/runs/ci)
+function(gsr_uses_ci_study)
+  foreach(t IN LISTS ARGN)
+    set_property(TEST ${t} APPEND PROPERTY FIXTURES_REQUIRED ci_study)
+    set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT GSR_CI_STUDY=${GSR_CI_STUDY})
+  endforeach()
 endfunction()
 
 # One folder per library of lib/ (its unit and physics tests), and cli/ (the stages and
@@ -49,3 +79,4 @@ set_tests_properties(slurm.ci-study PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE SKIP_
 # The docs' result numbers against the generated reports the goldens pin.
 add_test(NAME docs.readers-in-one-module COMMAND ${CMAKE_SOURCE_DIR}/tests/docs/readers_in_one_module.sh ${CMAKE_SOURCE_DIR})
 add_test(NAME docs.numbers-from-runs COMMAND ${CMAKE_SOURCE_DIR}/tests/docs/numbers_from_runs.sh ${CMAKE_SOURCE_DIR})
+gsr_label_tests()

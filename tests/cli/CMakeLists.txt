@@ -228,3 +228,11 @@ set_tests_properties(cli.artifact-check.corrupted-dataset cli.equilibrate.bad-in
                      cli.coarse-grain.bad-input cli.report.bad-input cli.sweep.bad-input
                      cli.artifact.resealed-values cli.stage.outputs-never-inputs
                      PROPERTIES LABELS input)
+# The ci study the tests below copy (gsr_uses_ci_study).
+add_test(NAME fixture.ci-study
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ci_study_fixture.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                 ${CMAKE_BINARY_DIR}/test-fixtures)
+set_tests_properties(fixture.ci-study PROPERTIES FIXTURES_SETUP ci_study TIMEOUT 300)
+gsr_uses_ci_study(golden.detects-changes cli.artifact.flip-sweep cli.artifact.resealed-values cli.artifact.schema-sweep
+                  cli.stage.outputs-never-inputs cli.pipeline.disk-full cli.report.bad-input cli.sweep.bad-input)
+gsr_label_tests()

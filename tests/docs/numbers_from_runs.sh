@@ -10,7 +10,12 @@
 #    prints for the two generated reports (checked here);
 # 3. each passage between
 #      <!-- output of scripts/compare-reports.sh A B -->  and  <!-- end output -->
-#    is exactly what that command prints (A and B: generated reports of step 1).
+#    is exactly what that command prints (A and B: generated reports of step 1);
+# 4. in the result docs (docs/results-*.md, docs/angles.md, docs/fast-model.md) every
+#    number with a decimal point outside code blocks is in a passage of step 2 or 3, or in
+#    a dated record of a run that is not kept, between
+#      <!-- measured YYYY-MM-DD, program VERSION ... -->  and  <!-- end measured -->
+#    (VERSION: the program version of the run, 7 to 12 hexadecimal digits).
 # usage: numbers_from_runs.sh SOURCE_DIR
 set -euo pipefail
 cd "$1"
@@ -60,5 +65,28 @@ for doc in docs/*.md; do
     else outputs=$((outputs + 1)); fi
   done < <(grep -n -o '<!-- output of .* -->' "$doc" | sed -E 's/<!-- output of (.*) -->/\1/')
 done
-[ $fail = 0 ] && echo "numbers_from_runs: $pinned generated files as their goldens pin them, $checked numbers checked, $outputs command outputs as quoted"
+measured=0
+for doc in docs/results-*.md docs/angles.md docs/fast-model.md; do
+  state="" line_no=0 code=0
+  while IFS= read -r line; do
+    line_no=$((line_no + 1))
+    case $line in '```'*) code=$((1 - code)); continue;; esac
+    [ $code = 0 ] || continue
+    if [[ $line == *"<!-- numbers from "* || $line == *"<!-- output of "* ]]; then state=run; continue; fi
+    if [[ $line == *"<!-- measured "* ]]; then
+      [[ $line =~ \<!--\ measured\ [0-9]{4}-[0-9]{2}-[0-9]{2},\ program\ [0-9a-f]{7,12}[^0-9a-f] ]] ||
+        { echo "$doc:$line_no: a measured block names its date and program version: <!-- measured YYYY-MM-DD, program VERSION ... -->" >&2; fail=1; }
+      state=measured; continue
+    fi
+    if [[ $line == *"<!-- end numbers -->"* || $line == *"<!-- end output -->"* || $line == *"<!-- end measured -->"* ]]; then state=""; continue; fi
+    n=$({ grep -oE '[0-9]+\.[0-9]+' <<< "$line" || true; } | wc -l)
+    [ "$n" = 0 ] && continue
+    case $state in
+      measured) measured=$((measured + n));;
+      run) ;;
+      *) echo "$doc:$line_no: $n number(s) neither from a run nor in a measured block: $line" >&2; fail=1;;
+    esac
+  done < "$doc"
+done
+[ $fail = 0 ] && echo "numbers_from_runs: $pinned generated files as their goldens pin them, $checked numbers checked, $outputs command outputs as quoted, $measured numbers in dated records"
 exit $fail

@@ -36,4 +36,6 @@ if(NOT GSR_FUZZ)
   add_test(NAME fuzz.replay-corpus
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzers.sh replay ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
   set_tests_properties(fuzz.replay-corpus PROPERTIES TIMEOUT 600)
+  gsr_uses_ci_study(fuzz.replay-corpus)
 endif()
+gsr_label_tests()

@@ -9,3 +9,4 @@ target_link_libraries(emulate_machine PRIVATE gsr_response)
 target_include_directories(emulate_machine PRIVATE ${CMAKE_SOURCE_DIR}/tests/dem)
 add_test(NAME response.emulate-machine
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/emulate_machine.sh $<TARGET_FILE:emulate_machine>)
+gsr_label_tests()
