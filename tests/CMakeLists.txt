@@ -76,7 +76,9 @@ add_subdirectory(fuzz)
 add_test(NAME slurm.ci-study COMMAND ${CMAKE_SOURCE_DIR}/tests/slurm/test_slurm.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(slurm.ci-study PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
 
-# The docs' result numbers against the generated reports the goldens pin.
+# The docs against the code and the runs: the dataset names read in one module, the
+# dependency rules, the result numbers against the generated reports the goldens pin.
 add_test(NAME docs.readers-in-one-module COMMAND ${CMAKE_SOURCE_DIR}/tests/docs/readers_in_one_module.sh ${CMAKE_SOURCE_DIR})
+add_test(NAME docs.dependency-rules COMMAND ${CMAKE_SOURCE_DIR}/tests/docs/dependency_rules.sh ${CMAKE_SOURCE_DIR})
 add_test(NAME docs.numbers-from-runs COMMAND ${CMAKE_SOURCE_DIR}/tests/docs/numbers_from_runs.sh ${CMAKE_SOURCE_DIR})
 gsr_label_tests()
