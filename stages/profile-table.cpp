@@ -32,13 +32,17 @@ std::string fit_tables(const gsr::artifact::ArtifactReader& in, std::map<std::st
   // Every load direction of the fit: those with a joint-fit curve.
   const std::vector<std::string> dirs = gsr::analysis::fit_curve_directions(in, "joint");
   for (const std::string& dir : dirs) {
-    const std::string j = gsr::analysis::fit_curve_group("joint", dir);
-    const auto x = in.doubles(j + "x_over_h"), zz = in.doubles(j + "h_sigma_zz"), xz = in.doubles(j + "h_sigma_xz");
+    const gsr::analysis::FitCurve joint = *gsr::analysis::read_fit_curve(in, "joint", dir);
+    const auto &x = joint.x_over_h, &zz = joint.h_sigma_zz, &xz = joint.h_sigma_xz;
     std::vector<double> vzz(x.size(), NAN), vxz(x.size(), NAN);
     if (has_vertical) {
-      const std::string v = gsr::analysis::fit_curve_group("vertical", dir);
-      vzz = in.doubles(v + "h_sigma_zz");
-      vxz = in.doubles(v + "h_sigma_xz");
+      const auto vertical = gsr::analysis::read_fit_curve(in, "vertical", dir);
+      if (!vertical)
+        throw gsr::Error::input("a vertical fit without its curve", {.file = in.path().string(),
+                                                                     .key = gsr::analysis::fit_curve_group("vertical", dir) + "x_over_h",
+                                                                     .expected = "the curve of every direction"});
+      vzz = vertical->h_sigma_zz;
+      vxz = vertical->h_sigma_xz;
     }
     // The fitted nu ride along in two constant columns, for the figures' legends.
     const double nu_joint = fit.joint.nu, nu_vertical = has_vertical ? fit.vertical->nu : NAN;

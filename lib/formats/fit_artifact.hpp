@@ -72,6 +72,15 @@ inline void write_fit_curve(artifact::ArtifactWriter& out, const std::string& fi
   out.write(g + "h_sigma_xz", h_sigma_xz, "1", theory + " h sigma_xz / F0 on the profile's x grid");
 }
 
+// One theory curve as read back, or nullopt when the artifact has no curve of `fit` for
+// `direction` (the schema has checked the three datasets' extents agree).
+inline std::optional<FitCurve> read_fit_curve(const artifact::ArtifactReader& in, const std::string& fit,
+                                              const std::string& direction) {
+  const std::string g = fit_curve_group(fit, direction);
+  if (!in.has(g + "x_over_h")) return std::nullopt;
+  return FitCurve{direction, in.doubles(g + "x_over_h"), in.doubles(g + "h_sigma_zz"), in.doubles(g + "h_sigma_xz")};
+}
+
 // The group of one direction's peaks by one estimator ("raw", "orthotropic").
 inline std::string peaks_group(const std::string& estimator, const std::string& direction) {
   return "peaks/" + estimator + "/" + direction + "/";

@@ -67,26 +67,28 @@ for doc in docs/*.md; do
 done
 measured=0
 for doc in docs/results-*.md docs/angles.md docs/fast-model.md; do
-  state="" line_no=0 code=0
-  while IFS= read -r line; do
-    line_no=$((line_no + 1))
-    case $line in '```'*) code=$((1 - code)); continue;; esac
-    [ $code = 0 ] || continue
-    if [[ $line == *"<!-- numbers from "* || $line == *"<!-- output of "* ]]; then state=run; continue; fi
-    if [[ $line == *"<!-- measured "* ]]; then
-      [[ $line =~ \<!--\ measured\ [0-9]{4}-[0-9]{2}-[0-9]{2},\ program\ [0-9a-f]{7,12}[^0-9a-f] ]] ||
-        { echo "$doc:$line_no: a measured block names its date and program version: <!-- measured YYYY-MM-DD, program VERSION ... -->" >&2; fail=1; }
-      state=measured; continue
-    fi
-    if [[ $line == *"<!-- end numbers -->"* || $line == *"<!-- end output -->"* || $line == *"<!-- end measured -->"* ]]; then state=""; continue; fi
-    n=$({ grep -oE '[0-9]+\.[0-9]+' <<< "$line" || true; } | wc -l)
-    [ "$n" = 0 ] && continue
-    case $state in
-      measured) measured=$((measured + n));;
-      run) ;;
-      *) echo "$doc:$line_no: $n number(s) neither from a run nor in a measured block: $line" >&2; fail=1;;
-    esac
-  done < "$doc"
+  # awk prints one line per offence and, last, "measured N".
+  out=$(awk -v doc="$doc" '
+    /^```/ { code = !code; next }
+    code { next }
+    /<!-- (numbers from|output of) / { state = "run"; next }
+    /<!-- measured / {
+      if ($0 !~ /<!-- measured [0-9][0-9][0-9][0-9]-[0-9][0-9]-[0-9][0-9], program [0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f][0-9a-f]*[^0-9a-f]/)
+        print doc ":" NR ": a measured block names its date and program version: <!-- measured YYYY-MM-DD, program VERSION ... -->"
+      state = "measured"; next
+    }
+    /<!-- end (numbers|output|measured) -->/ { state = ""; next }
+    {
+      line = $0; n = 0
+      while (match(line, /[0-9]+\.[0-9]+/)) { n++; line = substr(line, RSTART + RLENGTH) }
+      if (n == 0) next
+      if (state == "measured") measured += n
+      else if (state != "run") print doc ":" NR ": " n " number(s) neither from a run nor in a measured block: " $0
+    }
+    END { print "measured " measured + 0 }' "$doc")
+  bad=$(grep -v '^measured ' <<< "$out" || true)
+  [ -z "$bad" ] || { echo "$bad" >&2; fail=1; }
+  measured=$((measured + $(sed -n 's/^measured //p' <<< "$out")))
 done
 [ $fail = 0 ] && echo "numbers_from_runs: $pinned generated files as their goldens pin them, $checked numbers checked, $outputs command outputs as quoted, $measured numbers in dated records"
 exit $fail
