@@ -50,6 +50,11 @@ SparseLu::SparseLu(std::int64_t n, const int* starts, const int* rows, const dou
 
 SparseLu::~SparseLu() = default;
 
+void SparseLu::set_cache_sizes_for_test(std::ptrdiff_t l1, std::ptrdiff_t l2, std::ptrdiff_t l3, bool after_pin) {
+  if (after_pin) pin_this_units_blocking();
+  Eigen::setCpuCacheSizes(l1, l2, l3);
+}
+
 void SparseLu::solve(std::vector<double>& rhs) const {
   Eigen::Map<Eigen::VectorXd> b(rhs.data(), static_cast<Eigen::Index>(rhs.size()));
   const Eigen::VectorXd x = impl_->lu.solve(b);

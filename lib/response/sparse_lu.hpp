@@ -8,6 +8,7 @@
 // scalar templates never meet the vectorised ones of the other units (one definition each).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -26,6 +27,13 @@ class SparseLu {
 
   // rhs := A^-1 rhs.
   void solve(std::vector<double>& rhs) const;
+
+  // For the tests that emulate other machines (tests/response/emulate_machine.cpp): sets the
+  // cache sizes from which this unit's Eigen sizes the blocks of its dense kernels. With
+  // after_pin false, as a CPU with those caches would report them: the pin before the first
+  // factorization replaces them. With after_pin true they replace the pin, to show that the
+  // sizes would change bits.
+  static void set_cache_sizes_for_test(std::ptrdiff_t l1, std::ptrdiff_t l2, std::ptrdiff_t l3, bool after_pin);
 
   // "vectorised" or "scalar (portable)": how this build's kernels are compiled.
   static const char* kernels();

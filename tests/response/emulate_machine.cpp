@@ -24,6 +24,7 @@
 #include "core/sha256.hpp"
 #include "dem/engine.hpp"
 #include "helpers.hpp"
+#include "response/sparse_lu.hpp"
 #include "response/static_network.hpp"
 
 using namespace gsr;
@@ -65,13 +66,21 @@ int main(int argc, char** argv) {
   const std::ptrdiff_t l1 = emulate_caches ? std::atol(argv[2]) : 0, l2 = emulate_caches ? std::atol(argv[3]) : 0,
                        l3 = emulate_caches ? std::atol(argv[4]) : 0;
   const bool unpinned = argc == 6 && std::string(argv[5]) == "--unpinned";
-  if (emulate_caches) Eigen::setCpuCacheSizes(l1, l2, l3);  // the CPU this run pretends to be
+  // The CPU this run pretends to be, for the program's Eigen and for the sparse LU's own
+  // (sparse_lu.hpp: the same one in a vectorised build).
+  if (emulate_caches) {
+    Eigen::setCpuCacheSizes(l1, l2, l3);
+    response::SparseLu::set_cache_sizes_for_test(l1, l2, l3, false);
+  }
 
   const dem::Packing p = lattice(48, 48);
   const dem::EngineParams params = dem::test::paper_params(p, 1.0, 0.5);
   const dem::Engine engine(p, params);
   const response::StaticNetwork net(engine.snapshot(), params);
-  if (unpinned) Eigen::setCpuCacheSizes(l1, l2, l3);
+  if (unpinned) {
+    Eigen::setCpuCacheSizes(l1, l2, l3);
+    response::SparseLu::set_cache_sizes_for_test(l1, l2, l3, true);
+  }
   const response::StaticState s = net.state();
 
   // One vertical and one oblique point load on each of two top grains, shared among the threads.
