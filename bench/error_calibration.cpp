@@ -145,24 +145,32 @@ int main(int argc, char** argv) {
         truth = orthotropic_theory(noise, kTrueC);
         numbers.names = {"C11/C33", "C13/C33", "C55/C33"};
         numbers.truth = {kTrueC.c11, kTrueC.c13, kTrueC.c55};
-        // The shear maximum of each direction by both estimators (profile_peaks.hpp); the
-        // raw estimator's truth is its value on the noiseless theory.
+        // The peaks of each direction by both estimators (profile_peaks.hpp): height and
+        // position of the shear maximum and of the sigma_zz maximum; the raw estimator's
+        // truth is its value on the noiseless theory.
+        const char* peak_names[] = {"shear max", "shear max x/h", "zz max", "zz max x/h"};
         for (std::size_t d = 0; d < noise.geometry.size(); ++d) {
           MeasuredProfile exact = noise.geometry[d];
           exact.zz = truth.zz[d];
           exact.xz = truth.xz[d];
-          const std::string tag = params::format_number(noise.geometry[d].theta_deg) + " deg";
-          numbers.names.push_back("raw shear max " + tag);
-          numbers.truth.push_back(raw_peaks(exact).xz_height);
-          numbers.names.push_back("fitted shear max " + tag);
-          numbers.truth.push_back(orthotropic_curve_peaks(exact, kTrueC).xz_height);
+          const std::string tag = " " + params::format_number(noise.geometry[d].theta_deg) + " deg";
+          const auto raw = raw_peaks(exact).values(), fitted = orthotropic_curve_peaks(exact, kTrueC).values();
+          for (std::size_t q = 0; q < raw.size(); ++q) {
+            numbers.names.push_back(std::string("raw ") + peak_names[q] + tag);
+            numbers.truth.push_back(raw[q]);
+            numbers.names.push_back(std::string("fitted ") + peak_names[q] + tag);
+            numbers.truth.push_back(fitted[q]);
+          }
         }
         numbers.fit = [](const std::vector<MeasuredProfile>& d) {
           const auto f = fit_orthotropic(d, isotropic_constants(fit_nu(d, 0.0, 0.49).nu));
           std::vector<double> v{f.c.c11, f.c.c13, f.c.c55};
           for (const MeasuredProfile& p : d) {
-            v.push_back(raw_peaks(p).xz_height);
-            v.push_back(orthotropic_curve_peaks(p, f.c).xz_height);
+            const auto raw = raw_peaks(p).values(), fitted = orthotropic_curve_peaks(p, f.c).values();
+            for (std::size_t q = 0; q < raw.size(); ++q) {
+              v.push_back(raw[q]);
+              v.push_back(fitted[q]);
+            }
           }
           v.push_back(f.chi2_per_dof);
           return v;
