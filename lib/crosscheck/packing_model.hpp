@@ -78,7 +78,6 @@ class PackingModel {
   // With lead = h/2 the model's forces use the spring xi + lead v_t, i.e. the engine's
   // leading error term put into the exact equations; 0 (default) is the exact law.
   void set_spring_lead(double lead) { spring_lead_ = lead; }
-  double spring_lead() const { return spring_lead_; }
 
   const dem::EngineParams& params() const { return params_; }
   const PackingLoad& load() const { return load_; }

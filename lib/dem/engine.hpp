@@ -149,9 +149,9 @@ class Engine {
   // energy reference by the growth of |F| on that disc times the height of the packing,
   // the most extra work it can do (a ramp of many calls raises it by |F_final| x height).
   void set_external_force(std::size_t i, double fx, double fy);
-  // Blow-up threshold: kinetic energy > blowup_factor * reference. The default reference
-  // is the initial kinetic + gravitational (above the lowest disc) + elastic energy.
-  void set_energy_reference(double e) { energy_reference_ = e; }
+  // Blow-up threshold: kinetic energy > blowup_factor * reference, the reference being the
+  // initial kinetic + gravitational (above the lowest disc) + elastic energy, raised by
+  // set_external_force.
   double energy_reference() const { return energy_reference_; }
 
  private:

@@ -27,12 +27,6 @@ void ParticleState::set_disc(std::size_t i, double r, double density, bool is_fi
   inv_inertia[i] = is_fixed ? 0.0 : 1.0 / inertia[i];
 }
 
-std::size_t ParticleState::mobile_count() const {
-  std::size_t n = 0;
-  for (auto f : fixed) n += f ? 0 : 1;
-  return n;
-}
-
 double Box::wrap(double xv) const {
   // Usually a single shift; floor handles a grain that travelled several periods.
   if (xv >= 0.0 && xv < width) return xv;

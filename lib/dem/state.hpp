@@ -37,19 +37,11 @@ struct ParticleState {
   void resize(std::size_t n);
   // Sets radius, mass, inertia of disc i from its radius and the (2D) density.
   void set_disc(std::size_t i, double r, double density, bool is_fixed);
-  std::size_t mobile_count() const;
 };
 
 // Periodic in x with width W, open in y.
 struct Box {
   double width = 0.0;
-  // Minimum image of a separation along x (used when building the neighbour list only;
-  // the contact loop uses the per-pair image shift stored then).
-  double minimum_image(double dx) const {
-    if (dx > 0.5 * width) return dx - width;
-    if (dx < -0.5 * width) return dx + width;
-    return dx;
-  }
   // Brings x into [0, W) (rounding may leave x == W, which callers must accept).
   double wrap(double x) const;
 };
