@@ -110,6 +110,21 @@ add_test(NAME golden.quick
                  BUILD=${CMAKE_BINARY_DIR} -j2
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(golden.ci golden.ci.no-fma golden.ci.environment golden.quick PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
+# Mistakes of a make command line name their fix: a misspelt workflow, make run from
+# another folder, no executables to run.
+add_test(NAME cli.make.misspelt-workflow
+         COMMAND ${EXPECT} 2 "did you mean WORKFLOW=quick[?]" --
+                 make -f Makefile.pipeline --no-print-directory plan WORKFLOW=quik SKIP_BUILD=1 BUILD=${CMAKE_BINARY_DIR}
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME cli.make.other-folder
+         COMMAND ${EXPECT} 2 "run make in the project folder: make -C ${CMAKE_SOURCE_DIR} -f Makefile.pipeline plan" --
+                 make -f ${CMAKE_SOURCE_DIR}/Makefile.pipeline --no-print-directory plan
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME cli.make.no-executables
+         COMMAND ${EXPECT} 2 "build them with 'make -f Makefile.pipeline build'" --
+                 make -f Makefile.pipeline --no-print-directory plan WORKFLOW=ci SKIP_BUILD=1
+                 BUILD=${CMAKE_CURRENT_BINARY_DIR}/no-such-build
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 # A missing golden list fails the check.
 add_test(NAME golden.missing-list-fails
          COMMAND ${EXPECT} 2 "no golden/none/CONTENT_SHA256" --
