@@ -11,7 +11,6 @@ cd "$src" || exit 1
 if [ -n "${GSR_CI_STUDY-}" ] && [ -f "$GSR_CI_STUDY/report.md" ]; then
   mkdir -p "$dir/runs" && cp -a "$GSR_CI_STUDY" "$dir/runs/ci" || { echo "FAIL: cannot copy $GSR_CI_STUDY"; exit 1; }
 else
-  make -f Makefile.pipeline --no-print-directory WORKFLOW=ci SKIP_BUILD=1 BUILD="$build" RUNS="$dir/runs" study -j2 \
-    > "$dir/make.log" 2>&1 || { cat "$dir/make.log"; echo "FAIL: the ci run failed"; exit 1; }
+  "$src/tests/cli/ci_study_fixture.sh" "$src" "$build" "$dir" || exit 1
 fi
 run=$dir/runs/ci
