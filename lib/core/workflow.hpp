@@ -93,6 +93,18 @@ struct RainLikeParams {
   }
 };
 
+// The active region of a held grain-by-grain deposition: a grain at rest is held as well
+// when it lies farther than the half-width (horizontally) from where the next grain is
+// placed, and a held grain above the hold depth is set free when a grain is placed within
+// the half-width of it; so the engine integrates the landing site, not the whole surface.
+struct ActiveRegionParams {
+  double half_width_over_d_max = 8.0;
+  template <class V>
+  void visit(V& v) {
+    v("half_width_over_d_max", half_width_over_d_max, params::between(1.0, 1e6));
+  }
+};
+
 // Grains held at rest during a grain-by-grain deposition (prep/held_pile.hpp): a grain
 // whose top lies more than depth_over_d_max largest diameters below the local free surface
 // and that moves slower than rest_speed is integrated no more; held grains within
@@ -106,12 +118,14 @@ struct HoldParams {
   // has changed by more than this fraction of its weight since it was held; 0 keeps every
   // held grain held until the deposition ends.
   double release_force_change = 0.0;
+  std::optional<ActiveRegionParams> active_region;  // absent: held by depth only
   template <class V>
   void visit(V& v) {
     v("depth_over_d_max", depth_over_d_max, params::between(1.0, 1e6));
     v("rest_speed", rest_speed, params::positive());
     v("boundary_over_d_max", boundary_over_d_max, params::between(0.5, 1e6));
     v("release_force_change", release_force_change, params::between(0.0, 1e6));
+    v.section("active_region", active_region);
   }
 };
 

@@ -104,45 +104,55 @@ GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t samp
     return true;
   };
   std::uint64_t disc_steps = 0;
-  const auto settle_onto_pile = [&](dem::Engine& e, std::int64_t placed) {
+  // engine_for(run): the engine that makes the run-th run of one wait (0, 1, ...).
+  const auto settle_onto_pile = [&](const std::function<dem::Engine&(std::uint64_t)>& engine_for, std::int64_t placed) {
     std::uint64_t waited = 0;
-    do {
-      e.run(static_cast<std::size_t>(steps_between_grains));
-      waited += static_cast<std::uint64_t>(steps_between_grains);
-      disc_steps += e.size() * static_cast<std::uint64_t>(steps_between_grains);
+    for (std::uint64_t run = 0;; ++run) {
+      dem::Engine& e = engine_for(run);
+      if (run > 0 && all_touch(e)) return;
       if (waited > static_cast<std::uint64_t>(gg.max_steps_per_grain))
         throw Error::internal("grain-by-grain: some grain still has no contact " + std::to_string(waited) +
                                   " steps after grain " + std::to_string(placed) + " was placed",
                               {.key = "grain_by_grain.max_steps_per_grain",
                                .value = std::to_string(gg.max_steps_per_grain)});
-    } while (!all_touch(e));
+      e.run(static_cast<std::size_t>(steps_between_grains));
+      waited += static_cast<std::uint64_t>(steps_between_grains);
+      disc_steps += e.size() * static_cast<std::uint64_t>(steps_between_grains);
+    }
   };
 
   if (gg.hold) {  // buried grains held at rest (held_pile.hpp)
     HeldPile pile(engine.snapshot(), *gg.hold, deposition, 2.0 * g.r_min * g.r_max_over_r_min);
+    // With an active region held grains lie at the surface, where an active grain may roll
+    // beyond the boundary in a long wait: the boundary follows it when it has moved half its reach.
+    const auto held_engine = [&](std::uint64_t run) -> dem::Engine& {
+      if (run > 0 && gg.hold->active_region && pile.boundary_outrun()) pile.refresh_boundary();
+      return pile.engine();
+    };
     for (std::int64_t k = 1; k < g.count; ++k) {
-      settle_onto_pile(pile.engine(), k);
+      settle_onto_pile(held_engine, k);
       if (progress) progress(k, pile.engine().step_count());
       pile.add_disc(radii[static_cast<std::size_t>(k)], spot_for(radii[static_cast<std::size_t>(k)]));
     }
-    settle_onto_pile(pile.engine(), g.count);
+    settle_onto_pile(held_engine, g.count);
     if (progress) progress(g.count, pile.engine().step_count());
     const std::size_t held = pile.held_count();
-    const std::uint64_t releases = pile.releases();
+    const std::uint64_t releases = pile.releases(), wakes = pile.wakes();
     dem::EngineSnapshot all = pile.release();
     const std::uint64_t steps = all.step;
-    return {handed_on(std::move(all)), model, steps, disc_steps, held, releases};
+    return {handed_on(std::move(all)), model, steps, disc_steps, held, releases, wakes};
   }
 
+  const auto whole_engine = [&](std::uint64_t) -> dem::Engine& { return engine; };
   for (std::int64_t k = 1; k < g.count; ++k) {
-    settle_onto_pile(engine, k);
+    settle_onto_pile(whole_engine, k);
     if (progress) progress(k, engine.step_count());
     const double r = radii[static_cast<std::size_t>(k)];
     const dem::ParticleState& now = engine.state();
     const Spot spot = spot_for(r)({now.x[0], now.y[0], now.radius, engine.width()});
     engine = with_disc_added(engine, deposition, r, spot.x, spot.y);
   }
-  settle_onto_pile(engine, g.count);
+  settle_onto_pile(whole_engine, g.count);
   if (progress) progress(g.count, engine.step_count());
   return {handed_on(engine.snapshot()), model, engine.step_count(), disc_steps, 0, 0};
 }

@@ -44,6 +44,7 @@ struct GrainByGrainResult {
   std::uint64_t disc_steps = 0;   // sum over steps of the discs the engine simulated (the cost)
   std::size_t held_at_end = 0;    // grains held when the last grain was placed (grain_by_grain.hold)
   std::uint64_t releases = 0;     // held grains set free by a change of their load before the end
+  std::uint64_t wakes = 0;        // held grains set free by a grain placed near them (hold.active_region)
 };
 
 // progress(grains placed, steps so far).

@@ -78,8 +78,7 @@ void HeldPile::take_engine_state() {
   pile_.sliding = s.sliding;
 }
 
-std::vector<std::uint32_t> HeldPile::hold_deep_grains() {
-  std::vector<std::uint32_t> newly_held;
+std::vector<std::uint8_t> HeldPile::deep_grains() const {
   const std::size_t n = pile_.radius.size();
   const double width = pile_.width;
   // The free surface: the highest disc top over bins one largest diameter wide.
@@ -97,14 +96,44 @@ std::vector<std::uint32_t> HeldPile::hold_deep_grains() {
     bin_range(wrapped(pile_.x[0][g], width), pile_.radius[g], [&](std::size_t b) { top[b] = std::max(top[b], t); });
   }
   const double depth = hold_.depth_over_d_max * d_max_;
-  const double rest = hold_.rest_speed * std::sqrt(model_.gravity * d_max_) * model_.dt;  // per step, as q[1]
+  std::vector<std::uint8_t> deep(n, 0);
   for (std::size_t g = 0; g < n; ++g) {
-    if (pile_.fixed[g] || held_[g]) continue;
+    if (pile_.fixed[g]) continue;
     double surface = -std::numeric_limits<double>::infinity();
     bin_range(wrapped(pile_.x[0][g], width), d_max_, [&](std::size_t b) { surface = std::max(surface, top[b]); });
-    if (surface - (pile_.y[0][g] + pile_.radius[g]) <= depth) continue;
+    deep[g] = surface - (pile_.y[0][g] + pile_.radius[g]) > depth;
+  }
+  return deep;
+}
+
+bool HeldPile::outside_active_region(std::size_t g, double spot_x) const {
+  if (!hold_.active_region) return false;
+  double dx = pile_.x[0][g] - spot_x;
+  dx -= pile_.width * std::floor(dx / pile_.width + 0.5);  // minimum image
+  return std::fabs(dx) > hold_.active_region->half_width_over_d_max * d_max_;
+}
+
+std::vector<std::uint32_t> HeldPile::hold_resting_grains(const std::vector<std::uint8_t>& deep, double spot_x) {
+  std::vector<std::uint32_t> newly_held;
+  const std::size_t n = pile_.radius.size();
+  const double rest = hold_.rest_speed * std::sqrt(model_.gravity * d_max_) * model_.dt;  // per step, as q[1]
+  std::vector<std::uint8_t> at_rest(n, 0);
+  for (std::size_t g = 0; g < n; ++g) {
     const double speed = std::sqrt(pile_.x[1][g] * pile_.x[1][g] + pile_.y[1][g] * pile_.y[1][g]);
-    if (speed >= rest || std::fabs(pile_.theta[1][g]) * pile_.radius[g] >= rest) continue;
+    at_rest[g] = pile_.fixed[g] || held_[g] || (speed < rest && std::fabs(pile_.theta[1][g]) * pile_.radius[g] < rest);
+  }
+  // Outside the active region a grain is held only when what it rests on is at rest too:
+  // a surface grain held on a grain that still moves would be left hanging.
+  std::vector<std::uint8_t> settled = at_rest;
+  if (hold_.active_region)
+    for (const dem::ContactRecord& p : pile_.pairs)
+      if (p.touching) {
+        settled[p.i] = settled[p.i] && at_rest[p.j];
+        settled[p.j] = settled[p.j] && at_rest[p.i];
+      }
+  for (std::size_t g = 0; g < n; ++g) {
+    if (pile_.fixed[g] || held_[g] || !at_rest[g]) continue;
+    if (!deep[g] && !(outside_active_region(g, spot_x) && settled[g])) continue;
     held_[g] = 1;
     newly_held.push_back(static_cast<std::uint32_t>(g));
     for (int k = 1; k < 4; ++k) pile_.x[k][g] = pile_.y[k][g] = pile_.theta[k][g] = 0.0;
@@ -142,8 +171,8 @@ void HeldPile::net_forces() {
   for (std::size_t g = 0; g < n; ++g) force_[2][g] = torque[g] / pile_.radius[g];
 }
 
-void HeldPile::release_reloaded_grains(const std::vector<std::uint32_t>& newly_held) {
-  if (!(hold_.release_force_change > 0.0)) return;
+bool HeldPile::release_reloaded_grains(const std::vector<std::uint32_t>& newly_held) {
+  if (!(hold_.release_force_change > 0.0)) return false;
   const std::size_t n = pile_.radius.size();
   for (auto& f : held_force_) f.resize(n, 0.0);
   net_forces();
@@ -152,7 +181,6 @@ void HeldPile::release_reloaded_grains(const std::vector<std::uint32_t>& newly_h
     is_new[g] = 1;
     for (int c = 0; c < 3; ++c) held_force_[c][g] = force_[c][g];
   }
-  const double h = pile_.dt;
   for (std::size_t g = 0; g < n; ++g) {
     if (!held_[g] || is_new[g]) continue;
     const double mass = disc_mass(g);
@@ -160,12 +188,36 @@ void HeldPile::release_reloaded_grains(const std::vector<std::uint32_t>& newly_h
     double change2 = 0.0;
     for (int c = 0; c < 3; ++c) change2 += (force_[c][g] - held_force_[c][g]) * (force_[c][g] - held_force_[c][g]);
     if (change2 <= limit * limit) continue;
-    held_[g] = 0;
+    set_free(g);
     ++releases_;
-    // It starts from rest under the force it now feels (q[2] = h^2 a / 2).
-    pile_.x[2][g] = 0.5 * h * h * force_[0][g] / mass;
-    pile_.y[2][g] = 0.5 * h * h * force_[1][g] / mass;
-    pile_.theta[2][g] = 0.5 * h * h * force_[2][g] * pile_.radius[g] / (0.5 * mass * pile_.radius[g] * pile_.radius[g]);
+  }
+  return true;
+}
+
+void HeldPile::set_free(std::size_t g) {
+  // It starts from rest under the force it now feels (q[2] = h^2 a / 2; force_ is current).
+  const double h = pile_.dt, mass = disc_mass(g);
+  held_[g] = 0;
+  pile_.x[2][g] = 0.5 * h * h * force_[0][g] / mass;
+  pile_.y[2][g] = 0.5 * h * h * force_[1][g] / mass;
+  pile_.theta[2][g] = 0.5 * h * h * force_[2][g] * pile_.radius[g] / (0.5 * mass * pile_.radius[g] * pile_.radius[g]);
+}
+
+void HeldPile::wake_landing_site(const std::vector<std::uint8_t>& deep, double spot_x, bool forces_current) {
+  if (!hold_.active_region) return;
+  // A held grain whose every contact has gone (what it rested on moved away, more often
+  // with the surface held too) falls again: its load changed by exactly its weight, which
+  // the release misses.
+  std::vector<std::uint8_t> touching(pile_.radius.size(), 0);
+  for (const dem::ContactRecord& p : pile_.pairs)
+    if (p.touching) touching[p.i] = touching[p.j] = 1;
+  bool first = true;
+  for (std::size_t g = 0; g < pile_.radius.size(); ++g) {
+    if (!held_[g] || (touching[g] && (deep[g] || outside_active_region(g, spot_x)))) continue;
+    if (first && !forces_current) net_forces();
+    first = false;
+    set_free(g);
+    ++wakes_;
   }
 }
 
@@ -263,10 +315,31 @@ void HeldPile::start_engine() {
 
 void HeldPile::add_disc(double r, const std::function<Spot(const PileView&)>& place) {
   take_engine_state();
-  release_reloaded_grains(hold_deep_grains());
+  // The spot first (it depends on the positions only), so that the active region can follow it.
   const Spot spot = place({pile_.x[0], pile_.y[0], pile_.radius, pile_.width});
+  const std::vector<std::uint8_t> deep = deep_grains();
+  const bool forces_current = release_reloaded_grains(hold_resting_grains(deep, spot.x));
+  wake_landing_site(deep, spot.x, forces_current);
   add_disc_at_rest(pile_, model_, r, spot.x, spot.y);
   held_.push_back(0);
+  start_engine();
+}
+
+bool HeldPile::boundary_outrun() const {
+  const dem::ParticleState& s = engine_->state();
+  const double limit = 0.5 * hold_.boundary_over_d_max * d_max_, w = pile_.width;
+  for (std::size_t e = 0; e < ids_.size(); ++e) {
+    if (s.fixed[e]) continue;
+    double dx = s.x[0][e] - pile_.x[0][ids_[e]];
+    dx -= w * std::floor(dx / w + 0.5);  // the engine may have wrapped it
+    const double dy = s.y[0][e] - pile_.y[0][ids_[e]];
+    if (dx * dx + dy * dy > limit * limit) return true;
+  }
+  return false;
+}
+
+void HeldPile::refresh_boundary() {
+  take_engine_state();
   start_engine();
 }
 

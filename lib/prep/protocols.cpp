@@ -32,7 +32,8 @@ Deposit grain_by_grain_deposit(const PrepareParams& params, std::int64_t sample,
   d.cost_note = "grain-by-grain: " + std::to_string(r.steps) + " steps, " +
                 std::to_string(r.steps ? r.disc_steps / r.steps : 0) + " discs per step on average, " +
                 std::to_string(r.held_at_end) + " grains held at the end, " + std::to_string(r.releases) +
-                " releases of held grains before it";
+                " releases of held grains before it" +
+                (r.wakes ? ", " + std::to_string(r.wakes) + " held grains set free by a grain placed near them" : "");
   return d;
 }
 

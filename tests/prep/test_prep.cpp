@@ -283,6 +283,31 @@ TEST_CASE("grain-by-grain with the load-following release: held grains set free 
   CHECK(again.releases == released.releases);
 }
 
+TEST_CASE("grain-by-grain with an active region: surface grains away from the landing site held, none passed into") {
+  PrepareParams params = small("grain-by-grain", 300);  // a wide layer (aspect 4): about 24 d_max wide
+  params.grain_by_grain->hold = HoldParams{.depth_over_d_max = 2.0, .release_force_change = 1.0};
+  const auto depth_only = prep::grain_by_grain(params, 1);
+  params.grain_by_grain->hold->active_region = ActiveRegionParams{.half_width_over_d_max = 3.0};
+  const auto active = prep::grain_by_grain(params, 1);
+  MESSAGE("held at the end " << active.held_at_end << " (depth only " << depth_only.held_at_end << "), set free near a "
+                             << "placed grain " << active.wakes << "; disc-steps " << active.disc_steps << " vs "
+                             << depth_only.disc_steps);
+  CHECK(depth_only.wakes == 0);
+  CHECK(active.wakes > 0);
+  CHECK(active.disc_steps < depth_only.disc_steps);
+  // No grain passed into a held one, and the same seed gives the same bits. (Not asserted:
+  // every grain touching after a short run. Surface grains held while what they rest on
+  // settles are left hanging, and equilibrate has to drop them: docs/fast-model.md.)
+  dem::Packing p;
+  p.width = active.snapshot.width;
+  for (std::size_t i = 0; i < active.snapshot.radius.size(); ++i)
+    p.add(active.snapshot.radius[i], active.snapshot.x[0][i], active.snapshot.y[0][i], active.snapshot.fixed[i] != 0);
+  CHECK(worst_overlap(p) < 0.05);
+  const auto again = prep::grain_by_grain(params, 1);
+  CHECK(again.snapshot.x[0] == active.snapshot.x[0]);
+  CHECK(again.wakes == active.wakes);
+}
+
 TEST_CASE("relaxation: a small rain-like packing reaches the five tests; a tiny budget does not") {
   const PrepareParams params = small("rain-like", 60);
   const dem::Packing start = prep::rain_like_start(params, 1);
