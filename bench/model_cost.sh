@@ -2,9 +2,11 @@
 # Cost of one packing against its size: the exact procedure (workflows/paper-exact.yaml)
 # against the fast model (workflows/paper.yaml, docs/fast-model.md), or any other pair of
 # workflows (env MODELS="A B", files workflows/A.yaml and workflows/B.yaml; or one, MODELS=A).
-# For each N, sample 1 of each preparation, prepare + equilibrate, CPU seconds (user + sys)
-# and peak memory of each stage, then the exponent b of CPU ~ N^b between consecutive
-# sizes. The two
+# For each N, sample 1 of each preparation, prepare + equilibrate + overload (the first
+# load direction's response), CPU seconds (user + sys) and peak memory of each stage, then
+# the exponent b of CPU ~ N^b between consecutive sizes. With env DAT=FILE the rows are
+# appended to FILE too (one line per model, preparation and N), for
+# bench/plot_cost_vs_n.sh, which fits b over all sizes and draws cost against N. The two
 # models run side by side (one, then the other, for each N and preparation), one stage at a
 # time, so their ratio is measured on the same machine in the same minutes.
 # usage: bench/model_cost.sh [N ...]   (default 900 3600; env BIN, default <repo>/build/bin;
@@ -36,14 +38,17 @@ for n in "${sizes[@]}"; do
       p=$tmp/$model-$n/params
       timed "$model $prep $n prepare" "$BIN/prepare" --params "$p/prepare-$prep.yaml" --sample 1 --out "$tmp/d.h5"
       timed "$model $prep $n equilibrate" "$BIN/equilibrate" --params "$p/equilibrate.yaml" --in "$tmp/d.h5" --out "$tmp/p.h5"
-      rm -f "$tmp/d.h5" "$tmp/p.h5"
+      overload=$(ls "$p"/overload-*.yaml | head -1)
+      timed "$model $prep $n overload" "$BIN/overload" --params "$overload" --in "$tmp/p.h5" --out "$tmp/r.h5"
+      rm -f "$tmp/d.h5" "$tmp/p.h5" "$tmp/r.h5"
     done
   done
 done
-printf "%-12s %-15s %7s %12s %14s %10s\n" model preparation N "prepare_cpu_s" "equilibrate_cpu_s" "peak_MB"
+printf "%-12s %-15s %7s %12s %14s %10s %10s\n" model preparation N "prepare_cpu_s" "equilibrate_cpu_s" "peak_MB" "overload_cpu_s"
 awk '{ key = $1 " " $2 " " $3; cpu[key, $4] = $5; if ($6 > peak[key]) peak[key] = $6; order[key] = NR }
-     END { for (k in order) print order[k], k, cpu[k, "prepare"], cpu[k, "equilibrate"], peak[k] / 1024 }' "$tmp/times" |
-  sort -n | awk '{ printf "%-12s %-15s %7d %12.1f %14.1f %10.0f\n", $2, $3, $4, $5, $6, $7 }' | tee "$tmp/table"
+     END { for (k in order) print order[k], k, cpu[k, "prepare"], cpu[k, "equilibrate"], peak[k] / 1024, cpu[k, "overload"] }' "$tmp/times" |
+  sort -n | awk '{ printf "%-12s %-15s %7d %12.1f %14.1f %10.0f %10.1f\n", $2, $3, $4, $5, $6, $7, $8 }' | tee "$tmp/table"
+[ -z "${DAT:-}" ] || cat "$tmp/table" >> "$DAT"
 echo "# exponent b of (prepare + equilibrate) CPU ~ N^b between consecutive sizes:"
 awk '{ c = $4 + $5; key = $1 " " $2; if (key in last) printf "#   %-12s %-15s N %d -> %d: b = %.2f\n", $1, $2, lastn[key], $3, log(c / last[key]) / log($3 / lastn[key]); last[key] = c; lastn[key] = $3 }' "$tmp/table"
 [ ${#models[@]} = 2 ] || exit 0

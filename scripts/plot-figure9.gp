@@ -1,7 +1,8 @@
 # Figures 8 and 9 of Atman et al. 2005: the bottom stress response h sigma/F0 against x/h,
-# rain-like (black) and grain-by-grain (grey) on the same axes, one panel per load direction
-# (the paper's: vertical on the left, 45 degrees on the right), error bars = standard error
-# over samples. col = 2 for sigma_zz (figure 8), 4 for sigma_xz (figure 9); dirs = the
+# rain-like (blue circles, solid) and grain-by-grain (orange squares, dashed) on the same
+# axes, one panel per load direction (the paper's: vertical on the left, 45 degrees on the
+# right), error bars = standard error over samples; the legend gives the samples and the
+# overloads used (the table headers of profile-table). col = 2 for sigma_zz (figure 8), 4 for sigma_xz (figure 9); dirs = the
 # workflow's direction tags (runs/W/plan.mk's PLAN_DIRECTIONS).
 # usage: gnuplot -e "dir='runs/W/profiles'; out='runs/W/figure9'; col=4; dirs='0deg 45deg'" scripts/plot-figure9.gp
 if (!exists("dir")) dir = "."
@@ -16,17 +17,26 @@ set ylabel "h ".name." / F_0"
 set grid lc rgb "#e0e0e0"
 set key top left Left reverse samplen 1.5 font ",11"
 set xzeroaxis lt 1 lc rgb "#a0a0a0"
-set style line 1 lc rgb "black" pt 7 ps 0.6 lw 1.5
-set style line 2 lc rgb "#a0a0a0" pt 5 ps 0.6 lw 1.5
+# Rain-like and grain-by-grain apart in colour, marker and dash alike (grey print too).
+set style line 1 lc rgb "#1b4f9c" pt 7 ps 0.6 lw 1.5 dt 1
+set style line 2 lc rgb "#d95f02" pt 4 ps 0.7 lw 1.5 dt 2
+set bmargin 5
+set offsets 0, 0, graph 0.2, 0  # room for the legend above the curves
 do for [fmt in "svg png"] {
   if (fmt eq "svg") { set terminal svg size panels_width,420 font "Helvetica,14" background rgb "white" }
   else { set terminal pngcairo size panels_width,420 font "Helvetica,12" }
   set output out.".".fmt
   set multiplot layout 1,panels
+  set label 1 "error bars: standard error of the mean over samples" at screen 0.5, screen 0.03 center font ",11"
   do for [d in dirs] {
     set title direction_title(d)
-    plot dir."/rain-like-".d.".dat" using 1:col:col+1 with yerrorlines ls 1 title "rain-like", \
-         dir."/grain-by-grain-".d.".dat" using 1:col:col+1 with yerrorlines ls 2 title "grain-by-grain"
+    rl = dir."/rain-like-".d.".dat"
+    gg = dir."/grain-by-grain-".d.".dat"
+    plot rl using 1:col:col+1 with yerrorlines ls 1 \
+           title sprintf("rain-like (%s samples, %s overloads)", header_count(rl, "samples"), header_count(rl, "overloads")), \
+         gg using 1:col:col+1 with yerrorlines ls 2 \
+           title sprintf("grain-by-grain (%s, %s)", header_count(gg, "samples"), header_count(gg, "overloads"))
+    unset label 1
   }
   unset multiplot
 }

@@ -1,6 +1,7 @@
 // profile-table: the response profiles (profile-<dir>.h5 files, --in ...) as text tables
 // for gnuplot, <out>/<preparation>-<dir>.dat with columns
 //   x/h  h sigma_zz/F0  error  h sigma_xz/F0  error   (errors: standard error over samples)
+// under a header line that gives the samples, overloads and window (the figures quote it),
 // and a Markdown summary (overload counts, h, l, the sigma_xz extrema) on stdout. fit.h5
 // inputs (elastic-fit) add <preparation>-fit-<dir>.dat theory curves and a table of nu.
 #include <algorithm>
@@ -103,8 +104,13 @@ int main(int argc, char** argv) {
                  &exz = scaled.h_se_xz;
       const std::string prep = in.choice("preparation", gsr::kPreparations);
       const std::string dir = gsr::direction_tag(in.number("direction_deg"));
-      std::string table = "# " + prep + ", load " + dir + ": x/h  h*sigma_zz/F0  se  h*sigma_xz/F0  se\n";
-      char line[160];
+      // The header says what the error bars are over: the figures quote it.
+      char line[240];
+      std::snprintf(line, sizeof line, "# %s, load %s, %llu samples, %llu overloads (%llu excluded), window %.2f:", prep.c_str(),
+                    dir.c_str(), (unsigned long long)in.unsigned_integer("samples"),
+                    (unsigned long long)in.unsigned_integer("overloads"),
+                    (unsigned long long)in.unsigned_integer("overloads_excluded"), in.number("window"));
+      std::string table = std::string(line) + " x/h  h*sigma_zz/F0  se  h*sigma_xz/F0  se (standard error over samples)\n";
       for (std::size_t k = 0; k < x.size(); ++k) {
         std::snprintf(line, sizeof line, "%.6g %.6g %.6g %.6g %.6g\n", x[k], zz[k], ezz[k], xz[k], exz[k]);
         table += line;
