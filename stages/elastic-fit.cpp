@@ -8,7 +8,8 @@
 //
 // --predict: no fit; the theory's bottom profiles for --theta --h --window --period and
 // the medium (--model isotropic --nu, or --model orthotropic --c11 --c13 --c33 --c55) as
-// CSV on stdout (x_over_h,h_sigma_zz,h_sigma_xz; x/h from -3 to 3 by 0.05 unless --x).
+// CSV on stdout (x_over_h,h_sigma_zz,h_sigma_xz; x/h from -3 to 3 by 0.05 unless --x;
+// lib/analysis/theory_profile.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,9 +18,8 @@
 #include <string>
 #include <utility>
 
-#include "analysis/elastic_layer.hpp"
-#include "analysis/orthotropic_layer.hpp"
 #include "analysis/preparation_fits.hpp"
+#include "analysis/theory_profile.hpp"
 #include "artifact/reader.hpp"
 #include "artifact/types.hpp"
 #include "artifact/writer.hpp"
@@ -29,57 +29,9 @@
 #include "formats/profile_artifact.hpp"
 #include "stage/scaffold.hpp"
 
-namespace {
-
-struct Predict {
-  bool on = false;
-  std::string model = "isotropic";
-  double nu = 0.25, theta = 0.0, h = 1.0, window = 0.0, period = 0.0;
-  std::optional<double> c11, c13, c33, c55;
-  std::vector<double> x;
-};
-
-void predict(const Predict& p) {
-  if (!(std::fabs(p.theta) <= 90.0))
-    throw gsr::Error::input("load angle out of range",
-                            {.key = "--theta", .value = gsr::params::format_number(p.theta), .expected = "degrees in [-90, 90]"});
-  std::vector<double> x_over_h = p.x;
-  if (x_over_h.empty())
-    for (int k = -60; k <= 60; ++k) x_over_h.push_back(0.05 * k);
-  std::vector<double> x;
-  for (double v : x_over_h) x.push_back(v * p.h);
-  const double theta_rad = p.theta * (3.14159265358979323846 / 180.0);
-  std::vector<gsr::analysis::BottomStress> s;
-  if (p.model == "isotropic") {
-    if (p.c11 || p.c13 || p.c33 || p.c55)
-      throw gsr::Error::input("elastic constants given to the isotropic model",
-                              {.key = "--model", .value = p.model, .expected = "--model orthotropic with --c11 --c13 --c33 --c55, or --nu alone"});
-    s = gsr::analysis::bottom_stress(gsr::analysis::ElasticLayer{p.nu, p.h}, theta_rad, 1.0, x, p.window, p.period);
-  } else if (p.model == "orthotropic") {
-    for (const auto& [key, value] : {std::pair{"--c11", p.c11}, {"--c13", p.c13}, {"--c33", p.c33}, {"--c55", p.c55}})
-      if (!value) throw gsr::Error::input("missing option", {.key = key, .expected = "an elastic constant of the orthotropic model"});
-    const gsr::analysis::OrthotropicConstants c{*p.c11, *p.c13, *p.c33, *p.c55};
-    if (!gsr::analysis::is_positive_definite(c))
-      throw gsr::Error::input("elastic constants not positive definite",
-                              {.key = "--c11 --c13 --c33 --c55",
-                               .value = gsr::params::format_number(c.c11) + " " + gsr::params::format_number(c.c13) + " " +
-                                        gsr::params::format_number(c.c33) + " " + gsr::params::format_number(c.c55),
-                               .expected = "C11 > 0, C33 > 0, C55 > 0 and C11 C33 > C13^2"});
-    if (!(p.period > 0.0))
-      throw gsr::Error::input("the orthotropic layer is periodic", {.key = "--period", .value = gsr::params::format_number(p.period), .expected = "a period W > 0"});
-    s = gsr::analysis::bottom_stress(gsr::analysis::OrthotropicLayer{c, p.h}, theta_rad, 1.0, x, p.window, p.period);
-  } else {
-    throw gsr::Error::input("unknown elastic model", {.key = "--model", .value = p.model, .expected = "isotropic or orthotropic"});
-  }
-  std::printf("x_over_h,h_sigma_zz,h_sigma_xz\n");
-  for (std::size_t k = 0; k < x.size(); ++k)
-    std::printf("%.6g,%.17g,%.17g\n", x_over_h[k], p.h * s[k].sigma_zz, p.h * s[k].sigma_xz);
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
-  Predict pr;
+  bool predict = false;
+  gsr::analysis::TheoryRequest pr;
   const gsr::stage::Spec spec{
       .name = "elastic-fit",
       .summary = "fit isotropic elasticity (nu) to one preparation's profile-<dir>.h5 files -> fit.h5",
@@ -88,24 +40,27 @@ int main(int argc, char** argv) {
       .needs_output = false,
       .add_options = [&](auto& o) {
         namespace po = gsr::stage::po;
-        o.add_options()("predict", po::bool_switch(&pr.on), "print the theory as CSV instead of fitting")(
+        o.add_options()("predict", po::bool_switch(&predict), "print the theory as CSV instead of fitting")(
             "model", po::value(&pr.model), "isotropic (--nu, the default) or orthotropic (--c11 --c13 --c33 --c55) (--predict)")(
             "nu", po::value(&pr.nu), "plane-strain Poisson ratio (--predict, isotropic)")(
             "c11", po::value<double>()->notifier([&](double v) { pr.c11 = v; }), "stiffness xx-xx (--predict, orthotropic; only ratios matter)")(
             "c13", po::value<double>()->notifier([&](double v) { pr.c13 = v; }), "stiffness xx-zz (--predict, orthotropic)")(
             "c33", po::value<double>()->notifier([&](double v) { pr.c33 = v; }), "stiffness zz-zz, z vertical (--predict, orthotropic)")(
             "c55", po::value<double>()->notifier([&](double v) { pr.c55 = v; }), "shear stiffness (--predict, orthotropic)")(
-            "theta", po::value(&pr.theta), "load angle from the vertical, degrees (--predict)")(
+            "theta", po::value(&pr.theta_deg), "load angle from the vertical, degrees (--predict)")(
             "h", po::value(&pr.h), "layer thickness (--predict)")(
             "window", po::value(&pr.window), "coarse-graining window l, same units as h (--predict)")(
             "period", po::value(&pr.period), "horizontal period W (0: infinite layer) (--predict)")(
-            "x", po::value(&pr.x)->multitoken(), "x/h values (--predict; default -3..3 by 0.05)");
+            "x", po::value(&pr.x_over_h)->multitoken(), "x/h values (--predict; default -3..3 by 0.05)");
       },
       .example = "elastic-fit --params runs/quick/params/elastic-fit.yaml"
                   " --in runs/quick/rain-like/profile-*.h5 --out runs/quick/rain-like/fit.h5"};
   return gsr::stage::run(argc, argv, spec, [&](gsr::stage::Context& ctx) {
-    if (pr.on) {
-      predict(pr);
+    if (predict) {
+      const gsr::analysis::TheoryProfile t = gsr::analysis::theory_profile(pr);
+      std::printf("x_over_h,h_sigma_zz,h_sigma_xz\n");
+      for (std::size_t k = 0; k < t.x_over_h.size(); ++k)
+        std::printf("%.6g,%.17g,%.17g\n", t.x_over_h[k], t.h_sigma_zz[k], t.h_sigma_xz[k]);
       return;
     }
     if (ctx.params_file.empty()) throw gsr::Error::input("missing option", {.key = "--params", .expected = "a parameter file"});
