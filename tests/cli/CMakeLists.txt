@@ -125,6 +125,9 @@ add_test(NAME cli.make.no-executables
                  make -f Makefile.pipeline --no-print-directory plan WORKFLOW=ci SKIP_BUILD=1
                  BUILD=${CMAKE_CURRENT_BINARY_DIR}/no-such-build
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# make clean asks before it removes a run folder (CONFIRM=1 without a terminal).
+add_test(NAME cli.make.clean-asks
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/make_clean_asks.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 # A missing golden list fails the check.
 add_test(NAME golden.missing-list-fails
          COMMAND ${EXPECT} 2 "no golden/none/CONTENT_SHA256" --
