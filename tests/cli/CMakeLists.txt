@@ -128,6 +128,8 @@ add_test(NAME cli.make.no-executables
 # make clean asks before it removes a run folder (CONFIRM=1 without a terminal).
 add_test(NAME cli.make.clean-asks
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/make_clean_asks.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+# make help: the targets of Makefile.pipeline, each cost quoted from the file it cites.
+add_test(NAME cli.make.help COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/make_help.sh ${CMAKE_SOURCE_DIR})
 # A missing golden list fails the check.
 add_test(NAME golden.missing-list-fails
          COMMAND ${EXPECT} 2 "no golden/none/CONTENT_SHA256" --
