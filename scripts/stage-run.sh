@@ -3,7 +3,8 @@
 # stage's log and tells make's output where the run stands.
 #   - the stage's standard error (log lines, progress) is copied to
 #     RUN_DIR/logs/<target>.log (with CLUSTER=slurm the job writes it there itself);
-#     standard output passes through (make redirects the tables printed there);
+#     standard output passes through (make redirects the tables printed there); its last
+#     line, "stage-run: STAGE TARGET: exit CODE after SECONDS s", is added when it ends;
 #   - when the stage ends, one line on standard error: "[k/n] stage target: 12.3 s", k counted in
 #     RUN_DIR/logs/.done-$GSR_DAG_ID, n = GSR_STAGES_TOTAL (the top-level make target
 #     counts them beforehand and removes the counter afterwards).
@@ -34,6 +35,8 @@ else
   code=${PIPESTATUS[0]}
 fi
 seconds=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN {printf "%.1f", b - a}')
+# The last line of every log: what make status estimates the cost of a rerun from.
+echo "stage-run: $stage $name: exit $code after $seconds s" >> "$log"
 counter=$run_dir/logs/.done-${GSR_DAG_ID:-0}
 echo "$name" >> "$counter"
 k=$(wc -l < "$counter")

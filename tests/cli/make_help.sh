@@ -17,7 +17,7 @@ for t in $rows; do
   grep -qx "$t" <<<"$known" || { echo "FAIL: help names '$t', not a target of Makefile.pipeline"; fail=1; }
 done
 # The targets one types: the .PHONY ones but the DAG's inner ones and helpers of others.
-internal="fuzz-build methods-packings build-all deps-test sanitize-fast"
+internal="fuzz-build methods-packings build-all deps-test sanitize-fast status-targets"
 for t in $(grep -hE '^\.PHONY:' Makefile.pipeline | sed 's/^\.PHONY://' | tr ' ' '\n' | grep -vE '^(\$|dag-|$)'); do
   case " $internal " in *" $t "*) continue ;; esac
   grep -qE "(^| |\()$t( |:|,|\))" scripts/help.txt || { echo "FAIL: target '$t' is not in scripts/help.txt"; fail=1; }
