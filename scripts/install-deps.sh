@@ -13,8 +13,8 @@ if [ "${1-}" = --tests ]; then
   # qemu-user: the tests run the static solve on other emulated CPUs (tests/response/emulate_machine.sh);
   # strace: a test traces every stage to show it writes nothing outside its outputs;
   # slurm-wlm, munge: a test runs the pipeline on a local SLURM cluster (scripts/local-slurm.sh);
-  # python3: a test runs the Python example of docs/export.md.
-  packages+=(qemu-user strace slurm-wlm munge python3)
+  # python3, python3-h5py: tests run the Python examples of docs/export.md and the README.
+  packages+=(qemu-user strace slurm-wlm munge python3 python3-h5py)
 fi
 packages+=("$@")
 missing=()

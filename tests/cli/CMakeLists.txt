@@ -207,6 +207,9 @@ set_tests_properties(cli.pipeline.disk-full PROPERTIES TIMEOUT 300 SKIP_RETURN_C
 # export's CSV read by the Python example of docs/export.md.
 add_test(NAME cli.export.python-example
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/export_python.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+add_test(NAME cli.read-artifacts.h5py-example
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/read_artifacts_python.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+gsr_uses_ci_study(cli.read-artifacts.h5py-example)
 add_test(NAME cli.report.bad-input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/report_bad_input.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.report.bad-input PROPERTIES TIMEOUT 300)
