@@ -5,6 +5,8 @@
 #     RUN_DIR/logs/<target>.log (with CLUSTER=slurm the job writes it there itself);
 #     standard output passes through (make redirects the tables printed there); its last
 #     line, "stage-run: STAGE TARGET: exit CODE after SECONDS s", is added when it ends;
+#   - a log whose run failed or was cut short (its last line is not "... exit 0 after ...")
+#     is kept as RUN_DIR/logs/<target>.failed.log before the rerun writes a new one;
 #   - when the stage ends, one line on standard error: "[k/n] stage target: 12.3 s", k counted in
 #     RUN_DIR/logs/.done-$GSR_DAG_ID, n = GSR_STAGES_TOTAL (the top-level make target
 #     counts them beforehand and removes the counter afterwards).
@@ -24,6 +26,11 @@ name=$(realpath -m --relative-to="$run_dir" -- "${target:-$run_dir}")
 [ "$name" != . ] || name=$stage
 log=$run_dir/logs/$name.log
 mkdir -p "$(dirname "$log")"
+failed_log=$run_dir/logs/$name.failed.log
+if [ -s "$log" ] && ! tail -n 1 "$log" | grep -q ": exit 0 after "; then
+  mv -f "$log" "$failed_log"
+  echo "stage-run: $name: the log of its last run (it did not end with exit 0) is kept as $failed_log" >&2
+fi
 export GSR_STAGE_LOG=$log
 start=$(date +%s.%N)
 if [ -n "${GSR_SLURM_RESOURCES:-}" ]; then
