@@ -6,8 +6,9 @@
 # up to date), stale (exists, make would rerun it), missing. The cost of the rest comes
 # from the "stage-run: ... after S s" lines of runs/W/logs/ (a target's own log, else the
 # mean of its kind and preparation); where there is none it is not estimated.
-# usage: scripts/status.sh WORKFLOW RUNS BIN_DIR BUILD [PLAN_OPTIONS...]
-#   (the workflow file is $WORKFLOW_FILE, by default workflows/WORKFLOW.yaml)
+# usage: scripts/status.sh WORKFLOW RUNS BIN_DIR BUILD
+#   (the workflow file is $WORKFLOW_FILE, by default workflows/WORKFLOW.yaml; $PLAN_OPTIONS
+#   are options of the plan, shell-quoted: make's SAMPLES=, PREPARATIONS=, DIRECTIONS=, SET=)
 set -uo pipefail
 workflow=$1 runs=$2 bin=$3 build=$4
 shift 4
@@ -26,16 +27,25 @@ trap 'rm -rf "$tmp"' EXIT
 mk() { make -f Makefile.pipeline --no-print-directory WORKFLOW="$workflow" RUNS="$runs" BUILD="$build" SKIP_BUILD=1 "$@"; }
 
 plan_mk=$run_dir/plan.mk what_if=() note=
-if "$bin/plan" --params "$file" --out "$tmp/$workflow" --log-level warn "$@" > "$tmp/plan.log" 2>&1; then
+# The run's subset record goes along, so that the plan there rewrites it as it would here;
+# PLAN_OPTIONS: make's SAMPLES=, PREPARATIONS=, DIRECTIONS=, SET= as plan options (quoted).
+mkdir -p "$tmp/$workflow"
+[ ! -f "$run_dir/subset.txt" ] || cp -p "$run_dir/subset.txt" "$tmp/$workflow/subset.txt"
+eval "plan_options=(${PLAN_OPTIONS:-})"
+if "$bin/plan" --params "$file" --out "$tmp/$workflow" --log-level warn "${plan_options[@]}" > "$tmp/plan.log" 2>&1; then
   plan_mk=$tmp/$workflow/plan.mk
+  # A changed subset record (or a new one) is newer than every aggregate: make reruns them.
+  if [ -f "$tmp/$workflow/subset.txt" ] && ! cmp -s "$run_dir/subset.txt" "$tmp/$workflow/subset.txt"; then
+    what_if+=(SUBSET="$tmp/$workflow/subset.txt")
+  fi
   changed=0
   for new in "$tmp/$workflow"/params/*.yaml; do
     old=$run_dir/params/$(basename "$new")
     [ -f "$old" ] || { changed=$((changed + 1)); continue; }
     cmp -s "$old" "$new" || { what_if+=(-W "$old"); changed=$((changed + 1)); }
   done
-  cmp -s "$run_dir/plan.mk" "$plan_mk" && [ "$changed" = 0 ] ||
-    note="$file (as planned now) changes $changed parameter files$(cmp -s "$run_dir/plan.mk" "$plan_mk" || echo ' and the DAG') of the last plan: the counts are those of the next run; the keys: make -f Makefile.pipeline what-changed WORKFLOW=$workflow"
+  cmp -s "$run_dir/plan.mk" "$plan_mk" && [ "$changed" = 0 ] && [ ${#what_if[@]} = 0 ] ||
+    note="$file (as planned now$([ -z "${PLAN_OPTIONS:-}" ] || echo ", with $PLAN_OPTIONS")) changes $changed parameter files$(cmp -s "$run_dir/plan.mk" "$plan_mk" || echo ' and the DAG') of the last plan: the counts are those of the next run; the keys: make -f Makefile.pipeline what-changed WORKFLOW=$workflow"
 else
   note="$file does not plan ($(grep -m1 -i error "$tmp/plan.log")): the counts are those of the last plan"
 fi

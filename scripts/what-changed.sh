@@ -5,15 +5,21 @@
 # the run were made now -- without writing anything in runs/W.
 # usage: scripts/what-changed.sh WORKFLOW RUNS BIN_DIR TARGET MAKE_ARGS...
 #   (the run folder is RUNS/WORKFLOW; MAKE_ARGS are passed to the make -n that lists stages;
-#   the workflow file is $WORKFLOW_FILE, by default workflows/WORKFLOW.yaml)
+#   the workflow file is $WORKFLOW_FILE, by default workflows/WORKFLOW.yaml; $PLAN_OPTIONS
+#   are options of the plan, shell-quoted)
 set -euo pipefail
 workflow=$1 runs=$2 bin=$3 target=$4
 shift 4
 run_dir=$runs/$workflow
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-"$bin/plan" --params "${WORKFLOW_FILE:-workflows/$workflow.yaml}" --out "$tmp/$workflow" --log-level warn
+# The run's subset record goes along, so that the plan there rewrites it as it would here.
 new_plan=$tmp/$workflow
+mkdir -p "$new_plan"
+[ ! -f "$run_dir/subset.txt" ] || cp -p "$run_dir/subset.txt" "$new_plan/subset.txt"
+# PLAN_OPTIONS: make's SAMPLES=, PREPARATIONS=, DIRECTIONS=, SET= as plan options (quoted).
+eval "plan_options=(${PLAN_OPTIONS:-})"
+"$bin/plan" --params "${WORKFLOW_FILE:-workflows/$workflow.yaml}" --out "$new_plan" --log-level warn "${plan_options[@]}"
 mk_n() { make -f Makefile.pipeline --no-print-directory -n WORKFLOW="$workflow" "$@" "dag-$target" 2>/dev/null || true; }
 
 # Each key of a canonical parameter file as "section.key: value", one per line.
@@ -47,6 +53,10 @@ else
       awk -F'|' '$2 != $3 {printf "  %s: %s -> %s\n", $1, $2, $3}'
   done
   cmp -s "$run_dir/plan.mk" "$new_plan/plan.mk" || echo "the DAG itself changes (samples, preparations or directions)"
+  # A changed subset record (or a new one) is newer than every aggregate: make reruns them.
+  if [ -f "$new_plan/subset.txt" ] && ! cmp -s "$run_dir/subset.txt" "$new_plan/subset.txt"; then
+    set -- "$@" SUBSET="$new_plan/subset.txt"
+  fi
   [ ${#changed[@]} -gt 0 ] || ! cmp -s "$run_dir/plan.mk" "$new_plan/plan.mk" ||
     echo "no parameter changes; stages out of date for other reasons (missing files, newer executables):"
 fi
@@ -57,8 +67,10 @@ else
   for f in "${changed[@]}"; do what_if+=("-W" "$f"); done
   listing=$(mk_n RUNS="$runs" PLAN_MK="$new_plan/plan.mk" "${what_if[@]}" "$@")
 fi
+# A recipe continued over lines (the report's) is one command.
+listing=$(sed -e ':a' -e '/\\$/N; s/\\\n//; ta' <<<"$listing")
 commands=$(grep -E "$bin/[a-z-]+ " <<<"$listing" |
-  sed -E "s#.*$bin/([a-z-]+) .*--(out|figure7) ([^ ]+).*#\1 \3#" || true)
+  sed -E -e "s#.*$bin/([a-z-]+) .*--(out|figure7) ([^ ]+).*#\1 \3#; t" -e "s#.*$bin/([a-z-]+) .*> ([^ ]+)\.tmp.*#\1 \2#" || true)
 if [ -z "$commands" ]; then
   echo "make would run no stage for '$target'"
   exit 0

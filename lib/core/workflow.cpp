@@ -26,8 +26,75 @@ void check_overload(const OverloadParams& o, const std::string& file) {
                         .expected = "at most overload.load_points_per_sample = " + per_sample});
 }
 
-Workflow load_workflow(const std::filesystem::path& file) {
-  Workflow w = params::from_yaml_file<Workflow>(file);
+namespace {
+
+// Sets the key path of `text` ("section.key=value") in the workflow's YAML tree.
+void apply_override(YAML::Node root, const std::string& text) {
+  const auto refuse = [&](const std::string& message, const std::string& expected) {
+    return Error::input(message, {.file = "--set", .value = text, .expected = expected});
+  };
+  const std::size_t eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    throw refuse("not a key=value override", "section.key=value, e.g. contact.mu=0.4");
+  std::vector<std::string> keys;
+  for (std::size_t start = 0;;) {
+    const std::size_t dot = text.find('.', start);
+    const std::size_t end = std::min(dot, eq);
+    keys.push_back(text.substr(start, end - start));
+    if (keys.back().empty()) throw refuse("an empty key in the override", "section.key=value, e.g. contact.mu=0.4");
+    if (dot >= eq) break;
+    start = dot + 1;
+  }
+  YAML::Node value;
+  try {
+    value = YAML::Load(text.substr(eq + 1));
+  } catch (const YAML::Exception&) {
+    throw refuse("malformed value in the override", "a YAML value: a number, a word or a list like [0,45]");
+  }
+  YAML::Node node = root;
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+    YAML::Node child = node[keys[i]];
+    if (child.IsDefined() && !child.IsNull() && !child.IsMap())
+      throw refuse("the override goes into a key that is not a section", text.substr(0, eq) + " with a section there");
+    if (!child.IsMap()) node[keys[i]] = YAML::Node(YAML::NodeType::Map);
+    node.reset(node[keys[i]]);  // reset: rebinds (assignment would copy the value)
+  }
+  node[keys.back()] = value;
+}
+
+Workflow read_workflow(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  if (overrides.empty()) return params::from_yaml_file<Workflow>(file);
+  YAML::Node root = params::load_yaml_file(file);
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  for (const std::string& o : overrides) apply_override(root, o);
+  return params::from_yaml<Workflow>(root, file.string());
+}
+
+Workflow checked_workflow(const std::filesystem::path& file, const std::vector<std::string>& overrides);
+
+}  // namespace
+
+Workflow load_workflow(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  try {
+    return checked_workflow(file, overrides);
+  } catch (const Error& e) {
+    // An error about an overridden key (or one inside it) is the override's.
+    const std::string& key = e.context().key;
+    for (const std::string& o : overrides) {
+      const std::string path = o.substr(0, o.find('='));
+      if (e.context().file != "--set" &&
+          (key == path || key.starts_with(path + ".") || key.starts_with(path + "[")))
+        throw Error::input(e.message(), {.file = "--set " + o, .key = key, .value = e.context().value,
+                                         .expected = e.context().expected});
+    }
+    throw;
+  }
+}
+
+namespace {
+
+Workflow checked_workflow(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  Workflow w = read_workflow(file, overrides);
   const std::string name = file.string();
   w.file = file.generic_string();
   if (w.grain_by_grain.placement == "drop") w.grain_by_grain.placement.clear();  // the default, written as absent
@@ -83,6 +150,8 @@ Workflow load_workflow(const std::filesystem::path& file) {
     }
   return w;
 }
+
+}  // namespace
 
 std::vector<StageParamFile> stage_param_files(const Workflow& w, const std::string& run) {
   std::vector<StageParamFile> files;

@@ -281,8 +281,11 @@ struct Workflow {
   }
 };
 
-// Loads and validates a workflow file, including the checks across keys.
-Workflow load_workflow(const std::filesystem::path& file);
+// Loads and validates a workflow file, including the checks across keys. Each override
+// "section.key=value" (plan --set) replaces or adds that key of the file before it is read,
+// the value read as YAML (0.4, gear4, [0, 45]), so it goes through the same checks; an error
+// about an overridden key names the override ("--set contact.mu=-1: contact.mu: ...").
+Workflow load_workflow(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
 
 // The checks across the overload keys (a bad-input gsr::Error naming `file` and the key).
 void check_overload(const OverloadParams& overload, const std::string& file);
