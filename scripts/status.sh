@@ -36,7 +36,7 @@ if "$bin/plan" --params "$file" --out "$tmp/$workflow" --log-level warn "${plan_
   plan_mk=$tmp/$workflow/plan.mk
   # A changed subset record (or a new one) is newer than every aggregate: make reruns them.
   if [ -f "$tmp/$workflow/subset.txt" ] && ! cmp -s "$run_dir/subset.txt" "$tmp/$workflow/subset.txt"; then
-    what_if+=(SUBSET="$tmp/$workflow/subset.txt")
+    what_if+=(SUBSET_RECORD="$tmp/$workflow/subset.txt")
   fi
   changed=0
   for new in "$tmp/$workflow"/params/*.yaml; do

@@ -55,7 +55,7 @@ else
   cmp -s "$run_dir/plan.mk" "$new_plan/plan.mk" || echo "the DAG itself changes (samples, preparations or directions)"
   # A changed subset record (or a new one) is newer than every aggregate: make reruns them.
   if [ -f "$new_plan/subset.txt" ] && ! cmp -s "$run_dir/subset.txt" "$new_plan/subset.txt"; then
-    set -- "$@" SUBSET="$new_plan/subset.txt"
+    set -- "$@" SUBSET_RECORD="$new_plan/subset.txt"
   fi
   [ ${#changed[@]} -gt 0 ] || ! cmp -s "$run_dir/plan.mk" "$new_plan/plan.mk" ||
     echo "no parameter changes; stages out of date for other reasons (missing files, newer executables):"
