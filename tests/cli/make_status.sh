@@ -36,11 +36,13 @@ grep -q "note: .*edited.yaml (as planned now) changes 2 parameter files" <<<"$ou
 # A newer packing makes its responses and everything after them stale; a removed deposit
 # is missing and its packing stale.
 touch "$run/rain-like/s01/packing.h5"
-rm "$run/grain-by-grain/s02/deposit.h5"
+rm "$run/grain-by-grain/s02/deposit.h5" "$run/logs/grain-by-grain/s02/deposit.h5.log"  # its cost: the other deposit's
 before=$(stamp)
 status
 expect deposits 3 0 1; expect packings 3 1 0; expect responses 4 4 0; expect profiles 0 4 0; expect fits 0 2 0
 grep -qE "^to make: 19 targets" <<<"$out" || fail "to make: expected 19 targets"
-grep -qE "^cost: about [0-9]+ s of stage time summed over 13 of them, from the logs of $run/logs/" <<<"$out" || fail "no cost from the logs"
+grep -qE "^cost: about [0-9]+ s of stage time summed over 13 of them, from the logs of $run/logs/ \(12 their own last run, 1 the mean of their kind and preparation\)" <<<"$out" ||
+  fail "no cost from the logs"
+grep -qE "not estimated: 6 with no timed log" <<<"$out" || fail "the figures' cost is not left out"
 [ "$(stamp)" = "$before" ] || fail "make status changed the run folder"
 echo ok
