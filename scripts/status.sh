@@ -45,7 +45,7 @@ if "$bin/plan" --params "$file" --out "$tmp/$workflow" --log-level warn "${plan_
     cmp -s "$old" "$new" || { what_if+=(-W "$old"); changed=$((changed + 1)); }
   done
   cmp -s "$run_dir/plan.mk" "$plan_mk" && [ "$changed" = 0 ] && [ ${#what_if[@]} = 0 ] ||
-    note="$file (as planned now$([ -z "${PLAN_VARIABLES:-}" ] || echo " with $PLAN_VARIABLES")) changes $(what="$changed parameter files"; [ "$changed" != 0 ] || what=; cmp -s "$run_dir/plan.mk" "$plan_mk" || what="${what:+$what and }the DAG (samples, preparations or directions)"; echo "${what:-the subset record}") of the last plan: the counts are those of the next run; the keys: make -f Makefile.pipeline what-changed WORKFLOW=$workflow${PLAN_VARIABLES:+ $PLAN_VARIABLES}"
+    note="$file (as planned now$([ -z "${PLAN_VARIABLES:-}" ] || echo " with $PLAN_VARIABLES")) changes $(what="$changed parameter files"; [ "$changed" != 1 ] || what="1 parameter file"; [ "$changed" != 0 ] || what=; cmp -s "$run_dir/plan.mk" "$plan_mk" || what="${what:+$what and }the DAG (samples, preparations or directions)"; echo "${what:-the subset record}") of the last plan: the counts are those of the next run; the keys: make -f Makefile.pipeline what-changed WORKFLOW=$workflow${PLAN_VARIABLES:+ $PLAN_VARIABLES}"
 else
   note="$file does not plan ($(grep -m1 -i error "$tmp/plan.log")): the counts are those of the last plan"
 fi
