@@ -19,9 +19,11 @@ Deposit rain_like(const PrepareParams& params, std::int64_t sample, const Progre
 
 ProgressReport grain_by_grain_units(const PrepareParams& params) {
   // Every grain of the pile is integrated at every step: the k-th grain costs about k
-  // (work ~ k^2); held buried grains make the cost per grain about constant.
+  // (work ~ k^2). With buried grains held, a grain costs less while the pile is thinner
+  // than the hold depth: the time to grain k of a paper-scale deposition grows like
+  // k^1.3 (from k = 670 to 3600, docs/preparation.md).
   return {.total = static_cast<std::uint64_t>(params.grains.count),
-          .work_exponent = params.grain_by_grain && params.grain_by_grain->hold ? 1.0 : 2.0};
+          .work_exponent = params.grain_by_grain && params.grain_by_grain->hold ? 1.3 : 2.0};
 }
 
 Deposit grain_by_grain_deposit(const PrepareParams& params, std::int64_t sample, const ProgressReport& progress) {
