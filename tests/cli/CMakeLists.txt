@@ -210,6 +210,7 @@ set_tests_properties(cli.pipeline.disk-full PROPERTIES TIMEOUT 300 SKIP_RETURN_C
 # export's CSV read by the Python example of docs/export.md.
 add_test(NAME cli.export.python-example
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/export_python.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+add_test(NAME cli.make.detach COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/make_detach.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 add_test(NAME cli.stage-run.keeps-failed-log
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stage_run_keeps_failed_log.sh ${CMAKE_SOURCE_DIR})
 add_test(NAME cli.read-artifacts.h5py-example
