@@ -150,3 +150,64 @@ std::string stiffness_table(const std::vector<std::filesystem::path>& inputs,
 }
 
 }  // namespace gsr::report
+
+namespace gsr::report {
+
+std::string stiffness_profile_table(const std::vector<std::filesystem::path>& inputs, int bands,
+                                    double clamp_over_d, double margin_over_d,
+                                    const std::function<void(const std::string&)>& warn) {
+  std::ostringstream out;
+  out << "Stiffness in " << bands << " height bands, the whole slab strained through clamps " << clamp_over_d
+      << " mean diameters thick at the top and the bottom, the bands from " << margin_over_d
+      << " mean diameters inside them; each band's constants from its own stress against its "
+         "own strain (response/network_stiffness.hpp). Band 1 is the lowest; C33 in units of P.\n\n"
+         "| sample | band | height / h | C33 / P | C11/C33 | C13/C33 | C31/C33 | C55/C33 | strain zz / imposed | grains |\n"
+         "|---|---|---|---|---|---|---|---|---|---|\n";
+  std::map<std::string, std::vector<std::vector<std::array<double, 5>>>> by_prep;  // prep -> sample -> band
+  for (const auto& path : inputs) {
+    const auto in = gsr::formats::open(path, gsr::artifact::kPackingType);
+    const gsr::dem::EngineParams model = gsr::dem::read_engine_params(in);
+    const gsr::dem::EngineSnapshot snapshot = gsr::dem::read_snapshot(in);
+    (void)gsr::dem::read_engine(in);  // the engine's checks of the snapshot, naming the file
+    const std::string prep = in.choice("preparation", gsr::kPreparations);
+    const std::string name = prep + " " + gsr::sample_tag(in.integer("sample"));
+    gsr::response::StiffnessOptions options;
+    options.clamp_over_d = clamp_over_d;
+    options.margin_over_d = margin_over_d;
+    const auto profile = gsr::response::network_stiffness_profile(snapshot, model, bands, options);
+    if (!profile.converged) warn(path.string() + ": a polish did not reach its tolerance");
+    double weight = 0.0, y_lo = 1e300, y_hi = -1e300;
+    for (std::size_t i = 0; i < snapshot.radius.size(); ++i)
+      if (!snapshot.fixed[i]) {
+        weight += model.density * gsr::dem::pi * snapshot.radius[i] * snapshot.radius[i] * model.gravity;
+        y_lo = std::min(y_lo, snapshot.y[0][i] - snapshot.radius[i]);
+        y_hi = std::max(y_hi, snapshot.y[0][i] + snapshot.radius[i]);
+      }
+    const double p = weight / snapshot.width, h = y_hi - y_lo;
+    std::vector<std::array<double, 5>> rows;
+    for (std::size_t b = 0; b < profile.bands.size(); ++b) {
+      const auto& k = profile.bands[b];
+      char line[300];
+      std::snprintf(line, sizeof line, "| %s | %zu | %.2f-%.2f | %.1f | %.3f | %.3f | %.3f | %.3f | %.2f | %zu |\n",
+                    name.c_str(), b + 1, (k.y_lo - y_lo) / h, (k.y_hi - y_lo) / h, k.c33 / p, k.c11 / k.c33,
+                    k.c13 / k.c33, k.c31 / k.c33, k.c55 / k.c33, k.zz_strain, k.grains);
+      out << line;
+      rows.push_back({k.c33 / p, k.c11 / k.c33, k.c13 / k.c33, k.c55 / k.c33, k.zz_strain});
+    }
+    by_prep[prep].push_back(rows);
+  }
+  out << "\n| preparation | band | samples | C33 / P | C11/C33 | C13/C33 | C55/C33 | strain zz / imposed |\n"
+         "|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [prep, samples] : by_prep)
+    for (int b = 0; b < bands; ++b) {
+      std::vector<double> col[5];
+      for (const auto& rows : samples)
+        for (int q = 0; q < 5; ++q) col[q].push_back(rows[static_cast<std::size_t>(b)][q]);
+      out << "| " << prep << " | " << b + 1 << " | " << samples.size() << " | " << mean_se(col[0]) << " | "
+          << mean_se(col[1]) << " | " << mean_se(col[2]) << " | " << mean_se(col[3]) << " | " << mean_se(col[4])
+          << " |\n";
+    }
+  return out.str();
+}
+
+}  // namespace gsr::report

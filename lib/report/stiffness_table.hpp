@@ -19,4 +19,11 @@ namespace gsr::report {
 std::string stiffness_table(const std::vector<std::filesystem::path>& inputs,
                             const std::function<void(const std::string&)>& warn);
 
+// The stiffness profile of network-stiffness --bands: per packing (packing.h5 files only)
+// and band the constants of response::network_stiffness_profile, then per preparation
+// their mean +- standard error over samples.
+std::string stiffness_profile_table(const std::vector<std::filesystem::path>& inputs, int bands,
+                                    double clamp_over_d, double margin_over_d,
+                                    const std::function<void(const std::string&)>& warn);
+
 }  // namespace gsr::report

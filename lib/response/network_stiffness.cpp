@@ -1,6 +1,7 @@
 #include "response/network_stiffness.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -123,6 +124,148 @@ NetworkStiffness network_stiffness(const dem::EngineSnapshot& packing, const dem
   out.c13 = by_zz.xx;
   out.c33 = by_zz.zz;
   out.c55 = by_shear.xz;
+  return out;
+}
+
+namespace {
+
+// x of the 3 x 3 system a x = b (Cramer's rule: the systems here are small and well posed).
+std::array<double, 3> solve3(const std::array<std::array<double, 3>, 3>& a, const std::array<double, 3>& b) {
+  const auto det = [](const std::array<std::array<double, 3>, 3>& m) {
+    return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+           m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  };
+  const double d = det(a);
+  std::array<double, 3> x{};
+  for (int c = 0; c < 3; ++c) {
+    auto m = a;
+    for (int r = 0; r < 3; ++r) m[r][c] = b[r];
+    x[c] = det(m) / d;
+  }
+  return x;
+}
+
+}  // namespace
+
+StiffnessProfile network_stiffness_profile(const dem::EngineSnapshot& packing, const dem::EngineParams& model,
+                                           int bands, const StiffnessOptions& o) {
+  if (bands < 1) throw Error::input("no band", {.key = "--bands", .value = std::to_string(bands), .expected = ">= 1"});
+  const Reference ref = make_reference(packing, model, o.polish_tolerance_over_weight);
+  const dem::EngineSnapshot& r = ref.snapshot;
+  const std::size_t n = r.radius.size();
+  double y_bottom = std::numeric_limits<double>::infinity(), y_top = -y_bottom, d_sum = 0.0;
+  std::size_t mobile = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!r.fixed[i]) {
+      y_bottom = std::min(y_bottom, r.y[0][i] - r.radius[i]);
+      y_top = std::max(y_top, r.y[0][i] + r.radius[i]);
+      d_sum += 2.0 * r.radius[i];
+      ++mobile;
+    }
+  if (mobile == 0) throw Error::input("no mobile grain", {.key = "engine/fixed", .expected = "a packing"});
+  const double d = d_sum / double(mobile);
+  const double free_lo = y_bottom + o.clamp_over_d * d, free_hi = y_top - o.clamp_over_d * d;
+  const double lo = free_lo + o.margin_over_d * d, hi = free_hi - o.margin_over_d * d;
+  const double band_height = (hi - lo) / bands;
+  if (!(band_height >= 2.0 * d))
+    throw Error::input("bands too thin for the stiffness profile",
+                       {.key = "--bands", .value = std::to_string(bands),
+                        .expected = "bands at least 2 mean diameters high (" + std::to_string((hi - lo) / d) +
+                                    " mean diameters to share)"});
+  std::vector<std::uint8_t> clamped(n);
+  for (std::size_t i = 0; i < n; ++i) clamped[i] = r.fixed[i] || r.y[0][i] <= free_lo || r.y[0][i] >= free_hi;
+  const double y_mid = 0.5 * (y_bottom + y_top);
+  const auto band_of = [&](double y) {
+    const double b = std::floor((y - lo) / band_height);
+    return b >= 0 && b < bands ? static_cast<int>(b) : -1;
+  };
+  StiffnessProfile out;
+  out.bands.resize(static_cast<std::size_t>(bands));
+  for (int b = 0; b < bands; ++b) {
+    out.bands[b].y_lo = lo + b * band_height;
+    out.bands[b].y_hi = lo + (b + 1) * band_height;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (!clamped[i] && band_of(r.y[0][i]) >= 0) ++out.bands[band_of(r.y[0][i])].grains;
+  for (const dem::ContactRecord& p : r.pairs)
+    if (p.touching && band_of(0.5 * (r.y[0][p.i] + r.y[0][p.j])) >= 0)
+      ++out.bands[band_of(0.5 * (r.y[0][p.i] + r.y[0][p.j]))].contacts;
+
+  // Per band, for one imposed strain: its stress (xx, zz, xz) and its strain (xx, zz, shear).
+  using Triple = std::array<double, 3>;
+  const auto measure = [&](const Strain& e, std::vector<Triple>& stress, std::vector<Triple>& strain) {
+    const dem::EngineSnapshot s = strained(r, clamped, y_mid, e);
+    const StaticNetwork net(s, model);
+    StaticState st = net.state();
+    const PolishResult p = net.polish(st, s.external_fx, s.external_fy, o.polish_tolerance_over_weight * ref.mean_weight, 30);
+    out.converged = out.converged && p.converged;
+    out.max_at_coulomb = std::max(out.max_at_coulomb, p.at_coulomb);
+    out.max_opened = std::max(out.max_opened, p.opened);
+    const StaticForces f = net.forces(st, s.external_fx, s.external_fy);
+    stress.assign(bands, Triple{});
+    const double area = s.width * band_height * (1.0 + e.zz);
+    for (std::size_t k = 0; k < net.contacts().size(); ++k) {
+      const StaticNetwork::Contact& c = net.contacts()[k];
+      const int b = band_of(0.5 * (r.y[0][c.i] + r.y[0][c.j]));
+      if (b < 0) continue;
+      const double lx = st.x[c.j] - st.x[c.i] + c.shift, ly = st.y[c.j] - st.y[c.i];
+      const double len = std::sqrt(lx * lx + ly * ly), nx = lx / len, ny = ly / len;
+      const double fx = f.f_n[k] * nx - f.f_t[k] * ny, fy = f.f_n[k] * ny + f.f_t[k] * nx;  // on j
+      stress[b][0] -= fx * lx / area;
+      stress[b][1] -= fy * ly / area;
+      stress[b][2] -= 0.5 * (fx * ly + fy * lx) / area;
+    }
+    // The affine fit u = G (x, y) + t of the band's free grains, about their mean position.
+    strain.assign(bands, Triple{});
+    for (int b = 0; b < bands; ++b) {
+      double mx = 0, my = 0, count = 0;
+      for (std::size_t i = 0; i < n; ++i)
+        if (!clamped[i] && band_of(r.y[0][i]) == b) mx += r.x[0][i], my += r.y[0][i], ++count;
+      mx /= count, my /= count;
+      std::array<std::array<double, 3>, 3> a{};
+      Triple bx{}, by{};
+      for (std::size_t i = 0; i < n; ++i) {
+        if (clamped[i] || band_of(r.y[0][i]) != b) continue;
+        const Triple row{r.x[0][i] - mx, r.y[0][i] - my, 1.0};
+        const double ux = st.x[i] - r.x[0][i], uy = st.y[i] - r.y[0][i];
+        for (int p2 = 0; p2 < 3; ++p2) {
+          for (int q = 0; q < 3; ++q) a[p2][q] += row[p2] * row[q];
+          bx[p2] += row[p2] * ux;
+          by[p2] += row[p2] * uy;
+        }
+      }
+      const Triple gx = solve3(a, bx), gy = solve3(a, by);  // (d/dx, d/dy, mean) of ux and of uy
+      strain[b] = {gx[0], gy[1], gx[1] + gy[0]};
+    }
+  };
+  const double e = o.strain;
+  const Strain cases[3] = {{e, 0, 0}, {0, e, 0}, {0, 0, e}};
+  std::vector<std::array<Triple, 3>> S(bands), E(bands);  // per band, per case: stress, strain
+  for (int c = 0; c < 3; ++c) {
+    std::vector<Triple> sp, ep, sm, em;
+    measure(cases[c], sp, ep);
+    measure({-cases[c].xx, -cases[c].zz, -cases[c].shear}, sm, em);
+    for (int b = 0; b < bands; ++b)
+      for (int k = 0; k < 3; ++k) {
+        S[b][c][k] = 0.5 * (sp[b][k] - sm[b][k]);
+        E[b][c][k] = 0.5 * (ep[b][k] - em[b][k]);
+      }
+  }
+  for (int b = 0; b < bands; ++b) {
+    // C E = S column by column: for each stress component k, row k of C solves E^T c_k = s_k.
+    std::array<std::array<double, 3>, 3> et{};
+    for (int c = 0; c < 3; ++c)
+      for (int k = 0; k < 3; ++k) et[c][k] = E[b][c][k];
+    Triple row[3];
+    for (int k = 0; k < 3; ++k) row[k] = solve3(et, {S[b][0][k], S[b][1][k], S[b][2][k]});
+    BandStiffness& o2 = out.bands[b];
+    o2.c11 = row[0][0];
+    o2.c13 = row[0][1];
+    o2.c31 = row[1][0];
+    o2.c33 = row[1][1];
+    o2.c55 = row[2][2];
+    o2.zz_strain = E[b][1][1] / e;
+  }
   return out;
 }
 

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstddef>
+#include <vector>
 
 #include "dem/engine.hpp"
 
@@ -47,5 +48,25 @@ NetworkStiffness network_stiffness(const dem::EngineSnapshot& packing, const dem
 // stiffness varies with depth.
 NetworkStiffness network_stiffness_of_half(const dem::EngineSnapshot& packing, const dem::EngineParams& model,
                                            bool upper, const StiffnessOptions& options = {});
+
+// The stiffness in height bands, with the clamps away from them: the whole slab is strained
+// as above (clamped layers at the top and the bottom), and each band's constants come from
+// its own stress (the Love-Weber stress of the contacts whose midpoint lies in it) against
+// its own strain (the affine fit of its free grains' displacements), C = S E^-1 over the
+// three strains; so a soft band that strains more than the imposed strain is not taken for a
+// stiff one. The bands divide the measured slab (inside the margins) into equal heights.
+struct BandStiffness {
+  double y_lo = 0, y_hi = 0;                           // the band, in the packing's heights
+  double c11 = 0, c13 = 0, c31 = 0, c33 = 0, c55 = 0;  // force / length (2D)
+  double zz_strain = 0;  // the band's vertical strain per imposed vertical strain
+  std::size_t grains = 0, contacts = 0;
+};
+struct StiffnessProfile {
+  std::vector<BandStiffness> bands;
+  bool converged = true;
+  std::size_t max_at_coulomb = 0, max_opened = 0;
+};
+StiffnessProfile network_stiffness_profile(const dem::EngineSnapshot& packing, const dem::EngineParams& model,
+                                           int bands, const StiffnessOptions& options = {});
 
 }  // namespace gsr::response

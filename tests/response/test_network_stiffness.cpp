@@ -4,10 +4,66 @@
 
 #include <cmath>
 
+#include "core/error.hpp"
 #include "dem/engine.hpp"
 #include "response/network_stiffness.hpp"
 
 using namespace gsr;
+
+namespace {
+
+// Rows of discs of radius 1/2, spacing a a hair below their diameter (a compressed,
+// stressed lattice), periodic in x, the first and the last row fixed; no gravity.
+struct Lattice {
+  dem::Packing packing;
+  dem::EngineParams model;
+};
+Lattice triangular_lattice() {
+  const int columns = 10, rows = 80;
+  const double r = 0.5, a = 2.0 * r * (1.0 - 1e-4), row_height = a * std::sqrt(3.0) / 2.0;
+  Lattice l;
+  l.packing.width = columns * a;
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < columns; ++i)
+      l.packing.add(r, (i + 0.5 * (j % 2)) * a, j * row_height, j == 0 || j == rows - 1);
+  l.model.gravity = 0.0;
+  l.model.contact.k_n = 1000.0;
+  l.model.contact.k_t = 500.0;
+  l.model.contact.mu = 0.5;
+  l.model.contact.zeta = 1.0;
+  l.model.dt = dem::pi * std::sqrt(0.5 * dem::pi * r * r / l.model.contact.k_n) / 50.0;
+  l.model.skin = 0.2;
+  return l;
+}
+
+}  // namespace
+
+TEST_CASE("network stiffness in height bands: each band of a triangular lattice has the analytic constants") {
+  const Lattice l = triangular_lattice();
+  const dem::Engine engine(l.packing, l.model);
+  const double scale = 2.0 / std::sqrt(3.0), kn = l.model.contact.k_n, kt = l.model.contact.k_t;
+  const double c11 = scale * (9.0 / 8.0 * kn + 3.0 / 8.0 * kt), c13 = scale * 3.0 / 8.0 * (kn - kt),
+               c55 = scale * 3.0 / 8.0 * (kn + kt);
+  const response::StiffnessProfile profile = response::network_stiffness_profile(engine.snapshot(), l.model, 2);
+  CHECK(profile.converged);
+  CHECK(profile.max_opened == 0);
+  REQUIRE(profile.bands.size() == 2);
+  for (const response::BandStiffness& b : profile.bands) {
+    MESSAGE("band " << b.y_lo << "-" << b.y_hi << ": C11 " << b.c11 << " C33 " << b.c33 << " C13 " << b.c13 << " C31 "
+                    << b.c31 << " C55 " << b.c55 << ", strain zz / imposed " << b.zz_strain);
+    // A band cuts through rows of bonds at its edges: one half-row in about 68, 1.5 %.
+    CHECK(b.c11 == doctest::Approx(c11).epsilon(0.03));
+    CHECK(b.c33 == doctest::Approx(c11).epsilon(0.03));
+    CHECK(b.c13 == doctest::Approx(c13).epsilon(0.03));
+    CHECK(b.c31 == doctest::Approx(c13).epsilon(0.03));
+    CHECK(b.c55 == doctest::Approx(c55).epsilon(0.03));
+    CHECK(b.zz_strain == doctest::Approx(1.0).epsilon(0.01));  // a homogeneous medium strains as imposed
+    CHECK(b.grains > 0);
+  }
+  // Too many bands for the slab: refused, naming the option.
+  CHECK_THROWS_WITH_AS(response::network_stiffness_profile(engine.snapshot(), l.model, 100),
+                       doctest::Contains("--bands"), Error);
+}
 
 TEST_CASE("network stiffness of a triangular lattice: the analytic C11, C13, C33, C55") {
   // Rows of discs of radius 1/2, spacing a a hair below their diameter (a compressed,
