@@ -381,3 +381,44 @@ Fabric fabric(const PackingView& v, bool include_bottom) {
 }
 
 }  // namespace gsr::analysis
+
+namespace gsr::analysis {
+
+std::vector<BandMicrostructure> band_microstructure(const PackingView& view, int bands) {
+  if (bands < 1) throw Error::input("no band", {.key = "--bands", .value = std::to_string(bands), .expected = ">= 1"});
+  const LayerGeometry g = layer_geometry(view);
+  const ContactNumbers z = contact_numbers(view);
+  const double height = (g.y_top - g.y_bottom) / bands;
+  const auto band_of = [&](double y) {
+    const double b = std::floor((y - g.y_bottom) / height);
+    return b >= 0 && b < bands ? static_cast<int>(b) : -1;
+  };
+  std::vector<BandMicrostructure> out(static_cast<std::size_t>(bands));
+  std::vector<double> z_sum(out.size(), 0.0);
+  for (int b = 0; b < bands; ++b) {
+    out[b].lo = g.y_bottom + b * height;
+    out[b].hi = g.y_bottom + (b + 1) * height;
+    out[b].phi = solid_fraction(view, out[b].lo, out[b].hi);
+  }
+  for (std::size_t i = 0; i < view.radius.size(); ++i) {
+    const int b = view.fixed[i] ? -1 : band_of(view.y[i]);
+    if (b < 0) continue;
+    ++out[b].grains;
+    z_sum[b] += z.per_disc[i];
+  }
+  for (int b = 0; b < bands; ++b) {
+    out[b].z = out[b].grains ? z_sum[b] / double(out[b].grains) : std::nan("");
+    PackingView in_band = view;  // the contacts whose midpoint lies in the band
+    in_band.contacts.clear();
+    for (const PackingView::Contact& c : view.contacts)
+      if (band_of(0.5 * (view.y[c.i] + view.y[c.j])) == b) in_band.contacts.push_back(c);
+    const Fabric f = fabric(in_band);
+    out[b].contacts = f.n_contacts;
+    out[b].a2 = f.a2;
+    out[b].a4 = f.a4;
+    out[b].theta4 = f.theta4;
+  }
+  return out;
+}
+
+}  // namespace gsr::analysis

@@ -177,3 +177,20 @@ struct Fabric {
 Fabric fabric(const PackingView& view, bool include_bottom = false);
 
 }  // namespace gsr::analysis
+
+namespace gsr::analysis {
+
+// ---------------------------------------------------------------------------------------
+// 6. The layer in height bands: N equal bands from y_bottom to y_top of layer_geometry; per
+//    band the solid fraction of its slab (solid_fraction), the mean contact number z_i of
+//    the mobile discs whose centre lies in it (bottom contacts included, as z_all), and the
+//    fabric (a2, a4, theta4) of the contacts between mobile discs whose midpoint lies in it.
+struct BandMicrostructure {
+  double lo = 0, hi = 0;  // the band
+  double phi = 0, z = 0;
+  std::size_t grains = 0, contacts = 0;
+  double a2 = 0, a4 = 0, theta4 = 0;
+};
+std::vector<BandMicrostructure> band_microstructure(const PackingView& view, int bands);
+
+}  // namespace gsr::analysis

@@ -2,12 +2,15 @@
 #include "artifact/types.hpp"
 #include "report/packing_table.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 
 #include "artifact/reader.hpp"
 #include "analysis/uncertainty.hpp"
 #include "core/error.hpp"
+#include "equilibrium/microstructure_output.hpp"
+#include "formats/engine_artifact.hpp"
 #include "formats/packing_artifact.hpp"
 #include "core/workflow.hpp"
 #include "report/paper_values.hpp"
@@ -118,6 +121,40 @@ std::string angle_table(const PreparationSummary& s) {
     text += line;
   }
   return text;
+}
+
+std::string band_table(const std::vector<std::filesystem::path>& packings, int bands) {
+  // prep -> band -> column (phi, z, a2, a4, height / h of the band's middle) -> samples
+  std::map<std::string, std::vector<std::array<std::vector<double>, 5>>> columns;
+  for (const auto& path : packings) {
+    const auto in = gsr::formats::open(path, artifact::kPackingType);
+    const dem::Engine engine = dem::read_engine(in);
+    const analysis::PackingView view = equilibrium::packing_view(engine);
+    const auto rows = analysis::band_microstructure(view, bands);
+    auto& c = columns[in.choice("preparation", gsr::kPreparations)];
+    c.resize(rows.size());
+    const double h = rows.back().hi - rows.front().lo;
+    for (std::size_t b = 0; b < rows.size(); ++b) {
+      c[b][0].push_back(rows[b].phi);
+      c[b][1].push_back(rows[b].z);
+      c[b][2].push_back(rows[b].a2);
+      c[b][3].push_back(rows[b].a4);
+      c[b][4].push_back((0.5 * (rows[b].lo + rows[b].hi) - rows.front().lo) / h);
+    }
+  }
+  std::string out = "The layer in " + std::to_string(bands) +
+                    " equal height bands from the top of the bottom line to the mean free surface (band 1 the "
+                    "lowest; mean +- calibrated standard error over samples).\n\n"
+                    "| preparation | band | middle / h | samples | phi | Z | a2 | a4 |\n|---|---|---|---|---|---|---|---|\n";
+  for (const auto& [prep, by_band] : columns)
+    for (std::size_t b = 0; b < by_band.size(); ++b) {
+      const auto& c = by_band[b];
+      out += "| " + prep + " | " + std::to_string(b + 1) + " | " + format(mean_error(c[4]), "%.2f") + " | " +
+             std::to_string(c[0].size()) + " | " + format(mean_error(c[0]), "%.4f +- %.4f") + " | " +
+             format(mean_error(c[1]), "%.3f +- %.3f") + " | " + format(mean_error(c[2]), "%.3f +- %.3f") + " | " +
+             format(mean_error(c[3]), "%.3f +- %.3f") + " |\n";
+    }
+  return out;
 }
 
 }  // namespace gsr::report

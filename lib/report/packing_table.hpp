@@ -36,4 +36,9 @@ std::string markdown_table(const std::map<std::string, PreparationSummary>& summ
 // bin, the first bin repeated at 180 degrees to close a polar plot).
 std::string angle_table(const PreparationSummary& summary);
 
+// The layer in `bands` equal height bands (analysis::band_microstructure): per preparation
+// and band the solid fraction, the contact number Z and the fabric a2, a4 (mean +- calibrated
+// standard error over samples), as Markdown.
+std::string band_table(const std::vector<std::filesystem::path>& packings, int bands);
+
 }  // namespace gsr::report

@@ -444,3 +444,24 @@ TEST_CASE("micro bad input throws gsr::Error with a clear message") {
     check_bad_input([&] { fabric(v); }, "coincident");
   }
 }
+
+TEST_CASE("bands of a square lattice: phi pi/4 and Z 4 inside, the fabric of two axes, the top band's missing neighbours") {
+  // 8 columns, 32 mobile rows of radius 1/2: 4 bands of 8 rows each from the top of the
+  // bottom line (y = 1/2) to the mean top (y = 32.5).
+  const PackingView v = square_lattice(8, 32, 0.5);
+  const auto bands = band_microstructure(v, 4);
+  REQUIRE(bands.size() == 4);
+  for (std::size_t b = 0; b < bands.size(); ++b) {
+    CHECK(bands[b].hi - bands[b].lo == doctest::Approx(8.0));
+    CHECK(bands[b].grains == 64);  // 8 rows of 8 centres
+    // The square lattice's solid fraction pi/4, exactly for slabs of whole periods.
+    CHECK(bands[b].phi == doctest::Approx(kPi / 4.0).epsilon(1e-9));
+    // Only the angles 0 and 90 degrees: a2 from the unequal numbers of the two, a4 = 2.
+    CHECK(bands[b].a4 == doctest::Approx(2.0).epsilon(1e-9));
+  }
+  CHECK(bands[1].z == doctest::Approx(4.0));
+  CHECK(bands[2].z == doctest::Approx(4.0));
+  CHECK(bands[3].z == doctest::Approx((7.0 * 4.0 + 3.0) / 8.0));  // the top row has no disc above
+  CHECK(bands[0].z == doctest::Approx(4.0));                     // the bottom row touches the fixed line
+  check_bad_input([&] { band_microstructure(v, 0); }, "no band");
+}
