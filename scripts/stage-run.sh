@@ -9,7 +9,8 @@
 #     is kept as RUN_DIR/logs/<target>.failed.log before the rerun writes a new one;
 #   - when the stage ends, one line on standard error: "[k/n] stage target: 12.3 s", k counted in
 #     RUN_DIR/logs/.done-$GSR_DAG_ID, n = GSR_STAGES_TOTAL (the top-level make target
-#     counts them beforehand and removes the counter afterwards).
+#     counts them beforehand and removes the counter afterwards); without GSR_DAG_ID (a
+#     file target made by itself) the line has no [k/n].
 # The target is the value of --out (or --figure7); plan's is the run folder.
 # usage: scripts/stage-run.sh RUN_DIR COMMAND ARGS...   (COMMAND may be RUN='s prefix)
 set -u
@@ -44,10 +45,13 @@ fi
 seconds=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN {printf "%.1f", b - a}')
 # The last line of every log: what make status estimates the cost of a rerun from.
 echo "stage-run: $stage $name: exit $code after $seconds s" >> "$log"
-counter=$run_dir/logs/.done-${GSR_DAG_ID:-0}
-echo "$name" >> "$counter"
-k=$(wc -l < "$counter")
 status="$seconds s"
 [ "$code" = 0 ] || status="FAILED (exit $code) after $seconds s, log $log"
-echo "[$k/${GSR_STAGES_TOTAL:-?}] $stage $name: $status" >&2  # not stdout: make redirects tables from there
+if [ -n "${GSR_DAG_ID:-}" ]; then  # a goal's DAG: counted
+  counter=$run_dir/logs/.done-$GSR_DAG_ID
+  echo "$name" >> "$counter"
+  echo "[$(wc -l < "$counter")/${GSR_STAGES_TOTAL:-?}] $stage $name: $status" >&2  # not stdout: make redirects tables from there
+else  # a file target made by itself: nothing to count
+  echo "$stage $name: $status" >&2
+fi
 exit "$code"
