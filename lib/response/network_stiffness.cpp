@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <cmath>
 #include <limits>
 
@@ -44,91 +45,6 @@ dem::EngineSnapshot strained(const dem::EngineSnapshot& ref, const std::vector<s
   return s;
 }
 
-}  // namespace
-
-NetworkStiffness network_stiffness(const dem::EngineSnapshot& packing, const dem::EngineParams& model,
-                                   const StiffnessOptions& o) {
-  const Reference ref = make_reference(packing, model, o.polish_tolerance_over_weight);
-  const dem::EngineSnapshot& r = ref.snapshot;
-  const std::size_t n = r.radius.size();
-  double y_bottom = std::numeric_limits<double>::infinity(), y_top = -y_bottom, d_sum = 0.0;
-  std::size_t mobile = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (!r.fixed[i]) {
-      y_bottom = std::min(y_bottom, r.y[0][i] - r.radius[i]);
-      y_top = std::max(y_top, r.y[0][i] + r.radius[i]);
-      d_sum += 2.0 * r.radius[i];
-      ++mobile;
-    }
-  if (mobile == 0) throw Error::input("no mobile grain", {.key = "engine/fixed", .expected = "a packing"});
-  const double d = d_sum / double(mobile);
-  const double free_lo = y_bottom + o.clamp_over_d * d, free_hi = y_top - o.clamp_over_d * d;
-  const double band_lo = free_lo + o.margin_over_d * d, band_hi = free_hi - o.margin_over_d * d;
-  if (!(band_hi > band_lo))
-    throw Error::input("layer too thin for the stiffness measurement",
-                       {.key = "layer thickness / mean diameter", .value = std::to_string((y_top - y_bottom) / d),
-                        .expected = "more than " + std::to_string(2.0 * (o.clamp_over_d + o.margin_over_d)) +
-                                    " mean diameters"});
-  NetworkStiffness out;
-  std::vector<std::uint8_t> clamped(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    clamped[i] = r.fixed[i] || r.y[0][i] <= free_lo || r.y[0][i] >= free_hi;
-    out.free_grains += !clamped[i];
-  }
-  const double y_mid = 0.5 * (y_bottom + y_top);
-  // The measured contacts: midpoint inside the band, in the reference.
-  std::vector<std::uint8_t> measured(r.pairs.size(), 0);
-  for (std::size_t k = 0; k < r.pairs.size(); ++k) {
-    const dem::ContactRecord& p = r.pairs[k];
-    const double mid = 0.5 * (r.y[0][p.i] + r.y[0][p.j]);
-    measured[k] = p.touching && mid > band_lo && mid < band_hi;
-  }
-
-  const auto stress = [&](const Strain& e) {
-    const dem::EngineSnapshot s = strained(r, clamped, y_mid, e);
-    const StaticNetwork net(s, model);
-    StaticState st = net.state();
-    const PolishResult p = net.polish(st, s.external_fx, s.external_fy, o.polish_tolerance_over_weight * ref.mean_weight, 30);
-    out.max_iterations = std::max(out.max_iterations, p.iterations);
-    out.converged = out.converged && p.converged;
-    out.max_at_coulomb = std::max(out.max_at_coulomb, p.at_coulomb);
-    out.max_opened = std::max(out.max_opened, p.opened);
-    const StaticForces f = net.forces(st, s.external_fx, s.external_fy);
-    const double area = s.width * (band_hi - band_lo) * (1.0 + e.zz);
-    Stress sigma;
-    std::size_t counted = 0;
-    for (std::size_t k = 0; k < net.contacts().size(); ++k) {
-      const StaticNetwork::Contact& c = net.contacts()[k];
-      if (!measured[c.pair_index]) continue;
-      ++counted;
-      const double lx = st.x[c.j] - st.x[c.i] + c.shift, ly = st.y[c.j] - st.y[c.i];
-      const double len = std::sqrt(lx * lx + ly * ly), nx = lx / len, ny = ly / len;
-      const double fx = f.f_n[k] * nx - f.f_t[k] * ny, fy = f.f_n[k] * ny + f.f_t[k] * nx;  // on j
-      sigma.xx -= fx * lx / area;
-      sigma.zz -= fy * ly / area;
-      sigma.xz -= 0.5 * (fx * ly + fy * lx) / area;
-    }
-    out.measured_contacts = counted;
-    out.measured_area = area;
-    return sigma;
-  };
-  const double e = o.strain;
-  const auto derivative = [&](Strain plus) {
-    Strain minus{-plus.xx, -plus.zz, -plus.shear};
-    const Stress a = stress(plus), b = stress(minus);
-    return Stress{(a.xx - b.xx) / (2 * e), (a.zz - b.zz) / (2 * e), (a.xz - b.xz) / (2 * e)};
-  };
-  const Stress by_xx = derivative({e, 0, 0}), by_zz = derivative({0, e, 0}), by_shear = derivative({0, 0, e});
-  out.c11 = by_xx.xx;
-  out.c31 = by_xx.zz;
-  out.c13 = by_zz.xx;
-  out.c33 = by_zz.zz;
-  out.c55 = by_shear.xz;
-  return out;
-}
-
-namespace {
-
 // x of the 3 x 3 system a x = b (Cramer's rule: the systems here are small and well posed).
 std::array<double, 3> solve3(const std::array<std::array<double, 3>, 3>& a, const std::array<double, 3>& b) {
   const auto det = [](const std::array<std::array<double, 3>, 3>& m) {
@@ -145,7 +61,135 @@ std::array<double, 3> solve3(const std::array<std::array<double, 3>, 3>& a, cons
   return x;
 }
 
+// The layer of the reference and its clamps: the mobile grains' extent, their mean
+// diameter, and the grains held (the bottom line and the layers within clamp_over_d mean
+// diameters of the bottom or the top).
+struct ClampedSlab {
+  double y_bottom = 0, y_top = 0, d = 0, free_lo = 0, free_hi = 0, y_mid = 0;
+  std::vector<std::uint8_t> clamped;
+  std::size_t free_grains = 0;
+};
+ClampedSlab clamped_slab(const dem::EngineSnapshot& r, double clamp_over_d) {
+  ClampedSlab slab;
+  const std::size_t n = r.radius.size();
+  slab.y_bottom = std::numeric_limits<double>::infinity();
+  slab.y_top = -slab.y_bottom;
+  double d_sum = 0.0;
+  std::size_t mobile = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!r.fixed[i]) {
+      slab.y_bottom = std::min(slab.y_bottom, r.y[0][i] - r.radius[i]);
+      slab.y_top = std::max(slab.y_top, r.y[0][i] + r.radius[i]);
+      d_sum += 2.0 * r.radius[i];
+      ++mobile;
+    }
+  if (mobile == 0) throw Error::input("no mobile grain", {.key = "engine/fixed", .expected = "a packing"});
+  slab.d = d_sum / double(mobile);
+  slab.free_lo = slab.y_bottom + clamp_over_d * slab.d;
+  slab.free_hi = slab.y_top - clamp_over_d * slab.d;
+  slab.y_mid = 0.5 * (slab.y_bottom + slab.y_top);
+  slab.clamped.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    slab.clamped[i] = r.fixed[i] || r.y[0][i] <= slab.free_lo || r.y[0][i] >= slab.free_hi;
+    slab.free_grains += !slab.clamped[i];
+  }
+  return slab;
+}
+
+// What the polishes of one measurement did, worst over them.
+struct PolishRecord {
+  int max_iterations = 0;
+  bool converged = true;
+  std::size_t max_at_coulomb = 0, max_opened = 0;
+};
+
+// One contact of the strained, relaxed network: the force on its disc j and the branch
+// vector from i to j, the two factors of its Love-Weber stress.
+struct ContactArm {
+  double fx, fy, lx, ly;
+};
+
+// The reference strained by e through the clamps and relaxed to static equilibrium on its
+// network; visit(pair index in the reference, arm) for every network contact. Returns the
+// relaxed state (positions of every disc).
+StaticState relax_strained(const Reference& ref, const ClampedSlab& slab, const Strain& e, const StiffnessOptions& o,
+                       PolishRecord& record, const std::function<void(std::size_t, const ContactArm&)>& visit) {
+  const dem::EngineSnapshot s = strained(ref.snapshot, slab.clamped, slab.y_mid, e);
+  const StaticNetwork net(s, ref.model);
+  StaticState st = net.state();
+  const PolishResult p = net.polish(st, s.external_fx, s.external_fy, o.polish_tolerance_over_weight * ref.mean_weight, 30);
+  record.max_iterations = std::max(record.max_iterations, p.iterations);
+  record.converged = record.converged && p.converged;
+  record.max_at_coulomb = std::max(record.max_at_coulomb, p.at_coulomb);
+  record.max_opened = std::max(record.max_opened, p.opened);
+  const StaticForces f = net.forces(st, s.external_fx, s.external_fy);
+  for (std::size_t k = 0; k < net.contacts().size(); ++k) {
+    const StaticNetwork::Contact& c = net.contacts()[k];
+    const double lx = st.x[c.j] - st.x[c.i] + c.shift, ly = st.y[c.j] - st.y[c.i];
+    const double len = std::sqrt(lx * lx + ly * ly), nx = lx / len, ny = ly / len;
+    visit(c.pair_index, {f.f_n[k] * nx - f.f_t[k] * ny, f.f_n[k] * ny + f.f_t[k] * nx, lx, ly});
+  }
+  return st;
+}
+
 }  // namespace
+
+NetworkStiffness network_stiffness(const dem::EngineSnapshot& packing, const dem::EngineParams& model,
+                                   const StiffnessOptions& o) {
+  const Reference ref = make_reference(packing, model, o.polish_tolerance_over_weight);
+  const dem::EngineSnapshot& r = ref.snapshot;
+  const ClampedSlab slab = clamped_slab(r, o.clamp_over_d);
+  const double band_lo = slab.free_lo + o.margin_over_d * slab.d, band_hi = slab.free_hi - o.margin_over_d * slab.d;
+  if (!(band_hi > band_lo))
+    throw Error::input("layer too thin for the stiffness measurement",
+                       {.key = "layer thickness / mean diameter",
+                        .value = std::to_string((slab.y_top - slab.y_bottom) / slab.d),
+                        .expected = "more than " + std::to_string(2.0 * (o.clamp_over_d + o.margin_over_d)) +
+                                    " mean diameters"});
+  NetworkStiffness out;
+  out.free_grains = slab.free_grains;
+  // The measured contacts: midpoint inside the band, in the reference.
+  std::vector<std::uint8_t> measured(r.pairs.size(), 0);
+  for (std::size_t k = 0; k < r.pairs.size(); ++k) {
+    const dem::ContactRecord& p = r.pairs[k];
+    const double mid = 0.5 * (r.y[0][p.i] + r.y[0][p.j]);
+    measured[k] = p.touching && mid > band_lo && mid < band_hi;
+  }
+
+  PolishRecord record;
+  const auto stress = [&](const Strain& e) {
+    Stress sigma;
+    std::size_t counted = 0;
+    const double area = r.width * (1.0 + e.xx) * (band_hi - band_lo) * (1.0 + e.zz);  // strained
+    relax_strained(ref, slab, e, o, record, [&](std::size_t pair, const ContactArm& a) {
+      if (!measured[pair]) return;
+      ++counted;
+      sigma.xx -= a.fx * a.lx / area;
+      sigma.zz -= a.fy * a.ly / area;
+      sigma.xz -= 0.5 * (a.fx * a.ly + a.fy * a.lx) / area;
+    });
+    out.measured_contacts = counted;
+    out.measured_area = area;
+    return sigma;
+  };
+  const double e = o.strain;
+  const auto derivative = [&](Strain plus) {
+    Strain minus{-plus.xx, -plus.zz, -plus.shear};
+    const Stress a = stress(plus), b = stress(minus);
+    return Stress{(a.xx - b.xx) / (2 * e), (a.zz - b.zz) / (2 * e), (a.xz - b.xz) / (2 * e)};
+  };
+  const Stress by_xx = derivative({e, 0, 0}), by_zz = derivative({0, e, 0}), by_shear = derivative({0, 0, e});
+  out.c11 = by_xx.xx;
+  out.c31 = by_xx.zz;
+  out.c13 = by_zz.xx;
+  out.c33 = by_zz.zz;
+  out.c55 = by_shear.xz;
+  out.max_iterations = record.max_iterations;
+  out.converged = record.converged;
+  out.max_at_coulomb = record.max_at_coulomb;
+  out.max_opened = record.max_opened;
+  return out;
+}
 
 StiffnessProfile network_stiffness_profile(const dem::EngineSnapshot& packing, const dem::EngineParams& model,
                                            int bands, const StiffnessOptions& o) {
@@ -153,28 +197,14 @@ StiffnessProfile network_stiffness_profile(const dem::EngineSnapshot& packing, c
   const Reference ref = make_reference(packing, model, o.polish_tolerance_over_weight);
   const dem::EngineSnapshot& r = ref.snapshot;
   const std::size_t n = r.radius.size();
-  double y_bottom = std::numeric_limits<double>::infinity(), y_top = -y_bottom, d_sum = 0.0;
-  std::size_t mobile = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (!r.fixed[i]) {
-      y_bottom = std::min(y_bottom, r.y[0][i] - r.radius[i]);
-      y_top = std::max(y_top, r.y[0][i] + r.radius[i]);
-      d_sum += 2.0 * r.radius[i];
-      ++mobile;
-    }
-  if (mobile == 0) throw Error::input("no mobile grain", {.key = "engine/fixed", .expected = "a packing"});
-  const double d = d_sum / double(mobile);
-  const double free_lo = y_bottom + o.clamp_over_d * d, free_hi = y_top - o.clamp_over_d * d;
-  const double lo = free_lo + o.margin_over_d * d, hi = free_hi - o.margin_over_d * d;
+  const ClampedSlab slab = clamped_slab(r, o.clamp_over_d);
+  const double lo = slab.free_lo + o.margin_over_d * slab.d, hi = slab.free_hi - o.margin_over_d * slab.d;
   const double band_height = (hi - lo) / bands;
-  if (!(band_height >= 2.0 * d))
+  if (!(band_height >= 2.0 * slab.d))
     throw Error::input("bands too thin for the stiffness profile",
                        {.key = "--bands", .value = std::to_string(bands),
-                        .expected = "bands at least 2 mean diameters high (" + std::to_string((hi - lo) / d) +
+                        .expected = "bands at least 2 mean diameters high (" + std::to_string((hi - lo) / slab.d) +
                                     " mean diameters to share)"});
-  std::vector<std::uint8_t> clamped(n);
-  for (std::size_t i = 0; i < n; ++i) clamped[i] = r.fixed[i] || r.y[0][i] <= free_lo || r.y[0][i] >= free_hi;
-  const double y_mid = 0.5 * (y_bottom + y_top);
   const auto band_of = [&](double y) {
     const double b = std::floor((y - lo) / band_height);
     return b >= 0 && b < bands ? static_cast<int>(b) : -1;
@@ -185,56 +215,56 @@ StiffnessProfile network_stiffness_profile(const dem::EngineSnapshot& packing, c
     out.bands[b].y_lo = lo + b * band_height;
     out.bands[b].y_hi = lo + (b + 1) * band_height;
   }
-  for (std::size_t i = 0; i < n; ++i)
-    if (!clamped[i] && band_of(r.y[0][i]) >= 0) ++out.bands[band_of(r.y[0][i])].grains;
-  for (const dem::ContactRecord& p : r.pairs)
-    if (p.touching && band_of(0.5 * (r.y[0][p.i] + r.y[0][p.j])) >= 0)
-      ++out.bands[band_of(0.5 * (r.y[0][p.i] + r.y[0][p.j]))].contacts;
+  // In the reference, once: the band of every free grain (-1: none) and of every touching
+  // pair (by its midpoint), and each band's mean grain position (the fits' origin).
+  std::vector<int> grain_band(n, -1), pair_band(r.pairs.size(), -1);
+  std::vector<double> mean_x(bands, 0.0), mean_y(bands, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (slab.clamped[i] || (grain_band[i] = band_of(r.y[0][i])) < 0) continue;
+    BandStiffness& band = out.bands[grain_band[i]];
+    ++band.grains;
+    mean_x[grain_band[i]] += r.x[0][i];
+    mean_y[grain_band[i]] += r.y[0][i];
+  }
+  for (int b = 0; b < bands; ++b) {
+    mean_x[b] /= double(out.bands[b].grains);
+    mean_y[b] /= double(out.bands[b].grains);
+  }
+  for (std::size_t k = 0; k < r.pairs.size(); ++k) {
+    const dem::ContactRecord& p = r.pairs[k];
+    if (p.touching && (pair_band[k] = band_of(0.5 * (r.y[0][p.i] + r.y[0][p.j]))) >= 0) ++out.bands[pair_band[k]].contacts;
+  }
 
   // Per band, for one imposed strain: its stress (xx, zz, xz) and its strain (xx, zz, shear).
   using Triple = std::array<double, 3>;
+  PolishRecord record;
   const auto measure = [&](const Strain& e, std::vector<Triple>& stress, std::vector<Triple>& strain) {
-    const dem::EngineSnapshot s = strained(r, clamped, y_mid, e);
-    const StaticNetwork net(s, model);
-    StaticState st = net.state();
-    const PolishResult p = net.polish(st, s.external_fx, s.external_fy, o.polish_tolerance_over_weight * ref.mean_weight, 30);
-    out.converged = out.converged && p.converged;
-    out.max_at_coulomb = std::max(out.max_at_coulomb, p.at_coulomb);
-    out.max_opened = std::max(out.max_opened, p.opened);
-    const StaticForces f = net.forces(st, s.external_fx, s.external_fy);
     stress.assign(bands, Triple{});
-    const double area = s.width * band_height * (1.0 + e.zz);
-    for (std::size_t k = 0; k < net.contacts().size(); ++k) {
-      const StaticNetwork::Contact& c = net.contacts()[k];
-      const int b = band_of(0.5 * (r.y[0][c.i] + r.y[0][c.j]));
+    const double area = r.width * (1.0 + e.xx) * band_height * (1.0 + e.zz);  // strained
+    const StaticState st = relax_strained(ref, slab, e, o, record, [&](std::size_t pair, const ContactArm& a) {
+      const int b = pair_band[pair];
+      if (b < 0) return;
+      stress[b][0] -= a.fx * a.lx / area;
+      stress[b][1] -= a.fy * a.ly / area;
+      stress[b][2] -= 0.5 * (a.fx * a.ly + a.fy * a.lx) / area;
+    });
+    // The affine fit u = G (x, y) + t of each band's free grains, about their mean position.
+    std::vector<std::array<std::array<double, 3>, 3>> normal(bands, std::array<std::array<double, 3>, 3>{});
+    std::vector<Triple> bx(bands, Triple{}), by(bands, Triple{});
+    for (std::size_t i = 0; i < n; ++i) {
+      const int b = grain_band[i];
       if (b < 0) continue;
-      const double lx = st.x[c.j] - st.x[c.i] + c.shift, ly = st.y[c.j] - st.y[c.i];
-      const double len = std::sqrt(lx * lx + ly * ly), nx = lx / len, ny = ly / len;
-      const double fx = f.f_n[k] * nx - f.f_t[k] * ny, fy = f.f_n[k] * ny + f.f_t[k] * nx;  // on j
-      stress[b][0] -= fx * lx / area;
-      stress[b][1] -= fy * ly / area;
-      stress[b][2] -= 0.5 * (fx * ly + fy * lx) / area;
+      const Triple row{r.x[0][i] - mean_x[b], r.y[0][i] - mean_y[b], 1.0};
+      const double ux = st.x[i] - r.x[0][i], uy = st.y[i] - r.y[0][i];
+      for (int p2 = 0; p2 < 3; ++p2) {
+        for (int q = 0; q < 3; ++q) normal[b][p2][q] += row[p2] * row[q];
+        bx[b][p2] += row[p2] * ux;
+        by[b][p2] += row[p2] * uy;
+      }
     }
-    // The affine fit u = G (x, y) + t of the band's free grains, about their mean position.
     strain.assign(bands, Triple{});
     for (int b = 0; b < bands; ++b) {
-      double mx = 0, my = 0, count = 0;
-      for (std::size_t i = 0; i < n; ++i)
-        if (!clamped[i] && band_of(r.y[0][i]) == b) mx += r.x[0][i], my += r.y[0][i], ++count;
-      mx /= count, my /= count;
-      std::array<std::array<double, 3>, 3> a{};
-      Triple bx{}, by{};
-      for (std::size_t i = 0; i < n; ++i) {
-        if (clamped[i] || band_of(r.y[0][i]) != b) continue;
-        const Triple row{r.x[0][i] - mx, r.y[0][i] - my, 1.0};
-        const double ux = st.x[i] - r.x[0][i], uy = st.y[i] - r.y[0][i];
-        for (int p2 = 0; p2 < 3; ++p2) {
-          for (int q = 0; q < 3; ++q) a[p2][q] += row[p2] * row[q];
-          bx[p2] += row[p2] * ux;
-          by[p2] += row[p2] * uy;
-        }
-      }
-      const Triple gx = solve3(a, bx), gy = solve3(a, by);  // (d/dx, d/dy, mean) of ux and of uy
+      const Triple gx = solve3(normal[b], bx[b]), gy = solve3(normal[b], by[b]);  // (d/dx, d/dy, mean) of ux, uy
       strain[b] = {gx[0], gy[1], gx[1] + gy[0]};
     }
   };
@@ -266,6 +296,9 @@ StiffnessProfile network_stiffness_profile(const dem::EngineSnapshot& packing, c
     o2.c55 = row[2][2];
     o2.zz_strain = E[b][1][1] / e;
   }
+  out.converged = record.converged;
+  out.max_at_coulomb = record.max_at_coulomb;
+  out.max_opened = record.max_opened;
   return out;
 }
 
