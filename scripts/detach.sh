@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Starts a goal of the pipeline as a make of its own that outlives the shell (a lost
-# login, a closed laptop lid over ssh): in a new session (setsid), immune to hangups
+# login, a closed laptop lid over ssh): detached from the terminal (setsid), immune to hangups
 # (nohup), its output in a log beside the run folder. With CLUSTER=slurm that make on the
 # login node submits the stage jobs as an attended one would (docs/cluster.md). The
 # variables given to `make detach` (WORKFLOW=, CLUSTER=, SET=, JOBS=, ...) reach the new
@@ -15,8 +15,8 @@ log=$runs/$workflow.make-$(date -u +%Y%m%dT%H%M%SZ).log
 unset MAKEFLAGS MFLAGS MAKELEVEL
 setsid nohup make -f Makefile.pipeline --no-print-directory "$goal" > "$log" 2>&1 < /dev/null &
 pid=$!
-echo "detach: make $goal WORKFLOW=$workflow runs as process $pid in its own session; its output: $log"
+echo "detach: make $goal WORKFLOW=$workflow runs as process $pid, detached from this terminal; its output: $log"
 where=WORKFLOW=$workflow
 [ "$runs" = runs ] || where="$where RUNS=$runs"
 echo "  follow it:   tail -f $log   (or make -f Makefile.pipeline status $where)"
-echo "  stop it:     kill -- -$pid   (the whole session: make and the stages it runs)"
+echo "  stop it:     kill -- -$pid   (its process group: make and the stages it runs)"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# make detach: the goal runs as a make of its own session (setsid), so the shell that
+# make detach: the goal runs as a make detached from the terminal (setsid), so the shell that
 # started it may go; it makes what the attended goal makes (figure9.svg with the golden
 # bytes of the ci workflow), and its log, named in the message, ends with the headline.
 # usage: make_detach.sh SOURCE_DIR BUILD_DIR
@@ -11,11 +11,11 @@ cd "$src" || exit 1
 out=$(make -f Makefile.pipeline --no-print-directory detach GOAL=figure9 WORKFLOW=ci RUNS="$dir/runs" BUILD="$build" SKIP_BUILD=1) ||
   { echo "FAIL: make detach: exit $?"; echo "$out"; exit 1; }
 echo "$out"
-pid=$(sed -n 's/.* runs as process \([0-9]*\) in its own session.*/\1/p' <<<"$out")
+pid=$(sed -n 's/.* runs as process \([0-9]*\), detached from this terminal.*/\1/p' <<<"$out")
 log=$(sed -n 's/.*; its output: \(.*\)$/\1/p' <<<"$out")
 [ -n "$pid" ] && [ -n "$log" ] || { echo "FAIL: the message names no process or log"; exit 1; }
 sid=$(ps -o sid= -p "$pid" | tr -d ' ')
-[ -z "$sid" ] || [ "$sid" = "$pid" ] || { echo "FAIL: the make is not in a session of its own (sid $sid, pid $pid)"; exit 1; }
+[ -z "$sid" ] || [ "$sid" = "$pid" ] || { echo "FAIL: the make is not detached from the terminal (sid $sid, pid $pid)"; exit 1; }
 for _ in $(seq 600); do kill -0 "$pid" 2>/dev/null || break; sleep 0.5; done
 kill -0 "$pid" 2>/dev/null && { echo "FAIL: the detached make still runs after 300 s"; kill -- -"$pid"; exit 1; }
 grep -q "^figure9: .* stage commands run" "$log" && grep -q "^So the paper's 10 %" "$log" ||
