@@ -406,12 +406,17 @@ std::vector<BandMicrostructure> band_microstructure(const PackingView& view, int
     ++out[b].grains;
     z_sum[b] += z.per_disc[i];
   }
+  // Each band's contacts (by midpoint), sorted into them once; the fabric of one band at a
+  // time on a copy of the view that holds only them.
+  std::vector<std::vector<PackingView::Contact>> contacts(out.size());
+  for (const PackingView::Contact& c : view.contacts) {
+    const int b = band_of(0.5 * (view.y[c.i] + view.y[c.j]));
+    if (b >= 0) contacts[b].push_back(c);
+  }
+  PackingView in_band = view;
   for (int b = 0; b < bands; ++b) {
     out[b].z = out[b].grains ? z_sum[b] / double(out[b].grains) : std::nan("");
-    PackingView in_band = view;  // the contacts whose midpoint lies in the band
-    in_band.contacts.clear();
-    for (const PackingView::Contact& c : view.contacts)
-      if (band_of(0.5 * (view.y[c.i] + view.y[c.j])) == b) in_band.contacts.push_back(c);
+    in_band.contacts = std::move(contacts[b]);
     const Fabric f = fabric(in_band);
     out[b].contacts = f.n_contacts;
     out[b].a2 = f.a2;

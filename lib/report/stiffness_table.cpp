@@ -30,6 +30,28 @@ std::string mean_se(const std::vector<double>& v) {
   return s;
 }
 
+// A packing as the stiffness tables read it: the model, the snapshot (checked by the engine,
+// naming the file), its preparation, its row name (not the path: the table is pinned) and
+// P, the weight of the layer per unit width, the pressure scale.
+struct MeasuredPacking {
+  gsr::dem::EngineParams model;
+  gsr::dem::EngineSnapshot snapshot;
+  std::string prep, name;
+  double pressure = 0.0;
+};
+MeasuredPacking read_measured_packing(const gsr::artifact::ArtifactReader& in) {
+  MeasuredPacking m{gsr::dem::read_engine_params(in), gsr::dem::read_snapshot(in), {}, {}, 0.0};
+  (void)gsr::dem::read_engine(in);
+  m.prep = in.choice("preparation", gsr::kPreparations);
+  m.name = m.prep + " " + gsr::sample_tag(in.integer("sample"));
+  double weight = 0.0;
+  for (std::size_t i = 0; i < m.snapshot.radius.size(); ++i)
+    if (!m.snapshot.fixed[i])
+      weight += m.model.density * gsr::dem::pi * m.snapshot.radius[i] * m.snapshot.radius[i] * m.model.gravity;
+  m.pressure = weight / m.snapshot.width;
+  return m;
+}
+
 }  // namespace
 
 std::string stiffness_table(const std::vector<std::filesystem::path>& inputs,
@@ -51,11 +73,11 @@ std::string stiffness_table(const std::vector<std::filesystem::path>& inputs,
       throw gsr::Error::input("not an input of network-stiffness", {.file = path.string(), .key = "format",
                                                                     .value = in.format(),
                                                                     .expected = "gsr.packing or gsr.profile"});
-    const gsr::dem::EngineParams model = gsr::dem::read_engine_params(in);
-    const gsr::dem::EngineSnapshot snapshot = gsr::dem::read_snapshot(in);
-    (void)gsr::dem::read_engine(in);  // the engine's checks of the snapshot, naming the file
-    const std::string prep = in.choice("preparation", gsr::kPreparations);
-    const std::string name = prep + " " + gsr::sample_tag(in.integer("sample"));  // not the path: the table is pinned
+    const MeasuredPacking m = read_measured_packing(in);
+    const auto &model = m.model;
+    const auto &snapshot = m.snapshot;
+    const std::string &prep = m.prep, &name = m.name;
+    const double p = m.pressure;
     gsr::response::NetworkStiffness k;
     try {
       k = gsr::response::network_stiffness(snapshot, model);
@@ -64,10 +86,6 @@ std::string stiffness_table(const std::vector<std::filesystem::path>& inputs,
       out << "| " << name << " | not measured: " << e.what() << " |\n";
       continue;
     }
-    double weight = 0.0;  // P = weight of the layer per unit width: the pressure scale
-    for (std::size_t i = 0; i < snapshot.radius.size(); ++i)
-      if (!snapshot.fixed[i]) weight += model.density * gsr::dem::pi * snapshot.radius[i] * snapshot.radius[i] * model.gravity;
-    const double p = weight / snapshot.width;
     ratios[prep].push_back({k.c11 / k.c33, k.c13 / k.c33, k.c55 / k.c33, k.c31 / k.c33});
     for (const bool upper : {false, true}) {
       const std::string which = upper ? "upper half" : "lower half";
@@ -165,25 +183,17 @@ std::string stiffness_profile_table(const std::vector<std::filesystem::path>& in
          "|---|---|---|---|---|---|---|---|---|---|\n";
   std::map<std::string, std::vector<std::vector<std::array<double, 5>>>> by_prep;  // prep -> sample -> band
   for (const auto& path : inputs) {
-    const auto in = gsr::formats::open(path, gsr::artifact::kPackingType);
-    const gsr::dem::EngineParams model = gsr::dem::read_engine_params(in);
-    const gsr::dem::EngineSnapshot snapshot = gsr::dem::read_snapshot(in);
-    (void)gsr::dem::read_engine(in);  // the engine's checks of the snapshot, naming the file
-    const std::string prep = in.choice("preparation", gsr::kPreparations);
-    const std::string name = prep + " " + gsr::sample_tag(in.integer("sample"));
+    const MeasuredPacking m = read_measured_packing(gsr::formats::open(path, gsr::artifact::kPackingType));
+    const auto &model = m.model;
+    const auto &snapshot = m.snapshot;
+    const std::string &prep = m.prep, &name = m.name;
+    const double p = m.pressure;
     gsr::response::StiffnessOptions options;
     options.clamp_over_d = clamp_over_d;
     options.margin_over_d = margin_over_d;
     const auto profile = gsr::response::network_stiffness_profile(snapshot, model, bands, options);
     if (!profile.converged) warn(path.string() + ": a polish did not reach its tolerance");
-    double weight = 0.0, y_lo = 1e300, y_hi = -1e300;
-    for (std::size_t i = 0; i < snapshot.radius.size(); ++i)
-      if (!snapshot.fixed[i]) {
-        weight += model.density * gsr::dem::pi * snapshot.radius[i] * snapshot.radius[i] * model.gravity;
-        y_lo = std::min(y_lo, snapshot.y[0][i] - snapshot.radius[i]);
-        y_hi = std::max(y_hi, snapshot.y[0][i] + snapshot.radius[i]);
-      }
-    const double p = weight / snapshot.width, h = y_hi - y_lo;
+    const double y_lo = profile.y_bottom, h = profile.y_top - profile.y_bottom;
     std::vector<std::array<double, 5>> rows;
     for (std::size_t b = 0; b < profile.bands.size(); ++b) {
       const auto& k = profile.bands[b];

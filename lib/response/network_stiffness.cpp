@@ -210,6 +210,8 @@ StiffnessProfile network_stiffness_profile(const dem::EngineSnapshot& packing, c
     return b >= 0 && b < bands ? static_cast<int>(b) : -1;
   };
   StiffnessProfile out;
+  out.y_bottom = slab.y_bottom;
+  out.y_top = slab.y_top;
   out.bands.resize(static_cast<std::size_t>(bands));
   for (int b = 0; b < bands; ++b) {
     out.bands[b].y_lo = lo + b * band_height;

@@ -63,6 +63,7 @@ struct BandStiffness {
 };
 struct StiffnessProfile {
   std::vector<BandStiffness> bands;
+  double y_bottom = 0, y_top = 0;  // the mobile grains' extent, the bands' frame
   bool converged = true;
   std::size_t max_at_coulomb = 0, max_opened = 0;
 };
