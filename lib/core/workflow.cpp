@@ -70,29 +70,6 @@ Workflow read_workflow(const std::filesystem::path& file, const std::vector<std:
   return params::from_yaml<Workflow>(root, file.string());
 }
 
-Workflow checked_workflow(const std::filesystem::path& file, const std::vector<std::string>& overrides);
-
-}  // namespace
-
-Workflow load_workflow(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
-  try {
-    return checked_workflow(file, overrides);
-  } catch (const Error& e) {
-    // An error about an overridden key (or one inside it) is the override's.
-    const std::string& key = e.context().key;
-    for (const std::string& o : overrides) {
-      const std::string path = o.substr(0, o.find('='));
-      if (e.context().file != "--set" &&
-          (key == path || key.starts_with(path + ".") || key.starts_with(path + "[")))
-        throw Error::input(e.message(), {.file = "--set " + o, .key = key, .value = e.context().value,
-                                         .expected = e.context().expected});
-    }
-    throw;
-  }
-}
-
-namespace {
-
 Workflow checked_workflow(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
   Workflow w = read_workflow(file, overrides);
   const std::string name = file.string();
@@ -152,6 +129,23 @@ Workflow checked_workflow(const std::filesystem::path& file, const std::vector<s
 }
 
 }  // namespace
+
+Workflow load_workflow(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  try {
+    return checked_workflow(file, overrides);
+  } catch (const Error& e) {
+    // An error about an overridden key (or one inside it) is the override's.
+    const std::string& key = e.context().key;
+    for (const std::string& o : overrides) {
+      const std::string path = o.substr(0, o.find('='));
+      if (e.context().file != "--set" &&
+          (key == path || key.starts_with(path + ".") || key.starts_with(path + "[")))
+        throw Error::input(e.message(), {.file = "--set " + o, .key = key, .value = e.context().value,
+                                         .expected = e.context().expected});
+    }
+    throw;
+  }
+}
 
 std::vector<StageParamFile> stage_param_files(const Workflow& w, const std::string& run) {
   std::vector<StageParamFile> files;
