@@ -2,7 +2,7 @@
 # The injection experiment of docs/error-calibration.md on a run folder's rain-like
 # profiles: RUNDIR BIN "load directions" "sweep directions" (tags as plan.mk lists them).
 # Writes RUNDIR/error-calibration.md: the load directions' cases, then the sweep's when
-# its profiles exist (make angles).
+# its profiles exist (make angles), and the summaries of the constants and of the peaks.
 set -euo pipefail
 rundir=$1 bin=$2 directions=$3 sweep=$4
 # "m45deg" -> -45, "0deg" -> 0
@@ -23,6 +23,9 @@ fi
   echo
   "$bin/error_calibration" --in $inputs "${args[@]}" --realisations 150 --resamples 200 --samples 8,24
 } > "$rundir/error-calibration.md.tmp"
-{ echo; echo "## Summary"; echo; awk -f "$(dirname "$0")/calibration-summary.awk" "$rundir/error-calibration.md.tmp"; } >> "$rundir/error-calibration.md.tmp"
+{ echo; echo "## Summary"; echo; awk -f "$(dirname "$0")/calibration-summary.awk" "$rundir/error-calibration.md.tmp"
+  echo; echo "## Peaks: pull sd of the stated errors"; echo
+  awk -f "$(dirname "$0")/peak-calibration-summary.awk" "$rundir/error-calibration.md.tmp"; } > "$rundir/error-calibration.md.summary"
+cat "$rundir/error-calibration.md.summary" >> "$rundir/error-calibration.md.tmp" && rm "$rundir/error-calibration.md.summary"
 mv "$rundir/error-calibration.md.tmp" "$rundir/error-calibration.md"
 echo "error-calibration: wrote $rundir/error-calibration.md"

@@ -12,6 +12,19 @@ double mean_error_factor(std::size_t samples) {
   return samples < 4 ? std::nan("") : std::sqrt((n - 1.0) / (n - 3.0));
 }
 
+double bootstrap_student_factor(std::size_t samples) {
+  const double n = static_cast<double>(samples);
+  return samples < 4 ? std::nan("") : std::sqrt(n / (n - 3.0));
+}
+
+void widen_replicates(std::vector<double>& replicates, double factor) {
+  if (replicates.empty()) return;
+  double mean = 0.0;
+  for (double v : replicates) mean += v;
+  mean /= static_cast<double>(replicates.size());
+  for (double& v : replicates) v = mean + factor * (v - mean);
+}
+
 Estimate estimate_from_replicates(double value, const std::vector<double>& replicates, std::size_t samples) {
   Estimate e;
   e.value = value;

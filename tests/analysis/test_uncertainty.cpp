@@ -84,3 +84,31 @@ TEST_CASE("peaks: the vertical load's profile is symmetrised before its maxima a
   CHECK(k.xz_x == doctest::Approx(std::sqrt(0.5)).epsilon(0.01));  // x e^{-x^2} peaks at 1/sqrt(2)
   CHECK(k.xz_height == doctest::Approx(std::sqrt(0.5) * std::exp(-0.5)).epsilon(0.01));
 }
+
+TEST_CASE("peaks: the raw position is the least-squares parabola's vertex, steady under grid-scale noise") {
+  // A broad top with a zigzag of +-0.002 on every other grid point: the three-point vertex
+  // follows the zigzag, the nine-point least-squares one averages it out.
+  MeasuredProfile p;
+  p.theta_deg = 45.0;
+  p.h = 1.0;
+  for (int k = -40; k <= 40; ++k) {
+    const double x = 0.05 * k, zigzag = (k % 2 == 0 ? 0.002 : -0.002);
+    p.x.push_back(x);
+    p.zz.push_back(1.0 - (x - 0.234) * (x - 0.234) + zigzag);
+    p.xz.push_back(0.0);
+  }
+  const Peaks k = raw_peaks(p);
+  CHECK(std::fabs(k.zz_x - 0.234) < 0.005);
+  const Peaks three = curve_peaks(p.x, p.zz, p.xz, p.h);  // the three-point parabola
+  CHECK(std::fabs(three.zz_x - 0.234) > 0.02);
+}
+
+TEST_CASE("uncertainty: replicates widened about their mean by a mean's bootstrap factor") {
+  CHECK(bootstrap_student_factor(8) == doctest::Approx(std::sqrt(8.0 / 5.0)));
+  CHECK(std::isnan(bootstrap_student_factor(3)));
+  std::vector<double> r{1.0, 2.0, 3.0};
+  widen_replicates(r, 2.0);
+  CHECK(r[0] == doctest::Approx(0.0));
+  CHECK(r[1] == doctest::Approx(2.0));
+  CHECK(r[2] == doctest::Approx(4.0));
+}
