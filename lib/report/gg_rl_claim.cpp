@@ -102,9 +102,8 @@ std::string gg_rl_claim_section(const PeaksByDirection& gg, const PeaksByDirecti
          " |\n";
 
   // The other peak numbers by both estimators, and the estimators' difference.
-  s += "\nThe other peak numbers, GG / RL, same method (positions x / h of the maxima, whose errors by the raw "
-       "estimator understate their spread, docs/error-calibration.md; no claim of the paper to judge them by, "
-       "except \"distinct but close\" for sigma_zz):\n\n"
+  s += "\nThe other peak numbers, GG / RL, same method (positions x / h of the maxima; no claim of the paper to "
+       "judge them by, except \"distinct but close\" for sigma_zz):\n\n"
        "| direction | estimator | sigma_xz maximum at x / h, GG / RL | sigma_zz maximum, GG / RL | "
        "its x / h, GG - RL |\n|---|---|---|---|---|\n";
   std::string differences;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/profile_peaks.hpp"
 #include "analysis/verdict.hpp"
 #include "artifact/reader.hpp"
 #include "core/error.hpp"
@@ -166,10 +167,9 @@ std::string study_report(const StudyInputs& in) {
        "reproduced. Every error is a standard error over samples (the packing is the independent unit), "
        "calibrated as docs/error-calibration.md describes: for a mean, s / sqrt(n) times sqrt((n - 1) / (n - 3)); "
        "for a fitted or derived number, the spread of its bootstrap over samples (each draw refitted with its own "
-       "error bars), with the bootstrap's bias beside it. The exception: the positions of the raw maxima (rows "
-       "\"x / h ..., mean profile\"), whose bootstrap errors understate their spread (docs/error-calibration.md, "
-       "\"Peak positions\"); the fitted curve's positions are calibrated. nu is the plane-strain Poisson ratio of "
-       "the fit.\n\n";
+       "error bars), with the bootstrap's bias beside it; for the position of a raw maximum (rows \"x / h ..., mean "
+       "profile\", the vertex of the least-squares parabola within " + fmt("%g", analysis::kRawPositionReach) +
+       " h of the highest point), that spread times sqrt(n / (n - 3)). nu is the plane-strain Poisson ratio of the fit.\n\n";
   r += "## Paper vs measured\n\nThe verdict column: the measured value against the paper's for this preparation "
        "and against the paper's for the other preparation (the difference the paper reports), each within 2 "
        "combined errors or not: agrees (this one, not the other), undecided (both), disagrees (not this one). A "
@@ -275,10 +275,8 @@ std::string study_report(const StudyInputs& in) {
             peak_text(pk.numbers[0], "%.3f +- %.3f") +
                 (estimator == "raw" ? fmt(" (%g of %g overloads linear)", double(p.used), double(p.total)) : ""),
             "-");
-        // The raw position's bootstrap error is too small (docs/error-calibration.md).
-        const std::string understated = estimator == "raw" ? " (error understated)" : "";
-        row("x / h of the sigma_xz maximum, " + dir + ", " + by, prep, "-",
-            peak_text(pk.numbers[1], "%.3f +- %.3f") + understated, "-");
+        row("x / h of the sigma_xz maximum, " + dir + ", " + by, prep, "-", peak_text(pk.numbers[1], "%.3f +- %.3f"),
+            "-");
         row("max h sigma_zz / F0, " + dir + ", " + by, prep, "-", peak_text(pk.numbers[2], "%.3f +- %.3f"), "-");
       }
       if (summaries.contains(prep) && p.samples.size() < summaries.at(prep).samples) {
