@@ -9,8 +9,9 @@
 #     is kept as RUN_DIR/logs/<target>.failed.log before the rerun writes a new one;
 #   - when the stage ends, one line on standard error: "[k/n] stage target: 12.3 s", k counted in
 #     RUN_DIR/logs/.done-$GSR_DAG_ID, n = GSR_STAGES_TOTAL (the top-level make target
-#     counts them beforehand and removes the counter afterwards); without GSR_DAG_ID (a
-#     file target made by itself) the line has no [k/n].
+#     counts them beforehand and removes the counter afterwards), and the whole run's time
+#     left (scripts/eta.awk over RUN_DIR/logs/.todo-$GSR_DAG_ID, GSR_DAG_JOBS slots);
+#     without GSR_DAG_ID (a file target made by itself) the line has no [k/n].
 # The target is the value of --out (or --figure7); plan's is the run folder.
 # usage: scripts/stage-run.sh RUN_DIR COMMAND ARGS...   (COMMAND may be RUN='s prefix)
 set -u
@@ -50,7 +51,10 @@ status="$seconds s"
 if [ -n "${GSR_DAG_ID:-}" ]; then  # a goal's DAG: counted
   counter=$run_dir/logs/.done-$GSR_DAG_ID
   echo "$name" >> "$counter"
-  echo "[$(wc -l < "$counter")/${GSR_STAGES_TOTAL:-?}] $stage $name: $status" >&2  # not stdout: make redirects tables from there
+  # The whole run's time left (scripts/eta.awk), from the DAG's commands run_dag listed.
+  todo=$run_dir/logs/.todo-$GSR_DAG_ID eta=
+  [ ! -f "$todo" ] || eta=$(awk -v run_dir="$run_dir" -v jobs="${GSR_DAG_JOBS:-1}" -f "$(dirname "$0")/eta.awk" "$counter" "$todo")
+  echo "[$(wc -l < "$counter")/${GSR_STAGES_TOTAL:-?}] $stage $name: $status${eta:+; $eta}" >&2  # not stdout: make redirects tables from there
 else  # a file target made by itself: nothing to count
   echo "$stage $name: $status" >&2
 fi

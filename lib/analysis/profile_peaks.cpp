@@ -102,6 +102,9 @@ Peaks profile_peaks(const MeasuredProfile& p, double position_reach) {
       xz_pos.push_back(xz[i]);
     }
   Peaks out = curve_peaks(p.x, zz, xz, p.h, position_reach);
+  // The even sigma_zz peaks on the axis by symmetry: its position is not estimated (the
+  // noise of a flat top would only move it about 0); its height is the largest value.
+  out.zz_x = 0.0;
   const double sign = [&] {  // the lobe on x > 0 with the larger |value|
     double largest = 0.0;
     for (double v : xz_pos)

@@ -7,7 +7,8 @@
 // x / h, the fitted curve's refined likewise on its fine grid, the raw profile's the vertex
 // of the least-squares parabola over the points within kRawPositionReach h of its highest
 // point (a three-point vertex jumps with the noise of a broad top, and its bootstrap error
-// is then far too small).
+// is then far too small). At 0 degrees the sigma_zz maximum lies on the axis by symmetry
+// (position 0, by both estimators).
 #pragma once
 
 #include <array>

@@ -267,3 +267,4 @@ set_tests_properties(fixture.ci-study PROPERTIES FIXTURES_SETUP ci_study TIMEOUT
 gsr_uses_ci_study(golden.detects-changes cli.make.status cli.make.subsets-overrides cli.artifact.flip-sweep cli.artifact.resealed-values cli.artifact.schema-sweep
                   cli.stage.outputs-never-inputs cli.pipeline.disk-full cli.report.bad-input cli.sweep.bad-input)
 gsr_label_tests()
+add_test(NAME cli.stage-run.eta COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stage_run_eta.sh ${CMAKE_SOURCE_DIR})
