@@ -3,7 +3,9 @@
 # axes, one panel per load direction (the paper's: vertical on the left, 45 degrees on the
 # right), error bars = standard error over samples; the legend gives the samples and the
 # overloads used (the table headers of profile-table). col = 2 for sigma_zz (figure 8), 4 for sigma_xz (figure 9); dirs = the
-# workflow's direction tags (runs/W/plan.mk's PLAN_DIRECTIONS).
+# workflow's direction tags (runs/W/plan.mk's PLAN_DIRECTIONS). With fits = the folder of
+# profile-table's fit tables (runs/W/fits), each preparation's isotropic elasticity at its
+# jointly fitted nu is drawn over its points, a thin line in its colour and dash.
 # usage: gnuplot -e "dir='runs/W/profiles'; out='runs/W/figure9'; col=4; dirs='0deg 45deg'" scripts/plot-figure9.gp
 if (!exists("dir")) dir = "."
 if (!exists("col")) col = 4
@@ -32,10 +34,25 @@ do for [fmt in "svg png"] {
     set title direction_title(d)
     rl = dir."/rain-like-".d.".dat"
     gg = dir."/grain-by-grain-".d.".dat"
-    plot rl using 1:col:col+1 with yerrorlines ls 1 \
-           title sprintf("rain-like (%s samples, %s overloads)", header_count(rl, "samples"), header_count(rl, "overloads")), \
-         gg using 1:col:col+1 with yerrorlines ls 2 \
-           title sprintf("grain-by-grain (%s, %s)", header_count(gg, "samples"), header_count(gg, "overloads"))
+    rl_title = sprintf("rain-like (%s samples, %s overloads)", header_count(rl, "samples"), header_count(rl, "overloads"))
+    gg_title = sprintf("grain-by-grain (%s, %s)", header_count(gg, "samples"), header_count(gg, "overloads"))
+    if (exists("fits")) {
+      # The fit tables: x/h, joint-fit zz, xz, vertical-fit zz, xz, nu joint, vertical.
+      rl_fit = fits."/rain-like-fit-".d.".dat"
+      gg_fit = fits."/grain-by-grain-fit-".d.".dat"
+      fit_col = (col == 2) ? 2 : 3
+      stats rl_fit using 6 nooutput
+      rl_nu = STATS_min
+      stats gg_fit using 6 nooutput
+      gg_nu = STATS_min
+      plot rl using 1:col:col+1 with yerrorbars ls 1 title rl_title, \
+           gg using 1:col:col+1 with yerrorbars ls 2 title gg_title, \
+           rl_fit using 1:fit_col with lines ls 1 lw 1.2 title sprintf("isotropic elasticity, {/Symbol n} = %.3f", rl_nu), \
+           gg_fit using 1:fit_col with lines ls 2 lw 1.2 title sprintf("isotropic elasticity, {/Symbol n} = %.3f", gg_nu)
+    } else {
+      plot rl using 1:col:col+1 with yerrorlines ls 1 title rl_title, \
+           gg using 1:col:col+1 with yerrorlines ls 2 title gg_title
+    }
     unset label 1
   }
   unset multiplot
