@@ -130,24 +130,12 @@ struct Problem {
 
 int rhs_callback(sunrealtype t, N_Vector y, N_Vector ydot, void* user) {
   auto* p = static_cast<Problem*>(user);
-  try {
-    p->model->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
-    return 0;
-  } catch (const std::exception& e) {
-    p->failure = e.what();
-    return -1;
-  }
+  return guarded_callback(p->failure, [&] { p->model->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot)); });
 }
 
 int root_callback(sunrealtype, N_Vector y, sunrealtype* g, void* user) {
   auto* p = static_cast<Problem*>(user);
-  try {
-    p->model->events(N_VGetArrayPointer(y), g);
-    return 0;
-  } catch (const std::exception& e) {
-    p->failure = e.what();
-    return -1;
-  }
+  return guarded_callback(p->failure, [&] { p->model->events(N_VGetArrayPointer(y), g); });
 }
 
 // Grouped forward differences into the CSC matrix (the whole pattern is rewritten each
@@ -202,37 +190,23 @@ int sparse_jacobian(sunrealtype t, N_Vector yv, N_Vector fy, SUNMatrix jac, void
 }
 
 void add_counts(void* cvode, PackingCvodeCounts& c, const Problem& p) {
-  long steps = 0, rhs = 0, rhs_ls = 0, jac = 0, roots = 0, etf = 0, ncf = 0;
+  long etf = 0, ncf = 0;
   check_cvode(CVodeGetNumErrTestFails(cvode, &etf), "CVodeGetNumErrTestFails", p.failure);
   check_cvode(CVodeGetNumNonlinSolvConvFails(cvode, &ncf), "CVodeGetNumNonlinSolvConvFails", p.failure);
   c.error_test_failures += etf;
   c.newton_failures += ncf;
-  check_cvode(CVodeGetNumSteps(cvode, &steps), "CVodeGetNumSteps", p.failure);
-  check_cvode(CVodeGetNumRhsEvals(cvode, &rhs), "CVodeGetNumRhsEvals", p.failure);
-  check_cvode(CVodeGetNumLinRhsEvals(cvode, &rhs_ls), "CVodeGetNumLinRhsEvals", p.failure);
-  check_cvode(CVodeGetNumJacEvals(cvode, &jac), "CVodeGetNumJacEvals", p.failure);
-  check_cvode(CVodeGetNumGEvals(cvode, &roots), "CVodeGetNumGEvals", p.failure);
-  c.steps += steps;
-  c.rhs += rhs;
-  c.rhs_jacobian += rhs_ls;
-  c.jacobians += jac;
-  c.root_evals += roots;
+  const CvodeWork w = cvode_work(cvode, p.failure);
+  c.steps += w.steps;
+  c.rhs += w.rhs;
+  c.rhs_jacobian += w.rhs_jacobian;
+  c.jacobians += w.jacobians;
+  c.root_evals += w.root_evals;
 }
 
 void validate(const std::vector<double>& times, const PackingCvodeSettings& s) {
-  if (!(s.rtol > 0.0) || !std::isfinite(s.rtol))
-    throw Error::input("invalid CVODE relative tolerance", {"", "rtol", std::to_string(s.rtol), "> 0"});
+  validate_run(times, s.rtol, s.max_steps);
   if (!(s.atol_factor > 0.0) || !std::isfinite(s.atol_factor))
     throw Error::input("invalid CVODE absolute tolerance factor", {"", "atol_factor", std::to_string(s.atol_factor), "> 0"});
-  if (s.max_steps <= 0)
-    throw Error::input("invalid CVODE step limit", {"", "max_steps", std::to_string(s.max_steps), "> 0"});
-  double last = 0.0;
-  for (double t : times) {
-    if (!std::isfinite(t) || t < last)
-      throw Error::input("output times must be finite, >= 0 and non-decreasing",
-                         {"", "times", std::to_string(t), ">= " + std::to_string(last)});
-    last = t;
-  }
 }
 
 }  // namespace

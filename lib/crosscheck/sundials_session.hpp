@@ -7,7 +7,9 @@
 #include <sundials/sundials_matrix.h>
 #include <sundials/sundials_nvector.h>
 
+#include <exception>
 #include <string>
+#include <vector>
 
 namespace gsr::crosscheck {
 
@@ -31,7 +33,30 @@ struct SundialsSession {
 // -1 (empty if none): CVODE only reports that the callback failed, not why.
 void check_cvode(int flag, const char* call, const std::string& callback_failure);
 
+// A CVODE callback's body run so that nothing is thrown through C: 0 when `body` returns,
+// -1 (unrecoverable) when it throws, its message kept in `failure` for check_cvode.
+template <class Body>
+int guarded_callback(std::string& failure, Body&& body) {
+  try {
+    body();
+    return 0;
+  } catch (const std::exception& e) {
+    failure = e.what();
+    return -1;
+  }
+}
+
 // Throws gsr::Error::internal if a SUNDIALS constructor returned null.
 void require_created(const void* object, const char* what);
+
+// The work counters CVODE keeps since its last (re)initialisation, read with check_cvode.
+struct CvodeWork {
+  long steps = 0, rhs = 0, rhs_jacobian = 0, jacobians = 0, root_evals = 0;
+};
+CvodeWork cvode_work(void* cvode, const std::string& callback_failure);
+
+// The settings every driver shares, refused as bad input (exit 2 in a stage): rtol > 0
+// and finite, max_steps > 0, output times finite, >= 0 and non-decreasing.
+void validate_run(const std::vector<double>& times, double rtol, long max_steps);
 
 }  // namespace gsr::crosscheck
