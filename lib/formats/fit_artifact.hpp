@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "analysis/preparation_fits.hpp"
+#include "analysis/profile_peaks.hpp"
 #include "artifact/reader.hpp"
 #include "artifact/types.hpp"
 #include "artifact/writer.hpp"
@@ -89,8 +90,9 @@ inline std::string peaks_group(const std::string& estimator, const std::string& 
 // What every *_se_bootstrap of a fit artifact is (docs/error-calibration.md).
 inline const char* const kFitErrorMethod =
     "bootstrap over samples (the same draws for every direction; each draw refitted with its own error bars "
-    "as weights): standard deviation of the replicates (NaN below 4 samples), calibrated by "
-    "bench/error_calibration (docs/error-calibration.md); bias = mean of the replicates - value";
+    "as weights): standard deviation of the replicates (NaN below 4 samples; the raw peak positions' "
+    "replicates widened about their mean by sqrt(n / (n - 3))), calibrated by bench/error_calibration "
+    "(docs/error-calibration.md); bias = mean of the replicates - value";
 
 inline void write_peaks(artifact::ArtifactWriter& out, const PeakEstimates& p) {
   const std::string g = peaks_group(p.estimator, p.direction);
@@ -101,11 +103,17 @@ inline void write_peaks(artifact::ArtifactWriter& out, const PeakEstimates& p) {
     bias.push_back(p.numbers[q].bias);
     replicates.insert(replicates.end(), p.replicates[q].begin(), p.replicates[q].end());
   }
-  const std::string what = p.estimator == "raw" ? "of the mean profile" : "of the orthotropic fit's curve";
+  const bool raw = p.estimator == "raw";
+  const std::string what = raw ? "of the mean profile (positions: the vertex of the least-squares parabola within " +
+                                     params::format_number(analysis::kRawPositionReach) +
+                                     " h of the highest point; at 0 deg the sigma_zz maximum on the axis)"
+                               : "of the orthotropic fit's curve";
   out.write(g + "value", value, "1", "peaks " + what + ": max |h sigma_xz / F0|, its x / h, max h sigma_zz / F0, its x / h");
   out.write(g + "se", error, "1", "calibrated bootstrap error of each peak number (attribute error_method)");
   out.write(g + "bias", bias, "1", "bootstrap bias of each peak number (mean of the replicates - value)");
-  out.write(g + "replicates", replicates, "1", "each peak number on every bootstrap draw, number by number (4 x draws)");
+  out.write(g + "replicates", replicates, "1",
+            std::string("each peak number on every bootstrap draw, number by number (4 x draws)") +
+                (raw ? "; the positions widened about their mean by sqrt(n / (n - 3))" : ""));
 }
 
 // Every fit of `fits` and its curves, in the artifact's order (the attributes "preparation"
