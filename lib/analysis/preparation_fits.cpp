@@ -114,12 +114,11 @@ PreparationFits fit_preparation(const std::vector<SampledProfile>& inputs, const
                                                },
                                                kRedrawErrors);
   out.samples = sample_numbers(inputs).size();
-  // The raw positions' spread times a mean's factor (uncertainty.hpp); the stored
-  // replicates are the widened ones, so a ratio or difference built from them inherits it.
+  // The raw peaks' spread times a mean's factor (uncertainty.hpp); the stored replicates
+  // are the widened ones, so a ratio or difference built from them inherits it.
   if (out.samples >= 4)
     for (std::size_t d = 0; d < data.size(); ++d)
-      for (std::size_t q : {std::size_t{1}, std::size_t{3}})
-        widen_replicates(boot[3 + 8 * d + q], bootstrap_student_factor(out.samples));
+      for (std::size_t q = 0; q < 4; ++q) widen_replicates(boot[3 + 8 * d + q], bootstrap_student_factor(out.samples));
   const auto estimate = [&](std::size_t k) { return estimate_of(value[k], boot[k], out.samples, fp.bootstrap_resamples); };
   const Estimate c11 = estimate(0), c13 = estimate(1), c55 = estimate(2);
   out.orthotropic = {.c11 = fit.c.c11, .c13 = fit.c.c13, .c55 = fit.c.c55, .c11_se = c11.error, .c13_se = c13.error,

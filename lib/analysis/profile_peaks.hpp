@@ -2,13 +2,13 @@
 // estimators: "raw", the maximum of the measured mean profile (at 0 degrees first
 // symmetrised, sigma_zz(x) and -sigma_xz(-x) averaged with sigma_zz(-x) and sigma_xz(x),
 // as the vertical load's response is), and "fitted", the maximum of the fitted theory's
-// curve. Heights are h sigma / F0 (the largest |sigma_xz|, the largest sigma_zz), each
-// refined by the parabola through the highest grid point and its neighbours; positions
-// x / h, the fitted curve's refined likewise on its fine grid, the raw profile's the vertex
-// of the least-squares parabola over the points within kRawPositionReach h of its highest
-// point (a three-point vertex jumps with the noise of a broad top, and its bootstrap error
-// is then far too small). At 0 degrees the sigma_zz maximum lies on the axis by symmetry
-// (position 0, by both estimators).
+// curve. Heights are h sigma / F0 (the largest |sigma_xz|, the largest sigma_zz),
+// positions x / h. The raw ones are the vertex of the least-squares parabola over the
+// points within kRawPeakReach h of the profile's highest point (the highest point alone,
+// or the parabola through it and its two neighbours, jumps with the noise of a broad top,
+// and their bootstrap errors are then not calibrated); the fitted curve's are its highest
+// point on a fine grid refined by the parabola through its neighbours. At 0 degrees the
+// sigma_zz maximum lies on the axis by symmetry (position 0, by both estimators).
 #pragma once
 
 #include <array>
@@ -26,11 +26,12 @@ struct Peaks {
   std::array<double, 4> values() const { return {xz_height, xz_x, zz_height, zz_x}; }
 };
 
-// The half-width of the raw position's parabola, in units of h: 9 points of the usual
-// h / 20 grid (0.21, not 0.2, so that rounding never decides the outer points). On the
-// noiseless theory it moves the position by about 0.01 h. Its bootstrap error is widened
-// by bootstrap_student_factor (uncertainty.hpp), as the injection experiment requires.
-constexpr double kRawPositionReach = 0.21;
+// The half-width of the raw peaks' parabola, in units of h: 9 points of the usual h / 20
+// grid (0.21, not 0.2, so that rounding never decides the outer points). On the noiseless
+// theory it moves a position by about 0.01 h and a height by less than 0.1 %. The raw
+// peaks' bootstrap errors are widened by bootstrap_student_factor (uncertainty.hpp), as
+// the injection experiment requires.
+constexpr double kRawPeakReach = 0.21;
 
 // The raw estimator on a profile's own grid (x and sigma / F0 as MeasuredProfile holds them).
 Peaks raw_peaks(const MeasuredProfile& p);
@@ -40,9 +41,8 @@ Peaks raw_peaks(const MeasuredProfile& p);
 Peaks orthotropic_curve_peaks(const MeasuredProfile& p, const OrthotropicConstants& c);
 
 // The peaks of a curve (zz, xz) on grid x, for a layer of thickness h; no symmetrising;
-// positions by the least-squares parabola within position_reach (in units of x; 0: the
-// three-point parabola).
+// by the least-squares parabola within reach (in units of x; 0: the three-point parabola).
 Peaks curve_peaks(const std::vector<double>& x, const std::vector<double>& zz, const std::vector<double>& xz,
-                  double h, double position_reach = 0.0);
+                  double h, double reach = 0.0);
 
 }  // namespace gsr::analysis

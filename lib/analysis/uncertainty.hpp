@@ -9,8 +9,9 @@
 //  - a plain mean over samples has the exact standard error s / sqrt(n), times
 //    sqrt((n - 1) / (n - 3)) so that its pull (Student's t with n - 1 degrees of freedom)
 //    has standard deviation 1;
-//  - a raw peak position (profile_peaks.hpp) takes its bootstrap spread times
-//    bootstrap_student_factor, a mean's factor, which its calibration requires.
+//  - a raw peak (height or position of a maximum of the mean profile, profile_peaks.hpp)
+//    takes its bootstrap spread times bootstrap_student_factor, a mean's factor, which
+//    its calibration requires.
 // The injection experiment (error_calibration.hpp, rerun by bench/error_calibration)
 // measured the bootstrap's pull standard deviation at 8 and 24 samples; below 4 samples no
 // error is calibrated and every error is NaN.
@@ -32,9 +33,9 @@ struct Estimate {
 double mean_error_factor(std::size_t samples);
 
 // sqrt(n / (n - 3)): the bootstrap's standard deviation of a mean, s sqrt((n - 1) / n) / sqrt(n),
-// times this is the mean's calibrated error above. The raw peak positions' bootstrap
-// replicates are widened by it about their mean (their pull sd is 1.2-1.5 without it at 8
-// samples, docs/error-calibration.md); NaN below 4 samples.
+// times this is the mean's calibrated error above. The raw peaks' bootstrap replicates are
+// widened by it about their mean (their pull sd is up to 1.5 without it at 8 samples,
+// docs/error-calibration.md); NaN below 4 samples.
 double bootstrap_student_factor(std::size_t samples);
 
 // Each replicate moved away from the replicates' mean by `factor` (the spread times factor).

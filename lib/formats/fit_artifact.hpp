@@ -90,8 +90,8 @@ inline std::string peaks_group(const std::string& estimator, const std::string& 
 // What every *_se_bootstrap of a fit artifact is (docs/error-calibration.md).
 inline const char* const kFitErrorMethod =
     "bootstrap over samples (the same draws for every direction; each draw refitted with its own error bars "
-    "as weights): standard deviation of the replicates (NaN below 4 samples; the raw peak positions' "
-    "replicates widened about their mean by sqrt(n / (n - 3))), calibrated by bench/error_calibration "
+    "as weights): standard deviation of the replicates (NaN below 4 samples; the raw peaks' replicates "
+    "widened about their mean by sqrt(n / (n - 3))), calibrated by bench/error_calibration "
     "(docs/error-calibration.md); bias = mean of the replicates - value";
 
 inline void write_peaks(artifact::ArtifactWriter& out, const PeakEstimates& p) {
@@ -104,8 +104,8 @@ inline void write_peaks(artifact::ArtifactWriter& out, const PeakEstimates& p) {
     replicates.insert(replicates.end(), p.replicates[q].begin(), p.replicates[q].end());
   }
   const bool raw = p.estimator == "raw";
-  const std::string what = raw ? "of the mean profile (positions: the vertex of the least-squares parabola within " +
-                                     params::format_number(analysis::kRawPositionReach) +
+  const std::string what = raw ? "of the mean profile (the vertex of the least-squares parabola within " +
+                                     params::format_number(analysis::kRawPeakReach) +
                                      " h of the highest point; at 0 deg the sigma_zz maximum on the axis)"
                                : "of the orthotropic fit's curve";
   out.write(g + "value", value, "1", "peaks " + what + ": max |h sigma_xz / F0|, its x / h, max h sigma_zz / F0, its x / h");
@@ -113,7 +113,7 @@ inline void write_peaks(artifact::ArtifactWriter& out, const PeakEstimates& p) {
   out.write(g + "bias", bias, "1", "bootstrap bias of each peak number (mean of the replicates - value)");
   out.write(g + "replicates", replicates, "1",
             std::string("each peak number on every bootstrap draw, number by number (4 x draws)") +
-                (raw ? "; the positions widened about their mean by sqrt(n / (n - 3))" : ""));
+                (raw ? "; widened about their mean by sqrt(n / (n - 3))" : ""));
 }
 
 // Every fit of `fits` and its curves, in the artifact's order (the attributes "preparation"

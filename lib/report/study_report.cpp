@@ -167,8 +167,8 @@ std::string study_report(const StudyInputs& in) {
        "reproduced. Every error is a standard error over samples (the packing is the independent unit), "
        "calibrated as docs/error-calibration.md describes: for a mean, s / sqrt(n) times sqrt((n - 1) / (n - 3)); "
        "for a fitted or derived number, the spread of its bootstrap over samples (each draw refitted with its own "
-       "error bars), with the bootstrap's bias beside it; for the position of a raw maximum (rows \"x / h ..., mean "
-       "profile\", the vertex of the least-squares parabola within " + fmt("%g", analysis::kRawPositionReach) +
+       "error bars), with the bootstrap's bias beside it; for a maximum of a mean profile (rows \"..., mean profile\": "
+       "the vertex of the least-squares parabola within " + fmt("%g", analysis::kRawPeakReach) +
        " h of the highest point), that spread times sqrt(n / (n - 3)). nu is the plane-strain Poisson ratio of the fit.\n\n";
   r += "## Paper vs measured\n\nThe verdict column: the measured value against the paper's for this preparation "
        "and against the paper's for the other preparation (the difference the paper reports), each within 2 "

@@ -80,7 +80,7 @@ TEST_CASE("peaks: the vertical load's profile is symmetrised before its maxima a
   }
   const Peaks k = raw_peaks(p);
   CHECK(k.zz_x == doctest::Approx(0.0).epsilon(1e-12));
-  CHECK(k.zz_height == doctest::Approx(1.0));
+  CHECK(k.zz_height == doctest::Approx(1.0).epsilon(1e-3));  // the windowed parabola's offset on a Gaussian top: 1e-4
   CHECK(k.xz_x == doctest::Approx(std::sqrt(0.5)).epsilon(0.01));  // x e^{-x^2} peaks at 1/sqrt(2)
   CHECK(k.xz_height == doctest::Approx(std::sqrt(0.5) * std::exp(-0.5)).epsilon(0.01));
 }
