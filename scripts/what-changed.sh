@@ -11,6 +11,15 @@ set -euo pipefail
 workflow=$1 runs=$2 bin=$3 target=$4
 shift 4
 run_dir=$runs/$workflow
+# TARGET must be a goal with a DAG (dag-TARGET in make's own database).
+goals=$({ make -f Makefile.pipeline -pRrq WORKFLOW="$workflow" RUNS="$runs" SKIP_BUILD=1 : 2>/dev/null || true; } |
+  sed -n 's/^dag-\([a-z0-9-]*\):.*/\1/p' | LC_ALL=C sort -u | tr '\n' ' ')
+if ! grep -qw -- "$target" <<<"$goals"; then
+  # shellcheck disable=SC2086  # the goals are words
+  near=$("$(dirname "$0")/nearest-name.sh" "$target" $goals)
+  echo "what-changed: '$target' is not a goal with stages${near:+; did you mean TARGET=$near?} (goals: ${goals% })" >&2
+  exit 2
+fi
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 # The run's subset record goes along, so that the plan there rewrites it as it would here.

@@ -110,11 +110,16 @@ add_test(NAME golden.quick
                  BUILD=${CMAKE_BINARY_DIR} -j2
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(golden.ci golden.ci.no-fma golden.ci.environment golden.quick PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE)
-# Mistakes of a make command line name their fix: a misspelt workflow, make run from
-# another folder, no executables to run.
+# Mistakes of a make command line name their fix: a misspelt workflow or what-changed
+# target, make run from another folder, no executables to run.
 add_test(NAME cli.make.misspelt-workflow
          COMMAND ${EXPECT} 2 "did you mean WORKFLOW=quick[?]" --
                  make -f Makefile.pipeline --no-print-directory plan WORKFLOW=quik SKIP_BUILD=1 BUILD=${CMAKE_BINARY_DIR}
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME cli.make.misspelt-target
+         COMMAND ${EXPECT} 2 "'figur9' is not a goal with stages; did you mean TARGET=figure9[?]" --
+                 make -f Makefile.pipeline --no-print-directory what-changed WORKFLOW=ci TARGET=figur9 SKIP_BUILD=1
+                 BUILD=${CMAKE_BINARY_DIR}
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME cli.make.other-folder
          COMMAND ${EXPECT} 2 "run make in the project folder: make -C ${CMAKE_SOURCE_DIR} -f Makefile.pipeline plan" --
