@@ -100,7 +100,7 @@ Peaks profile_peaks(const MeasuredProfile& p, double reach) {
     }
   Peaks out = curve_peaks(p.x, zz, xz, p.h, reach);
   // The even sigma_zz peaks on the axis by symmetry: its position is not estimated (the
-  // noise of a flat top would only move it about 0); its height is the largest value.
+  // noise of a flat top would only move it about 0); its height is the windowed maximum.
   out.zz_x = 0.0;
   const double sign = [&] {  // the lobe on x > 0 with the larger |value|
     double largest = 0.0;
