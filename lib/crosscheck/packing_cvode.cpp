@@ -195,12 +195,7 @@ void add_counts(void* cvode, PackingCvodeCounts& c, const Problem& p) {
   check_cvode(CVodeGetNumNonlinSolvConvFails(cvode, &ncf), "CVodeGetNumNonlinSolvConvFails", p.failure);
   c.error_test_failures += etf;
   c.newton_failures += ncf;
-  const CvodeWork w = cvode_work(cvode, p.failure);
-  c.steps += w.steps;
-  c.rhs += w.rhs;
-  c.rhs_jacobian += w.rhs_jacobian;
-  c.jacobians += w.jacobians;
-  c.root_evals += w.root_evals;
+  add_work(c, cvode_work(cvode, p.failure));
 }
 
 void validate(const std::vector<double>& times, const PackingCvodeSettings& s) {

@@ -55,6 +55,16 @@ struct CvodeWork {
 };
 CvodeWork cvode_work(void* cvode, const std::string& callback_failure);
 
+// Adds w to a driver's own counters (any struct with the five fields of CvodeWork).
+template <class Counts>
+void add_work(Counts& c, const CvodeWork& w) {
+  c.steps += w.steps;
+  c.rhs += w.rhs;
+  c.rhs_jacobian += w.rhs_jacobian;
+  c.jacobians += w.jacobians;
+  c.root_evals += w.root_evals;
+}
+
 // The settings every driver shares, refused as bad input (exit 2 in a stage): rtol > 0
 // and finite, max_steps > 0, output times finite, >= 0 and non-decreasing.
 void validate_run(const std::vector<double>& times, double rtol, long max_steps);

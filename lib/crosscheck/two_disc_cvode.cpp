@@ -45,12 +45,7 @@ int root_callback(sunrealtype, N_Vector y, sunrealtype* g, void* user) {
 }
 
 void add_counts(void* cvode, CvodeCounts& c, const Problem& p) {
-  const CvodeWork w = cvode_work(cvode, p.failure);
-  c.steps += w.steps;
-  c.rhs += w.rhs;
-  c.rhs_jacobian += w.rhs_jacobian;
-  c.jacobians += w.jacobians;
-  c.root_evals += w.root_evals;
+  add_work(c, cvode_work(cvode, p.failure));
 }
 
 void set_directions(void* cvode, const TwoDiscModel& model, const Problem& p) {
