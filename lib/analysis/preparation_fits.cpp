@@ -109,16 +109,11 @@ PreparationFits fit_preparation(const std::vector<SampledProfile>& inputs, const
   const std::vector<double> value = numbers(data, fit.c);
   RandomStream rng(derive_seed(seed, {preparation, "orthotropic", "bootstrap"}));
   Replicates boot = bootstrap_replicates(inputs, fp.bootstrap_resamples, rng, value.size(),
-                                               [&](const std::vector<MeasuredProfile>& resample) {
-                                                 return numbers(resample, fit_orthotropic(resample, fit.c).c);
-                                               },
-                                               kRedrawErrors);
+                                         [&](const std::vector<MeasuredProfile>& resample) {
+                                           return numbers(resample, fit_orthotropic(resample, fit.c).c);
+                                         },
+                                         kRedrawErrors);
   out.samples = sample_numbers(inputs).size();
-  // The raw peaks' spread times a mean's factor (uncertainty.hpp); the stored replicates
-  // are the widened ones, so a ratio or difference built from them inherits it.
-  if (out.samples >= 4)
-    for (std::size_t d = 0; d < data.size(); ++d)
-      for (std::size_t q = 0; q < 4; ++q) widen_replicates(boot[3 + 8 * d + q], bootstrap_student_factor(out.samples));
   const auto estimate = [&](std::size_t k) { return estimate_of(value[k], boot[k], out.samples, fp.bootstrap_resamples); };
   const Estimate c11 = estimate(0), c13 = estimate(1), c55 = estimate(2);
   out.orthotropic = {.c11 = fit.c.c11, .c13 = fit.c.c13, .c55 = fit.c.c55, .c11_se = c11.error, .c13_se = c13.error,
@@ -131,6 +126,9 @@ PreparationFits fit_preparation(const std::vector<SampledProfile>& inputs, const
                       .model_chi2_per_dof = e == 0 ? 0.0 : fit.chi2_per_dof};
       for (std::size_t q = 0; q < 4; ++q) {
         const std::size_t k = 3 + 8 * d + 4 * e + q;
+        // A raw peak's spread times a mean's factor (uncertainty.hpp); the stored replicates
+        // are the widened ones, so a ratio or difference built from them inherits it.
+        if (e == 0 && out.samples >= 4) widen_replicates(boot[k], bootstrap_student_factor(out.samples));
         p.numbers[q] = estimate(k);
         p.replicates[q] = boot[k];
       }
