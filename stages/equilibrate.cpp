@@ -10,9 +10,13 @@
 #include "core/workflow.hpp"
 #include "equilibrium/microstructure_output.hpp"
 #include "equilibrium/relax.hpp"
+#include "response/static_finish.hpp"
 #include "formats/engine_artifact.hpp"
 #include "stage/progress.hpp"
 #include "stage/scaffold.hpp"
+
+// The static finish's Newton tolerance, in mean grain weights: the responses' (overload).
+constexpr double kStaticFinishTolerance = 1e-10;
 
 int main(int argc, char** argv) {
   const gsr::stage::Spec spec{.name = "equilibrate",
@@ -28,6 +32,20 @@ int main(int argc, char** argv) {
     const gsr::dem::EngineParams model = gsr::dem::read_engine_params(deposit);
     gsr::dem::Engine engine = gsr::dem::read_engine(deposit);
     const auto thresholds = gsr::equilibrium::thresholds_for(params, engine);
+    gsr::equilibrium::Finisher finisher;
+    if (params.static_finish) {
+      finisher.kinetic_energy_per_grain =
+          params.static_finish->kinetic_energy_over_threshold * thresholds.kinetic_energy_per_grain;
+      finisher.retry_after_steps = static_cast<std::uint64_t>(params.static_finish->retry_after_steps);
+      finisher.attempt = [&](gsr::dem::Engine& e) {
+        const auto f = gsr::response::finish_statically(e, kStaticFinishTolerance);
+        ctx.log.info("static finish at step " + std::to_string(e.step_count()) + ": " +
+                     (f.applied ? "solved in " + std::to_string(f.polish.iterations) + " Newton iterations (" +
+                                      std::to_string(f.polish.at_coulomb) + " contacts drawn inside the Coulomb cap)"
+                                : "no static state (" + f.why_not + ")"));
+        return f.applied;
+      };
+    }
 
     // No ETA: the relaxation ends when the five tests hold, which no count of steps
     // foretells (max_steps is only the limit); the line shows which tests still fail.
@@ -40,7 +58,8 @@ int main(int argc, char** argv) {
           progress.update(steps, progress.due() ? std::string(time) + " (limit " + std::to_string(params.max_steps) +
                                                       " steps), " + status
                                                 : std::string());
-        });
+        },
+        params.static_finish ? &finisher : nullptr);
     progress.finish(gsr::equilibrium::summary(result.last));
     if (!result.reached)
       throw gsr::Error::internal("no equilibrium within equilibrium.max_steps = " + std::to_string(params.max_steps) +
@@ -62,5 +81,9 @@ int main(int argc, char** argv) {
     const std::string summary = gsr::equilibrium::write_microstructure(out, engine);
     out.commit();
     ctx.log.info("equilibrium after " + std::to_string(result.steps) + " steps: " + summary);
+    if (params.static_finish)
+      ctx.log.info(std::string(result.finishes_applied ? "ended by the static finish" : "ended by the dynamics") +
+                   " (" + std::to_string(result.finish_attempts) + " attempts, " + std::to_string(result.trial_steps) +
+                   " steps of discarded trials)");
   });
 }

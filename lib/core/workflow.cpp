@@ -147,6 +147,17 @@ Workflow load_workflow(const std::filesystem::path& file, const std::vector<std:
   }
 }
 
+namespace {
+
+// The overload's dynamic relaxations (the dynamic method and its audit) are the dynamic
+// path itself: the static finish of equilibrate is not theirs.
+EquilibriumParams dynamic_only(EquilibriumParams e) {
+  e.static_finish.reset();
+  return e;
+}
+
+}  // namespace
+
 std::vector<StageParamFile> stage_param_files(const Workflow& w, const std::string& run) {
   std::vector<StageParamFile> files;
   for (const std::string& prep : w.preparations) {
@@ -161,7 +172,7 @@ std::vector<StageParamFile> stage_param_files(const Workflow& w, const std::stri
     files.push_back({"overload-" + direction_tag(direction),
                      params::canonical_text(OverloadStageParams{.seed = w.seed,
                                                                 .direction_deg = direction,
-                                                                .equilibrium = w.equilibrium,
+                                                                .equilibrium = dynamic_only(w.equilibrium),
                                                                 .overload = overload})});
   };
   for (double direction : w.load_directions_deg) {

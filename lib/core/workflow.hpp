@@ -162,12 +162,30 @@ struct GrainByGrainParams {
   }
 };
 
+// A relaxation ended by a static solve (response/static_finish.hpp): once a check finds
+// no contact made or broken in its period, every grain with min_contacts_per_grain
+// contacts and the kinetic energy below kinetic_energy_over_threshold times the test's
+// threshold, the contact network is brought to static equilibrium by Newton iterations and
+// put at rest; the dynamics then goes on until the five tests hold. A solve that fails
+// (Newton diverges, the network is singular) is dropped; the next attempt comes no sooner
+// than retry_after_steps later.
+struct StaticFinishParams {
+  double kinetic_energy_over_threshold = 1e3;
+  std::int64_t retry_after_steps = 10'000;
+  template <class V>
+  void visit(V& v) {
+    v("kinetic_energy_over_threshold", kinetic_energy_over_threshold, params::between(1.0, 1e12));
+    v("retry_after_steps", retry_after_steps, params::between(1, 1e12));
+  }
+};
+
 struct EquilibriumParams {
   std::int64_t check_every_steps = 100;
   double weight_tolerance = 1e-4;           // |F_bottom - W| / W
   double kinetic_energy_per_grain = 1e-8;   // in units of <m> g <d>
   std::int64_t min_contacts_per_grain = 2;
   std::int64_t max_steps = 20'000'000;
+  std::optional<StaticFinishParams> static_finish;  // absent: dynamics alone (equilibrate only)
   template <class V>
   void visit(V& v) {
     v("check_every_steps", check_every_steps, params::between(1, 1e9));
@@ -175,6 +193,7 @@ struct EquilibriumParams {
     v("kinetic_energy_per_grain", kinetic_energy_per_grain, params::positive());
     v("min_contacts_per_grain", min_contacts_per_grain, params::between(0, 6));
     v("max_steps", max_steps, params::between(1, 1e12));
+    v.section("static_finish", static_finish);
   }
 };
 

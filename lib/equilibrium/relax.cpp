@@ -4,18 +4,47 @@ namespace gsr::equilibrium {
 
 RelaxResult relax(dem::Engine& engine, std::uint64_t check_every, std::uint64_t max_steps,
                   const Thresholds& thresholds,
-                  const std::function<void(std::uint64_t, const std::string&)>& progress) {
+                  const std::function<void(std::uint64_t, const std::string&)>& progress,
+                  const Finisher* finisher) {
   RelaxResult result;
+  bool tried = false;
+  std::uint64_t last_attempt = 0;
   engine.take_contact_changes();  // the first period starts now
   while (result.steps < max_steps) {
     engine.run(static_cast<std::size_t>(check_every));
     result.steps += check_every;
     ++result.checks;
     const dem::ContactChanges changes = engine.take_contact_changes();
-    result.last = evaluate(observe(engine, changes, thresholds.min_contacts), thresholds);
+    const EquilibriumSample sample = observe(engine, changes, thresholds.min_contacts);
+    result.last = evaluate(sample, thresholds);
     if (all_hold(result.last)) {
       result.reached = true;
       break;
+    }
+    const bool settled = result.last[0].holds && result.last[3].holds &&
+                         sample.kinetic_energy_per_grain < (finisher ? finisher->kinetic_energy_per_grain : 0.0);
+    if (finisher && settled && (!tried || result.steps >= last_attempt + finisher->retry_after_steps)) {
+      tried = true;
+      last_attempt = result.steps;
+      ++result.finish_attempts;
+      // The finished state is kept only if the five tests hold one period later; else the
+      // relaxation goes on from the state before the attempt, bit for bit as without it.
+      const dem::EngineSnapshot before = engine.snapshot();
+      if (finisher->attempt(engine)) {
+        engine.take_contact_changes();
+        engine.run(static_cast<std::size_t>(check_every));
+        const auto trial = evaluate(observe(engine, engine.take_contact_changes(), thresholds.min_contacts), thresholds);
+        if (all_hold(trial)) {
+          ++result.finishes_applied;
+          result.steps += check_every;
+          ++result.checks;
+          result.last = trial;
+          result.reached = true;
+          break;
+        }
+        result.trial_steps += check_every;
+        engine = dem::Engine(before, engine.params());
+      }
     }
     if (progress) progress(result.steps, summary(result.last));
   }

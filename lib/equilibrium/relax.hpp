@@ -15,11 +15,27 @@ struct RelaxResult {
   std::uint64_t steps = 0;  // steps run here
   std::uint64_t checks = 0;
   std::array<CriterionResult, 5> last{};
+  std::uint64_t finish_attempts = 0;
+  std::uint64_t finishes_applied = 0;  // 1 if the relaxation ended by a finish, else 0
+  std::uint64_t trial_steps = 0;       // run after finishes that were then discarded (not in steps)
+};
+
+// An attempt to end the relaxation otherwise than by dynamics (response/static_finish.hpp):
+// made after a check that finds no contact made or broken in its period, every grain with
+// enough contacts and the kinetic energy below kinetic_energy_per_grain, at most once per
+// retry_after_steps; attempt returns whether it changed the engine. A changed engine is
+// run one period and kept if the five tests then hold (the relaxation ends there);
+// otherwise the relaxation goes on from the state before the attempt, as if none was made.
+struct Finisher {
+  double kinetic_energy_per_grain = 0.0;
+  std::uint64_t retry_after_steps = 0;
+  std::function<bool(dem::Engine&)> attempt;
 };
 
 // progress(steps run so far, summary of the last check).
 RelaxResult relax(dem::Engine& engine, std::uint64_t check_every, std::uint64_t max_steps,
                   const Thresholds& thresholds,
-                  const std::function<void(std::uint64_t, const std::string&)>& progress = {});
+                  const std::function<void(std::uint64_t, const std::string&)>& progress = {},
+                  const Finisher* finisher = nullptr);
 
 }  // namespace gsr::equilibrium

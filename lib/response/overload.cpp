@@ -106,34 +106,10 @@ Reference make_reference(const dem::EngineSnapshot& packing, const dem::EnginePa
   ref.model = model;
   ref.snapshot = packing;
   ref.mean_weight = mean_grain_weight(packing, model);
-  // A pair a hair apart may close (or a contact a hair deep open) when the polish removes
-  // the last out-of-balance forces: it then joins (leaves) the network, with a zero
-  // spring, and the polish runs again from where it got to -- also when the change kept
-  // it from converging -- at most three times, then it is an error. A polish that fails
-  // on an intact network is an error at once.
-  for (int round = 0;; ++round) {
-    const StaticNetwork net(ref.snapshot, model);
-    StaticState s = net.state();
-    ref.polish = net.polish(s, packing.external_fx, packing.external_fy, polish_tolerance_over_weight * ref.mean_weight);
-    net.write_back(s, packing.external_fx, packing.external_fy, ref.snapshot);
-    if (ref.polish.converged && ref.polish.network_intact()) break;
-    const std::string problem = polish_problem(ref.polish);
-    if (round == 3 || (!ref.polish.converged && ref.polish.network_intact()))
-      throw Error::input("the packing is not in static equilibrium on its contact network: " + problem,
-                         {"", "engine/pairs", "", "an equilibrated packing (equilibrate's output)"});
-    for (dem::ContactRecord& r : ref.snapshot.pairs) {
-      if (ref.snapshot.fixed[r.i] && ref.snapshot.fixed[r.j]) continue;
-      const double dx = ref.snapshot.x[0][r.j] - ref.snapshot.x[0][r.i] + r.shift;
-      const double dy = ref.snapshot.y[0][r.j] - ref.snapshot.y[0][r.i];
-      const double reach = ref.snapshot.radius[r.i] + ref.snapshot.radius[r.j];
-      const bool overlaps = dx * dx + dy * dy < reach * reach;
-      if (overlaps != (r.touching != 0)) {
-        r.touching = overlaps ? 1 : 0;
-        r.xi = 0.0;
-        r.sliding = 0;
-      }
-    }
-  }
+  ref.polish = polish_snapshot(ref.snapshot, model, polish_tolerance_over_weight * ref.mean_weight);
+  if (!(ref.polish.converged && ref.polish.network_intact()))
+    throw Error::input("the packing is not in static equilibrium on its contact network: " + polish_problem(ref.polish),
+                       {"", "engine/pairs", "", "an equilibrated packing (equilibrate's output)"});
   auto network = std::make_shared<StaticNetwork>(ref.snapshot, model);
   StaticState s = network->state();
   network->factorize(s);

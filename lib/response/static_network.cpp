@@ -375,4 +375,29 @@ void StaticNetwork::write_back(const StaticState& s, const std::vector<double>& 
   snapshot.external_fy = ext_fy;
 }
 
+PolishResult polish_snapshot(dem::EngineSnapshot& snapshot, const dem::EngineParams& model, double tolerance,
+                             int extra_rounds) {
+  const std::vector<double> ext_fx = snapshot.external_fx, ext_fy = snapshot.external_fy;
+  for (int round = 0;; ++round) {
+    const StaticNetwork net(snapshot, model);
+    StaticState s = net.state();
+    const PolishResult polish = net.polish(s, ext_fx, ext_fy, tolerance);
+    net.write_back(s, ext_fx, ext_fy, snapshot);
+    if (polish.converged && polish.network_intact()) return polish;
+    if (round == extra_rounds || (!polish.converged && polish.network_intact())) return polish;
+    for (dem::ContactRecord& r : snapshot.pairs) {
+      if (snapshot.fixed[r.i] && snapshot.fixed[r.j]) continue;
+      const double dx = snapshot.x[0][r.j] - snapshot.x[0][r.i] + r.shift;
+      const double dy = snapshot.y[0][r.j] - snapshot.y[0][r.i];
+      const double reach = snapshot.radius[r.i] + snapshot.radius[r.j];
+      const bool overlaps = dx * dx + dy * dy < reach * reach;
+      if (overlaps != (r.touching != 0)) {
+        r.touching = overlaps ? 1 : 0;
+        r.xi = 0.0;
+        r.sliding = 0;
+      }
+    }
+  }
+}
+
 }  // namespace gsr::response

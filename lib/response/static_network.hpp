@@ -125,4 +125,13 @@ class StaticNetwork {
   std::vector<double> mass_;
 };
 
+// Polishes the snapshot's touching network to static equilibrium (tolerance in force units)
+// and writes the state back into it. A pair a hair apart may close (or a contact a hair
+// deep open) when the polish removes the last out-of-balance forces: it then joins
+// (leaves) the network with a zero spring, and the polish runs again from where it got to
+// -- also when the change kept it from converging -- at most extra_rounds more times.
+// Stops early when a polish fails on an intact network. Returns the last polish.
+PolishResult polish_snapshot(dem::EngineSnapshot& snapshot, const dem::EngineParams& model, double tolerance,
+                             int extra_rounds = 3);
+
 }  // namespace gsr::response
