@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
         const auto f = gsr::response::finish_statically(e, kStaticFinishTolerance);
         ctx.log.info("static finish at step " + std::to_string(e.step_count()) + ": " +
                      (f.applied ? "solved in " + std::to_string(f.polish.iterations) + " Newton iterations (" +
-                                      std::to_string(f.polish.at_coulomb) + " contacts drawn inside the Coulomb cap)"
+                                      std::to_string(f.drawn_inside_cap) + " springs drawn inside the Coulomb cap)"
                                 : "no static state (" + f.why_not + ")"));
         return f.applied;
       };

@@ -2,11 +2,10 @@
 # of N = 3600 discs per preparation, vertical and 45-degree overloads. The grain-by-grain
 # deposition runs at dt = t_c/35 (the same 2 t_c between grains), holds buried grains at
 # rest and sets them free when the load on them changes (grain_by_grain.integrator, .hold),
-# and its relaxation runs at the workflow's t_c/50. Both preparations' relaxations end by a
-# static solve of the settled contact network, checked by the five equilibrium tests
-# (equilibrium.static_finish); the rain-like depositions are those of `paper-exact`. Every
-# response is the static solve (contacts it brings past the Coulomb cap slide at it), and
-# one load point per response also runs the paper's dynamic overload as its audit. docs/fast-model.md compares the two and gives the validation.
+# and its relaxation runs at the workflow's t_c/50; the rain-like packings are those of
+# `paper-exact` (the same keys, the same bits). Every response is the static solve (contacts
+# it brings past the Coulomb cap slide at it), and one load point per response also runs the
+# paper's dynamic overload as its audit. docs/fast-model.md compares the two and gives the validation.
 # Every key is documented in docs/parameters.md; keys left out take the paper's values.
 name: paper
 seed: 2005
@@ -57,9 +56,6 @@ equilibrium:
   kinetic_energy_per_grain: 1.0e-8
   min_contacts_per_grain: 2
   max_steps: 20000000
-  static_finish:               # ends each relaxation by a static solve once its network has settled
-    kinetic_energy_over_threshold: 1000
-    retry_after_steps: 10000
 
 overload:
   force_over_mean_weight: 0.5    # measured: F0 >= 1 weight changes contacts in many overloads (docs/response.md)

@@ -1,6 +1,7 @@
 #include "response/static_finish.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.hpp"
 
@@ -12,27 +13,34 @@ constexpr double kInsideCap = 1e-6;
 
 // The engine counts a spring at its Coulomb cap as sliding, at rest too, so a solved
 // network with such contacts would wait for the dynamics to move them off it. Instead
-// their springs are drawn inside the cap by kInsideCap of the cap and the network solved
-// again with every contact sticking: the out-of-balance force so made is shared by each
+// the springs at the cap (or within kInsideCap of it: a spring the solve left sliding sits
+// on the cap to round-off) are drawn inside it by kInsideCap of the cap and the network
+// solved again with every contact sticking: the out-of-balance force so made is shared by each
 // grain's contacts, and each contact ends strictly inside its cap -- a sticking static
-// equilibrium whose spring history differs from the solve's by kInsideCap. Returns
-// whether it reached one (then written into the snapshot).
-bool stick_inside_cap(dem::EngineSnapshot& snapshot, const dem::EngineParams& model, double tolerance) {
+// equilibrium whose spring history differs from the solve's by kInsideCap. Returns the
+// number of springs so drawn, or -1 if no sticking equilibrium was reached (else it is
+// written into the snapshot).
+long stick_inside_cap(dem::EngineSnapshot& snapshot, const dem::EngineParams& model, double tolerance) {
   const StaticNetwork net(snapshot, model);
   StaticState s = net.state();
-  const std::vector<std::int8_t> regime = net.regimes(s);
   const StaticForces f = net.forces(s, snapshot.external_fx, snapshot.external_fy);
-  for (std::size_t k = 0; k < regime.size(); ++k)
-    if (regime[k] != 0)
-      s.xi[k] = -regime[k] * (1.0 - kInsideCap) * model.contact.mu * std::max(f.f_n[k], 0.0) / model.contact.k_t;
-  const std::vector<std::int8_t> sticking(regime.size(), 0);
+  long drawn = 0;
+  for (std::size_t k = 0; k < net.contacts().size(); ++k) {
+    const double cap = model.contact.mu * std::max(f.f_n[k], 0.0);
+    const double ft = -model.contact.k_t * s.xi[k];
+    if (cap > 0.0 && std::fabs(ft) >= (1.0 - kInsideCap) * cap) {
+      s.xi[k] = (ft < 0.0 ? 1.0 : -1.0) * (1.0 - kInsideCap) * cap / model.contact.k_t;
+      ++drawn;
+    }
+  }
+  const std::vector<std::int8_t> sticking(net.contacts().size(), 0);
   const PolishResult p = net.polish(s, snapshot.external_fx, snapshot.external_fy, tolerance, 20, false, &sticking);
-  if (!p.converged || !p.network_intact()) return false;
+  if (!p.converged || !p.network_intact()) return -1;
   s.slip.clear();
   for (const std::int8_t r : net.regimes(s))
-    if (r != 0) return false;
+    if (r != 0) return -1;
   net.write_back(s, snapshot.external_fx, snapshot.external_fy, snapshot);
-  return true;
+  return drawn;
 }
 
 }  // namespace
@@ -63,10 +71,12 @@ StaticFinish finish_statically(dem::Engine& engine, double tolerance_over_weight
   else if (out.polish.opened) out.why_not = std::to_string(out.polish.opened) + " contacts opened";
   else if (out.polish.new_overlaps) out.why_not = std::to_string(out.polish.new_overlaps) + " contacts closed";
   if (!out.why_not.empty()) return out;
-  if (out.polish.at_coulomb > 0 && !stick_inside_cap(snapshot, engine.params(), tolerance)) {
-    out.why_not = std::to_string(out.polish.at_coulomb) + " contacts at the Coulomb cap found no sticking equilibrium";
+  const long drawn = stick_inside_cap(snapshot, engine.params(), tolerance);
+  if (drawn < 0) {
+    out.why_not = "the contacts at the Coulomb cap found no sticking equilibrium";
     return out;
   }
+  out.drawn_inside_cap = static_cast<std::size_t>(drawn);
   // The solve is a small correction: a grain moved by half the neighbour-list skin or more
   // may meet pairs the network does not hold (and a diverged Newton step on a nearly free
   // grain moves it far, past a round-off floor that then grows with its coordinate).

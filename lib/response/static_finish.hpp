@@ -17,6 +17,7 @@ namespace gsr::response {
 struct StaticFinish {
   bool applied = false;
   PolishResult polish;
+  std::size_t drawn_inside_cap = 0;  // springs at the Coulomb cap drawn just inside it
   std::string why_not;  // when not applied: what the solve found
 };
 
