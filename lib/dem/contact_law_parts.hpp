@@ -59,12 +59,14 @@ inline PairGeometry<double> pair_geometry(double dx, double dy, double r_i, doub
 // The lever arm from a centre to the contact point, as a part of a law (ContactParams::
 // lever, in the enum's order): R - delta/2 (the arms sum to |x_j - x_i|) or R.
 struct MidpointArm {
+  static constexpr double slope = -0.5;  // d arm / d delta, for the static Jacobian
   template <class V>
   static V of(V radius, V delta) {
     return radius - 0.5 * delta;
   }
 };
 struct RadiusArm {
+  static constexpr double slope = 0.0;
   template <class V>
   static V of(V radius, V) {
     return radius;
@@ -74,6 +76,7 @@ struct RadiusArm {
 inline double lever_arm(bool midpoint, double radius, double delta) {
   return midpoint ? MidpointArm::of(radius, delta) : RadiusArm::of(radius, delta);
 }
+inline double lever_arm_slope(bool midpoint) { return midpoint ? MidpointArm::slope : RadiusArm::slope; }
 
 // The update of the tangential spring over a step h from the tangential velocity v_t of
 // this evaluation (ContactParams::tangential_spring, in the enum's order); contact_law.cpp

@@ -21,7 +21,8 @@ namespace {
 struct ContactGeometry {
   double nx, ny, tx, ty;  // unit normal (i -> j) and tangent t = (-n_y, n_x)
   double length, overlap;
-  double a_i, a_j;        // lever arms R - delta/2
+  double a_i, a_j;        // lever arms (R - delta/2, or R)
+  double arm_slope;       // d a / d delta of both arms (-1/2, or 0)
   double f_n, f_t;        // f(delta) (no clipping: the network is fixed) and the spring force
   bool capped;            // |k_t xi| > mu f_n: the contact slides, f_t = slip mu f_n
   double slip;            // sign of f_t when capped
@@ -38,8 +39,10 @@ ContactGeometry geometry(const StaticNetwork::Contact& c, const StaticState& s, 
   g.tx = -g.ny;
   g.ty = g.nx;
   g.overlap = pg.delta;
-  g.a_i = dem::MidpointArm::of(r_i, g.overlap);  // the midpoint arm (the constructor checks)
-  g.a_j = dem::MidpointArm::of(r_j, g.overlap);
+  const bool midpoint = p.lever == dem::LeverArm::overlap_midpoint;
+  g.a_i = dem::lever_arm(midpoint, r_i, g.overlap);
+  g.a_j = dem::lever_arm(midpoint, r_j, g.overlap);
+  g.arm_slope = dem::lever_arm_slope(midpoint);
   g.f_n = dem::elastic_normal_force(p, g.overlap, r_i, r_j);
   g.f_t = -p.k_t * s.xi[k];
   // Coulomb, as the engine: a spring beyond the cap slides at the cap. During a polish the
@@ -63,9 +66,6 @@ using Matrix = Eigen::SparseMatrix<double>;
 StaticNetwork::StaticNetwork(const dem::EngineSnapshot& snapshot, const dem::EngineParams& params)
     : params_(params), base_(snapshot) {
   pin_eigen_blocking();  // before SparseLU's first dense product (core/eigen_blocking.hpp)
-  if (params.contact.lever != dem::LeverArm::overlap_midpoint)
-    throw Error::input("the static network supports the midpoint lever arm only",
-                       {"", "model/lever", "radius", "overlap-midpoint"});
   const std::size_t n = snapshot.radius.size();
   dof_of_.assign(n, -1);
   mass_.resize(n);
@@ -116,12 +116,13 @@ StaticForces StaticNetwork::forces(const StaticState& s, const std::vector<doubl
 
 // Solves J d = rhs for the mobile DOFs, J = dG/du the Jacobian of the residual G (the
 // forces above on mobile discs) with the springs following incrementally. Per sticking
-// contact, with r = u_j - u_i and k = df_n/d delta the normal law's stiffness (k_n for the
-// linear spring; docs/response.md; sliding contacts: f_t = slip mu f_n):
+// contact, with r = u_j - u_i, k = df_n/d delta the normal law's stiffness (k_n for the
+// linear spring) and s = da/d delta the lever arm's slope (-1/2 for the midpoint arm, 0 for
+// the radius; docs/response.md; sliding contacts: f_t = slip mu f_n):
 //   dF_j/dr      = -k n n^T - k_t t t^T + (f_n/L) t t^T - (f_t/L) n t^T
 //   dF_j/dth_i,j = k_t a_{i,j} t
-//   dtau_i/dr    = -(f_t/2) n^T + k_t a_i t^T      dtau_i/dth_i = -k_t a_i^2, dtau_i/dth_j = -k_t a_i a_j
-//   dtau_j/dr    = -(f_t/2) n^T + k_t a_j t^T      dtau_j/dth_j = -k_t a_j^2, dtau_j/dth_i = -k_t a_i a_j
+//   dtau_i/dr    = s f_t n^T + k_t a_i t^T      dtau_i/dth_i = -k_t a_i^2, dtau_i/dth_j = -k_t a_i a_j
+//   dtau_j/dr    = s f_t n^T + k_t a_j t^T      dtau_j/dth_j = -k_t a_j^2, dtau_j/dth_i = -k_t a_i a_j
 // and F_i = -F_j.
 std::shared_ptr<const StaticNetwork::Factorization> StaticNetwork::factor(const StaticState& s) const {
   const auto ndof = static_cast<Eigen::Index>(mobile_dofs());
@@ -164,7 +165,7 @@ std::shared_ptr<const StaticNetwork::Factorization> StaticNetwork::factor(const 
           add(a, 2, force_sign * gth[col] * t[a]);
         }
         for (int b = 0; b < 2; ++b)
-          add(2, b, r_sign * (-0.5 * g.f_t * n[b] - arm[row] * gr[b]));
+          add(2, b, r_sign * (g.arm_slope * g.f_t * n[b] - arm[row] * gr[b]));
         add(2, 2, -arm[row] * gth[col]);
       }
     }

@@ -63,8 +63,8 @@ class StaticNetwork {
   };
 
   // The network is the set of touching pairs of the snapshot; the springs are taken
-  // from it. Contact-law switches other than the engine's default (midpoint lever arm,
-  // Coulomb cap on the total normal force) are refused.
+  // from it. Every normal law and lever arm of the engine's law (at rest the Coulomb cap
+  // on the total and on the elastic normal force are the same).
   StaticNetwork(const dem::EngineSnapshot& snapshot, const dem::EngineParams& params);
 
   const std::vector<Contact>& contacts() const { return contacts_; }

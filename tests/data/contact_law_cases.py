@@ -162,11 +162,11 @@ def expected(case):
                       abs(f_n), abs(f_t), cap)
     spring_scale = max(abs(F(case["xi"])), abs(xi_adv), speed * dt, force_scale / k_n)
     # The static network's frozen regimes: the same f_n with f_t held at the full spring
-    # force (sticking) or at +-mu N (sliding), for the cases it covers (at rest, arms
-    # R - delta/2).
+    # force (sticking) or at +-mu N (sliding), for the cases it covers (at rest, either
+    # lever arm).
     at_rest = all(F(dd[k]) == 0 for dd in (di, dj) for k in ("vx", "vy", "w"))
     frozen = {}
-    if at_rest and p["lever"] == "midpoint":
+    if at_rest:
         for regime, ft in (("stick", f_trial), ("slide_plus", cap), ("slide_minus", -cap)):
             fo, ti, tj = forces(ft)
             frozen[regime] = {"fx": float(fo[0]), "fy": float(fo[1]), "torque_i": float(ti),
@@ -273,6 +273,10 @@ CASES = [
          "mobile i resting on a fixed j at rest, spring beyond the cap",
          law(**PAPER, damping={"zeta": 1.0}),
          disc(7.0, 1.9, 0.5), disc(7.2, 1.0, 0.45, fixed=True), xi=0.04),
+    case("static_radius_lever_on_fixed_disc",
+         "mobile i at rest on a fixed j with arms R (the LAMMPS law's lever), spring inside the cap",
+         law(**PAPER, damping={"zeta": 1.0}, lever="radius"),
+         disc(7.0, 1.9, 0.5), disc(7.2, 1.0, 0.45, fixed=True), xi=0.004),
     case("lammps_deck",
          "the LAMMPS law: gamma_n damping, no clipping, arms R, closing with spin",
          law(**PAPER, damping={"gamma_n": 40.0}, clip=False, lever="radius"),

@@ -1084,6 +1084,83 @@ cases:
           torque_i: 6.814750289089979
           torque_j: 6.1136114323221955
           f_t: -14.022777135355664
+  - name: "static_radius_lever_on_fixed_disc"
+    why: "mobile i at rest on a fixed j with arms R (the LAMMPS law's lever), spring inside the cap"
+    law:
+      k_n: 1000.0
+      k_t: 500.0
+      mu: 0.5
+      damping:
+        zeta: 1.0
+      density: 1.0
+      clip: true
+      coulomb: "total"
+      lever: "radius"
+      tangential_spring: "rectangle"
+      normal_law: "linear"
+    disc_i:
+      x: 7.0
+      y: 1.9
+      vx: 0.0
+      vy: 0.0
+      w: 0.0
+      R: 0.5
+      fixed: false
+    disc_j:
+      x: 7.2
+      y: 1.0
+      vx: 0.0
+      vy: 0.0
+      w: 0.0
+      R: 0.45
+      fixed: true
+    shift: 0.0
+    xi: 0.004
+    vt_previous: 0.0
+    touching: true
+    dt_inc: 0.001
+    expected:
+      touching: true
+      fx: 4.131560807355476
+      fy: -27.811568090392505
+      torque_i: 1.0
+      torque_j: 0.9
+      f_n: 28.045554270711328
+      f_t: -2.0
+      xi: 0.004
+      sliding: false
+      vt_previous: 0.0
+      delta: 0.02804555427071133
+      c: 56.049912163979286
+      v_n: 0.0
+      v_t: 0.0
+      clipped: false
+      xi_advanced: 0.004
+      f_t_trial: -2.0
+      f_t_cap: 14.022777135355664
+      scale:
+        force: 28.045554270711328
+        torque: 14.022777135355664
+        spring: 0.02804555427071133
+      frozen:
+        stick:
+          fx: 4.131560807355476
+          fy: -27.811568090392505
+          torque_i: 1.0
+          torque_j: 0.9
+          f_t: -2.0
+        slide_plus:
+          fx: 19.772788515100977
+          fy: -24.335739710893503
+          torque_i: -7.011388567677832
+          torque_j: -6.310249710910049
+          f_t: 14.022777135355664
+        slide_minus:
+          fx: -7.6049186596542135
+          fy: -30.419674638616883
+          torque_i: 7.011388567677832
+          torque_j: 6.310249710910049
+          f_t: -14.022777135355664
   - name: "lammps_deck"
     why: "the LAMMPS law: gamma_n damping, no clipping, arms R, closing with spin"
     law:

@@ -47,7 +47,7 @@ struct CaseExpected {
   double f_t_trial = 0.0;            // -k_t xi_advanced
   double f_t_cap = 0.0;              // mu N
   double force_scale = 0.0, torque_scale = 0.0, spring_scale = 0.0;
-  // The static network's frozen regimes (cases at rest with the midpoint lever only):
+  // The static network's frozen regimes (cases at rest, either lever arm):
   // the same f_n, f_t held at the spring force or at +mu N, -mu N.
   struct Frozen {
     double fx = 0.0, fy = 0.0, torque_i = 0.0, torque_j = 0.0, f_t = 0.0;

@@ -1,5 +1,5 @@
 // The contact-law table (tests/data/contact_law_cases.yaml) against the static network's
-// forces: the cases the static law covers (at rest, midpoint lever arm, touching), each
+// forces: the cases the static law covers (at rest, touching, either lever arm), each
 // as a network of one contact, with the natural regime and with every frozen regime.
 // At rest the spring does not advance (v_t = 0) and the dashpot is idle, so the table's
 // force, torques and overlap are the static ones.
@@ -19,7 +19,7 @@ using gsr::dem::test::LawCase;
 namespace {
 
 bool static_case(const LawCase& c) {
-  return c.at_rest() && c.midpoint_lever() && c.rectangle_spring() && c.expected.touching;
+  return c.at_rest() && c.rectangle_spring() && c.expected.touching;
 }
 
 // The case as an engine snapshot at rest: two discs, one touching pair, no gravity.

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <algorithm>
 #include <random>
+#include <string>
 
 #include "helpers.hpp"
 #include "response/static_network.hpp"
@@ -16,9 +17,14 @@ using namespace gsr::response;
 namespace {
 
 // 60 discs dropped on a bottom line and run until nearly at rest.
-dem::EngineSnapshot settled_snapshot(dem::EngineParams& params) {
+// With a normal law and lever arm other than the paper's if given (the pile settled by
+// that law).
+dem::EngineSnapshot settled_snapshot(dem::EngineParams& params, std::uint8_t normal_law = 0,
+                                     dem::LeverArm lever = dem::LeverArm::overlap_midpoint) {
   const dem::Packing p = dem::test::grid_packing(60, 12.0, 2.05, 2.2, 0.05, 11);
   params = dem::test::paper_params(p);
+  params.contact.normal_law = normal_law;
+  params.contact.lever = lever;
   dem::Engine e(p, params);
   for (int block = 0; block < 200 && !(block > 20 && e.kinetic_energy() < 1e-9 * e.total_weight()); ++block)
     e.run(2000);
@@ -28,17 +34,12 @@ dem::EngineSnapshot settled_snapshot(dem::EngineParams& params) {
 
 std::vector<double> zeros(std::size_t n) { return std::vector<double>(n, 0.0); }
 
-}  // namespace
-
-TEST_CASE("The Jacobian of the static forces matches central finite differences") {
-  dem::EngineParams params;
-  const dem::EngineSnapshot snap = settled_snapshot(params);
+// max |dG/du u + f| / max |f| for the linear response u to arbitrary forces f: K u = f, so
+// G(s + e u) - G(s - e u) = -2 e f if the Jacobian is the derivative of the forces.
+double jacobian_error(const dem::EngineSnapshot& snap, const dem::EngineParams& params, double amplitude = 1e-6) {
   const StaticNetwork net(snap, params);
   const StaticState s = net.state();
   const std::size_t n = snap.radius.size();
-  REQUIRE(net.contacts().size() > 60);
-
-  // Arbitrary forces and moments on the mobile discs: K u = f, so G(s + e u) - G(s - e u) = -2 e f.
   std::mt19937_64 g(3);
   std::vector<double> fx(n, 0.0), fy(n, 0.0), ux, uy, ut;
   for (std::size_t i = 0; i < n; ++i)
@@ -49,7 +50,7 @@ TEST_CASE("The Jacobian of the static forces matches central finite differences"
   net.linear_response(s, fx, fy, ux, uy, ut);
   double u_max = 0.0;
   for (std::size_t i = 0; i < n; ++i) u_max = std::max({u_max, std::fabs(ux[i]), std::fabs(uy[i])});
-  const double eps = 1e-6 / u_max;  // largest displacement 1e-6 (radii 0.5 .. 1)
+  const double eps = amplitude / u_max;  // the largest displacement (radii 0.5 .. 1)
   auto scaled = [&](double e) {
     std::vector<double> a(n), b(n), c(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -70,8 +71,30 @@ TEST_CASE("The Jacobian of the static forces matches central finite differences"
     err = std::max({err, std::fabs(gx + fx[i]), std::fabs(gy + fy[i]), std::fabs(gt)});
     scale = std::max({scale, std::fabs(fx[i]), std::fabs(fy[i])});
   }
-  MESSAGE("max |dG/du u + f| / max |f| = " << err / scale);
-  CHECK(err / scale < 1e-5);
+  return err / scale;
+}
+
+}  // namespace
+
+TEST_CASE("The Jacobian of the static forces matches central finite differences") {
+  dem::EngineParams params;
+  const dem::EngineSnapshot snap = settled_snapshot(params);
+  REQUIRE(StaticNetwork(snap, params).contacts().size() > 60);
+  const double err = jacobian_error(snap, params);
+  MESSAGE("max |dG/du u + f| / max |f| = " << err);
+  CHECK(err < 1e-5);
+}
+
+TEST_CASE("The Jacobian matches finite differences for every normal law and lever arm") {
+  for (const auto lever : {dem::LeverArm::overlap_midpoint, dem::LeverArm::radius})
+    for (std::uint8_t law = 0; law < dem::NormalLaws::size; ++law) {
+      dem::EngineParams params;
+      const dem::EngineSnapshot snap = settled_snapshot(params, law, lever);  // settled by this law
+      const double err = jacobian_error(snap, params);
+      const std::string arm = lever == dem::LeverArm::radius ? "radius" : "midpoint";
+      MESSAGE(arm << " arm, normal law " << dem::normal_law_name(law) << ": max |dG/du u + f| / max |f| = " << err);
+      CHECK(err < 1e-5);
+    }
 }
 
 TEST_CASE("The polish reaches static equilibrium: the bottom carries the weight to round-off") {
