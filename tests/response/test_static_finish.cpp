@@ -79,3 +79,32 @@ TEST_CASE("static finish: relax reaches equilibrium in fewer steps, at nearly th
   MESSAGE("largest displacement between the two end states: " << largest << " radii");
   CHECK(largest < 0.05);
 }
+
+TEST_CASE("static finish: springs the solve leaves on the Coulomb cap are drawn inside it") {
+  // A disc in the V of two fixed discs, its two springs set beyond the cap: the solve lets
+  // them slide to the cap, where the engine would count them as sliding at rest; the
+  // finish draws them just inside and solves again with both sticking.
+  dem::Packing p;
+  p.width = 10.0;
+  p.add(0.5, 0.0, 0.0, true);
+  p.add(0.5, 1.2, 0.0, true);
+  p.add(0.5, 0.6, std::sqrt(0.999 * 0.999 - 0.36), false);
+  const dem::EngineParams params = dem::test::paper_params(p);
+  dem::EngineSnapshot snap = dem::Engine(p, params).snapshot();
+  std::size_t set = 0;
+  for (dem::ContactRecord& r : snap.pairs)
+    if (r.touching) {
+      // f_t = -k_t xi; both springs pushing the disc up along their tangent, ten times the cap
+      r.xi = (r.i == 0 ? -1.0 : 1.0) * 10.0 * params.contact.mu * params.contact.k_n * 1e-3 / params.contact.k_t;
+      ++set;
+    }
+  REQUIRE(set == 2);
+  dem::Engine e(snap, params);
+  const response::StaticFinish f = response::finish_statically(e, 1e-10);
+  REQUIRE_MESSAGE(f.applied, f.why_not);
+  MESSAGE("springs drawn inside the cap: " << f.drawn_inside_cap << ", Newton iterations " << f.polish.iterations);
+  CHECK(f.drawn_inside_cap == 2);
+  e.run(100);
+  CHECK(e.sliding_contacts() == 0);
+  CHECK(e.touching_contacts() == 2);
+}
