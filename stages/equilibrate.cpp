@@ -10,8 +10,8 @@
 #include "core/workflow.hpp"
 #include "equilibrium/microstructure_output.hpp"
 #include "equilibrium/relax.hpp"
-#include "response/static_finish.hpp"
 #include "formats/engine_artifact.hpp"
+#include "response/static_finish.hpp"
 #include "stage/progress.hpp"
 #include "stage/scaffold.hpp"
 

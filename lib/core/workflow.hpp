@@ -168,7 +168,8 @@ struct GrainByGrainParams {
 // threshold, the contact network is brought to static equilibrium by Newton iterations and
 // put at rest; the dynamics then goes on until the five tests hold. A solve that fails
 // (Newton diverges, the network is singular) is dropped; the next attempt comes no sooner
-// than retry_after_steps later.
+// than retry_after_steps later. No workflow uses it: its packings slide more under a load
+// than the dynamics' (docs/fast-model.md, "Ending the relaxations by a static solve").
 struct StaticFinishParams {
   double kinetic_energy_over_threshold = 1e3;
   std::int64_t retry_after_steps = 10'000;

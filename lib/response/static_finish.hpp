@@ -2,9 +2,10 @@
 // network has stopped changing, Newton iterations on that network (static_network.hpp)
 // remove what is left of the out-of-balance forces, and the packing is put at rest in the
 // static state -- instead of integrating every grain through the slow tail of the approach
-// to rest (the pile's weakly damped long-wavelength modes; docs/fast-model.md). The
-// dynamics then goes on, so that the five equilibrium tests judge the result as they
-// judge a dynamic relaxation.
+// to rest. The dynamics then goes on, so that the five equilibrium tests judge the result
+// as they judge a dynamic relaxation. Half the relaxation's cost, but the packings it
+// leaves slide more under a load than those of the dynamics (the tail moves contacts away
+// from the Coulomb cap), so no workflow uses it (docs/fast-model.md).
 #pragma once
 
 #include <string>
@@ -24,10 +25,9 @@ struct StaticFinish {
 // Solves the engine's touching network for static equilibrium under gravity and the
 // engine's external forces, to tolerance_over_weight of the mean grain weight, letting
 // contacts close and open as polish_snapshot does. Applied (the engine replaced by one at
-// rest in the solved state) only if Newton converged on an intact network; otherwise the
-// engine is left as it was. Contacts the solve leaves at the Coulomb cap are kept: the
-// engine counts them as sliding until the dynamics has settled them, and the test "no
-// sliding contact" waits for that.
+// rest in the solved state) only if Newton converged on an intact network, the springs it
+// leaves on the Coulomb cap found a sticking equilibrium just inside it, and no grain moved
+// by half the neighbour-list skin; otherwise the engine is left as it was.
 StaticFinish finish_statically(dem::Engine& engine, double tolerance_over_weight);
 
 }  // namespace gsr::response
