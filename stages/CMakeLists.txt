@@ -1,7 +1,12 @@
 # One executable per stage; each main only wires the scaffold to lib/.
+# stage_programs: all of them as one target, which `make build` asks for: an up-to-date
+# tree is then checked in one pass (naming the 14 programs to cmake --build walks their
+# libraries once per program, about 8 s on 2 cores with nothing to do).
+add_custom_target(stage_programs)
 function(gsr_add_stage name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE gsr_stage ${ARGN})
+  add_dependencies(stage_programs ${name})
 endfunction()
 
 gsr_add_stage(plan plan.cpp gsr_pipeline gsr_prep)
