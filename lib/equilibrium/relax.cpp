@@ -7,7 +7,6 @@ RelaxResult relax(dem::Engine& engine, std::uint64_t check_every, std::uint64_t 
                   const std::function<void(std::uint64_t, const std::string&)>& progress,
                   const Finisher* finisher) {
   RelaxResult result;
-  bool tried = false;
   std::uint64_t last_attempt = 0;
   engine.take_contact_changes();  // the first period starts now
   while (result.steps < max_steps) {
@@ -21,10 +20,9 @@ RelaxResult relax(dem::Engine& engine, std::uint64_t check_every, std::uint64_t 
       result.reached = true;
       break;
     }
-    const bool settled = result.last[0].holds && result.last[3].holds &&
-                         sample.kinetic_energy_per_grain < (finisher ? finisher->kinetic_energy_per_grain : 0.0);
-    if (finisher && settled && (!tried || result.steps >= last_attempt + finisher->retry_after_steps)) {
-      tried = true;
+    const bool settled = finisher && result.last[0].holds && result.last[3].holds &&
+                         sample.kinetic_energy_per_grain < finisher->kinetic_energy_per_grain;
+    if (settled && (result.finish_attempts == 0 || result.steps >= last_attempt + finisher->retry_after_steps)) {
       last_attempt = result.steps;
       ++result.finish_attempts;
       // The finished state is kept only if the five tests hold one period later; else the

@@ -16,17 +16,6 @@ namespace gsr::response {
 
 namespace {
 
-double mean_grain_weight(const dem::EngineSnapshot& s, const dem::EngineParams& model) {
-  double w = 0.0;
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < s.radius.size(); ++i)
-    if (!s.fixed[i]) {
-      w += model.density * dem::pi * s.radius[i] * s.radius[i] * model.gravity;
-      ++n;
-    }
-  return n > 0 ? w / static_cast<double>(n) : 0.0;
-}
-
 std::string polish_problem(const PolishResult& p) {
   std::string why;
   auto add = [&](const std::string& s) { why += (why.empty() ? "" : "; ") + s; };

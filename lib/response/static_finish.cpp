@@ -36,8 +36,7 @@ long stick_inside_cap(dem::EngineSnapshot& snapshot, const dem::EngineParams& mo
   const std::vector<std::int8_t> sticking(net.contacts().size(), 0);
   const PolishResult p = net.polish(s, snapshot.external_fx, snapshot.external_fy, tolerance, 20, false, &sticking);
   if (!p.converged || !p.network_intact()) return -1;
-  s.slip.clear();
-  for (const std::int8_t r : net.regimes(s))
+  for (const std::int8_t r : net.regimes(s))  // the natural regimes, whatever s.slip holds
     if (r != 0) return -1;
   net.write_back(s, snapshot.external_fx, snapshot.external_fy, snapshot);
   return drawn;
@@ -48,18 +47,12 @@ long stick_inside_cap(dem::EngineSnapshot& snapshot, const dem::EngineParams& mo
 StaticFinish finish_statically(dem::Engine& engine, double tolerance_over_weight) {
   StaticFinish out;
   dem::EngineSnapshot snapshot = engine.snapshot();
-  double weight = 0.0;
-  std::size_t grains = 0;
-  for (std::size_t i = 0; i < snapshot.radius.size(); ++i)
-    if (!snapshot.fixed[i]) {
-      ++grains;
-      weight += engine.state().mass[i] * engine.params().gravity;
-    }
-  if (grains == 0) {
+  const double mean_weight = mean_grain_weight(snapshot, engine.params());
+  if (mean_weight == 0.0) {
     out.why_not = "no mobile grain";
     return out;
   }
-  const double tolerance = tolerance_over_weight * weight / static_cast<double>(grains);
+  const double tolerance = tolerance_over_weight * mean_weight;
   try {
     out.polish = polish_snapshot(snapshot, engine.params(), tolerance);
   } catch (const Error& e) {

@@ -376,6 +376,17 @@ void StaticNetwork::write_back(const StaticState& s, const std::vector<double>& 
   snapshot.external_fy = ext_fy;
 }
 
+double mean_grain_weight(const dem::EngineSnapshot& s, const dem::EngineParams& model) {
+  double w = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < s.radius.size(); ++i)
+    if (!s.fixed[i]) {
+      w += model.density * dem::pi * s.radius[i] * s.radius[i] * model.gravity;
+      ++n;
+    }
+  return n > 0 ? w / static_cast<double>(n) : 0.0;
+}
+
 PolishResult polish_snapshot(dem::EngineSnapshot& snapshot, const dem::EngineParams& model, double tolerance,
                              int extra_rounds) {
   const std::vector<double> ext_fx = snapshot.external_fx, ext_fy = snapshot.external_fy;

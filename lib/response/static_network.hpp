@@ -125,6 +125,10 @@ class StaticNetwork {
   std::vector<double> mass_;
 };
 
+// The mean weight of the snapshot's mobile grains (0 if it has none): the unit of the
+// polish tolerances.
+double mean_grain_weight(const dem::EngineSnapshot& s, const dem::EngineParams& model);
+
 // Polishes the snapshot's touching network to static equilibrium (tolerance in force units)
 // and writes the state back into it. A pair a hair apart may close (or a contact a hair
 // deep open) when the polish removes the last out-of-balance forces: it then joins
