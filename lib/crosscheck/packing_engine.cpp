@@ -35,10 +35,9 @@ PackingSample engine_sample(const dem::Engine& e, const PackingModel& m, const d
   // the springs), summed on each fixed disc.
   std::vector<double> fx(e.size(), 0.0), fy(e.size(), 0.0);
   for (const dem::Engine::ContactForceEntry& c : e.contact_forces()) {
-    const double dx = e.x(c.j) - e.x(c.i) + c.shift, dy = e.y(c.j) - e.y(c.i);
-    const double d = std::sqrt(dx * dx + dy * dy);
-    const double nx = dx / d, ny = dy / d;
-    const double on_j_x = c.f_n * nx - c.f_t * ny, on_j_y = c.f_n * ny + c.f_t * nx;
+    const dem::PairGeometry<double> g =
+        dem::pair_geometry(e.x(c.j) - e.x(c.i) + c.shift, e.y(c.j) - e.y(c.i), e.state().radius[c.i], e.state().radius[c.j]);
+    const double on_j_x = c.f_n * g.nx - c.f_t * g.ny, on_j_y = c.f_n * g.ny + c.f_t * g.nx;
     fx[c.j] += on_j_x;
     fy[c.j] += on_j_y;
     fx[c.i] -= on_j_x;

@@ -276,9 +276,9 @@ void PackingModel::events(const double* y, double* g) const {
   const std::size_t base = 3 * contacts_.size();
   for (std::size_t k = 0; k < candidates_.size(); ++k) {
     const CandidatePair& p = candidates_[k];
-    const double dx = position_x(p.j, y) - position_x(p.i, y) + p.shift;
-    const double dy = position_y(p.j, y) - position_y(p.i, y);
-    g[base + k] = std::sqrt(dx * dx + dy * dy) - radius_[p.i] - radius_[p.j];
+    g[base + k] = -dem::pair_geometry(position_x(p.j, y) - position_x(p.i, y) + p.shift,
+                                      position_y(p.j, y) - position_y(p.i, y), radius_[p.i], radius_[p.j])
+                       .delta;  // the gap
   }
 }
 

@@ -18,8 +18,7 @@ TrajectorySample engine_sample(const dem::Engine& e, double t) {
   s.t = t;
   for (std::size_t d = 0; d < 2; ++d)
     s.disc[d] = {e.x(d), e.y(d), e.theta(d), e.vx(d), e.vy(d), e.omega(d)};
-  const double dx = e.x(1) - e.x(0), dy = e.y(1) - e.y(0);
-  s.delta = e.state().radius[0] + e.state().radius[1] - std::sqrt(dx * dx + dy * dy);
+  s.delta = dem::pair_geometry(e.x(1) - e.x(0), e.y(1) - e.y(0), e.state().radius[0], e.state().radius[1]).delta;
   s.regime = Regime::apart;
   for (const dem::ContactRecord& c : e.pairs()) {
     if (!c.touching) continue;

@@ -293,8 +293,8 @@ namespace {
 // Two pairs at a time, in SSE2 registers (the x86-64 baseline, so no run-time dispatch).
 // The pairs are taken in blocks whose work arrays stay in the L1 cache, each block in
 // four passes:
-//   1. separations, lengths and inverses (packed sqrt and division, whose long latencies
-//      are thus off the law's chain of operations);
+//   1. the pair kinematics (pair_geometry: packed sqrt and division, whose long latencies
+//      are thus off the law's chain of operations) and whether the pair is apart;
 //   2a. the normal half of the law on every pair of the block, touching or not (pass 3
 //      ignores the results of a pair that does not touch), into the block's arrays;
 //   2b. the tangential half (Coulomb cap, forces, torques);
@@ -306,11 +306,11 @@ namespace {
 constexpr std::size_t kBlock = 128;
 
 struct alignas(16) BlockArrays {
-  double dx[kBlock], dy[kBlock], d[kBlock], inv_d[kBlock];                 // pass 1
+  double nx[kBlock], ny[kBlock], delta[kBlock], d[kBlock];                 // pass 1
   // passes 2a -> 2b: fx, fy hold f_n and k_n delta, t_i, t_j the lever arms, xi the
   // advanced spring; after 2b the forces, torques and capped spring
   double fx[kBlock], fy[kBlock], t_i[kBlock], t_j[kBlock], xi[kBlock];
-  std::uint8_t apart[kBlock], slip[kBlock];                                // 2a, 2b
+  std::uint8_t apart[kBlock], slip[kBlock];                                // 1, 2b
   double vt[kBlock];  // 2a -> 3, the trapezoid rule's v_t to keep
 };
 
@@ -337,8 +337,8 @@ inline void store_flags(std::uint8_t* out, PackBits m) {
 
 // Pass 1 for the kLanes<V> pairs rec[0..], into the block's arrays at k.
 template <class V>
-inline void separations(const ContactArrays& a, const ContactRecord* rec, BlockArrays& b,
-                        std::size_t k) {
+inline void kinematics(const ContactArrays& a, const ContactRecord* rec, BlockArrays& b,
+                       std::size_t k) {
   std::uint32_t ii[kLanes<V>], jj[kLanes<V>];
   double shift[kLanes<V>];
   for (int l = 0; l < kLanes<V>; ++l) {
@@ -348,11 +348,14 @@ inline void separations(const ContactArrays& a, const ContactRecord* rec, BlockA
   }
   const V dx = gather<V>(a.x, jj) - gather<V>(a.x, ii) + load<V>(shift);
   const V dy = gather<V>(a.y, jj) - gather<V>(a.y, ii);
-  const V d = square_root(dx * dx + dy * dy);
-  store<V>(b.dx + k, dx);
-  store<V>(b.dy + k, dy);
-  store<V>(b.d + k, d);
-  store<V>(b.inv_d + k, 1.0 / d);
+  const V r_i = gather<V>(a.radius, ii), r_j = gather<V>(a.radius, jj);
+  const PairGeometry<V> g = pair_geometry(dx, dy, r_i, r_j);
+  const V rsum = r_i + r_j;
+  store_flags(b.apart + k, dx * dx + dy * dy > rsum * rsum);
+  store<V>(b.nx + k, g.nx);
+  store<V>(b.ny + k, g.ny);
+  store<V>(b.delta + k, g.delta);
+  store<V>(b.d + k, g.distance);
 }
 
 // Pass 2a for the kLanes<V> pairs rec[0..], into the block's arrays at k.
@@ -373,13 +376,9 @@ inline void law_normal_on_pairs(const LawConstants& law, const ContactArrays& a,
       touched[l] = double(rec[l].touching);  // 0 or 1; a conversion, not a branch
     }
   }
-  const V dx = load<V>(b.dx + k), dy = load<V>(b.dy + k);
   const V r_i = gather<V>(a.radius, ii), r_j = gather<V>(a.radius, jj);
-  const V rsum = r_i + r_j;
-  store_flags(b.apart + k, dx * dx + dy * dy > rsum * rsum);
-  const V inv_d = load<V>(b.inv_d + k);
   const NormalPart<V> h = contact_law_normal<V, Law>(
-      law, dx * inv_d, dy * inv_d, rsum - load<V>(b.d + k), r_i, r_j,
+      law, load<V>(b.nx + k), load<V>(b.ny + k), load<V>(b.delta + k), r_i, r_j,
       gather<V>(a.vx, jj) - gather<V>(a.vx, ii), gather<V>(a.vy, jj) - gather<V>(a.vy, ii),
       gather<V>(a.w, ii), gather<V>(a.w, jj), load<V>(damping), load<V>(xi),
       load<V>(vt_previous), load<V>(touched), dt_inc);
@@ -394,11 +393,9 @@ inline void law_normal_on_pairs(const LawConstants& law, const ContactArrays& a,
 // Pass 2b for the kLanes<V> pairs at k of the block's arrays.
 template <class V, class Law>
 inline void law_tangential_on_pairs(const LawConstants& law, BlockArrays& b, std::size_t k) {
-  const V inv_d = load<V>(b.inv_d + k);
   const NormalPart<V> h{load<V>(b.t_i + k), load<V>(b.t_j + k), load<V>(b.fx + k),
                         load<V>(b.fy + k), load<V>(b.xi + k), V{}};  // v_t: pass 3 reads b.vt
-  const LawResult<V> f = contact_law_tangential<V, Law>(
-      law, load<V>(b.dx + k) * inv_d, load<V>(b.dy + k) * inv_d, h);
+  const LawResult<V> f = contact_law_tangential<V, Law>(law, load<V>(b.nx + k), load<V>(b.ny + k), h);
   store<V>(b.fx + k, f.fx);
   store<V>(b.fy + k, f.fy);
   store<V>(b.t_i + k, f.torque_i);
@@ -432,9 +429,9 @@ void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const
     const std::size_t m = std::min(kBlock, np - base);
     const std::size_t even = m & ~std::size_t(1);
     ContactRecord* const block = pairs.data() + base;
-    // 1. separations and lengths
-    for (std::size_t k = 0; k < even; k += 2) separations<Pack>(a, block + k, b, k);
-    if (even < m) separations<double>(a, block + even, b, even);
+    // 1. the pair kinematics
+    for (std::size_t k = 0; k < even; k += 2) kinematics<Pack>(a, block + k, b, k);
+    if (even < m) kinematics<double>(a, block + even, b, even);
     // 2a, 2b. the law, in two halves
     for (std::size_t k = 0; k < even; k += 2)
       law_normal_on_pairs<Pack, Law>(law, a, block + k, b, k, dt_inc);

@@ -4,7 +4,8 @@
 // the CVODE models of the cross-check. Each part is one pure function of its inputs, so an
 // evaluator that calls it computes the part with the same operations in the same order.
 //
-//   pair_geometry     the distance, unit normal and overlap of a pair from its separation;
+//   pair_geometry     the distance, unit normal and overlap of a pair from its separation
+//                     (every evaluator's one form);
 //   LeverArms         the distance from a centre to the contact point (lever_arm: the
 //                     choice made at run time);
 //   TangentialRules   the engine's step rules for the tangential spring;
@@ -43,16 +44,19 @@ struct PairGeometry {
   V delta;      // overlap R_i + R_j - distance (> 0 touching)
 };
 
-// From the separation (dx, dy) = x_j - x_i (+ the periodic shift). n = separation /
-// distance: the static network and the CVODE models divide; the engine's contact loop
-// multiplies by the reciprocal it computes in a packed pass of its own (contact_law.cpp),
-// one rounding apart. Throws nothing: a caller that needs distance > 0 checks it.
-inline PairGeometry<double> pair_geometry(double dx, double dy, double r_i, double r_j) {
-  PairGeometry<double> g;
-  g.distance = std::sqrt(dx * dx + dy * dy);
-  g.nx = dx / g.distance;
-  g.ny = dy / g.distance;
-  g.delta = r_i + r_j - g.distance;
+// The pair kinematics of every evaluator, from the separation (dx, dy) = x_j - x_i (+ the
+// periodic shift): n = separation times the reciprocal of the distance (one division per
+// pair, which the contact loop runs packed, off its chain of dependent operations), and
+// delta = (R_i + R_j) - distance. For V = double (one pair) or Pack (two): the same bits
+// either way. Throws nothing: a caller that needs distance > 0 checks it.
+template <class V>
+inline PairGeometry<V> pair_geometry(V dx, V dy, V r_i, V r_j) {
+  PairGeometry<V> g;
+  g.distance = square_root(dx * dx + dy * dy);
+  const V inv_distance = 1.0 / g.distance;
+  g.nx = dx * inv_distance;
+  g.ny = dy * inv_distance;
+  g.delta = (r_i + r_j) - g.distance;
   return g;
 }
 

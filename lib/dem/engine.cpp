@@ -170,9 +170,9 @@ Engine::Engine(const Packing& pk, const EngineParams& params)
     if (!state_.fixed[i]) e += state_.mass[i] * params_.gravity * (state_.y[0][i] - y_low);
   for (const ContactRecord& c : nlist_.pairs()) {
     if (!c.touching) continue;
-    const double dx = state_.x[0][c.j] - state_.x[0][c.i] + c.shift;
-    const double dy = state_.y[0][c.j] - state_.y[0][c.i];
-    const double delta = state_.radius[c.i] + state_.radius[c.j] - std::sqrt(dx * dx + dy * dy);
+    const double delta = pair_geometry(state_.x[0][c.j] - state_.x[0][c.i] + c.shift,
+                                       state_.y[0][c.j] - state_.y[0][c.i], state_.radius[c.i], state_.radius[c.j])
+                             .delta;
     e += elastic_energy(params_.contact, delta, state_.radius[c.i], state_.radius[c.j]);
   }
   energy_reference_ = std::max(e, 1e-6 * k_max * r_min * r_min);
@@ -423,13 +423,12 @@ std::vector<Engine::ContactForceEntry> Engine::contact_forces() const {
   const auto& y = state_.y[0];
   for (const ContactRecord& c : nlist_.pairs()) {
     if (!c.touching) continue;
-    const double dx = x[c.j] - x[c.i] + c.shift, dy = y[c.j] - y[c.i];
-    const double d = std::sqrt(dx * dx + dy * dy);
-    const double delta = state_.radius[c.i] + state_.radius[c.j] - d;
-    if (delta < 0.0) continue;  // opened since the last force evaluation
-    ContactRecord copy = c;     // dt_inc = 0: the spring is read, not advanced
+    const PairGeometry<double> g =
+        pair_geometry(x[c.j] - x[c.i] + c.shift, y[c.j] - y[c.i], state_.radius[c.i], state_.radius[c.j]);
+    if (g.delta < 0.0) continue;  // opened since the last force evaluation
+    ContactRecord copy = c;       // dt_inc = 0: the spring is read, not advanced
     const ContactForce f = evaluate_contact(
-        params_.contact, dx / d, dy / d, delta, state_.radius[c.i], state_.radius[c.j],
+        params_.contact, g.nx, g.ny, g.delta, state_.radius[c.i], state_.radius[c.j],
         (state_.x[1][c.j] - state_.x[1][c.i]) * inv_h_, (state_.y[1][c.j] - state_.y[1][c.i]) * inv_h_,
         state_.theta[1][c.i] * inv_h_, state_.theta[1][c.j] * inv_h_, 0.0, copy);
     out.push_back({c.i, c.j, c.shift, f.f_n, f.f_t});

@@ -153,6 +153,8 @@ void HeldPile::net_forces() {
     double dx = pile_.x[0][j] - pile_.x[0][i];
     dx -= width * std::floor(dx / width + 0.5);  // held pairs may predate a wrap: minimum image
     const double dy = pile_.y[0][j] - pile_.y[0][i];
+    // Divides, where dem::pair_geometry multiplies by the reciprocal: the rounding of this
+    // force reaches the deposits, which change only with the deposition (docs/architecture.md).
     const double dist = std::sqrt(dx * dx + dy * dy);
     const double delta = pile_.radius[i] + pile_.radius[j] - dist;
     if (delta < 0.0) continue;

@@ -29,9 +29,9 @@ std::string contacts_csv(const dem::Engine& e) {
   for (const auto& c : e.contact_forces()) {
     const double xi = e.box().wrap(e.x(c.i)), yi = e.y(c.i);
     const double dx = e.x(c.j) - e.x(c.i) + c.shift, dy = e.y(c.j) - e.y(c.i);
-    const double d = std::sqrt(dx * dx + dy * dy);
+    const dem::PairGeometry<double> g = dem::pair_geometry(dx, dy, e.state().radius[c.i], e.state().radius[c.j]);
     out += std::to_string(c.i) + "," + std::to_string(c.j) + "," + number(xi) + "," + number(yi) + "," +
-           number(xi + dx) + "," + number(yi + dy) + "," + number(dx / d) + "," + number(dy / d) + "," +
+           number(xi + dx) + "," + number(yi + dy) + "," + number(g.nx) + "," + number(g.ny) + "," +
            number(c.f_n) + "," + number(c.f_t) + "\n";
   }
   return out;

@@ -37,7 +37,8 @@ dem::EngineSnapshot strained(const dem::EngineSnapshot& ref, const std::vector<s
   for (dem::ContactRecord& p : s.pairs) {
     const double dx = ref.x[0][p.j] - ref.x[0][p.i] + p.shift, dy = ref.y[0][p.j] - ref.y[0][p.i];
     if (p.touching) {
-      const double d = std::sqrt(dx * dx + dy * dy), tx = -dy / d, ty = dx / d;
+      const dem::PairGeometry<double> g = dem::pair_geometry(dx, dy, ref.radius[p.i], ref.radius[p.j]);
+      const double tx = -g.ny, ty = g.nx;
       p.xi += (e.xx * dx + e.shear * dy) * tx + e.zz * dy * ty;  // the spring follows u_j - u_i
     }
     p.shift *= 1.0 + e.xx;
