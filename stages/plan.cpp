@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
   };
   return gsr::stage::run(argc, argv, spec, [&](gsr::stage::Context& ctx) {
     const gsr::Workflow workflow = gsr::load_workflow(ctx.params_file, overrides);
-    gsr::prep::normal_law_of(workflow.contact, ctx.params_file.string());  // a known law, before anything is written
+    gsr::prep::normal_law_of(workflow.contact, ctx.params_file.string());  // known laws, before anything is written
+    gsr::prep::tangential_law_of(workflow.contact, ctx.params_file.string());
     const auto subset = gsr::pipeline::parse_subset(workflow, samples, preparations, directions);
     const auto result = gsr::pipeline::write_plan(workflow, ctx.output, subset);
     for (std::size_t k = 0; k < result.written.size(); ++k) {

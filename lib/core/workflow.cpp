@@ -77,6 +77,7 @@ Workflow checked_workflow(const std::filesystem::path& file, const std::vector<s
   if (w.grain_by_grain.placement == "drop") w.grain_by_grain.placement.clear();  // the default, written as absent
   if (w.contact.tangential_spring == "rectangle") w.contact.tangential_spring.clear();  // likewise
   if (w.contact.normal_law == "linear") w.contact.normal_law.clear();  // likewise
+  if (w.contact.tangential_law == "linear") w.contact.tangential_law.clear();  // likewise
   if (w.elastic_fit.nu_min >= w.elastic_fit.nu_max)
     throw Error::input("empty fit interval", {.file = name, .key = "elastic_fit.nu_min",
                                               .value = params::format_number(w.elastic_fit.nu_min),

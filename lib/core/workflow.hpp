@@ -57,6 +57,9 @@ struct ContactParams {
   // (the key absent) is "linear", likewise. prep::normal_law_of checks the name; the
   // plan calls it, so an unknown law stops the plan.
   std::string normal_law;
+  // The tangential spring's stiffness law by name (dem::TangentialLaws): "" (the key
+  // absent) is "linear", the constant k_t; prep::tangential_law_of checks the name.
+  std::string tangential_law;
   template <class V>
   void visit(V& v) {
     v("kappa", kappa, params::positive());
@@ -68,6 +71,7 @@ struct ContactParams {
     v("damping_ratio", damping_ratio, params::between(0.0, 10.0));
     v("tangential_spring", tangential_spring, params::Choices{{"rectangle", "trapezoid"}});
     v("normal_law", normal_law, params::safe_name());
+    v("tangential_law", tangential_law, params::safe_name());
   }
 };
 

@@ -49,6 +49,11 @@ PackingModel::PackingModel(const dem::EngineSnapshot& s, const dem::EngineParams
   if (params_.contact.coulomb != dem::CoulombNormal::total)
     throw Error::input("the packing cross-check supports the Coulomb cap on the total normal force only",
                        {"", "contact.coulomb", "elastic", "total"});
+  // Its regime events (the cap, the slip's end) are written for a constant k_t.
+  if (params_.contact.tangential_law != 0)
+    throw Error::input("the packing cross-check supports the constant tangential stiffness only",
+                       {"", "contact.tangential_law",
+                        std::string(dem::part_name(dem::TangentialLaws{}, params_.contact.tangential_law)), "linear"});
   const std::size_t n = s.radius.size();
   if (n == 0 || s.fixed.size() != n || s.x[0].size() != n || s.y[0].size() != n || s.theta[0].size() != n)
     throw Error::input("packing snapshot arrays are empty or differ in length", {"", "snapshot", "", "one entry per disc"});

@@ -82,6 +82,12 @@ const char* regime_name(Regime r) {
 
 TwoDiscModel::TwoDiscModel(const TwoDiscSetup& setup) : setup_(setup) {
   setup_.validate();
+  // Its regime events (the cap, the slip's end, the rate s v_t - mu f_n' / k_t) are
+  // written for a constant k_t.
+  if (setup_.contact.tangential_law != 0)
+    throw Error::input("the two-disc cross-check supports the constant tangential stiffness only",
+                       {"", "contact.tangential_law",
+                        std::string(dem::part_name(dem::TangentialLaws{}, setup_.contact.tangential_law)), "linear"});
   for (std::size_t d = 0; d < 2; ++d) {
     // The engine's formulas (dem/state.cpp), so both sides integrate the same masses.
     const double r = setup_.radius[d];

@@ -18,7 +18,9 @@
 //   discs then separate freely. With clipping off (LAMMPS deck) the linear
 //   spring-dashpot acts until delta = 0 and may pull at the end of a collision.
 //
-// Tangential force: an incremental spring f_t = -k_t s, where s is the stored relative
+// Tangential force: an incremental spring f_t = -k_t s, k_t = k_t(delta) the law
+//   contact.tangential_law (TangentialLaws; by default the constant k_t), where s is the
+//   stored relative
 //   tangential displacement of the contact points. Each evaluation
 //     1. rotates s into the current tangent line: its normal component is removed and its
 //        length restored (the contact pair rotated rigidly, the spring goes with it).
@@ -27,8 +29,9 @@
 //        the rotation costs nothing;
 //     2. adds v_t dt, v_t = tangential relative velocity of the contact points, including
 //        the rotations: v_rel = v_j - v_i - (a_i w_i + a_j w_j) t with lever arms a;
-//     3. applies Coulomb: if |k_t s| > mu f_n the contact slides, the force is mu f_n along
-//        -s and the spring is truncated to |s| = mu f_n / k_t (sliding flag set).
+//     3. applies Coulomb (coulomb_spring): if |k_t s| > mu f_n the contact slides, the force
+//        is mu f_n along -s and the spring is truncated to |s| = mu f_n / k_t (sliding flag
+//        set).
 //   f_n in the cap is the total normal force (default, as LAMMPS) or f(delta).
 //   No tangential dashpot. Static and dynamic friction coefficients are the same (mu).
 //
@@ -91,6 +94,7 @@ struct NormalPart {
   V fn, fn_elastic;
   V xi;            // the spring advanced by this step, before the Coulomb cap
   V vt;            // tangential relative velocity of the contact points
+  V k_t;           // the tangential spring's stiffness k_t(delta)
 };
 
 // Lever arms, relative velocity, normal force, the advanced spring. vt_previous and
@@ -114,6 +118,7 @@ inline NormalPart<V> contact_law_normal(const LawConstants& p, V nx, V ny, V del
   // length kept), then advances by the tangential relative displacement of this step.
   h.vt = v.vt;
   h.xi = Law::tangential::advance(xi, v.vt, vt_previous, touched, dt_inc);
+  h.k_t = Law::tangential_law::stiffness(p.k_t, delta, r_i, r_j);
   return h;
 }
 
@@ -123,14 +128,12 @@ inline LawResult<V> contact_law_tangential(const LawConstants& p, V nx, V ny,
                                            const NormalPart<V>& h) {
   LawResult<V> f;
 
-  // Trial elastic tangential force, then the Coulomb cap (slip truncates the spring).
-  const V ft_trial = -p.k_t * h.xi;
+  // The spring force with the Coulomb cap (slip truncates the spring).
   const V fn_cap = Law::cap_on_total ? abs_of(h.fn) : h.fn_elastic;
-  const V ft_max = p.mu * fn_cap;
-  f.slip = abs_of(ft_trial) > ft_max;
-  const V ft = min_of(max_of(ft_trial, -ft_max), ft_max);
-  const V xi_slip = -ft / p.k_t;  // on slip |xi| = mu f_n / k_t
-  f.xi = f.slip ? xi_slip : h.xi;
+  const CappedSpring<V> spring = coulomb_spring(h.k_t, h.xi, p.mu * fn_cap);
+  const V ft = spring.f_t;
+  f.slip = spring.slip;
+  f.xi = spring.xi;
 
   // Total force on j and the torques on both discs.
   const PairForce<V> pf = contact_force(h.fn, ft, nx, ny, h.a_i, h.a_j);
@@ -169,6 +172,11 @@ void ContactParams::validate() const {
     bad("zeta", zeta, "a finite damping ratio >= 0");
   if (damping == DampingModel::lammps_single && (!(gamma_n >= 0.0) || !std::isfinite(gamma_n)))
     bad("gamma_n", gamma_n, "a finite damping rate >= 0");
+  if (tangential_law >= TangentialLaws::size)
+    throw Error::input("invalid contact parameter",
+                       {"", "contact.tangential_law", std::to_string(tangential_law),
+                        "a position in TangentialLaws (" + part_names(TangentialLaws{}) + "), below " +
+                            std::to_string(TangentialLaws::size)});
   if (normal_law >= NormalLaws::size)
     throw Error::input("invalid contact parameter",
                        {"", "contact.normal_law", std::to_string(normal_law),
@@ -221,6 +229,15 @@ double normal_dashpot(const ContactParams& p, double c, double delta, double r_i
   return with_normal_law(p.normal_law, [&]<class Law>() { return Law::dashpot(c, delta, r_i, r_j); });
 }
 
+double tangential_stiffness(const ContactParams& p, double delta, double r_i, double r_j) {
+  return with_tangential_law(p.tangential_law, [&]<class Law>() { return Law::stiffness(p.k_t, delta, r_i, r_j); });
+}
+
+double tangential_stiffness_slope(const ContactParams& p, double delta, double r_i, double r_j) {
+  return with_tangential_law(p.tangential_law,
+                             [&]<class Law>() { return Law::stiffness_slope(p.k_t, delta, r_i, r_j); });
+}
+
 double normal_dashpot_slope(const ContactParams& p, double c, double delta, double r_i, double r_j) {
   return with_normal_law(p.normal_law, [&]<class Law>() { return Law::dashpot_slope(c, delta, r_i, r_j); });
 }
@@ -247,13 +264,15 @@ decltype(auto) with_flags(F&& f, bool first, Flags... rest) {
 template <class F>
 decltype(auto) with_law_switches(const ContactParams& p, F&& f) {
   return with_law(NormalLaws{}, p.normal_law, [&]<class Normal>() {
-    return with_law(TangentialRules{}, static_cast<std::uint8_t>(p.tangential_spring), [&]<class Rule>() {
-      return with_law(LeverArms{}, static_cast<std::uint8_t>(p.lever), [&]<class Arm>() {
-        return with_flags(
-            [&]<bool kClip, bool kCapOnTotal>() {
-              return f.template operator()<ComposedLaw<Normal, Rule, Arm, kClip, kCapOnTotal>>();
-            },
-            p.clip_normal, p.coulomb == CoulombNormal::total);
+    return with_law(TangentialLaws{}, p.tangential_law, [&]<class Spring>() {
+      return with_law(TangentialRules{}, static_cast<std::uint8_t>(p.tangential_spring), [&]<class Rule>() {
+        return with_law(LeverArms{}, static_cast<std::uint8_t>(p.lever), [&]<class Arm>() {
+          return with_flags(
+              [&]<bool kClip, bool kCapOnTotal>() {
+                return f.template operator()<ComposedLaw<Normal, Spring, Rule, Arm, kClip, kCapOnTotal>>();
+              },
+              p.clip_normal, p.coulomb == CoulombNormal::total);
+        });
       });
     });
   });
@@ -312,6 +331,7 @@ struct alignas(16) BlockArrays {
   double fx[kBlock], fy[kBlock], t_i[kBlock], t_j[kBlock], xi[kBlock];
   std::uint8_t apart[kBlock], slip[kBlock];                                // 1, 2b
   double vt[kBlock];  // 2a -> 3, the trapezoid rule's v_t to keep
+  double kt[kBlock];  // 2a -> 2b, k_t(delta) of a tangential law that is not constant
 };
 
 // Loads and stores of one lane (V = double) or two (V = Pack) from lane-consecutive data.
@@ -388,13 +408,17 @@ inline void law_normal_on_pairs(const LawConstants& law, const ContactArrays& a,
   store<V>(b.fy + k, h.fn_elastic);
   store<V>(b.xi + k, h.xi);
   if constexpr (Law::tangential::keeps_velocity) store<V>(b.vt + k, h.vt);
+  if constexpr (!Law::tangential_law::constant) store<V>(b.kt + k, h.k_t);
 }
 
 // Pass 2b for the kLanes<V> pairs at k of the block's arrays.
 template <class V, class Law>
 inline void law_tangential_on_pairs(const LawConstants& law, BlockArrays& b, std::size_t k) {
+  V k_t;
+  if constexpr (Law::tangential_law::constant) k_t = splat<V>(law.k_t);
+  else k_t = load<V>(b.kt + k);
   const NormalPart<V> h{load<V>(b.t_i + k), load<V>(b.t_j + k), load<V>(b.fx + k),
-                        load<V>(b.fy + k), load<V>(b.xi + k), V{}};  // v_t: pass 3 reads b.vt
+                        load<V>(b.fy + k), load<V>(b.xi + k), V{}, k_t};  // v_t: pass 3 reads b.vt
   const LawResult<V> f = contact_law_tangential<V, Law>(law, load<V>(b.nx + k), load<V>(b.ny + k), h);
   store<V>(b.fx + k, f.fx);
   store<V>(b.fy + k, f.fy);

@@ -50,16 +50,18 @@ struct ContactParams {
   LeverArm lever = LeverArm::overlap_midpoint;
   TangentialSpring tangential_spring = TangentialSpring::rectangle;
   std::uint8_t normal_law = 0;  // position in NormalLaws (contact_law_parts.hpp); 0 linear
+  std::uint8_t tangential_law = 0;  // position in TangentialLaws; 0 the constant k_t
 
   // Throws gsr::Error::input naming the offending key (prefix "contact.").
   void validate() const;
 
   // Every parameter by name, for the model's artifact form (formats/engine_artifact.cpp):
   // v.value(name, member, units, description) for a number, v.option(name, member,
-  // choices, description) for a switch (an enum or bool with `choices` values 0, 1, ...).
-  // v.optional_option(...) for a switch stored only when it is not its default (value 0),
-  // so that the model of the default law keeps the bytes it has without the switch.
-  // A new parameter of the law is one line here.
+  // choices, description) for a switch (an enum or bool with `choices` values 0, 1, ...),
+  // v.part(name, member, List{}, description) for a part of the law chosen from a list of
+  // contact_law_parts.hpp: stored by the part's name, and only when it is not the list's
+  // first (the default), so that the model of the default law has the bytes it has
+  // without the part. A new parameter of the law is one line here.
   template <class V>
   void visit(V& v) {
     v.value("k_n", k_n, "force/length", "normal stiffness");
@@ -71,11 +73,9 @@ struct ContactParams {
     v.option("clip_normal", clip_normal, 2, "clip_normal");
     v.option("coulomb_normal", coulomb, 2, "coulomb_normal (0 total, 1 elastic)");
     v.option("lever_arm", lever, static_cast<int>(LeverArms::size), "lever_arm (0 R - delta/2, 1 R)");
-    v.optional_option("tangential_spring", tangential_spring, static_cast<int>(TangentialRules::size),
-                      "tangential spring update (0 rectangle, 1 trapezoid); absent: 0");
-    v.optional_option("normal_law", normal_law, static_cast<int>(NormalLaws::size),
-                      "elastic normal law: position in dem::NormalLaws (lib/dem/contact_law_parts.hpp); "
-                      "absent: 0, the linear spring");
+    v.part("tangential_spring", tangential_spring, TangentialRules{}, "the tangential spring's step rule");
+    v.part("normal_law", normal_law, NormalLaws{}, "the elastic normal law");
+    v.part("tangential_law", tangential_law, TangentialLaws{}, "the tangential spring's stiffness law");
   }
 
   // The law of the LAMMPS reference deck (pair gran/hooke/history, bench/lammps/in.rl):
@@ -101,6 +101,9 @@ double elastic_energy(const ContactParams& p, double delta, double r_i, double r
 // The dashpot coefficient at overlap delta of a pair of coefficient c, and its slope.
 double normal_dashpot(const ContactParams& p, double c, double delta, double r_i, double r_j);
 double normal_dashpot_slope(const ContactParams& p, double c, double delta, double r_i, double r_j);
+// The tangential spring's stiffness k_t(delta) by the law p.tangential_law, and its slope.
+double tangential_stiffness(const ContactParams& p, double delta, double r_i, double r_j);
+double tangential_stiffness_slope(const ContactParams& p, double delta, double r_i, double r_j);
 
 // One candidate pair of the neighbour list with its contact history. Ordered by (i, j),
 // i < j. The history (tangential spring, sliding flag) lives as long as the discs touch.

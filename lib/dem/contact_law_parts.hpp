@@ -9,6 +9,10 @@
 //   LeverArms         the distance from a centre to the contact point (lever_arm: the
 //                     choice made at run time);
 //   TangentialRules   the engine's step rules for the tangential spring;
+//   TangentialLaws    the tangential spring's stiffness k_t(delta) and its slope, one type
+//                     per law (the key contact.tangential_law names it);
+//   coulomb_spring    the spring force -k_t xi with the Coulomb cap: force, slip and the
+//                     spring kept;
 //   contact_velocity  v_n (opening > 0) and v_t of the contact points, rotations included;
 //   NormalLaws        the elastic normal force f(delta), its stiffness df/d delta, its
 //                     energy and its dashpot, one type per law (the key
@@ -17,10 +21,9 @@
 //   normal_force      the Kelvin-Voigt force f(delta) - c v_n, optionally clipped at 0;
 //   contact_force     the force on j (i gets the opposite) and the torques on both discs
 //                     of a contact with normal force f_n and signed tangential force f_t.
-// The Coulomb cap, and how the spring evolves outside the engine, stay with each
-// evaluator: the engine advances the spring by a step rule, the static network freezes
-// each contact's regime and the CVODE models integrate d xi/dt = v_t with root finding at
-// every regime change.
+// How the spring evolves stays with each evaluator: the engine advances it by a step
+// rule, the static network freezes each contact's regime, and the CVODE models integrate
+// d xi/dt = v_t with root finding at every regime change.
 #pragma once
 
 #include <cmath>
@@ -86,6 +89,7 @@ inline double lever_arm_slope(bool midpoint) { return midpoint ? MidpointArm::sl
 // this evaluation (ContactParams::tangential_spring, in the enum's order); contact_law.cpp
 // states both rules. keeps_velocity: the rule reads v_t(t), which the record then keeps.
 struct RectangleRule {
+  static constexpr std::string_view name = "rectangle";
   static constexpr bool keeps_velocity = false;
   template <class V>
   static V advance(V xi, V vt, V, V, double h) {
@@ -93,6 +97,7 @@ struct RectangleRule {
   }
 };
 struct TrapezoidRule {
+  static constexpr std::string_view name = "trapezoid";
   static constexpr bool keeps_velocity = true;
   // touched: 1 if the record touched before this evaluation, else 0 (a first evaluation
   // takes v_t(t) = v_t, and (v_t + v_t) (h/2) = v_t h exactly: the rectangle's bits).
@@ -182,6 +187,23 @@ struct HertzSpring {
   }
 };
 
+// The tangential spring's laws: f_t = -k_t(delta) xi for a spring xi, capped by Coulomb
+// (coulomb_spring). Each is a type with
+//   name                            its value of the key contact.tangential_law;
+//   stiffness(k_t, delta, r_i, r_j)   k_t(delta), for V = double or Pack;
+//   stiffness_slope(k_t, delta, r_i, r_j)  its d / d delta (the static network's Jacobian);
+//   constant                        k_t(delta) = k_t (the contact loop then needs no delta).
+// k_t is the law's stiffness scale (k_t / k_n of the workflow times k_n).
+struct LinearTangential {
+  static constexpr std::string_view name = "linear";
+  static constexpr bool constant = true;
+  template <class V>
+  static V stiffness(double k_t, V, V, V) {
+    return splat<V>(k_t);
+  }
+  static double stiffness_slope(double, double, double, double) { return 0.0; }
+};
+
 template <class... Laws>
 struct LawList {
   static constexpr std::size_t size = sizeof...(Laws);
@@ -192,6 +214,9 @@ struct LawList {
 using NormalLaws = LawList<LinearSpring, HertzSpring>;
 using LeverArms = LawList<MidpointArm, RadiusArm>;
 using TangentialRules = LawList<RectangleRule, TrapezoidRule>;
+// ContactParams::tangential_law is the position in this list (0, the default, is kept out
+// of artifacts).
+using TangentialLaws = LawList<LinearTangential>;
 
 // f.template operator()<Part>() for the part at `index` of a LawList. An index past the
 // list calls nothing (and returns a value-initialised result): ContactParams::validate
@@ -213,37 +238,50 @@ template <class F>
 decltype(auto) with_normal_law(std::uint8_t index, F&& f) {
   return with_law(NormalLaws{}, index, std::forward<F>(f));
 }
+template <class F>
+decltype(auto) with_tangential_law(std::uint8_t index, F&& f) {
+  return with_law(TangentialLaws{}, index, std::forward<F>(f));
+}
 
-// A contact law composed of its parts: the normal law, the tangential spring's rule, the
-// lever arm, whether the total normal force is clipped at 0 and whether the Coulomb cap
-// takes the total normal force (else the elastic one). contact_law.cpp evaluates it.
-template <class Normal, class Tangential, class Arm, bool kClip, bool kCapOnTotal>
+// A contact law composed of its parts: the normal law, the tangential spring's law and
+// its step rule, the lever arm, whether the total normal force is clipped at 0 and whether
+// the Coulomb cap takes the total normal force (else the elastic one). contact_law.cpp
+// evaluates it.
+template <class Normal, class TangentialLaw, class Tangential, class Arm, bool kClip, bool kCapOnTotal>
 struct ComposedLaw {
   using normal = Normal;
+  using tangential_law = TangentialLaw;
   using tangential = Tangential;
   using arm = Arm;
   static constexpr bool clip = kClip;
   static constexpr bool cap_on_total = kCapOnTotal;
 };
 
-// The name of the law at `index`, or an empty view past the end.
-inline std::string_view normal_law_name(std::uint8_t index) {
-  return with_normal_law(index, []<class Law>() { return Law::name; });
+// The name of the part at `index` of a list, or an empty view past the end.
+template <class List>
+std::string_view part_name(List list, std::uint8_t index) {
+  return with_law(list, index, []<class Part>() { return Part::name; });
 }
 
-// The position of the law called `name`, or nothing for an unknown name.
-inline std::optional<std::uint8_t> normal_law_index(std::string_view name) {
-  for (std::uint8_t k = 0; k < NormalLaws::size; ++k)
-    if (normal_law_name(k) == name) return k;
+// The position of the part called `name` in a list, or nothing for an unknown name.
+template <class List>
+std::optional<std::uint8_t> part_index(List list, std::string_view name) {
+  for (std::uint8_t k = 0; k < List::size; ++k)
+    if (part_name(list, k) == name) return k;
   return std::nullopt;
 }
 
-// "linear, hertz": the names, for error messages.
-inline std::string normal_law_names() {
+// "linear, hertz": the names of a list, for error messages.
+template <class List>
+std::string part_names(List list) {
   std::string names;
-  for (std::uint8_t k = 0; k < NormalLaws::size; ++k) names += (k ? ", " : "") + std::string(normal_law_name(k));
+  for (std::uint8_t k = 0; k < List::size; ++k) names += (k ? ", " : "") + std::string(part_name(list, k));
   return names;
 }
+
+inline std::string_view normal_law_name(std::uint8_t index) { return part_name(NormalLaws{}, index); }
+inline std::optional<std::uint8_t> normal_law_index(std::string_view name) { return part_index(NormalLaws{}, name); }
+inline std::string normal_law_names() { return part_names(NormalLaws{}); }
 
 // f(delta) - c v_n from the elastic part f(delta); kClip: never below 0 (no attraction).
 template <bool kClip, class V>
@@ -255,6 +293,26 @@ inline V normal_force(V elastic, V damping, V vn) {
   } else {
     return f;
   }
+}
+
+template <class V>
+struct CappedSpring {
+  V f_t;                        // the tangential force, |f_t| <= cap
+  V xi;                         // the spring kept: xi, or shortened to |xi| = cap / k on slip
+  decltype(V{} < V{}) slip;     // the contact slides (bool, or a lane mask)
+};
+
+// The tangential spring's force -k xi for stiffness k = k_t(delta) with the Coulomb cap
+// |f_t| <= cap = mu f_n: beyond it the contact slides, the force is the cap with the
+// spring's sign and the spring is truncated so that -k xi is that force.
+template <class V>
+inline CappedSpring<V> coulomb_spring(V k, V xi, V cap) {
+  CappedSpring<V> r;
+  const V trial = -k * xi;
+  r.slip = abs_of(trial) > cap;
+  r.f_t = min_of(max_of(trial, -cap), cap);
+  r.xi = r.slip ? -r.f_t / k : xi;
+  return r;
 }
 
 template <class V>

@@ -159,8 +159,10 @@ EngineSnapshot read_snapshot(const artifact::ArtifactReader& in, const std::stri
 
 namespace {
 
-// The model's numbers, one dataset each under "<group>/<name>", and its switches, one byte
-// each in visiting order in "<group>/switches" (their descriptions joined).
+// The model's numbers, one dataset each under "<group>/<name>", its switches, one byte
+// each in visiting order in "<group>/switches" (their descriptions joined), and the parts
+// of its law other than the default, each the root text attribute "<group>.<name>" holding
+// the part's name.
 struct ModelWriter {
   artifact::ArtifactWriter& out;
   std::string group;
@@ -174,12 +176,10 @@ struct ModelWriter {
     switches.push_back(static_cast<std::uint8_t>(v));
     switch_descriptions += (switch_descriptions.empty() ? "" : ", ") + std::string(description);
   }
-  // A dataset "<group>/<name>" of one byte, written only when the switch is not 0.
-  template <class T>
-  void optional_option(const char* name, T v, int, const char* description) {
-    if (static_cast<std::uint8_t>(v) == 0) return;
-    out.write<std::uint8_t>(group + "/" + name, std::vector<std::uint8_t>{static_cast<std::uint8_t>(v)}, "1",
-                            description);
+  template <class T, class List>
+  void part(const char* name, T v, List list, const char*) {
+    const auto index = static_cast<std::uint8_t>(v);
+    if (index != 0) out.attribute(group + "." + name, std::string(part_name(list, index)));
   }
 };
 
@@ -206,21 +206,21 @@ struct ModelReader {
     if constexpr (std::is_same_v<T, bool>) v = switches[k] != 0;
     else v = static_cast<T>(switches[k]);
   }
-  // Absent: the default (0); present: one byte below `choices`.
-  template <class T>
-  void optional_option(const char* name, T& v, int choices, const char*) {
-    const std::string dataset = group + "/" + name;
-    if (!in.has(dataset)) {
+  // Absent: the list's first part; present: the name of one of the list's parts.
+  template <class T, class List>
+  void part(const char* name, T& v, List list, const char*) {
+    const std::string attribute = group + "." + name;
+    if (!in.attributes().contains(attribute)) {
       v = static_cast<T>(0);
       return;
     }
-    const auto values = in.uint8s(dataset);
-    if (values.size() != 1 || values[0] >= choices)
-      throw Error::input("malformed model switch",
-                         {.file = in.path().string(), .key = "dataset '" + dataset + "'",
-                          .value = values.size() == 1 ? std::to_string(values[0]) : "",
-                          .expected = "one value below " + std::to_string(choices)});
-    v = static_cast<T>(values[0]);
+    const std::string text = in.text(attribute);
+    const auto index = part_index(list, text);
+    if (!index)
+      throw Error::input("unknown part of the contact law",
+                         {.file = in.path().string(), .key = "attribute '" + attribute + "'", .value = text,
+                          .expected = "one of " + part_names(list)});
+    v = static_cast<T>(*index);
   }
 };
 

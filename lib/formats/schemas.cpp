@@ -56,7 +56,6 @@ const std::vector<DatasetRule> kEngine = {
     {"model/{gamma_n|gravity|k_t|mu}", E::f64, {fixed(1)}, Bound::nonnegative},
     {"model/damping_ratio", E::f64, {fixed(1)}, Bound::damping_ratio},
     {"model/switches", E::u8, {sized("model_switches")}, Bound::any},
-    {"model/{tangential_spring|normal_law}", E::u8, {fixed(1)}, Bound::any, false, false},
 };
 
 // What dem::Engine refuses when it restores a state, said here with the file and datasets:
@@ -78,6 +77,11 @@ void engine_relations(const artifact::ArtifactReader& a) {
                                     " (dataset 'engine/scalars' element 1, 'engine/radius')"});
 }
 
+// The parts of the model's contact law other than the default, by name (formats/engine_artifact.cpp).
+const std::vector<AttributeRule> kModelParts = {
+    {"model.{tangential_spring|normal_law|tangential_law}", AttributeType::text, Bound::any, false, false},
+};
+
 const std::vector<AttributeRule> kSampleAttributes = {
     {"preparation", AttributeType::text},
     {"sample", AttributeType::i64, Bound::count},
@@ -86,7 +90,8 @@ const std::vector<AttributeRule> kSampleAttributes = {
 const Schema kDeposit{
     .format = "gsr.deposit",
     .datasets = kEngine,
-    .attributes = joined(joined(kProvenance, kSampleAttributes), {{"deposition_steps", AttributeType::u64, Bound::any}}),
+    .attributes = joined(joined(joined(kProvenance, kSampleAttributes), kModelParts),
+                         {{"deposition_steps", AttributeType::u64, Bound::any}}),
     .relations = engine_relations,
 };
 
@@ -105,7 +110,7 @@ const Schema kPacking{
                            {"microstructure/{z_all|z_bulk_all|z_nonrattler}", E::f64, {fixed(1)}, Bound::nonnegative, true},
                            {"microstructure/{bulk_hi|bulk_lo|h_equiv|y_bottom|y_top}", E::f64, {fixed(1)}, Bound::finite, true},
                        }),
-    .attributes = joined(joined(kProvenance, kSampleAttributes),
+    .attributes = joined(joined(joined(kProvenance, kSampleAttributes), kModelParts),
                          {
                              {"deposition_steps", AttributeType::u64, Bound::any},
                              {"relaxation_steps", AttributeType::u64, Bound::any},

@@ -16,12 +16,26 @@ double target_width(const GrainsParams& g, const BoxParams& box) {
                    box.expected_solid_fraction);
 }
 
+namespace {
+
+// The position of the part called `name` in `list` ("" is the first, the key absent).
+template <class List>
+std::uint8_t part_of(List list, const std::string& name, const std::string& file, const std::string& key,
+                     const std::string& what) {
+  if (name.empty()) return 0;
+  if (const auto k = dem::part_index(list, name)) return *k;
+  throw Error::input("unknown " + what,
+                     {.file = file, .key = key, .value = name, .expected = "one of " + dem::part_names(list)});
+}
+
+}  // namespace
+
 std::uint8_t normal_law_of(const ContactParams& contact, const std::string& file) {
-  if (contact.normal_law.empty()) return 0;  // the key absent: the linear spring
-  if (const auto k = dem::normal_law_index(contact.normal_law)) return *k;
-  throw Error::input("unknown normal law",
-                     {.file = file, .key = "contact.normal_law", .value = contact.normal_law,
-                      .expected = "one of " + dem::normal_law_names()});
+  return part_of(dem::NormalLaws{}, contact.normal_law, file, "contact.normal_law", "normal law");
+}
+
+std::uint8_t tangential_law_of(const ContactParams& contact, const std::string& file) {
+  return part_of(dem::TangentialLaws{}, contact.tangential_law, file, "contact.tangential_law", "tangential law");
 }
 
 dem::EngineParams engine_params(const GrainsParams& grains, const ContactParams& contact,
@@ -53,6 +67,7 @@ dem::EngineParams engine_params(const GrainsParams& grains, const ContactParams&
   e.contact.tangential_spring = contact.tangential_spring == "trapezoid" ? dem::TangentialSpring::trapezoid
                                                                        : dem::TangentialSpring::rectangle;
   e.contact.normal_law = normal_law_of(contact);
+  e.contact.tangential_law = tangential_law_of(contact);
   const double t_c = dem::pi * std::sqrt(m_min / e.contact.k_n);
   e.dt = t_c / static_cast<double>(integrator.steps_per_contact_time);
   e.scheme = integrator.scheme == "velocity-verlet" ? dem::Scheme::velocity_verlet : dem::Scheme::gear4;

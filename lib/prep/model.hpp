@@ -12,7 +12,8 @@
 // The normal force is clipped at zero (no attraction) and the Coulomb cap uses the total
 // normal force, as docs/dem-engine.md explains; the lever arm is R - delta/2. The elastic
 // normal law (contact.normal_law) is the linear spring k_n delta unless the workflow names
-// another law of dem::NormalLaws.
+// another law of dem::NormalLaws; the tangential spring's stiffness (contact.tangential_law)
+// is the constant k_t unless it names another law of dem::TangentialLaws.
 #pragma once
 
 #include <cstdint>
@@ -33,6 +34,8 @@ double target_width(const GrainsParams& grains, const BoxParams& box);
 // The position in dem::NormalLaws of contact.normal_law ("" is the linear spring). Throws
 // Error::input naming the key, the file and the known laws for an unknown name.
 std::uint8_t normal_law_of(const ContactParams& contact, const std::string& file = "");
+// The same for contact.tangential_law in dem::TangentialLaws ("" is the constant k_t).
+std::uint8_t tangential_law_of(const ContactParams& contact, const std::string& file = "");
 
 // The engine parameters for `packing` (its mobile grains set P).
 dem::EngineParams engine_params(const GrainsParams& grains, const ContactParams& contact,

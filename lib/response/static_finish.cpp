@@ -26,10 +26,12 @@ long stick_inside_cap(dem::EngineSnapshot& snapshot, const dem::EngineParams& mo
   const StaticForces f = net.forces(s, snapshot.external_fx, snapshot.external_fy);
   long drawn = 0;
   for (std::size_t k = 0; k < net.contacts().size(); ++k) {
+    const StaticNetwork::Contact& c = net.contacts()[k];
+    const double k_t = dem::tangential_stiffness(model.contact, f.overlap[k], snapshot.radius[c.i], snapshot.radius[c.j]);
     const double cap = model.contact.mu * std::max(f.f_n[k], 0.0);
-    const double ft = -model.contact.k_t * s.xi[k];
+    const double ft = -k_t * s.xi[k];
     if (cap > 0.0 && std::fabs(ft) >= (1.0 - kInsideCap) * cap) {
-      s.xi[k] = (ft < 0.0 ? 1.0 : -1.0) * (1.0 - kInsideCap) * cap / model.contact.k_t;
+      s.xi[k] = (ft < 0.0 ? 1.0 : -1.0) * (1.0 - kInsideCap) * cap / k_t;
       ++drawn;
     }
   }

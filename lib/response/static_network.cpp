@@ -23,6 +23,7 @@ struct ContactGeometry {
   double length, overlap;
   double a_i, a_j;        // lever arms (R - delta/2, or R)
   double arm_slope;       // d a / d delta of both arms (-1/2, or 0)
+  double k_t, k_t_slope;  // the tangential spring's stiffness k_t(delta) and its d / d delta
   double f_n, f_t;        // f(delta) (no clipping: the network is fixed) and the spring force
   bool capped;            // |k_t xi| > mu f_n: the contact slides, f_t = slip mu f_n
   double slip;            // sign of f_t when capped
@@ -44,18 +45,21 @@ ContactGeometry geometry(const StaticNetwork::Contact& c, const StaticState& s, 
   g.a_j = dem::lever_arm(midpoint, r_j, g.overlap);
   g.arm_slope = dem::lever_arm_slope(midpoint);
   g.f_n = dem::elastic_normal_force(p, g.overlap, r_i, r_j);
-  g.f_t = -p.k_t * s.xi[k];
+  g.k_t = dem::tangential_stiffness(p, g.overlap, r_i, r_j);
+  g.k_t_slope = dem::tangential_stiffness_slope(p, g.overlap, r_i, r_j);
   // Coulomb, as the engine: a spring beyond the cap slides at the cap. During a polish the
   // regime of each contact is frozen (s.slip: 0 stick, +-1 sliding with that sign of f_t).
   const double cap = p.mu * std::max(g.f_n, 0.0);
   if (s.slip.empty()) {
-    g.capped = std::fabs(g.f_t) > cap;
-    g.slip = g.f_t < 0.0 ? -1.0 : 1.0;
+    const dem::CappedSpring<double> spring = dem::coulomb_spring(g.k_t, s.xi[k], cap);
+    g.capped = spring.slip;
+    g.f_t = spring.f_t;
+    g.slip = -g.k_t * s.xi[k] < 0.0 ? -1.0 : 1.0;  // the spring's sign, also for a cap of 0
   } else {
     g.capped = s.slip[k] != 0;
     g.slip = s.slip[k];
+    g.f_t = g.capped ? g.slip * cap : -g.k_t * s.xi[k];
   }
-  if (g.capped) g.f_t = g.slip * cap;
   return g;
 }
 
@@ -117,30 +121,33 @@ StaticForces StaticNetwork::forces(const StaticState& s, const std::vector<doubl
 // Solves J d = rhs for the mobile DOFs, J = dG/du the Jacobian of the residual G (the
 // forces above on mobile discs) with the springs following incrementally. Per sticking
 // contact, with r = u_j - u_i, k = df_n/d delta the normal law's stiffness (k_n for the
-// linear spring) and s = da/d delta the lever arm's slope (-1/2 for the midpoint arm, 0 for
-// the radius; docs/response.md; sliding contacts: f_t = slip mu f_n):
-//   dF_j/dr      = -k n n^T - k_t t t^T + (f_n/L) t t^T - (f_t/L) n t^T
+// linear spring), s = da/d delta the lever arm's slope (-1/2 for the midpoint arm, 0 for
+// the radius), k_t = k_t(delta) the tangential law's stiffness and k_t' its slope
+// (docs/response.md; sliding contacts: f_t = slip mu f_n), g = d f_t / d r =
+// -k_t t + k_t' xi n:
+//   dF_j/dr      = -k n n^T + t g^T + (f_n/L) t t^T - (f_t/L) n t^T
 //   dF_j/dth_i,j = k_t a_{i,j} t
-//   dtau_i/dr    = s f_t n^T + k_t a_i t^T      dtau_i/dth_i = -k_t a_i^2, dtau_i/dth_j = -k_t a_i a_j
-//   dtau_j/dr    = s f_t n^T + k_t a_j t^T      dtau_j/dth_j = -k_t a_j^2, dtau_j/dth_i = -k_t a_i a_j
+//   dtau_i/dr    = s f_t n^T - a_i g^T          dtau_i/dth_i = -k_t a_i^2, dtau_i/dth_j = -k_t a_i a_j
+//   dtau_j/dr    = s f_t n^T - a_j g^T          dtau_j/dth_j = -k_t a_j^2, dtau_j/dth_i = -k_t a_i a_j
 // and F_i = -F_j.
 std::shared_ptr<const StaticNetwork::Factorization> StaticNetwork::factor(const StaticState& s) const {
   const auto ndof = static_cast<Eigen::Index>(mobile_dofs());
   std::vector<Eigen::Triplet<double>> triplets;
   triplets.reserve(contacts_.size() * 36);
-  const double kt = params_.contact.k_t, kn = params_.contact.k_n;
+  const double kn = params_.contact.k_n;
   for (std::size_t k = 0; k < contacts_.size(); ++k) {
     const Contact& c = contacts_[k];
     const ContactGeometry g = geometry(c, s, k, base_.radius, params_.contact);
     const double n[2] = {g.nx, g.ny}, t[2] = {g.tx, g.ty};
     const double arm[2] = {g.a_i, g.a_j};
-    // Derivatives of f_t: sticking f_t = -k_t xi (dxi = dr.t - a_i dth_i - a_j dth_j);
-    // sliding f_t = slip mu f_n (d delta = -n.dr), independent of the rotations.
+    // Derivatives of f_t: sticking f_t = -k_t(delta) xi (dxi = dr.t - a_i dth_i - a_j dth_j,
+    // d delta = -n.dr); sliding f_t = slip mu f_n, independent of the rotations.
     const double k_law = dem::normal_stiffness(params_.contact, g.overlap, base_.radius[c.i], base_.radius[c.j]);
     double gr[2], gth[2];
     for (int b = 0; b < 2; ++b) {
-      gr[b] = g.capped ? -g.slip * params_.contact.mu * k_law * n[b] : -kt * t[b];
-      gth[b] = g.capped ? 0.0 : kt * arm[b];
+      gr[b] = g.capped ? -g.slip * params_.contact.mu * k_law * n[b] : -g.k_t * t[b];
+      if (!g.capped && g.k_t_slope != 0.0) gr[b] += g.k_t_slope * s.xi[k] * n[b];
+      gth[b] = g.capped ? 0.0 : g.k_t * arm[b];
     }
     double A[2][2];
     for (int a = 0; a < 2; ++a)
@@ -225,7 +232,7 @@ void StaticNetwork::displace(StaticState& s, const std::vector<double>& ux, cons
   // A spring beyond the cap at the new geometry slides: truncated to the cap (the engine).
   for (std::size_t k = 0; k < contacts_.size(); ++k) {
     const ContactGeometry g = geometry(contacts_[k], s, k, base_.radius, params_.contact);
-    if (g.capped) s.xi[k] = -g.f_t / params_.contact.k_t;
+    if (g.capped) s.xi[k] = -g.f_t / g.k_t;
   }
 }
 

@@ -13,6 +13,7 @@ endfunction()
 
 gsr_plan_refuses(unknown-key "unknown-key.yaml:4: contact.mu_typo: unknown key.*did you mean 'mu'" ${BAD}/unknown-key.yaml)
 gsr_plan_refuses(unknown-normal-law "unknown-normal-law.yaml: contact.normal_law: unknown normal law.*hookean.*one of linear" ${BAD}/unknown-normal-law.yaml)
+gsr_plan_refuses(unknown-tangential-law "unknown-tangential-law.yaml: contact.tangential_law: unknown tangential law.*hookean.*one of linear" ${BAD}/unknown-tangential-law.yaml)
 gsr_plan_refuses(negative-count "negative-count.yaml:3: grains.count: value out of range \\(got -3600" ${BAD}/negative-count.yaml)
 gsr_plan_refuses(negative-tolerance "equilibrium.weight_tolerance: value out of range" ${BAD}/negative-tolerance.yaml)
 gsr_plan_refuses(malformed-yaml "malformed.yaml:[0-9]+:[0-9]+: malformed YAML" ${BAD}/malformed.yaml)

@@ -35,15 +35,15 @@ bool packing_case(const LawCase& c) {
   const dem::test::CaseExpected& e = c.expected;
   // The model refuses a contact at an event at t = 0, i.e. whose stored spring is not
   // clearly inside the cap; the table's advanced spring must stick as well.
-  return c.rectangle_spring() && c.params.clip_normal && c.params.coulomb == dem::CoulombNormal::total &&
-         c.touching && e.touching &&
+  return c.rectangle_spring() && c.params.tangential_law == 0 && c.params.clip_normal &&
+         c.params.coulomb == dem::CoulombNormal::total && c.touching && e.touching &&
          e.f_n > 0.0 && !e.sliding && c.params.k_t * std::fabs(c.xi) < (1.0 - 1e-6) * e.f_t_cap &&
          std::fabs(e.f_t_trial) < (1.0 - 1e-6) * e.f_t_cap;
 }
 
 bool two_disc_case(const LawCase& c) {
-  return c.rectangle_spring() && c.params.clip_normal && c.params.coulomb == dem::CoulombNormal::total &&
-         c.expected.touching && !c.any_fixed() && c.shift == 0.0 && (c.damping_kind != "c" || c.damping_value == 0.0);
+  return c.rectangle_spring() && c.params.tangential_law == 0 && c.params.clip_normal &&
+         c.params.coulomb == dem::CoulombNormal::total && c.expected.touching && !c.any_fixed() && c.shift == 0.0 && (c.damping_kind != "c" || c.damping_value == 0.0);
 }
 
 // The case as an engine snapshot: two discs, one touching pair; velocities as the Gear

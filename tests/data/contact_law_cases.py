@@ -61,19 +61,29 @@ NORMAL_LAWS = {
 }
 
 
+# The tangential spring's stiffness laws by the name of the key contact.tangential_law:
+# k_t(k_t, delta, R_i, R_j), the stiffness of f_t = -k_t(delta) xi.
+TANGENTIAL_LAWS = {
+    "linear": lambda k_t, delta, R_i, R_j: k_t,
+}
+
+
 def law(k_n, k_t, mu, damping, density=1.0, clip=True, coulomb="total", lever="midpoint",
-        spring="rectangle", normal="linear"):
-    return {"k_n": float(k_n), "k_t": float(k_t), "mu": float(mu),
-            "damping": {k: float(v) for k, v in damping.items()}, "density": float(density),
-            "clip": clip, "coulomb": coulomb, "lever": lever, "tangential_spring": spring,
-            "normal_law": normal}
+        spring="rectangle", normal="linear", tangential="linear"):
+    out = {"k_n": float(k_n), "k_t": float(k_t), "mu": float(mu),
+           "damping": {k: float(v) for k, v in damping.items()}, "density": float(density),
+           "clip": clip, "coulomb": coulomb, "lever": lever, "tangential_spring": spring,
+           "normal_law": normal}
+    if tangential != "linear":  # the key absent: the constant k_t
+        out["tangential_law"] = tangential
+    return out
 
 
 def expected(case):
     """The law of contact_law.cpp for one pair i < j: force on j, torques, spring."""
     p, di, dj = case["law"], case["disc_i"], case["disc_j"]
     F = lambda v: Q(v)  # exact value of a double
-    k_n, k_t, mu = F(p["k_n"]), F(p["k_t"]), F(p["mu"])
+    k_n, k_t_scale, mu = F(p["k_n"]), F(p["k_t"]), F(p["mu"])
     R_i, R_j = F(di["R"]), F(dj["R"])
 
     # Separation x_j - x_i + shift, unit normal i -> j, tangent t = e_z x n, overlap.
@@ -88,6 +98,7 @@ def expected(case):
                 "vt_previous": 0.0 if trapezoid else case["vt_previous"]}
     n = (r[0] / d, r[1] / d)
     t = (-n[1], n[0])
+    k_t = TANGENTIAL_LAWS[p.get("tangential_law", "linear")](k_t_scale, delta, R_i, R_j)
 
     # Damping coefficient c of the pair (a fixed disc is infinitely heavy).
     mass = lambda dd: F(p["density"]) * PI * F(dd["R"]) ** 2

@@ -108,6 +108,10 @@ inline std::vector<LawCase> load_contact_law_cases() {
     const auto law_index = normal_law_index(normal);
     REQUIRE_MESSAGE(law_index.has_value(), "unknown normal law " << normal);
     c.params.normal_law = *law_index;
+    const std::string tangential = law["tangential_law"] ? law["tangential_law"].as<std::string>() : "linear";
+    const auto tangential_index = part_index(TangentialLaws{}, tangential);
+    REQUIRE_MESSAGE(tangential_index.has_value(), "unknown tangential law " << tangential);
+    c.params.tangential_law = *tangential_index;
     c.density = law["density"].as<double>();
     REQUIRE(law["damping"].size() == 1);
     const auto damping = *law["damping"].begin();

@@ -115,7 +115,7 @@ std::vector<std::vector<const LawCase*>> groups() {
     const ContactParams &p = a.params, &q = b.params;
     return p.k_n == q.k_n && p.k_t == q.k_t && p.mu == q.mu && p.clip_normal == q.clip_normal &&
            p.coulomb == q.coulomb && p.lever == q.lever && p.tangential_spring == q.tangential_spring &&
-           p.normal_law == q.normal_law &&
+           p.normal_law == q.normal_law && p.tangential_law == q.tangential_law &&
            a.dt_inc == b.dt_inc;
   };
   for (const LawCase& c : cases()) {

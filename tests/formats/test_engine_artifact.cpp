@@ -103,7 +103,7 @@ TEST_CASE("trapezoid spring: N steps = N/2 + checkpoint artifact + restart + N/2
     save_model(path, e, first.snapshot());
     const auto in = gsr::artifact::ArtifactReader::open(path, kCheckpoint);
     CHECK(in.has("engine/pairs/vt_previous"));
-    CHECK(in.has("model/tangential_spring"));
+    CHECK(in.text("model.tangential_spring") == "trapezoid");  // the part by name
     const EngineParams back = read_engine_params(in);
     CHECK(back.contact.tangential_spring == TangentialSpring::trapezoid);
     Engine restarted(read_snapshot(in), back);
@@ -120,7 +120,7 @@ TEST_CASE("trapezoid spring: N steps = N/2 + checkpoint artifact + restart + N/2
   }
 }
 
-TEST_CASE("the default law writes neither the switch nor v_t(t), and reads back as rectangle") {
+TEST_CASE("the default law writes neither its parts nor v_t(t), and reads back as rectangle") {
   const Packing p = test::grid_packing(120, 16.0, 2.02, 2.1, 1.0, 11);
   const EngineParams e = test::paper_params(p);
   Engine engine(p, e);
@@ -131,33 +131,38 @@ TEST_CASE("the default law writes neither the switch nor v_t(t), and reads back 
   save_model(path, e, engine.snapshot());
   const auto in = gsr::artifact::ArtifactReader::open(path, kCheckpoint);
   CHECK(!in.has("engine/pairs/vt_previous"));
-  CHECK(!in.has("model/tangential_spring"));
-  CHECK(!in.has("model/normal_law"));  // the linear spring, the default: absent
+  for (const char* part : {"model.tangential_spring", "model.normal_law", "model.tangential_law"})
+    CHECK(!in.attributes().contains(part));  // the defaults: absent
   CHECK(in.uint8s("model/switches").size() == 6);  // the default law's six switches, unchanged
   CHECK(read_engine_params(in).contact.tangential_spring == TangentialSpring::rectangle);
   CHECK(test::same_state(engine.snapshot(), read_snapshot(in)));
   fs::remove(path);
 }
 
-TEST_CASE("a model switch out of range is refused with the dataset named") {
+TEST_CASE("a part of the law stored by name; an unknown name is refused with the attribute named") {
   const Packing p = test::grid_packing(30, 10.0, 2.02, 2.1, 0.5, 3);
-  const EngineParams e = test::paper_params(p);
-  // One past the last choice of each optional switch.
-  const std::pair<std::string, std::uint8_t> bad[] = {{"model/tangential_spring", 2},
-                                                      {"model/normal_law", std::uint8_t(NormalLaws::size)}};
-  for (const auto& entry : bad) {
-    const std::string& dataset = entry.first;  // not a structured binding: clang 14 cannot capture one
-    const std::uint8_t value = entry.second;
-    CAPTURE(dataset);
+  EngineParams e = test::paper_params(p);
+  e.contact.normal_law = 1;
+  {
+    const fs::path path = temp_file("named.h5");
+    save_model(path, e, Engine(p, e).snapshot());
+    const auto in = gsr::artifact::ArtifactReader::open(path, kCheckpoint);
+    CHECK(in.text("model.normal_law") == std::string(normal_law_name(1)));
+    CHECK(read_engine_params(in).contact.normal_law == 1);
+    fs::remove(path);
+  }
+  for (const char* attribute : {"model.tangential_spring", "model.normal_law", "model.tangential_law"}) {
+    CAPTURE(attribute);
     const fs::path path = temp_file("bad.h5");
     {
       gsr::artifact::ArtifactWriter out(path, kCheckpoint, {.stage = "test"});
-      write_engine_params(out, e);
-      out.write<std::uint8_t>(dataset, std::vector<std::uint8_t>{value}, "1", "out of range");
+      write_engine_params(out, test::paper_params(p));
+      out.attribute(attribute, std::string("hookean"));
       out.commit();
     }
     const auto in = gsr::artifact::ArtifactReader::open(path, kCheckpoint);
-    CHECK_THROWS_WITH(read_engine_params(in), doctest::Contains(dataset.c_str()));
+    CHECK_THROWS_WITH(read_engine_params(in), doctest::Contains(attribute));
+    CHECK_THROWS_WITH(read_engine_params(in), doctest::Contains("hookean"));
     fs::remove(path);
   }
 }

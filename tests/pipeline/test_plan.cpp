@@ -41,7 +41,7 @@ TEST_CASE("plan --set: overrides go through the workflow's checks and name thems
   CHECK(w.grains.count == 120);  // the rest is the file's
   CHECK(error_of([] { gsr::load_workflow(kCi, {"contact.mu_typo=1"}); }) ==
         "--set contact.mu_typo=1: contact.mu_typo: unknown key (expected one of damping, damping_ratio, kappa, "
-        "kt_over_kn, mu, normal_law, tangential_spring; did you mean 'mu'?)");
+        "kt_over_kn, mu, normal_law, tangential_law, tangential_spring; did you mean 'mu'?)");
   CHECK(error_of([] { gsr::load_workflow(kCi, {"grains.count=-3"}); }).starts_with("--set grains.count=-3: grains.count: value out of range (got -3"));
   CHECK(error_of([] { gsr::load_workflow(kCi, {"contact.mu"}); }).starts_with("--set: not a key=value override"));
   CHECK(error_of([] { gsr::load_workflow(kCi, {"contact..mu=1"}); }).starts_with("--set: an empty key"));
