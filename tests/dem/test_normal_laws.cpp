@@ -103,3 +103,50 @@ TEST_CASE("the normal laws: the linear spring first, names unique, an index past
     CHECK(std::string(e.what()).find("invalid") != std::string::npos);
   }
 }
+
+namespace {
+
+// A tangential stiffness law of dem::TangentialLaws against its own definition: the slope is
+// the stiffness's derivative, a constant law is constant, two pairs in one register give
+// each pair's scalar bits, and the run-time dispatch reaches the law.
+template <class Law>
+void check_tangential_law() {
+  CAPTURE(std::string(Law::name));
+  const double k_t = 1.25e4;
+  const double radii[][2] = {{0.5, 0.5}, {0.5, 0.9}, {1.0, 0.6}};
+  for (const auto& r : radii)
+    for (double delta : {-2e-4, 1e-5, 1e-3, 2e-2, 0.1}) {
+      CAPTURE(delta);
+      const double h = 1e-5 * std::fabs(delta);
+      const double k = Law::stiffness(k_t, delta, r[0], r[1]);
+      const double dk = (Law::stiffness(k_t, delta + h, r[0], r[1]) - Law::stiffness(k_t, delta - h, r[0], r[1])) / (2 * h);
+      CHECK(std::isfinite(k));
+      CHECK(k >= 0.0);
+      CHECK(Law::stiffness_slope(k_t, delta, r[0], r[1]) == doctest::Approx(dk).epsilon(1e-7).scale(1e-9 * k_t));
+      if (Law::constant) CHECK(k == k_t);
+      const Pack kp = Law::stiffness(k_t, Pack{delta, 0.5 * delta}, Pack{r[0], r[1]}, Pack{r[1], r[0]});
+      const double k2 = Law::stiffness(k_t, 0.5 * delta, r[1], r[0]);
+      const double kp0 = kp[0], kp1 = kp[1];
+      CHECK(std::memcmp(&kp0, &k, sizeof k) == 0);
+      CHECK(std::memcmp(&kp1, &k2, sizeof k2) == 0);
+    }
+  const auto index = part_index(TangentialLaws{}, Law::name);
+  REQUIRE(index.has_value());
+  ContactParams p;
+  p.k_t = k_t;
+  p.tangential_law = *index;
+  CHECK(tangential_stiffness(p, 3e-3, 0.5, 0.7) == Law::stiffness(k_t, 3e-3, 0.5, 0.7));
+  CHECK(tangential_stiffness_slope(p, 3e-3, 0.5, 0.7) == Law::stiffness_slope(k_t, 3e-3, 0.5, 0.7));
+}
+
+template <class... Laws>
+void check_all_tangential(LawList<Laws...>) {
+  (check_tangential_law<Laws>(), ...);
+}
+
+}  // namespace
+
+TEST_CASE("every tangential stiffness law: the slope is the stiffness's derivative, packed bits are scalar bits") {
+  REQUIRE(part_name(TangentialLaws{}, 0) == "linear");  // index 0 is absent from artifacts: the default
+  check_all_tangential(TangentialLaws{});
+}

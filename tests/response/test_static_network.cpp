@@ -17,14 +17,16 @@ using namespace gsr::response;
 namespace {
 
 // 60 discs dropped on a bottom line and run until nearly at rest.
-// With a normal law and lever arm other than the paper's if given (the pile settled by
-// that law).
+// With a normal law, lever arm and tangential law other than the paper's if given (the
+// pile settled by that law).
 dem::EngineSnapshot settled_snapshot(dem::EngineParams& params, std::uint8_t normal_law = 0,
-                                     dem::LeverArm lever = dem::LeverArm::overlap_midpoint) {
+                                     dem::LeverArm lever = dem::LeverArm::overlap_midpoint,
+                                     std::uint8_t tangential_law = 0) {
   const dem::Packing p = dem::test::grid_packing(60, 12.0, 2.05, 2.2, 0.05, 11);
   params = dem::test::paper_params(p);
   params.contact.normal_law = normal_law;
   params.contact.lever = lever;
+  params.contact.tangential_law = tangential_law;
   dem::Engine e(p, params);
   for (int block = 0; block < 200 && !(block > 20 && e.kinetic_energy() < 1e-9 * e.total_weight()); ++block)
     e.run(2000);
@@ -85,16 +87,18 @@ TEST_CASE("The Jacobian of the static forces matches central finite differences"
   CHECK(err < 1e-5);
 }
 
-TEST_CASE("The Jacobian matches finite differences for every normal law and lever arm") {
+TEST_CASE("The Jacobian matches finite differences for every normal law, tangential law and lever arm") {
   for (const auto lever : {dem::LeverArm::overlap_midpoint, dem::LeverArm::radius})
-    for (std::uint8_t law = 0; law < dem::NormalLaws::size; ++law) {
-      dem::EngineParams params;
-      const dem::EngineSnapshot snap = settled_snapshot(params, law, lever);  // settled by this law
-      const double err = jacobian_error(snap, params);
-      const std::string arm = lever == dem::LeverArm::radius ? "radius" : "midpoint";
-      MESSAGE(arm << " arm, normal law " << dem::normal_law_name(law) << ": max |dG/du u + f| / max |f| = " << err);
-      CHECK(err < 1e-5);
-    }
+    for (std::uint8_t law = 0; law < dem::NormalLaws::size; ++law)
+      for (std::uint8_t tangential = 0; tangential < dem::TangentialLaws::size; ++tangential) {
+        dem::EngineParams params;
+        const dem::EngineSnapshot snap = settled_snapshot(params, law, lever, tangential);  // settled by this law
+        const double err = jacobian_error(snap, params);
+        const std::string arm = lever == dem::LeverArm::radius ? "radius" : "midpoint";
+        MESSAGE(arm << " arm, normal law " << dem::normal_law_name(law) << ", tangential law "
+                    << dem::part_name(dem::TangentialLaws{}, tangential) << ": max |dG/du u + f| / max |f| = " << err);
+        CHECK(err < 1e-5);
+      }
 }
 
 TEST_CASE("The polish reaches static equilibrium: the bottom carries the weight to round-off") {
