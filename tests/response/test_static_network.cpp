@@ -18,10 +18,12 @@ namespace {
 
 // 60 discs dropped on a bottom line and run until nearly at rest.
 // With a normal law, lever arm and tangential law other than the paper's if given (the
-// pile settled by that law).
+// pile settled by that law). at_rest: required to come to rest within 400,000 steps (a
+// pile of soft Mindlin springs and radius arms keeps rocking longer: the Jacobian, the
+// derivative of the forces at any state, needs only its contact network).
 dem::EngineSnapshot settled_snapshot(dem::EngineParams& params, std::uint8_t normal_law = 0,
                                      dem::LeverArm lever = dem::LeverArm::overlap_midpoint,
-                                     std::uint8_t tangential_law = 0) {
+                                     std::uint8_t tangential_law = 0, bool at_rest = true) {
   const dem::Packing p = dem::test::grid_packing(60, 12.0, 2.05, 2.2, 0.05, 11);
   params = dem::test::paper_params(p);
   params.contact.normal_law = normal_law;
@@ -30,7 +32,8 @@ dem::EngineSnapshot settled_snapshot(dem::EngineParams& params, std::uint8_t nor
   dem::Engine e(p, params);
   for (int block = 0; block < 200 && !(block > 20 && e.kinetic_energy() < 1e-9 * e.total_weight()); ++block)
     e.run(2000);
-  REQUIRE(e.kinetic_energy() < 1e-9 * e.total_weight());
+  if (at_rest) REQUIRE(e.kinetic_energy() < 1e-9 * e.total_weight());
+  REQUIRE(e.touching_contacts() > 60);
   return e.snapshot();
 }
 
@@ -92,7 +95,7 @@ TEST_CASE("The Jacobian matches finite differences for every normal law, tangent
     for (std::uint8_t law = 0; law < dem::NormalLaws::size; ++law)
       for (std::uint8_t tangential = 0; tangential < dem::TangentialLaws::size; ++tangential) {
         dem::EngineParams params;
-        const dem::EngineSnapshot snap = settled_snapshot(params, law, lever, tangential);  // settled by this law
+        const dem::EngineSnapshot snap = settled_snapshot(params, law, lever, tangential, false);  // settled by this law
         const double err = jacobian_error(snap, params);
         const std::string arm = lever == dem::LeverArm::radius ? "radius" : "midpoint";
         MESSAGE(arm << " arm, normal law " << dem::normal_law_name(law) << ", tangential law "
