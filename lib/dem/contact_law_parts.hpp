@@ -204,6 +204,24 @@ struct LinearTangential {
   static double stiffness_slope(double, double, double, double) { return 0.0; }
 };
 
+// Mindlin's tangential stiffness, the partner of HertzSpring: it grows with the contact's
+// size as the Hertz stiffness does, k_t(delta) = 1.5 k_t sqrt(|delta| / s), s = R_i + R_j,
+// so that k_t(delta) / k_n(delta) = k_t / k_n at every overlap. The spring is the stored
+// displacement xi (f_t = -k_t(delta) xi, no rescaling of xi when delta changes).
+struct MindlinTangential {
+  static constexpr std::string_view name = "mindlin";
+  static constexpr bool constant = false;
+  template <class V>
+  static V stiffness(double k_t, V delta, V r_i, V r_j) {
+    return (1.5 * k_t) * square_root(abs_of(delta) / (r_i + r_j));
+  }
+  // 0.75 k_t / (s sqrt(|delta| / s)), odd in delta: +infinity at the touch.
+  static double stiffness_slope(double k_t, double delta, double r_i, double r_j) {
+    const double s = r_i + r_j;
+    return std::copysign(0.75 * k_t / (s * square_root(abs_of(delta) / s)), delta);
+  }
+};
+
 template <class... Laws>
 struct LawList {
   static constexpr std::size_t size = sizeof...(Laws);
@@ -216,7 +234,7 @@ using LeverArms = LawList<MidpointArm, RadiusArm>;
 using TangentialRules = LawList<RectangleRule, TrapezoidRule>;
 // ContactParams::tangential_law is the position in this list (0, the default, is kept out
 // of artifacts).
-using TangentialLaws = LawList<LinearTangential>;
+using TangentialLaws = LawList<LinearTangential, MindlinTangential>;
 
 // f.template operator()<Part>() for the part at `index` of a LawList. An index past the
 // list calls nothing (and returns a value-initialised result): ContactParams::validate

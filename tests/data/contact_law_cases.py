@@ -65,6 +65,7 @@ NORMAL_LAWS = {
 # k_t(k_t, delta, R_i, R_j), the stiffness of f_t = -k_t(delta) xi.
 TANGENTIAL_LAWS = {
     "linear": lambda k_t, delta, R_i, R_j: k_t,
+    "mindlin": lambda k_t, delta, R_i, R_j: Q(3, 2) * k_t * sqrt(abs(delta) / (R_i + R_j)),
 }
 
 
@@ -318,6 +319,10 @@ CASES = [
          "mobile i at rest on a fixed j, Hertz spring, spring inside the cap",
          law(**PAPER, damping={"zeta": 1.0}, normal="hertz"),
          disc(7.0, 1.9, 0.5), disc(7.2, 1.0, 0.45, fixed=True), xi=0.0004),
+    case("hertz_mindlin_static_on_fixed_disc",
+         "the same with Mindlin's k_t(delta) = 1.5 k_t sqrt(delta / (R_i + R_j)), spring inside the cap",
+         law(**PAPER, damping={"zeta": 1.0}, normal="hertz", tangential="mindlin"),
+         disc(7.0, 1.9, 0.5), disc(7.2, 1.0, 0.45, fixed=True), xi=0.004),
     case("trapezoid_stick",
          "the oblique stick with the trapezoid spring: xi + (v_t(t) + v_t) dt / 2",
          law(**PAPER, damping={"zeta": 0.5}, spring="trapezoid"),

@@ -1593,6 +1593,84 @@ cases:
           torque_i: 1.170900948585743
           torque_j: 1.0504322420809664
           f_t: -2.409374130095528
+  - name: "hertz_mindlin_static_on_fixed_disc"
+    why: "the same with Mindlin's k_t(delta) = 1.5 k_t sqrt(delta / (R_i + R_j)), spring inside the cap"
+    law:
+      k_n: 1000.0
+      k_t: 500.0
+      mu: 0.5
+      damping:
+        zeta: 1.0
+      density: 1.0
+      clip: true
+      coulomb: "total"
+      lever: "midpoint"
+      tangential_spring: "rectangle"
+      normal_law: "hertz"
+      tangential_law: "mindlin"
+    disc_i:
+      x: 7.0
+      y: 1.9
+      vx: 0.0
+      vy: 0.0
+      w: 0.0
+      R: 0.5
+      fixed: false
+    disc_j:
+      x: 7.2
+      y: 1.0
+      vx: 0.0
+      vy: 0.0
+      w: 0.0
+      R: 0.45
+      fixed: true
+    shift: 0.0
+    xi: 0.004
+    vt_previous: 0.0
+    touching: true
+    dt_inc: 0.001
+    expected:
+      touching: true
+      fx: 0.542151943501228
+      fy: -4.815817769592415
+      torque_i: 0.25049979842442494
+      torque_j: 0.22472700634295378
+      f_n: 4.818748260191056
+      f_t: -0.515455841629423
+      xi: 0.004
+      sliding: false
+      vt_previous: 0.0
+      delta: 0.02804555427071133
+      c: 56.049912163979286
+      v_n: 0.0
+      v_t: 0.0
+      clipped: false
+      xi_advanced: 0.004
+      f_t_trial: -0.515455841629423
+      f_t_cap: 2.409374130095528
+      scale:
+        force: 4.818748260191056
+        torque: 2.409374130095528
+        spring: 0.004818748260191056
+      frozen:
+        stick:
+          fx: 0.542151943501228
+          fy: -4.815817769592415
+          torque_i: 0.25049979842442494
+          torque_j: 0.22472700634295378
+          f_t: -0.515455841629423
+        slide_plus:
+          fx: 3.397333115137321
+          fy: -4.181333064784393
+          torque_i: -1.170900948585743
+          torque_j: -1.0504322420809664
+          f_t: 2.409374130095528
+        slide_minus:
+          fx: -1.306666582745122
+          fy: -5.226666330980493
+          torque_i: 1.170900948585743
+          torque_j: 1.0504322420809664
+          f_t: -2.409374130095528
   - name: "trapezoid_stick"
     why: "the oblique stick with the trapezoid spring: xi + (v_t(t) + v_t) dt / 2"
     law:
