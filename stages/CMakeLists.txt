@@ -1,6 +1,6 @@
 # One executable per stage; each main only wires the scaffold to lib/.
 # stage_programs: all of them as one target, which `make build` asks for: an up-to-date
-# tree is then checked in one pass (naming the 14 programs to cmake --build walks their
+# tree is then checked in one pass (naming the 15 programs to cmake --build walks their
 # libraries once per program, about 8 s on 2 cores with nothing to do).
 add_custom_target(stage_programs)
 function(gsr_add_stage name source)
@@ -21,5 +21,6 @@ gsr_add_stage(profile-table profile-table.cpp gsr_formats)
 gsr_add_stage(elastic-fit elastic-fit.cpp gsr_formats)
 gsr_add_stage(report report.cpp gsr_report)
 gsr_add_stage(angle-table angle-table.cpp gsr_report gsr_formats)
-gsr_add_stage(network-stiffness network-stiffness.cpp gsr_formats gsr_report)
+gsr_add_stage(network-stiffness network-stiffness.cpp gsr_formats)
+gsr_add_stage(stiffness-table stiffness-table.cpp gsr_report gsr_formats)
 gsr_add_stage(export export.cpp gsr_report gsr_formats)

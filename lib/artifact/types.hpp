@@ -11,5 +11,6 @@ inline const ArtifactType kPackingType{"gsr.packing", 1};    // equilibrate: the
 inline const ArtifactType kResponseType{"gsr.response", 1};  // overload: one direction's responses
 inline const ArtifactType kProfileType{"gsr.profile", 1};    // coarse-grain: the mean bottom stresses
 inline const ArtifactType kFitType{"gsr.fit", 1};            // elastic-fit: the elasticity fits
+inline const ArtifactType kStiffnessType{"gsr.stiffness", 1};  // network-stiffness: a packing's measured stiffness
 
 }  // namespace gsr::artifact

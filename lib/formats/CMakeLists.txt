@@ -8,6 +8,6 @@ add_library(gsr_schemas STATIC schemas.cpp)
 target_include_directories(gsr_schemas PUBLIC ${CMAKE_SOURCE_DIR}/lib)
 target_link_libraries(gsr_schemas PUBLIC gsr_artifact gsr_core)
 add_library(gsr_formats STATIC engine_artifact.cpp lammps_data.cpp response_artifact.cpp profile_artifact.cpp
-            response_profile.cpp)
+            response_profile.cpp stiffness_artifact.cpp)
 target_include_directories(gsr_formats PUBLIC ${CMAKE_SOURCE_DIR}/lib)
 target_link_libraries(gsr_formats PUBLIC gsr_schemas gsr_response gsr_analysis gsr_dem gsr_artifact gsr_core)

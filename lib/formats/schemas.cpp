@@ -261,10 +261,37 @@ const Schema kFit{
                          }),
 };
 
+// The stiffness measured on one packing's contact network (formats/stiffness_artifact.hpp):
+// the whole layer and its halves (bands = 0), or `bands` height bands.
+const Schema kStiffness{
+    .format = "gsr.stiffness",
+    .datasets =
+        {
+            {"layer/pressure", E::f64, {fixed(1)}, Bound::positive},
+            // NaN: a part too thin for the clamps, not measured
+            {"parts/constants", E::f64, {fixed(3), fixed(5)}, Bound::finite, true, false},
+            {"parts/counts", E::u64, {fixed(3), fixed(5)}, Bound::any, false, false},
+            {"parts/converged", E::u8, {fixed(3)}, Bound::flag, false, false},
+            {"bands/constants", E::f64, {sized("bands"), fixed(5)}, Bound::finite, false, false},
+            {"bands/{y_lo|y_hi}", E::f64, {sized("bands")}, Bound::finite, false, false},
+            {"bands/zz_strain", E::f64, {sized("bands")}, Bound::finite, false, false},
+            {"bands/{grains|contacts}", E::u64, {sized("bands")}, Bound::any, false, false},
+            {"bands/frame", E::f64, {fixed(2)}, Bound::finite, false, false},
+            {"bands/status", E::u64, {fixed(3)}, Bound::any, false, false},
+        },
+    .attributes = joined(joined(kProvenance, kSampleAttributes),
+                         {
+                             {"bands", AttributeType::i64, Bound::nonnegative, false, true, "bands"},
+                             {"strain", AttributeType::f64, Bound::positive},
+                             {"{clamp_over_d|margin_over_d}", AttributeType::f64, Bound::nonnegative},
+                             {"not_measured_{whole|lower_half|upper_half}", AttributeType::text, Bound::any, false, false},
+                         }),
+};
+
 }  // namespace
 
 const artifact::Schema* schema_of(std::string_view format) {
-  for (const Schema* s : {&kDeposit, &kPacking, &kResponse, &kProfile, &kFit})
+  for (const Schema* s : {&kDeposit, &kPacking, &kResponse, &kProfile, &kFit, &kStiffness})
     if (s->format == format) return s;
   return nullptr;
 }
@@ -287,7 +314,7 @@ void check(const artifact::ArtifactReader& reader) {
   if (!schema)
     throw Error::input("an artifact format without a schema",
                        {.file = reader.path().string(), .key = "attribute 'format'", .value = "'" + reader.format() + "'",
-                        .expected = "gsr.deposit, gsr.packing, gsr.response, gsr.profile or gsr.fit"});
+                        .expected = "gsr.deposit, gsr.packing, gsr.response, gsr.profile, gsr.fit or gsr.stiffness"});
   artifact::check_schema(reader, *schema);
 }
 

@@ -12,10 +12,9 @@
 #include "artifact/types.hpp"
 #include "core/error.hpp"
 #include "core/workflow.hpp"
-#include "formats/engine_artifact.hpp"
+#include "formats/stiffness_artifact.hpp"
 #include "formats/profile_artifact.hpp"
 #include "report/packing_table.hpp"
-#include "response/network_stiffness.hpp"
 
 namespace gsr::report {
 
@@ -30,26 +29,20 @@ std::string mean_se(const std::vector<double>& v) {
   return s;
 }
 
-// A packing as the stiffness tables read it: the model, the snapshot (checked by the engine,
-// naming the file), its preparation, its row name (not the path: the table is pinned) and
-// P, the weight of the layer per unit width, the pressure scale.
-struct MeasuredPacking {
-  gsr::dem::EngineParams model;
-  gsr::dem::EngineSnapshot snapshot;
-  std::string prep, name;
-  double pressure = 0.0;
-};
-MeasuredPacking read_measured_packing(const gsr::artifact::ArtifactReader& in) {
-  MeasuredPacking m{gsr::dem::read_engine_params(in), gsr::dem::read_snapshot(in), {}, {}, 0.0};
-  (void)gsr::dem::read_engine(in);
-  m.prep = in.choice("preparation", gsr::kPreparations);
-  m.name = m.prep + " " + gsr::sample_tag(in.integer("sample"));
-  double weight = 0.0;
-  for (std::size_t i = 0; i < m.snapshot.radius.size(); ++i)
-    if (!m.snapshot.fixed[i])
-      weight += m.model.density * gsr::dem::pi * m.snapshot.radius[i] * m.snapshot.radius[i] * m.model.gravity;
-  m.pressure = weight / m.snapshot.width;
-  return m;
+// The row name of a record (not the path: the table is pinned).
+std::string row_name(const gsr::response::StiffnessRecord& r) { return r.preparation + " " + gsr::sample_tag(r.sample); }
+
+// A stiffness artifact as the tables read it, with the mode the table needs: the whole layer
+// and its halves (bands = 0), or a profile of `bands` bands.
+gsr::response::StiffnessRecord read_record(const gsr::artifact::ArtifactReader& in, int bands) {
+  gsr::response::StiffnessRecord r = gsr::response::read_stiffness(in);
+  if (r.measured.bands != bands)
+    throw gsr::Error::input("a stiffness artifact of another kind",
+                            {.file = in.path().string(), .key = "attribute 'bands'",
+                             .value = std::to_string(r.measured.bands),
+                             .expected = bands == 0 ? "0 (the whole layer and its halves)"
+                                                    : "the first input's band count " + std::to_string(bands)});
+  return r;
 }
 
 }  // namespace
@@ -69,37 +62,32 @@ std::string stiffness_table(const std::vector<std::filesystem::path>& inputs,
       profiles[in.choice("preparation", gsr::kPreparations)].push_back(gsr::analysis::read_measured_profile(in));
       continue;
     }
-    if (in.format() != gsr::artifact::kPackingType.format)
-      throw gsr::Error::input("not an input of network-stiffness", {.file = path.string(), .key = "format",
-                                                                    .value = in.format(),
-                                                                    .expected = "gsr.packing or gsr.profile"});
-    const MeasuredPacking m = read_measured_packing(in);
-    const auto &model = m.model;
-    const auto &snapshot = m.snapshot;
-    const std::string &prep = m.prep, &name = m.name;
-    const double p = m.pressure;
-    gsr::response::NetworkStiffness k;
-    try {
-      k = gsr::response::network_stiffness(snapshot, model);
-    } catch (const gsr::Error& e) {  // a layer too thin for the clamps: said, not fatal
-      if (e.exit_code() != 2) throw;
-      out << "| " << name << " | not measured: " << e.what() << " |\n";
+    if (in.format() != gsr::artifact::kStiffnessType.format)
+      throw gsr::Error::input("not an input of stiffness-table", {.file = path.string(), .key = "format",
+                                                                  .value = in.format(),
+                                                                  .expected = "gsr.stiffness or gsr.profile"});
+    const gsr::response::StiffnessRecord r = read_record(in, 0);
+    const std::string &prep = r.preparation, name = row_name(r);
+    const double p = r.measured.pressure;
+    if (!r.measured.whole.measured) {  // a layer too thin for the clamps: said, not fatal
+      out << "| " << name << " | not measured: " << r.measured.whole.not_measured << " |\n";
       continue;
     }
+    const gsr::response::NetworkStiffness& k = r.measured.whole.stiffness;
     ratios[prep].push_back({k.c11 / k.c33, k.c13 / k.c33, k.c55 / k.c33, k.c31 / k.c33});
     for (const bool upper : {false, true}) {
       const std::string which = upper ? "upper half" : "lower half";
-      try {
-        const auto h = gsr::response::network_stiffness_of_half(snapshot, model, upper);
-        halves[prep][which].push_back({h.c33 / p, h.c11 / h.c33, h.c13 / h.c33, h.c55 / h.c33});
-        char line[200];
-        std::snprintf(line, sizeof line, "| %s | %s | %.1f | %.3f | %.3f | %.3f |\n", name.c_str(), which.c_str(),
-                      h.c33 / p, h.c11 / h.c33, h.c13 / h.c33, h.c55 / h.c33);
-        by_depth += line;
-      } catch (const gsr::Error& e) {
-        if (e.exit_code() != 2) throw;
-        by_depth += "| " + name + " | " + which + " | not measured: " + e.what() + " |\n";
+      const gsr::response::MeasuredPart& half = upper ? r.measured.upper_half : r.measured.lower_half;
+      if (!half.measured) {
+        by_depth += "| " + name + " | " + which + " | not measured: " + half.not_measured + " |\n";
+        continue;
       }
+      const gsr::response::NetworkStiffness& h = half.stiffness;
+      halves[prep][which].push_back({h.c33 / p, h.c11 / h.c33, h.c13 / h.c33, h.c55 / h.c33});
+      char line[200];
+      std::snprintf(line, sizeof line, "| %s | %s | %.1f | %.3f | %.3f | %.3f |\n", name.c_str(), which.c_str(),
+                    h.c33 / p, h.c11 / h.c33, h.c13 / h.c33, h.c55 / h.c33);
+      by_depth += line;
     }
     char row[400];
     std::snprintf(row, sizeof row, "| %s | %.1f | %.3f | %.3f | %.3f | %.3f | %zu | %zu | %d | %zu | %zu |\n",
@@ -171,27 +159,32 @@ std::string stiffness_table(const std::vector<std::filesystem::path>& inputs,
 
 namespace gsr::report {
 
-std::string stiffness_profile_table(const std::vector<std::filesystem::path>& inputs, int bands,
-                                    double clamp_over_d, double margin_over_d,
+std::string stiffness_profile_table(const std::vector<std::filesystem::path>& inputs,
                                     const std::function<void(const std::string&)>& warn) {
   std::ostringstream out;
-  out << "Stiffness in " << bands << " height bands, the whole slab strained through clamps " << clamp_over_d
-      << " mean diameters thick at the top and the bottom, the bands from " << margin_over_d
-      << " mean diameters inside them; each band's constants from its own stress against its "
-         "own strain (response/network_stiffness.hpp). Band 1 is the lowest; C33 in units of P.\n\n"
-         "| sample | band | height / h | C33 / P | C11/C33 | C13/C33 | C31/C33 | C55/C33 | strain zz / imposed | grains |\n"
-         "|---|---|---|---|---|---|---|---|---|---|\n";
   std::map<std::string, std::vector<std::vector<std::array<double, 5>>>> by_prep;  // prep -> sample -> band
+  int bands = 0;
   for (const auto& path : inputs) {
-    const MeasuredPacking m = read_measured_packing(gsr::formats::open(path, gsr::artifact::kPackingType));
-    const auto &model = m.model;
-    const auto &snapshot = m.snapshot;
-    const std::string &prep = m.prep, &name = m.name;
-    const double p = m.pressure;
-    gsr::response::StiffnessOptions options;
-    options.clamp_over_d = clamp_over_d;
-    options.margin_over_d = margin_over_d;
-    const auto profile = gsr::response::network_stiffness_profile(snapshot, model, bands, options);
+    const auto in = gsr::formats::open(path, gsr::artifact::kStiffnessType);
+    if (bands == 0) {
+      bands = static_cast<int>(in.integer("bands"));
+      if (bands == 0)
+        throw gsr::Error::input("a stiffness artifact without bands", {.file = path.string(), .key = "attribute 'bands'",
+                                                                      .value = "0", .expected = ">= 1"});
+    }
+    const gsr::response::StiffnessRecord r = read_record(in, bands);
+    if (by_prep.empty()) {
+      const auto& o = r.measured.options;
+      out << "Stiffness in " << bands << " height bands, the whole slab strained through clamps " << o.clamp_over_d
+          << " mean diameters thick at the top and the bottom, the bands from " << o.margin_over_d
+          << " mean diameters inside them; each band's constants from its own stress against its "
+             "own strain (response/network_stiffness.hpp). Band 1 is the lowest; C33 in units of P.\n\n"
+             "| sample | band | height / h | C33 / P | C11/C33 | C13/C33 | C31/C33 | C55/C33 | strain zz / imposed | grains |\n"
+             "|---|---|---|---|---|---|---|---|---|---|\n";
+    }
+    const std::string &prep = r.preparation, name = row_name(r);
+    const double p = r.measured.pressure;
+    const auto& profile = r.measured.profile;
     if (!profile.converged) warn(path.string() + ": a polish did not reach its tolerance");
     const double y_lo = profile.y_bottom, h = profile.y_top - profile.y_bottom;
     std::vector<std::array<double, 5>> rows;

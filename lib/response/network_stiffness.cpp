@@ -317,4 +317,41 @@ NetworkStiffness network_stiffness_of_half(const dem::EngineSnapshot& packing, c
   return network_stiffness(half, model, options);
 }
 
+namespace {
+
+// A part measured, or the bad-input error (a layer too thin for the clamps) as its reason.
+MeasuredPart measured_part(const std::function<NetworkStiffness()>& measure) {
+  MeasuredPart m;
+  try {
+    m.stiffness = measure();
+    m.measured = true;
+  } catch (const Error& e) {
+    if (e.exit_code() != 2) throw;
+    m.not_measured = e.what();
+  }
+  return m;
+}
+
+}  // namespace
+
+PackingStiffness measure_packing_stiffness(const dem::EngineSnapshot& packing, const dem::EngineParams& model,
+                                           int bands, const StiffnessOptions& options) {
+  PackingStiffness r;
+  r.bands = bands;
+  r.options = options;
+  double weight = 0.0;
+  for (std::size_t i = 0; i < packing.radius.size(); ++i)
+    if (!packing.fixed[i]) weight += model.density * dem::pi * packing.radius[i] * packing.radius[i] * model.gravity;
+  r.pressure = weight / packing.width;
+  if (bands > 0) {
+    r.profile = network_stiffness_profile(packing, model, bands, options);
+    return r;
+  }
+  r.whole = measured_part([&] { return network_stiffness(packing, model, options); });
+  if (!r.whole.measured) return r;
+  r.lower_half = measured_part([&] { return network_stiffness_of_half(packing, model, false, options); });
+  r.upper_half = measured_part([&] { return network_stiffness_of_half(packing, model, true, options); });
+  return r;
+}
+
 }  // namespace gsr::response

@@ -16,6 +16,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "dem/engine.hpp"
@@ -68,6 +69,28 @@ struct StiffnessProfile {
   std::size_t max_at_coulomb = 0, max_opened = 0;
 };
 StiffnessProfile network_stiffness_profile(const dem::EngineSnapshot& packing, const dem::EngineParams& model,
+                                           int bands, const StiffnessOptions& options = {});
+
+// One measurement of network-stiffness; a part too thin for the clamps is not measured,
+// and why is kept (the table says it).
+struct MeasuredPart {
+  bool measured = false;
+  std::string not_measured;  // the reason, when not measured
+  NetworkStiffness stiffness;
+};
+
+// What network-stiffness measures on one packing: with bands = 0 the whole layer and then
+// each half of it (the halves only if the whole was measured), else the stiffness profile
+// in `bands` height bands. P is the mobile grains' weight per unit width, the unit of the
+// stiffnesses in the tables.
+struct PackingStiffness {
+  double pressure = 0;
+  int bands = 0;
+  StiffnessOptions options;
+  MeasuredPart whole, lower_half, upper_half;  // bands = 0
+  StiffnessProfile profile;                    // bands > 0
+};
+PackingStiffness measure_packing_stiffness(const dem::EngineSnapshot& packing, const dem::EngineParams& model,
                                            int bands, const StiffnessOptions& options = {});
 
 }  // namespace gsr::response

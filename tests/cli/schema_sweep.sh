@@ -84,7 +84,7 @@ same_outputs() {  # same_outputs A B: stdout and every file written
 }
 
 kinds="rain-like/s01/deposit.h5 rain-like/s01/packing.h5 rain-like/s01/response-0deg.h5 rain-like/profile-0deg.h5
-       rain-like/fit.h5 rain-like/fit-sweep.h5"
+       rain-like/fit.h5 rain-like/fit-sweep.h5 rain-like/s01/stiffness.h5"
 provenance=" format format_version stage program_version parameters parameters_sha256 seed input_sha256sums content_sha256 "
 value_edits="nan inf -1 0 1e300"
 shape_edits="empty shorter longer doubled rank retype delete"

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The sweep's stages refuse inputs that do not fit (exit 2, a message naming the file and
 # what was expected, nothing written): angle-table given a packing or two fits of one
-# preparation; network-stiffness given a response or a file that is not an artifact.
+# preparation; network-stiffness given a response, two packings or a file that is not an
+# artifact; stiffness-table given a packing, or whole-layer and band artifacts together.
 # usage: sweep_bad_input.sh SOURCE_DIR BUILD_DIR
 set -eu
 source "$(dirname "$0")/ci_run_setup.sh" "$1" "$2"
@@ -20,7 +21,14 @@ expect 2 "packing.h5.*not an input of angle-table.*gsr.profile, gsr.fit or gsr.r
   "$A" --in $P "$R/rain-like/s01/packing.h5" --out "$dir/out"
 expect 2 "two fits of one preparation" -- "$A" --in $P "$R/rain-like/fit.h5" "$R/rain-like/fit-sweep.h5" --out "$dir/out"
 N="$build/bin/network-stiffness"
-expect 2 "response-0deg.h5.*not an input of network-stiffness.*gsr.packing or gsr.profile" -- \
-  "$N" --in "$R/rain-like/s01/response-0deg.h5"
-expect 2 "not an HDF5 file" -- "$N" --in "$src/workflows/ci.yaml"
+expect 2 "response-0deg.h5.*format.*gsr.packing" -- "$N" --in "$R/rain-like/s01/response-0deg.h5" --out "$dir/out/k.h5"
+expect 2 "wrong number of inputs.*expected 1" -- "$N" --in "$R/rain-like/s01/packing.h5" "$R/rain-like/s02/packing.h5" --out "$dir/out/k.h5"
+expect 2 "not an HDF5 file" -- "$N" --in "$src/workflows/ci.yaml" --out "$dir/out/k.h5"
+T="$build/bin/stiffness-table"
+expect 2 "packing.h5.*not an input of stiffness-table.*gsr.stiffness or gsr.profile" -- \
+  "$T" --in "$R/rain-like/s01/stiffness.h5" "$R/rain-like/s01/packing.h5"
+bands=$(mktemp -d)
+"$N" --in "$R/rain-like/s01/packing.h5" --out "$bands/bands.h5" --bands 1 --clamp 1 --margin 0.5 2>/dev/null
+expect 2 "bands.h5.*attribute 'bands'.*got 1.*expected 0" -- "$T" --in "$R/rain-like/s01/stiffness.h5" "$bands/bands.h5"
+rm -rf "$bands"
 echo ok

@@ -13,7 +13,7 @@ make -f Makefile.pipeline --no-print-directory WORKFLOW=ci SKIP_BUILD=1 BUILD="$
   RUN="$src/tests/cli/trace_writes.sh $dir/traces" study -j2 > "$dir/make.log" 2>&1 ||
   { grep -E "trace_writes|rror" "$dir/make.log" | head -20; echo "FAIL: the traced ci run failed"; exit 1; }
 for stage in plan prepare equilibrate overload coarse-grain elastic-fit packing-summary profile-table \
-             response-summary report angle-table network-stiffness; do
+             response-summary report angle-table network-stiffness stiffness-table; do
   n=$(grep -c "^$stage:" "$dir/traces/commands" || true)
   [ "$n" -gt 0 ] || { echo "FAIL: no $stage command was traced"; exit 1; }
   echo "$stage: $n commands traced, $(awk -v s="$stage:" '$1 == s {w += $2} END {print w}' "$dir/traces/commands") paths written, all inside their outputs"
