@@ -294,8 +294,11 @@ ContactForce frozen_law(const ContactParams& p, double nx, double ny, double del
   return f;
 }
 
-void frozen_loop(const ContactParams& p, std::vector<ContactRecord>& pairs,
-                 const ContactArrays& a, double dt_inc, ContactEvents& ev) {
+// A pair-by-pair loop with the engine's order of sums, the law of one pair given: `law`
+// (nx, ny, delta, r_i, r_j, dvx, dvy, w_i, w_j, dt_inc, first, record) -> ContactForce.
+template <class Law>
+void pair_by_pair_loop(const ContactParams& p, std::vector<ContactRecord>& pairs, const ContactArrays& a,
+                       double dt_inc, ContactEvents& ev, const Law& law) {
   std::uint32_t cur = ~0u;
   double fxi = 0.0, fyi = 0.0, tqi = 0.0;
   auto flush = [&] {
@@ -325,9 +328,8 @@ void frozen_loop(const ContactParams& p, std::vector<ContactRecord>& pairs,
       c.touching = 1;
     }
     const double d = std::sqrt(d2), inv_d = 1.0 / d;
-    const ContactForce f =
-        frozen_law(p, dx * inv_d, dy * inv_d, rsum - d, a.radius[i], a.radius[j],
-                   a.vx[j] - a.vx[i], a.vy[j] - a.vy[i], a.w[i], a.w[j], dt_inc, first, c);
+    const ContactForce f = law(dx * inv_d, dy * inv_d, rsum - d, a.radius[i], a.radius[j], a.vx[j] - a.vx[i],
+                               a.vy[j] - a.vy[i], a.w[i], a.w[j], dt_inc, first, c);
     if (i != cur) {
       flush();
       cur = i;
@@ -343,6 +345,28 @@ void frozen_loop(const ContactParams& p, std::vector<ContactRecord>& pairs,
     ev.sliding += c.sliding;
   }
   flush();
+}
+
+void frozen_loop(const ContactParams& p, std::vector<ContactRecord>& pairs, const ContactArrays& a,
+                 double dt_inc, ContactEvents& ev) {
+  pair_by_pair_loop(p, pairs, a, dt_inc, ev,
+                    [&](double nx, double ny, double delta, double r_i, double r_j, double dvx, double dvy,
+                        double w_i, double w_j, double dt, bool first, ContactRecord& c) {
+                      return frozen_law(p, nx, ny, delta, r_i, r_j, dvx, dvy, w_i, w_j, dt, first, c);
+                    });
+}
+
+// The same loop on evaluate_contact, the one-pair entry point, for any law of the lists.
+void one_pair_loop(const ContactParams& p, std::vector<ContactRecord>& pairs, const ContactArrays& a,
+                   double dt_inc, ContactEvents& ev) {
+  pair_by_pair_loop(p, pairs, a, dt_inc, ev,
+                    [&](double nx, double ny, double delta, double r_i, double r_j, double dvx, double dvy,
+                        double w_i, double w_j, double dt, bool first, ContactRecord& c) {
+                      c.touching = first ? 0 : 1;  // what evaluate_contact reads: a first evaluation
+                      const ContactForce f = evaluate_contact(p, nx, ny, delta, r_i, r_j, dvx, dvy, w_i, w_j, dt, c);
+                      c.touching = 1;
+                      return f;
+                    });
 }
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
@@ -458,6 +482,53 @@ TEST_CASE("The contact loop (two pairs at a time) reproduces the frozen scalar l
       }
     }
   }
+}
+
+TEST_CASE("The contact loop reproduces evaluate_contact pair after pair for every normal and tangential law") {
+  std::mt19937_64 g(11);
+  std::size_t slid[TangentialLaws::size] = {};  // the scenes reach each law's Coulomb cap
+  for (std::size_t npairs : {3u, 129u, 600u}) {
+    const PairScene scene = pair_scene(npairs, g);
+    const std::size_t n = scene.x.size();
+    for (std::uint8_t normal = 0; normal < NormalLaws::size; ++normal)
+      for (std::uint8_t tangential = 0; tangential < TangentialLaws::size; ++tangential)
+        for (int variant = 0; variant < 4; ++variant) {
+          ContactParams p;
+          p.k_n = 1000.0;
+          p.k_t = 500.0;
+          p.mu = 0.3;
+          p.normal_law = normal;
+          p.tangential_law = tangential;
+          p.lever = variant & 1 ? LeverArm::radius : LeverArm::overlap_midpoint;
+          p.tangential_spring = variant & 2 ? TangentialSpring::trapezoid : TangentialSpring::rectangle;
+          std::vector<ContactRecord> pairs = scene.pairs, ref_pairs = scene.pairs;
+          std::vector<double> fx(n, 0.25), fy(n, -0.5), tq(n, 0.0);
+          std::vector<double> rfx = fx, rfy = fy, rtq = tq;
+          const ContactArrays a{scene.x.data(), scene.y.data(), scene.vx.data(), scene.vy.data(),
+                                scene.w.data(), scene.r.data(), fx.data(), fy.data(), tq.data()};
+          const ContactArrays ra{scene.x.data(), scene.y.data(), scene.vx.data(), scene.vy.data(),
+                                 scene.w.data(), scene.r.data(), rfx.data(), rfy.data(), rtq.data()};
+          ContactEvents ev, rev;
+          accumulate_contact_forces(p, pairs, a, 1e-3, ev);
+          one_pair_loop(p, ref_pairs, ra, 1e-3, rev);
+          CAPTURE(npairs);
+          CAPTURE(normal_law_name(normal));
+          CAPTURE(part_name(TangentialLaws{}, tangential));
+          CAPTURE(variant);
+          int differ = 0;
+          for (std::size_t i = 0; i < n; ++i)
+            differ += !same_bits(fx[i], rfx[i]) + !same_bits(fy[i], rfy[i]) + !same_bits(tq[i], rtq[i]);
+          for (std::size_t k = 0; k < pairs.size(); ++k)
+            differ += !same_bits(pairs[k].xi, ref_pairs[k].xi) +
+                      !same_bits(pairs[k].vt_previous, ref_pairs[k].vt_previous) +
+                      (pairs[k].touching != ref_pairs[k].touching) + (pairs[k].sliding != ref_pairs[k].sliding);
+          CHECK(differ == 0);
+          CHECK(ev.touching == rev.touching);
+          CHECK(ev.sliding == rev.sliding);
+          slid[tangential] += rev.sliding;
+        }
+  }
+  for (std::size_t count : slid) CHECK(count > 0);
 }
 
 TEST_CASE("Coincident disc centres in the contact loop are a blow-up error") {
