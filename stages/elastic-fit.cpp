@@ -67,19 +67,9 @@ int main(int argc, char** argv) {
     if (ctx.output.empty()) throw gsr::Error::input("missing option", {.key = "--out", .expected = "fit.h5"});
     if (ctx.inputs.empty()) throw gsr::Error::input("missing option", {.key = "--in", .expected = "profile-<dir>.h5 files"});
     const auto params = ctx.load_params<gsr::ElasticFitStageParams>();
-    std::vector<gsr::analysis::SampledProfile> inputs;
-    std::vector<std::string> errors;  // per input: what its error bars are
-    std::string preparation;
-    for (const auto& path : ctx.inputs) {
-      gsr::analysis::ProfileForFit in = gsr::analysis::read_profile_for_fit(path);
-      if (preparation.empty()) preparation = in.preparation;
-      if (in.preparation != preparation)
-        throw gsr::Error::input("profiles of different preparations",
-                                {.file = path.string(), .key = "preparation", .value = in.preparation, .expected = preparation});
-      inputs.push_back(std::move(in.sampled));
-      errors.push_back(in.errors);
-    }
-
+    const gsr::analysis::ProfilesForFit read = gsr::analysis::read_profiles_for_fit(ctx.inputs);
+    const auto& inputs = read.sampled;
+    const std::string& preparation = read.preparation;
     const gsr::analysis::PreparationFits fits = gsr::analysis::fit_preparation(
         inputs, params.elastic_fit, static_cast<std::uint64_t>(params.seed), preparation, ctx.inputs[0].string());
     gsr::artifact::ArtifactWriter out(ctx.output, gsr::artifact::kFitType,
@@ -89,7 +79,7 @@ int main(int argc, char** argv) {
                                        .inputs = ctx.inputs});
     out.attribute("preparation", preparation);
     for (std::size_t k = 0; k < inputs.size(); ++k)
-      out.attribute("errors_" + gsr::direction_tag(inputs[k].profile.theta_deg), errors[k]);
+      out.attribute("errors_" + gsr::direction_tag(inputs[k].profile.theta_deg), read.errors[k]);
     gsr::analysis::write_fits(out, fits);
     out.commit();
     ctx.log.info(fits.summary);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "formats/schemas.hpp"
 #include "analysis/bootstrap.hpp"
@@ -107,6 +108,27 @@ inline ProfileForFit read_profile_for_fit(const std::filesystem::path& path) {
     sp.sample_zz.emplace_back(zz.begin() + s * g, zz.begin() + (s + 1) * g);
     sp.sample_xz.emplace_back(xz.begin() + s * g, xz.begin() + (s + 1) * g);
     sp.sample_weight.push_back(static_cast<double>(counts[s]));
+  }
+  return r;
+}
+
+// The profiles of one preparation that elastic-fit fits together, and per profile what its
+// error bars are; profiles of different preparations are a bad-input error.
+struct ProfilesForFit {
+  std::string preparation;
+  std::vector<SampledProfile> sampled;
+  std::vector<std::string> errors;
+};
+inline ProfilesForFit read_profiles_for_fit(const std::vector<std::filesystem::path>& paths) {
+  ProfilesForFit r;
+  for (const auto& path : paths) {
+    ProfileForFit in = read_profile_for_fit(path);
+    if (r.preparation.empty()) r.preparation = in.preparation;
+    if (in.preparation != r.preparation)
+      throw Error::input("profiles of different preparations",
+                         {.file = path.string(), .key = "preparation", .value = in.preparation, .expected = r.preparation});
+    r.sampled.push_back(std::move(in.sampled));
+    r.errors.push_back(in.errors);
   }
   return r;
 }
