@@ -427,13 +427,43 @@ PairScene pair_scene(std::size_t npairs, std::mt19937_64& g) {
   return s;
 }
 
+// The contact loop and a pair-by-pair reference (frozen_loop, one_pair_loop) on the same
+// scene: the records after each, their events, and how many forces, torques and record
+// fields differ in their bits.
+struct LoopRun {
+  std::vector<ContactRecord> pairs, ref_pairs;
+  ContactEvents ev, rev;
+  int differ = 0;
+};
+using ReferenceLoop = void (*)(const ContactParams&, std::vector<ContactRecord>&, const ContactArrays&, double,
+                               ContactEvents&);
+LoopRun run_against(const ContactParams& p, const PairScene& scene, ReferenceLoop reference) {
+  const std::size_t n = scene.x.size();
+  LoopRun r{scene.pairs, scene.pairs, {}, {}, 0};
+  std::vector<double> fx(n, 0.25), fy(n, -0.5), tq(n, 0.0);
+  std::vector<double> rfx = fx, rfy = fy, rtq = tq;
+  const ContactArrays a{scene.x.data(), scene.y.data(), scene.vx.data(), scene.vy.data(),
+                        scene.w.data(), scene.r.data(), fx.data(), fy.data(), tq.data()};
+  const ContactArrays ra{scene.x.data(), scene.y.data(), scene.vx.data(), scene.vy.data(),
+                         scene.w.data(), scene.r.data(), rfx.data(), rfy.data(), rtq.data()};
+  r.ev.made = r.rev.made = 3;  // made and broken accumulate over calls
+  accumulate_contact_forces(p, r.pairs, a, 1e-3, r.ev);
+  reference(p, r.ref_pairs, ra, 1e-3, r.rev);
+  for (std::size_t i = 0; i < n; ++i)
+    r.differ += !same_bits(fx[i], rfx[i]) + !same_bits(fy[i], rfy[i]) + !same_bits(tq[i], rtq[i]);
+  for (std::size_t k = 0; k < r.pairs.size(); ++k)
+    r.differ += !same_bits(r.pairs[k].xi, r.ref_pairs[k].xi) +
+                !same_bits(r.pairs[k].vt_previous, r.ref_pairs[k].vt_previous) +
+                (r.pairs[k].touching != r.ref_pairs[k].touching) + (r.pairs[k].sliding != r.ref_pairs[k].sliding);
+  return r;
+}
+
 }  // namespace
 
 TEST_CASE("The contact loop (two pairs at a time) reproduces the frozen scalar loop bit for bit") {
   std::mt19937_64 g(7);
   for (std::size_t npairs : {1u, 2u, 3u, 127u, 128u, 129u, 600u}) {
     const PairScene scene = pair_scene(npairs, g);
-    const std::size_t n = scene.x.size();
     for (int variant = 0; variant < 16; ++variant) {
       ContactParams p;
       p.k_n = 1000.0;
@@ -443,27 +473,12 @@ TEST_CASE("The contact loop (two pairs at a time) reproduces the frozen scalar l
       p.clip_normal = (variant & 2) == 0;
       p.coulomb = variant & 4 ? CoulombNormal::elastic : CoulombNormal::total;
       p.tangential_spring = variant & 8 ? TangentialSpring::trapezoid : TangentialSpring::rectangle;
-      std::vector<ContactRecord> pairs = scene.pairs, ref_pairs = scene.pairs;
-      std::vector<double> fx(n, 0.25), fy(n, -0.5), tq(n, 0.0);
-      std::vector<double> rfx = fx, rfy = fy, rtq = tq;
-      const ContactArrays a{scene.x.data(), scene.y.data(), scene.vx.data(), scene.vy.data(),
-                            scene.w.data(), scene.r.data(), fx.data(), fy.data(), tq.data()};
-      const ContactArrays ra{scene.x.data(), scene.y.data(), scene.vx.data(), scene.vy.data(),
-                             scene.w.data(), scene.r.data(), rfx.data(), rfy.data(), rtq.data()};
-      ContactEvents ev, rev;
-      ev.made = rev.made = 3;  // made and broken accumulate over calls
-      accumulate_contact_forces(p, pairs, a, 1e-3, ev);
-      frozen_loop(p, ref_pairs, ra, 1e-3, rev);
+      const LoopRun run = run_against(p, scene, frozen_loop);
+      const auto& pairs = run.pairs;
+      const ContactEvents &ev = run.ev, &rev = run.rev;
       CAPTURE(npairs);
       CAPTURE(variant);
-      int differ = 0;
-      for (std::size_t i = 0; i < n; ++i)
-        differ += !same_bits(fx[i], rfx[i]) + !same_bits(fy[i], rfy[i]) + !same_bits(tq[i], rtq[i]);
-      for (std::size_t k = 0; k < pairs.size(); ++k)
-        differ += !same_bits(pairs[k].xi, ref_pairs[k].xi) +
-                  !same_bits(pairs[k].vt_previous, ref_pairs[k].vt_previous) +
-                  (pairs[k].touching != ref_pairs[k].touching) +
-                  (pairs[k].sliding != ref_pairs[k].sliding);
+      int differ = run.differ;
       CHECK(differ == 0);
       CHECK(ev.made == rev.made);
       CHECK(ev.broken == rev.broken);
@@ -489,7 +504,6 @@ TEST_CASE("The contact loop reproduces evaluate_contact pair after pair for ever
   std::size_t slid[TangentialLaws::size] = {};  // the scenes reach each law's Coulomb cap
   for (std::size_t npairs : {3u, 129u, 600u}) {
     const PairScene scene = pair_scene(npairs, g);
-    const std::size_t n = scene.x.size();
     for (std::uint8_t normal = 0; normal < NormalLaws::size; ++normal)
       for (std::uint8_t tangential = 0; tangential < TangentialLaws::size; ++tangential)
         for (int variant = 0; variant < 4; ++variant) {
@@ -501,28 +515,13 @@ TEST_CASE("The contact loop reproduces evaluate_contact pair after pair for ever
           p.tangential_law = tangential;
           p.lever = variant & 1 ? LeverArm::radius : LeverArm::overlap_midpoint;
           p.tangential_spring = variant & 2 ? TangentialSpring::trapezoid : TangentialSpring::rectangle;
-          std::vector<ContactRecord> pairs = scene.pairs, ref_pairs = scene.pairs;
-          std::vector<double> fx(n, 0.25), fy(n, -0.5), tq(n, 0.0);
-          std::vector<double> rfx = fx, rfy = fy, rtq = tq;
-          const ContactArrays a{scene.x.data(), scene.y.data(), scene.vx.data(), scene.vy.data(),
-                                scene.w.data(), scene.r.data(), fx.data(), fy.data(), tq.data()};
-          const ContactArrays ra{scene.x.data(), scene.y.data(), scene.vx.data(), scene.vy.data(),
-                                 scene.w.data(), scene.r.data(), rfx.data(), rfy.data(), rtq.data()};
-          ContactEvents ev, rev;
-          accumulate_contact_forces(p, pairs, a, 1e-3, ev);
-          one_pair_loop(p, ref_pairs, ra, 1e-3, rev);
+          const LoopRun run = run_against(p, scene, one_pair_loop);
+          const ContactEvents &ev = run.ev, &rev = run.rev;
           CAPTURE(npairs);
           CAPTURE(normal_law_name(normal));
           CAPTURE(part_name(TangentialLaws{}, tangential));
           CAPTURE(variant);
-          int differ = 0;
-          for (std::size_t i = 0; i < n; ++i)
-            differ += !same_bits(fx[i], rfx[i]) + !same_bits(fy[i], rfy[i]) + !same_bits(tq[i], rtq[i]);
-          for (std::size_t k = 0; k < pairs.size(); ++k)
-            differ += !same_bits(pairs[k].xi, ref_pairs[k].xi) +
-                      !same_bits(pairs[k].vt_previous, ref_pairs[k].vt_previous) +
-                      (pairs[k].touching != ref_pairs[k].touching) + (pairs[k].sliding != ref_pairs[k].sliding);
-          CHECK(differ == 0);
+          CHECK(run.differ == 0);
           CHECK(ev.touching == rev.touching);
           CHECK(ev.sliding == rev.sliding);
           slid[tangential] += rev.sliding;
