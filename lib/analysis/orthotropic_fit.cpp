@@ -43,8 +43,6 @@ OrthotropicProfiles::OrthotropicProfiles(const std::vector<MeasuredProfile>& dat
 void OrthotropicProfiles::evaluate(std::size_t k, const OrthotropicConstants& c, std::vector<double>& zz,
                                    std::vector<double>& xz) {
   const MeasuredProfile& p = data_[k];
-  const double theta = p.theta_deg * kDegree;
-  const double Fz = fourier::sl_cos(theta), Fx = fourier::sl_sin(theta);
   const double W = p.period;
   const std::size_t nmax = fourier::mode_count(W, p.h * slowest_decay_rate(c));
   // Profiles of one preparation share h and W: their kernels are computed once per medium.
@@ -52,7 +50,27 @@ void OrthotropicProfiles::evaluate(std::size_t k, const OrthotropicConstants& c,
         cache_.c.c33 == c.c33 && cache_.c.c55 == c.c55 && cache_.kernels.size() == nmax)) {
     cache_ = {true, p.h, W, c, orthotropic_kernels(c, 2.0 * fourier::kPi * p.h / W, nmax)};
   }
-  const std::vector<BottomKernels>& kernels = cache_.kernels;
+  synthesize(k, cache_.kernels, zz, xz);
+}
+
+void OrthotropicProfiles::evaluate(std::size_t k, const LayerStack& stack, std::vector<double>& zz,
+                                   std::vector<double>& xz) {
+  const MeasuredProfile& p = data_[k];
+  double h = 0.0;
+  for (const OrthotropicLayer& layer : stack) h += layer.h;
+  if (!(std::fabs(h - p.h) <= 1e-9 * p.h))
+    throw Error::input("graded elasticity: the layers add up to " + std::to_string(h) + ", the profile's h is " +
+                       std::to_string(p.h));
+  const std::size_t nmax = fourier::mode_count(p.period, decay_length(stack));
+  synthesize(k, stack_kernels(stack, p.period, nmax), zz, xz);
+}
+
+void OrthotropicProfiles::synthesize(std::size_t k, const std::vector<BottomKernels>& kernels, std::vector<double>& zz,
+                                     std::vector<double>& xz) {
+  const MeasuredProfile& p = data_[k];
+  const double theta = p.theta_deg * kDegree;
+  const double Fz = fourier::sl_cos(theta), Fx = fourier::sl_sin(theta);
+  const double W = p.period;
   // The modes as bottom_stress builds them, so the numbers are its own.
   auto modes = [&](double q) {
     const BottomKernels& kn = kernels[static_cast<std::size_t>(std::nearbyint(q * W / (2.0 * fourier::kPi))) - 1];
@@ -61,7 +79,7 @@ void OrthotropicProfiles::evaluate(std::size_t k, const OrthotropicConstants& c,
     mode.s = {Fx * kn.zz_h, Fz * kn.xz_v};
     return mode;
   };
-  grids_[k].synthesize_profile(fourier::windowed_modes<2>(modes, W, nmax, p.window), Fz, Fx, zz, xz);
+  grids_[k].synthesize_profile(fourier::windowed_modes<2>(modes, W, kernels.size(), p.window), Fz, Fx, zz, xz);
 }
 
 ChiSquare OrthotropicProfiles::chi_square(const OrthotropicConstants& c) {

@@ -22,8 +22,14 @@ class OrthotropicProfiles {
   // Theory on profile k's grid, normalised by F0 (the numbers of bottom_stress).
   void evaluate(std::size_t k, const OrthotropicConstants& c, std::vector<double>& zz, std::vector<double>& xz);
   ChiSquare chi_square(const OrthotropicConstants& c);
+  // The same for a stack of layers (graded elasticity), whose thicknesses add up to the
+  // profile's h (to 1e-9 relative; else an input error).
+  void evaluate(std::size_t k, const LayerStack& stack, std::vector<double>& zz, std::vector<double>& xz);
 
  private:
+  // Profile k's windowed theory from the kernels of its modes n = 1 .. kernels.size().
+  void synthesize(std::size_t k, const std::vector<BottomKernels>& kernels, std::vector<double>& zz,
+                  std::vector<double>& xz);
   struct Kernels {
     bool valid = false;
     double h = 0.0, period = 0.0;

@@ -40,17 +40,18 @@ OrthotropicConstants normalised(const OrthotropicConstants& c) {
   return {c.c11 / c.c33, c.c13 / c.c33, 1.0, c.c55 / c.c33};
 }
 
-// The system matrix M for w = (alpha, beta, c, d), constants normalised (C33 = 1):
-//   alpha' = beta + c / C55,  beta' = d - C13 alpha,
-//   c' = (C11 - C13^2) alpha + C13 d,  d' = -c.
+// The system matrix M for w = (alpha, beta, c, d), constants in any one unit (a single
+// layer passes them normalised, C33 = 1, where the divisions by C33 are exact):
+//   alpha' = beta + c / C55,  beta' = (d - C13 alpha) / C33,
+//   c' = (C11 - C13^2 / C33) alpha + (C13 / C33) d,  d' = -c.
 Mat4 system_matrix(const OrthotropicConstants& n) {
   Mat4 m{};
   m[0][1] = 1.0;
   m[0][2] = 1.0 / n.c55;
-  m[1][0] = -n.c13;
-  m[1][3] = 1.0;
-  m[2][0] = n.c11 - n.c13 * n.c13;
-  m[2][3] = n.c13;
+  m[1][0] = -n.c13 / n.c33;
+  m[1][3] = 1.0 / n.c33;
+  m[2][0] = n.c11 - n.c13 * n.c13 / n.c33;
+  m[2][3] = n.c13 / n.c33;
   m[3][2] = -1.0;
   return m;
 }
@@ -154,11 +155,9 @@ std::vector<BottomKernels> orthotropic_kernels(const OrthotropicConstants& c, do
   return out;
 }
 
-std::vector<BottomStress> bottom_stress(const OrthotropicLayer& layer, double theta_rad, double F0,
-                                        std::span<const double> x, double window, double period) {
-  check_positive_definite(layer.c);
-  if (!(layer.h > 0.0 && std::isfinite(layer.h)))
-    throw gsr::Error::input("orthotropic layer: thickness h must be positive and finite");
+namespace {
+
+void check_load(double theta_rad, double F0, std::span<const double> x, double window, double period) {
   if (!(period > 0.0 && std::isfinite(period)))
     throw gsr::Error::input("orthotropic layer: the period must be positive and finite (the layer is periodic)");
   if (!std::isfinite(theta_rad) || !std::isfinite(F0))
@@ -167,15 +166,14 @@ std::vector<BottomStress> bottom_stress(const OrthotropicLayer& layer, double th
     throw gsr::Error::input("bottom_stress: window must be >= 0 and finite");
   for (const double xi : x)
     if (!std::isfinite(xi)) throw gsr::Error::input("bottom_stress: x must be finite");
+}
+
+// The windowed bottom stress from the kernels of the modes n = 1 .. nmax (kernels[n - 1]).
+std::vector<BottomStress> stress_from_kernels(const std::vector<BottomKernels>& kernels, double theta_rad,
+                                              double F0, std::span<const double> x, double window, double period,
+                                              double decay_length) {
   const double Fz = F0 * fourier::sl_cos(theta_rad);
   const double Fx = F0 * fourier::sl_sin(theta_rad);
-  // A mode falls off like exp(-p q h): the series runs up to p q h = kTMax.
-  const double decay_length = layer.h * slowest_decay_rate(layer.c);
-  const double nmax_real = std::ceil(fourier::kTMax * period / (2.0 * fourier::kPi * decay_length));
-  if (!(nmax_real <= fourier::kMaxModes))
-    throw gsr::Error::input("orthotropic layer: period / thickness too large (too many modes)");
-  const std::vector<BottomKernels> kernels =
-      orthotropic_kernels(layer.c, 2.0 * fourier::kPi * layer.h / period, static_cast<std::size_t>(nmax_real));
   auto modes = [&](double q) {
     const auto n = static_cast<std::size_t>(std::nearbyint(q * period / (2.0 * fourier::kPi)));
     const BottomKernels& k = kernels[n - 1];
@@ -188,6 +186,78 @@ std::vector<BottomStress> bottom_stress(const OrthotropicLayer& layer, double th
   std::vector<BottomStress> out(f.size());
   for (std::size_t i = 0; i < f.size(); ++i) out[i] = {f[i][0], f[i][1]};
   return out;
+}
+
+}  // namespace
+
+std::vector<BottomStress> bottom_stress(const OrthotropicLayer& layer, double theta_rad, double F0,
+                                        std::span<const double> x, double window, double period) {
+  check_positive_definite(layer.c);
+  if (!(layer.h > 0.0 && std::isfinite(layer.h)))
+    throw gsr::Error::input("orthotropic layer: thickness h must be positive and finite");
+  check_load(theta_rad, F0, x, window, period);
+  // A mode falls off like exp(-p q h): the series runs up to p q h = kTMax.
+  const double decay = layer.h * slowest_decay_rate(layer.c);
+  const std::size_t nmax = fourier::mode_count(period, decay);
+  const std::vector<BottomKernels> kernels = orthotropic_kernels(layer.c, 2.0 * fourier::kPi * layer.h / period, nmax);
+  return stress_from_kernels(kernels, theta_rad, F0, x, window, period, decay);
+}
+
+void check_stack(const LayerStack& stack) {
+  if (stack.empty()) throw gsr::Error::input("layer stack: no layer");
+  for (std::size_t k = 0; k < stack.size(); ++k) {
+    if (!(stack[k].h > 0.0 && std::isfinite(stack[k].h)))
+      throw gsr::Error::input("layer stack: layer " + std::to_string(k + 1) + " (from the bottom) has thickness " +
+                              std::to_string(stack[k].h) + ", expected positive and finite");
+    check_positive_definite(stack[k].c);
+  }
+}
+
+double decay_length(const LayerStack& stack) {
+  check_stack(stack);
+  double length = 0.0;
+  for (const OrthotropicLayer& layer : stack) length += layer.h * slowest_decay_rate(layer.c);
+  return length;
+}
+
+std::vector<BottomKernels> stack_kernels(const LayerStack& stack, double period, std::size_t count) {
+  check_stack(stack);
+  if (!(period > 0.0 && std::isfinite(period))) throw gsr::Error::input("stack_kernels: the period must be positive and finite");
+  // One unit for every layer: the bottom layer's C33.
+  const double unit = stack.front().c.c33;
+  std::vector<Mat4> m;
+  for (const OrthotropicLayer& layer : stack)
+    m.push_back(system_matrix({layer.c.c11 / unit, layer.c.c13 / unit, layer.c.c33 / unit, layer.c.c55 / unit}));
+  std::vector<BottomKernels> out;
+  out.reserve(count);
+  double steps_taken = 0.0;
+  for (std::size_t n = 1; n <= count; ++n) {
+    const double q = 2.0 * fourier::kPi * static_cast<double>(n) / period;
+    Mat2 g{0.0, 0.0, 0.0, 0.0};  // compliance at the bottom: clamped
+    Mat2 t{1.0, 0.0, 0.0, 1.0};  // traction transfer of no thickness
+    for (std::size_t k = 0; k < stack.size(); ++k) {  // welded interfaces: u and tau carry over
+      const double s = q * stack[k].h;
+      const double steps = std::ceil(2.0 * row_norm(m[k]) * s);  // |M step| <= 1/2
+      steps_taken += steps;
+      if (!(steps_taken <= 1e8)) throw gsr::Error::input("stack_kernels: too many steps (stack too thick for its period)");
+      const Mat4 p = propagator(m[k], s / steps);
+      const Mat2 p11 = block(p, 0, 0), p12 = block(p, 0, 2), p21 = block(p, 2, 0), p22 = block(p, 2, 2);
+      for (std::size_t i = 0; i < static_cast<std::size_t>(steps); ++i) {
+        g = inverse(p11 - g * p21) * (g * p22 - p12);
+        t = t * (p21 * g + p22);
+      }
+    }
+    out.push_back(kernels_from_transfer(t));
+  }
+  return out;
+}
+
+std::vector<BottomStress> bottom_stress(const LayerStack& stack, double theta_rad, double F0,
+                                        std::span<const double> x, double window, double period) {
+  check_load(theta_rad, F0, x, window, period);
+  const double decay = decay_length(stack);
+  const std::vector<BottomKernels> kernels = stack_kernels(stack, period, fourier::mode_count(period, decay));
+  return stress_from_kernels(kernels, theta_rad, F0, x, window, period, decay);
 }
 
 }  // namespace gsr::analysis

@@ -10,6 +10,10 @@
 // clamped layer. Isotropic plane strain is C11 = C33 = lambda + 2 mu, C13 = lambda,
 // C55 = mu (isotropic_constants).
 //
+// A stack of such layers (graded elasticity, one set of constants per layer, welded
+// interfaces) is solved by the same recursion run through each layer in turn: section 13 of
+// the doc. Across layers the constants must be in one unit (only all their ratios enter).
+//
 // Reproducibility: plain loops in a fixed order, SLEEF for sin and cos; no libm
 // transcendental reaches a result.
 #pragma once
@@ -49,6 +53,27 @@ std::vector<BottomKernels> orthotropic_kernels(const OrthotropicConstants& c, do
 
 // The windowed bottom stress of the periodic layer (period > 0) at each x.
 std::vector<BottomStress> bottom_stress(const OrthotropicLayer& layer, double theta_rad, double F0,
+                                        std::span<const double> x, double window, double period);
+
+// A stack of layers welded together, listed from the clamped bottom up (the first layer
+// rests on the bottom, the last carries the load); its thickness is the sum of theirs.
+using LayerStack = std::vector<OrthotropicLayer>;
+
+// Throws gsr::Error::input unless the stack has a layer, every thickness is positive and
+// finite and every layer's constants are positive definite.
+void check_stack(const LayerStack& stack);
+
+// The length over which the slowest mode of wavenumber q falls off by exp(-q L) through
+// the stack: the sum of each layer's thickness times its slowest decay rate.
+double decay_length(const LayerStack& stack);
+
+// The bottom kernels of the stack for the modes q_n = 2 pi n / period, n = 1 .. count
+// (each mode swept from the clamped bottom up through every layer). A stack of one layer
+// gives orthotropic_kernels(c, 2 pi h / period, count) to round-off.
+std::vector<BottomKernels> stack_kernels(const LayerStack& stack, double period, std::size_t count);
+
+// The windowed bottom stress of the periodic stack (period > 0) at each x.
+std::vector<BottomStress> bottom_stress(const LayerStack& stack, double theta_rad, double F0,
                                         std::span<const double> x, double window, double period);
 
 }  // namespace gsr::analysis

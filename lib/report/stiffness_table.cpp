@@ -14,6 +14,7 @@
 #include "core/workflow.hpp"
 #include "formats/stiffness_artifact.hpp"
 #include "formats/profile_artifact.hpp"
+#include "report/graded_table.hpp"
 #include "report/packing_table.hpp"
 
 namespace gsr::report {
@@ -163,9 +164,18 @@ std::string stiffness_profile_table(const std::vector<std::filesystem::path>& in
                                     const std::function<void(const std::string&)>& warn) {
   std::ostringstream out;
   std::map<std::string, std::vector<std::vector<std::array<double, 5>>>> by_prep;  // prep -> sample -> band
+  std::map<std::string, GradedInput> graded;
   int bands = 0;
   for (const auto& path : inputs) {
-    const auto in = gsr::formats::open(path, gsr::artifact::kStiffnessType);
+    const auto in = gsr::formats::open_any(path);
+    if (in.format() == gsr::artifact::kProfileType.format) {
+      graded[in.choice("preparation", gsr::kPreparations)].profiles.push_back(gsr::analysis::read_measured_profile(in));
+      continue;
+    }
+    if (in.format() != gsr::artifact::kStiffnessType.format)
+      throw gsr::Error::input("not an input of stiffness-table --bands", {.file = path.string(), .key = "format",
+                                                                          .value = in.format(),
+                                                                          .expected = "gsr.stiffness or gsr.profile"});
     if (bands == 0) {
       bands = static_cast<int>(in.integer("bands"));
       if (bands == 0)
@@ -188,6 +198,7 @@ std::string stiffness_profile_table(const std::vector<std::filesystem::path>& in
     if (!profile.converged) warn(path.string() + ": a polish did not reach its tolerance");
     const double y_lo = profile.y_bottom, h = profile.y_top - profile.y_bottom;
     std::vector<std::array<double, 5>> rows;
+    SampleBands sample;
     for (std::size_t b = 0; b < profile.bands.size(); ++b) {
       const auto& k = profile.bands[b];
       char line[300];
@@ -196,9 +207,17 @@ std::string stiffness_profile_table(const std::vector<std::filesystem::path>& in
                     k.c13 / k.c33, k.c31 / k.c33, k.c55 / k.c33, k.zz_strain, k.grains);
       out << line;
       rows.push_back({k.c33 / p, k.c11 / k.c33, k.c13 / k.c33, k.c55 / k.c33, k.zz_strain});
+      sample.lo.push_back((k.y_lo - y_lo) / h);
+      sample.hi.push_back((k.y_hi - y_lo) / h);
+      sample.c.push_back({k.c11 / p, 0.5 * (k.c13 + k.c31) / p, k.c33 / p, k.c55 / p});
     }
     by_prep[prep].push_back(rows);
+    graded[prep].samples.push_back(sample);
   }
+  if (by_prep.empty())
+    throw gsr::Error::input("stiffness-table --bands: no stiffness artifact among the inputs",
+                            {.file = inputs.front().string(), .key = "inputs", .value = "profiles only",
+                             .expected = "network-stiffness --bands artifacts (and optionally profiles)"});
   out << "\n| preparation | band | samples | C33 / P | C11/C33 | C13/C33 | C55/C33 | strain zz / imposed |\n"
          "|---|---|---|---|---|---|---|---|\n";
   for (const auto& [prep, samples] : by_prep)
@@ -210,6 +229,7 @@ std::string stiffness_profile_table(const std::vector<std::filesystem::path>& in
           << mean_se(col[1]) << " | " << mean_se(col[2]) << " | " << mean_se(col[3]) << " | " << mean_se(col[4])
           << " |\n";
     }
+  out << graded_table(graded);
   return out.str();
 }
 

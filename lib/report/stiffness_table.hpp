@@ -22,7 +22,8 @@ std::string stiffness_table(const std::vector<std::filesystem::path>& inputs,
 
 // The stiffness profile: stiffness artifacts of network-stiffness --bands N (all of one N),
 // per packing and band the constants, then per preparation their mean +- standard error
-// over samples.
+// over samples; with profile-<dir>.h5 files among the inputs, graded elasticity against
+// them (report/graded_table.hpp).
 std::string stiffness_profile_table(const std::vector<std::filesystem::path>& inputs,
                                     const std::function<void(const std::string&)>& warn);
 

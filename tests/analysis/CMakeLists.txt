@@ -1,3 +1,3 @@
-gsr_add_doctest(analysis_tests SOURCES test_elastic_layer.cpp test_orthotropic_layer.cpp test_orthotropic_fit.cpp test_elastic_fit.cpp test_microstructure.cpp test_bootstrap.cpp test_uncertainty.cpp test_verdict.cpp LIBS gsr_analysis NO_FMA_TOO)
+gsr_add_doctest(analysis_tests SOURCES test_elastic_layer.cpp test_orthotropic_layer.cpp test_layer_stack.cpp test_orthotropic_fit.cpp test_elastic_fit.cpp test_microstructure.cpp test_bootstrap.cpp test_uncertainty.cpp test_verdict.cpp LIBS gsr_analysis NO_FMA_TOO)
 gsr_add_doctest(orthotropic_fe_tests SOURCES test_orthotropic_fe.cpp LIBS gsr_analysis Eigen3::Eigen)
 gsr_add_doctest(error_calibration_tests SOURCES test_error_calibration.cpp LIBS gsr_formats gsr_analysis)

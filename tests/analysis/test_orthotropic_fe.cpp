@@ -8,6 +8,9 @@
 // bottom force (the force per length the layer exerts on the bottom, sigma_zz downward,
 // sigma_xz along +x).
 //
+// The same solver with one set of constants per element row checks the stacked layers
+// (graded elasticity) on two very different two-layer media.
+//
 // Checks, for two strongly anisotropic media (one with C11 > C33, one with C33 > C11) and
 // theta = 0 and 45 degrees:
 //  - the bottom reactions balance the point force to round-off;
@@ -61,16 +64,17 @@ struct LayerFE {
     return 2 * ((j < 2 * nz ? j : 0) * cols() + col) + c;
   }
 
-  LayerFE(const OrthotropicConstants& C, int nx_) : nx(nx_), nz(static_cast<int>(std::lround(nx_ * kH / kW))), e(kW / nx_) {
-    // The element stiffness, the same for every (square) element: 3x3 Gauss, exact here (the
-    // integrand is of degree 4 in each coordinate). B maps the 18 nodal displacements to
-    // (e_xx, e_zz, gamma_xz = 2 e_xz); node n = 3 b + a sits at (s, t) = (a - 1, b - 1).
+  // The element stiffness of a square element of side e with constants C: 3x3 Gauss, exact
+  // here (the integrand is of degree 4 in each coordinate). B maps the 18 nodal
+  // displacements to (e_xx, e_zz, gamma_xz = 2 e_xz); node n = 3 b + a sits at (s, t) =
+  // (a - 1, b - 1).
+  static std::array<std::array<double, 18>, 18> element_stiffness(const OrthotropicConstants& C, double e) {
     const std::array<double, 3> gp{-std::sqrt(0.6), 0.0, std::sqrt(0.6)}, gw{5.0 / 9, 8.0 / 9, 5.0 / 9};
     auto L = [](int a, double s) { return a == 0 ? 0.5 * s * (s - 1) : a == 1 ? 1 - s * s : 0.5 * s * (s + 1); };
     auto dL = [](int a, double s) { return a == 0 ? s - 0.5 : a == 1 ? -2 * s : s + 0.5; };
     const double D[3][3] = {{C.c11, C.c13, 0}, {C.c13, C.c33, 0}, {0, 0, C.c55}};
     const double jac = e / 2;  // dx/ds = dz/dt
-    double Ke[18][18] = {};
+    std::array<std::array<double, 18>, 18> Ke{};
     for (int g = 0; g < 3; ++g)
       for (int k = 0; k < 3; ++k) {
         double B[3][18] = {};
@@ -89,8 +93,29 @@ struct LayerFE {
             for (int r = 0; r < 3; ++r)
               for (int s = 0; s < 3; ++s) Ke[p][q] += w * B[r][p] * D[r][s] * B[s][q];
       }
+    return Ke;
+  }
+
+  // The constants of element row ez (z from ez e to (ez + 1) e, downward): those of the
+  // stack's layer (listed from the bottom up) that holds the row; its interfaces must lie on
+  // element boundaries.
+  OrthotropicConstants row_constants(const LayerStack& stack, int ez) const {
+    double below = 0.0;  // height of the current layer's bottom above the clamp
+    const double height = kH - (ez + 0.5) * e;  // the row's centre above the clamp
+    for (const OrthotropicLayer& layer : stack) {
+      const double edge = (below + layer.h) / e;
+      REQUIRE(std::fabs(edge - std::round(edge)) < 1e-9);  // interfaces on element boundaries
+      if (height < below + layer.h) return layer.c;
+      below += layer.h;
+    }
+    FAIL("the stack is thinner than the layer");
+    return {};
+  }
+
+  LayerFE(const LayerStack& stack, int nx_) : nx(nx_), nz(static_cast<int>(std::lround(nx_ * kH / kW))), e(kW / nx_) {
     std::vector<Eigen::Triplet<double>> ff, bf;
-    for (int ez = 0; ez < nz; ++ez)
+    for (int ez = 0; ez < nz; ++ez) {
+      const auto Ke = element_stiffness(row_constants(stack, ez), e);
       for (int ex = 0; ex < nx; ++ex)
         for (int p = 0; p < 18; ++p) {
           const int pi = 2 * ex + (p / 2) % 3, pj = 2 * ez + p / 6;
@@ -100,6 +125,7 @@ struct LayerFE {
             (pj == 2 * nz ? bf : ff).emplace_back(dof(pi, pj, p % 2), dof(qi, qj, q % 2), Ke[p][q]);
           }
         }
+    }
     const int nfree = 2 * cols() * 2 * nz;
     SpMat Kff(nfree, nfree);
     Kff.setFromTriplets(ff.begin(), ff.end());
@@ -178,8 +204,8 @@ struct FeResult {
 };
 constexpr double kTheta[2] = {0.0, 45.0 * kDeg};
 
-FeResult solve(const OrthotropicConstants& C, int nx) {
-  const LayerFE fe(C, nx);  // one factorisation, two load cases
+FeResult solve(const LayerStack& stack, int nx) {
+  const LayerFE fe(stack, nx);  // one factorisation, two load cases
   FeResult r;
   for (int k = 0; k < 2; ++k) {
     const Eigen::VectorXd R = fe.bottom_forces(kTheta[k], 1.0);
@@ -198,7 +224,7 @@ constexpr int kCoarse = 43, kFine = 86;
 TEST_CASE("FE: the bottom reactions balance the point force") {
   for (const auto& C : {kStiffX, kStiffZ})
     for (const int nx : {kCoarse, kFine}) {
-      const FeResult r = solve(C, nx);
+      const FeResult r = solve({{C, kH}}, nx);
       for (int k = 0; k < 2; ++k) {
         INFO("C11 = " << C.c11 << ", nx = " << nx << ", theta = " << kTheta[k] / kDeg);
         // Round-off only: observed <= 4e-12 (it grows with the condition number of K).
@@ -222,7 +248,7 @@ TEST_CASE("FE: the bottom reactions balance the point force") {
 TEST_CASE("FE: the windowed bottom stress converges to the orthotropic theory") {
   const auto x = centres();
   for (const auto& C : {kStiffX, kStiffZ}) {
-    const FeResult coarse = solve(C, kCoarse), fine = solve(C, kFine);
+    const FeResult coarse = solve({{C, kH}}, kCoarse), fine = solve({{C, kH}}, kFine);
     for (int k = 0; k < 2; ++k) {
       const auto theory = bottom_stress(OrthotropicLayer{C, kH}, kTheta[k], 1.0, x, kWindow, kW);
       const double ec = max_diff(coarse.s[k], theory), ef = max_diff(fine.s[k], theory);
@@ -243,7 +269,7 @@ TEST_CASE("FE: the windowed bottom stress converges to the orthotropic theory") 
 TEST_CASE("FE: an orthotropic layer is far from every isotropic one") {
   const auto x = centres();
   for (const auto& C : {kStiffX, kStiffZ}) {
-    const FeResult fine = solve(C, kFine);
+    const FeResult fine = solve({{C, kH}}, kFine);
     for (int k = 0; k < 2; ++k) {
       const double fe_error =
           max_diff(fine.s[k], bottom_stress(OrthotropicLayer{C, kH}, kTheta[k], 1.0, x, kWindow, kW));
@@ -262,6 +288,45 @@ TEST_CASE("FE: an orthotropic layer is far from every isotropic one") {
                     << ", max |FE - isotropic| = " << best << ", FE error " << fe_error);
       CHECK(best > 10 * fe_error);
       CHECK(best > 10 * 1e-4);  // also beyond ten times the asserted FE tolerance
+    }
+  }
+}
+
+namespace {
+
+// Two layers welded together (listed from the bottom up): a soft, horizontally stiff top on
+// a stiff bottom (kStiffX / 5 on kStiffZ: C33 contrast 12.5), and a stiff top on a soft
+// bottom (3 kStiffZ on a near-isotropic layer: contrast 18.75).
+const LayerStack kSoftTop{{kStiffZ, 0.6}, {{0.8, 0.12, 0.2, 0.05}, 0.4}};
+const LayerStack kStiffTop{{{0.5, 0.1, 0.4, 0.3}, 0.7}, {{3.0, 0.9, 7.5, 2.4}, 0.3}};
+
+}  // namespace
+
+// Observed max |FE - theory| over x/h in [-2, 2], both components, F0 = h = 1:
+//   soft top   theta = 0:  6.9e-4 (e = 0.1), 6.7e-5 (e = 0.05), 5.5e-6 (e = 0.025)
+//   soft top   theta = 45: 6.1e-4,           5.7e-5,            4.4e-6
+//   stiff top  theta = 0:  1.5e-5,           1.2e-6,            1.0e-7
+//   stiff top  theta = 45: 1.5e-5,           1.9e-6,            2.5e-7
+// a factor 8 .. 13 per halving, as for one layer: the same asserted factor > 5 and fine-mesh
+// bound 1e-4. The homogeneous theory of either layer alone is 0.075 .. 0.41 away, more than
+// 1000 times the fine FE error: the check tells the stack from its layers.
+TEST_CASE("FE: the windowed bottom stress of two layers converges to the stacked theory") {
+  const auto x = centres();
+  for (const LayerStack* stack : {&kSoftTop, &kStiffTop}) {
+    const FeResult coarse = solve(*stack, kCoarse), fine = solve(*stack, kFine);
+    for (int k = 0; k < 2; ++k) {
+      const auto theory = bottom_stress(*stack, kTheta[k], 1.0, x, kWindow, kW);
+      const double ec = max_diff(coarse.s[k], theory), ef = max_diff(fine.s[k], theory);
+      // Neither layer alone describes the stack: each homogeneous theory is far from the FE.
+      const double lower = max_diff(fine.s[k], bottom_stress(OrthotropicLayer{stack->front().c, kH}, kTheta[k], 1.0, x, kWindow, kW));
+      const double upper = max_diff(fine.s[k], bottom_stress(OrthotropicLayer{stack->back().c, kH}, kTheta[k], 1.0, x, kWindow, kW));
+      INFO("top C33 = " << stack->back().c.c33 << ", theta = " << kTheta[k] / kDeg << ": max |FE - theory| = " << ec
+                        << " (e = 0.1 h), " << ef << " (e = 0.05 h); each layer alone " << lower << ", " << upper);
+      CHECK(ec > 5 * ef);
+      CHECK(ef < 1e-4);
+      CHECK(ef < 0.5 * max_diff(coarse.s[k], fine.s[k]));
+      CHECK(lower > 100 * ef);
+      CHECK(upper > 100 * ef);
     }
   }
 }

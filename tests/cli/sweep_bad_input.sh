@@ -2,7 +2,8 @@
 # The sweep's stages refuse inputs that do not fit (exit 2, a message naming the file and
 # what was expected, nothing written): angle-table given a packing or two fits of one
 # preparation; network-stiffness given a response, two packings or a file that is not an
-# artifact; stiffness-table given a packing, or whole-layer and band artifacts together.
+# artifact; stiffness-table given a packing, whole-layer and band artifacts together, or
+# (--bands) profiles without a band artifact.
 # usage: sweep_bad_input.sh SOURCE_DIR BUILD_DIR
 set -eu
 source "$(dirname "$0")/ci_run_setup.sh" "$1" "$2"
@@ -30,5 +31,8 @@ expect 2 "packing.h5.*not an input of stiffness-table.*gsr.stiffness or gsr.prof
 bands=$(mktemp -d)
 "$N" --in "$R/rain-like/s01/packing.h5" --out "$bands/bands.h5" --bands 1 --clamp 1 --margin 0.5 2>/dev/null
 expect 2 "bands.h5.*attribute 'bands'.*got 1.*expected 0" -- "$T" --in "$R/rain-like/s01/stiffness.h5" "$bands/bands.h5"
+expect 2 "packing.h5.*not an input of stiffness-table --bands.*gsr.stiffness or gsr.profile" -- \
+  "$T" --bands --in "$bands/bands.h5" "$R/rain-like/s01/packing.h5"
+expect 2 "profile-0deg.h5.*no stiffness artifact.*network-stiffness --bands" -- "$T" --bands --in $P
 rm -rf "$bands"
 echo ok
