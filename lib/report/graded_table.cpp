@@ -1,10 +1,13 @@
 #include "report/graded_table.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
 #include "analysis/orthotropic_fit.hpp"
+#include "analysis/uncertainty.hpp"
 #include "core/error.hpp"
 #include "core/workflow.hpp"
 
@@ -30,7 +33,7 @@ analysis::LayerStack stack_of(const SampleBands& bands, double h) {
 SampleBands mean_bands(const std::vector<SampleBands>& samples) {
   if (samples.empty()) throw Error::input("graded elasticity: no stiffness profile");
   const std::size_t n = samples.front().c.size();
-  SampleBands mean{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), std::vector<OrthotropicConstants>(n)};
+  SampleBands mean{0, std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), std::vector<OrthotropicConstants>(n)};
   for (const SampleBands& s : samples) {
     if (s.c.size() != n) throw Error::input("graded elasticity: stiffness profiles of different band counts");
     for (std::size_t b = 0; b < n; ++b) {
@@ -60,16 +63,66 @@ OrthotropicConstants height_average(const LayerStack& stack) {
   return {m.c11 / h, m.c13 / h, m.c33 / h, m.c55 / h};
 }
 
-// Chi2 of profile k against the theory (zz, xz) on its grid.
-ChiSquare chi_of(const MeasuredProfile& p, const std::vector<double>& zz, const std::vector<double>& xz) {
-  ChiSquare chi;
-  analysis::add_residuals(p, zz, xz, chi);
-  return chi;
+// The four media's chi2 on profiles (sorted by direction) with the stiffness profiles of
+// the same samples: fitted homogeneous, height-averaged homogeneous, the mean bands' stack,
+// each sample's own stack (the mean of their predictions).
+constexpr int kMedia = 4;
+struct MediaChi {
+  std::vector<std::array<ChiSquare, kMedia>> by_direction;
+  std::array<ChiSquare, kMedia> all{};
+  std::size_t own = 0;  // samples whose every band is positive definite
+  LayerStack graded;
+  OrthotropicConstants homogeneous{};
+};
+
+MediaChi media_chi(const std::vector<MeasuredProfile>& data, const std::vector<SampleBands>& samples) {
+  MediaChi r;
+  const double h = data.front().h;
+  r.graded = stack_of(mean_bands(samples), h);
+  r.homogeneous = height_average(r.graded);
+  const analysis::OrthotropicFit fit = analysis::fit_orthotropic(data, r.homogeneous);
+  std::vector<LayerStack> own;
+  for (const SampleBands& s : samples)
+    if (std::all_of(s.c.begin(), s.c.end(), analysis::is_positive_definite)) own.push_back(stack_of(s, h));
+  r.own = own.size();
+  analysis::OrthotropicProfiles theory(data);
+  std::vector<double> zz, xz;
+  for (std::size_t d = 0; d < data.size(); ++d) {
+    std::array<ChiSquare, kMedia> chi{};
+    const auto add = [&](int m, const std::vector<double>& a, const std::vector<double>& b) {
+      analysis::add_residuals(data[d], a, b, chi[m]);
+      r.all[m].value += chi[m].value, r.all[m].points += chi[m].points;
+    };
+    theory.evaluate(d, fit.c, zz, xz);
+    add(0, zz, xz);
+    theory.evaluate(d, r.homogeneous, zz, xz);
+    add(1, zz, xz);
+    theory.evaluate(d, r.graded, zz, xz);
+    add(2, zz, xz);
+    if (!own.empty()) {
+      std::vector<double> mean_zz(data[d].x.size(), 0.0), mean_xz(data[d].x.size(), 0.0);
+      for (const LayerStack& stack : own) {
+        theory.evaluate(d, stack, zz, xz);
+        for (std::size_t i = 0; i < zz.size(); ++i) mean_zz[i] += zz[i] / own.size(), mean_xz[i] += xz[i] / own.size();
+      }
+      add(3, mean_zz, mean_xz);
+    }
+    r.by_direction.push_back(chi);
+  }
+  return r;
 }
 
-std::string per_point(const ChiSquare& chi) {
+double per_point(const ChiSquare& chi) { return chi.value / static_cast<double>(chi.points); }
+
+std::string number(double v) {
   char s[32];
-  std::snprintf(s, sizeof s, "%.2f", chi.value / static_cast<double>(chi.points));
+  std::snprintf(s, sizeof s, "%.2f", v);
+  return s;
+}
+
+std::string with_error(double v, double se) {
+  char s[64];
+  std::snprintf(s, sizeof s, "%.2f +- %.2f", v, se);
   return s;
 }
 
@@ -80,72 +133,89 @@ std::string graded_table(const std::map<std::string, GradedInput>& by_preparatio
   bool header = false;
   for (const auto& [prep, input] : by_preparation) {
     if (input.profiles.empty() || input.samples.empty()) continue;
-    std::vector<MeasuredProfile> data = input.profiles;
-    std::sort(data.begin(), data.end(), [](const auto& a, const auto& b) { return a.theta_deg < b.theta_deg; });
-    const double h = data.front().h;
-    const SampleBands mean = mean_bands(input.samples);
-    const LayerStack graded = stack_of(mean, h);
-    const OrthotropicConstants homogeneous = height_average(graded);
-    const analysis::OrthotropicFit fit = analysis::fit_orthotropic(data, homogeneous);
+    std::vector<analysis::SampledProfile> sampled = input.profiles;
+    std::sort(sampled.begin(), sampled.end(),
+              [](const auto& a, const auto& b) { return a.profile.theta_deg < b.profile.theta_deg; });
+    std::vector<MeasuredProfile> data;
+    for (const auto& s : sampled) data.push_back(s.profile);
+    const std::vector<std::int64_t> numbers = analysis::sample_numbers(sampled);
+    std::vector<std::int64_t> band_numbers;
+    for (const SampleBands& s : input.samples) band_numbers.push_back(s.sample);
+    std::sort(band_numbers.begin(), band_numbers.end());
+    if (band_numbers != numbers)
+      throw Error::input("graded elasticity: the stiffness profiles of " + prep + " are not of the profiles' samples (" +
+                         std::to_string(band_numbers.size()) + " stiffness profiles, " +
+                         std::to_string(numbers.size()) + " samples in the profiles)");
+    const MediaChi full = media_chi(data, input.samples);
+    // Delete-one-sample jackknife of the totals and their differences.
+    std::vector<std::array<double, kMedia + 2>> left_out;  // per point: 4 media, graded - average, graded - fitted
+    for (const std::int64_t drop : numbers) {
+      std::vector<std::int64_t> pick;
+      for (const std::int64_t n : numbers)
+        if (n != drop) pick.push_back(n);
+      const auto rest = analysis::resampled(sampled, pick, true);
+      std::vector<SampleBands> bands;
+      for (const SampleBands& s : input.samples)
+        if (s.sample != drop) bands.push_back(s);
+      if (rest.empty() || bands.empty()) continue;
+      const MediaChi m = media_chi(rest, bands);
+      std::array<double, kMedia + 2> v{};
+      for (int k = 0; k < kMedia; ++k) v[k] = m.own == 0 && k == 3 ? 0.0 : per_point(m.all[k]);
+      v[kMedia] = v[2] - v[1];
+      v[kMedia + 1] = v[2] - v[0];
+      left_out.push_back(v);
+    }
+    const auto jackknife = [&](int k) {
+      std::vector<double> values;
+      for (const auto& v : left_out) values.push_back(v[k]);
+      // Calibrated as the error of a mean over samples is (the jackknife of a mean is s / sqrt(n)).
+      return values.size() == numbers.size() ? analysis::jackknife_se(values) * analysis::mean_error_factor(values.size())
+                                             : std::nan("");
+    };
     if (!header) {
       out << "\nGraded elasticity: the stiffness profile as a stack of orthotropic layers (one per band, the "
              "lowest and the highest extended to the bottom and the top, C13 the mean of C13 and C31), "
              "nothing fitted, against the measured profiles; chi2 per point (both components, each point "
-             "weighted by its standard error over samples).\n";
+             "weighted by its standard error over samples). The totals +- their delete-one-sample jackknife "
+             "error (a sample's bands and profile rows left out together, the error bars and the fit redone), "
+             "times the Student factor of a mean over samples, sqrt((n - 1) / (n - 3)).\n";
       header = true;
     }
+    const double h = data.front().h;
     out << "\n" << prep << ", the stack of the bands' means over " << input.samples.size()
         << " samples (layer 1 the lowest; constants in units of P):\n\n"
            "| layer | height / h | C33 / P | C11/C33 | C13/C33 | C55/C33 |\n|---|---|---|---|---|---|\n";
     double below = 0.0;
-    for (std::size_t b = 0; b < graded.size(); ++b) {
-      const auto& c = graded[b].c;
+    for (std::size_t b = 0; b < full.graded.size(); ++b) {
+      const auto& c = full.graded[b].c;
       char row[200];
       std::snprintf(row, sizeof row, "| %zu | %.2f-%.2f | %.1f | %.3f | %.3f | %.3f |\n", b + 1, below / h,
-                    (below + graded[b].h) / h, c.c33, c.c11 / c.c33, c.c13 / c.c33, c.c55 / c.c33);
+                    (below + full.graded[b].h) / h, c.c33, c.c11 / c.c33, c.c13 / c.c33, c.c55 / c.c33);
       out << row;
-      below += graded[b].h;
+      below += full.graded[b].h;
     }
-    {
-      char row[200];
-      std::snprintf(row, sizeof row, "| height average | 0.00-1.00 | %.1f | %.3f | %.3f | %.3f |\n", homogeneous.c33,
-                    homogeneous.c11 / homogeneous.c33, homogeneous.c13 / homogeneous.c33,
-                    homogeneous.c55 / homogeneous.c33);
-      out << row;
-    }
-    // Each sample's own stack (those whose every band is positive definite).
-    std::vector<LayerStack> own;
-    for (const SampleBands& s : input.samples)
-      if (std::all_of(s.c.begin(), s.c.end(), analysis::is_positive_definite)) own.push_back(stack_of(s, h));
+    const OrthotropicConstants& a = full.homogeneous;
+    char row[200];
+    std::snprintf(row, sizeof row, "| height average | 0.00-1.00 | %.1f | %.3f | %.3f | %.3f |\n", a.c33, a.c11 / a.c33,
+                  a.c13 / a.c33, a.c55 / a.c33);
+    out << row;
+    const bool each = full.own > 0;
     out << "\n| direction | points | homogeneous, fitted | homogeneous, height average | graded, mean bands | "
-           "graded, each sample (" << own.size() << " of " << input.samples.size() << ") |\n|---|---|---|---|---|---|\n";
-    analysis::OrthotropicProfiles theory(data);
-    ChiSquare all[4];
-    std::vector<double> zz, xz;
+           "graded, each sample (" << full.own << " of " << input.samples.size() << ") |\n|---|---|---|---|---|---|\n";
     for (std::size_t d = 0; d < data.size(); ++d) {
-      ChiSquare chi[4];
-      theory.evaluate(d, fit.c, zz, xz);
-      chi[0] = chi_of(data[d], zz, xz);
-      theory.evaluate(d, homogeneous, zz, xz);
-      chi[1] = chi_of(data[d], zz, xz);
-      theory.evaluate(d, graded, zz, xz);
-      chi[2] = chi_of(data[d], zz, xz);
-      std::vector<double> mean_zz(data[d].x.size(), 0.0), mean_xz(data[d].x.size(), 0.0);
-      for (const LayerStack& stack : own) {
-        theory.evaluate(d, stack, zz, xz);
-        for (std::size_t i = 0; i < zz.size(); ++i) mean_zz[i] += zz[i] / own.size(), mean_xz[i] += xz[i] / own.size();
-      }
-      if (!own.empty()) chi[3] = chi_of(data[d], mean_zz, mean_xz);
+      const auto& chi = full.by_direction[d];
       out << "| " << direction_tag(data[d].theta_deg) << " | " << chi[0].points;
-      for (int m = 0; m < 4; ++m) {
-        out << " | " << (m == 3 && own.empty() ? "-" : per_point(chi[m]));
-        all[m].value += chi[m].value, all[m].points += chi[m].points;
-      }
+      for (int m = 0; m < kMedia; ++m) out << " | " << (m == 3 && !each ? "-" : number(per_point(chi[m])));
       out << " |\n";
     }
-    out << "| all | " << all[0].points;
-    for (int m = 0; m < 4; ++m) out << " | " << (m == 3 && own.empty() ? "-" : per_point(all[m]));
-    out << " |\n";
+    out << "| all | " << full.all[0].points;
+    for (int m = 0; m < kMedia; ++m)
+      out << " | " << (m == 3 && !each ? "-" : with_error(per_point(full.all[m]), jackknife(m)));
+    out << " |\n\n| " << prep << ": difference of chi2 per point | value +- jackknife error |\n|---|---|\n"
+        << "| graded, mean bands - homogeneous, height average | "
+        << with_error(per_point(full.all[2]) - per_point(full.all[1]), jackknife(kMedia)) << " |\n"
+        << "| graded, mean bands - homogeneous, fitted | "
+        << with_error(per_point(full.all[2]) - per_point(full.all[0]), jackknife(kMedia + 1)) << " |\n";
   }
   return out.str();
 }

@@ -4,11 +4,12 @@
 // bottom stress profiles better than a homogeneous layer does.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
 
-#include "analysis/elastic_fit.hpp"
+#include "analysis/bootstrap.hpp"
 #include "analysis/orthotropic_layer.hpp"
 
 namespace gsr::report {
@@ -17,13 +18,14 @@ namespace gsr::report {
 // fractions of the packing's height (0 the bottom, 1 the top) and its constants in units of
 // P, C13 the symmetric part (C13 + C31) / 2 of the measurement.
 struct SampleBands {
+  std::int64_t sample = 0;  // the packing's sample number
   std::vector<double> lo, hi;
   std::vector<analysis::OrthotropicConstants> c;
 };
 
 struct GradedInput {
-  std::vector<SampleBands> samples;                // all of one band count
-  std::vector<analysis::MeasuredProfile> profiles;  // one per direction, any order
+  std::vector<SampleBands> samples;                 // all of one band count
+  std::vector<analysis::SampledProfile> profiles;  // one per direction, any order, of the same samples
 };
 
 // The stack of a stiffness profile for a layer of thickness h: one layer per band, the
@@ -39,7 +41,12 @@ SampleBands mean_bands(const std::vector<SampleBands>& samples);
 // all of four media: a homogeneous layer fitted to the profiles (the three ratios), a
 // homogeneous layer of the stack's height-averaged constants, the stack of the mean bands,
 // and each sample's own stack with the predicted profiles averaged over the samples (a
-// sample with a band that is not positive definite left out, and counted).
+// sample with a band that is not positive definite left out, and counted). The totals and
+// their differences come with the delete-one-sample jackknife error (a sample's bands and
+// profile rows left out together, the error bars those of the remaining samples, the fit
+// redone), times the Student factor of a mean over samples (the jackknife of a mean is
+// s / sqrt(n); docs/error-calibration.md); the stiffness profiles' samples must be the
+// profiles' samples.
 std::string graded_table(const std::map<std::string, GradedInput>& by_preparation);
 
 }  // namespace gsr::report

@@ -169,7 +169,8 @@ std::string stiffness_profile_table(const std::vector<std::filesystem::path>& in
   for (const auto& path : inputs) {
     const auto in = gsr::formats::open_any(path);
     if (in.format() == gsr::artifact::kProfileType.format) {
-      graded[in.choice("preparation", gsr::kPreparations)].profiles.push_back(gsr::analysis::read_measured_profile(in));
+      gsr::analysis::ProfileForFit profile = gsr::analysis::read_profile_for_fit(path);
+      graded[profile.preparation].profiles.push_back(std::move(profile.sampled));
       continue;
     }
     if (in.format() != gsr::artifact::kStiffnessType.format)
@@ -198,7 +199,7 @@ std::string stiffness_profile_table(const std::vector<std::filesystem::path>& in
     if (!profile.converged) warn(path.string() + ": a polish did not reach its tolerance");
     const double y_lo = profile.y_bottom, h = profile.y_top - profile.y_bottom;
     std::vector<std::array<double, 5>> rows;
-    SampleBands sample;
+    SampleBands sample{.sample = r.sample};
     for (std::size_t b = 0; b < profile.bands.size(); ++b) {
       const auto& k = profile.bands[b];
       char line[300];
