@@ -9,7 +9,7 @@
 //         with the half-step velocity, what LAMMPS fix nve/sphere does) | gear-trapezoid
 //         (Gear with the trapezoid tangential spring, an option of the engine's law)
 // Law and parameters: lammps_deck_params(packing) (k_n, k_t, gamma_n, dt = t_c/50,
-// ContactParams::lammps_hooke_history), skin 0.2 (run_bench.sh's SKIN default).
+// ContactCoefficients::lammps_hooke_history), skin 0.2 (run_bench.sh's SKIN default).
 // Prints: gsr_ns_per_particle_step N=<mobile> phase=<phase> value=<ns>
 // with ns = wall time of the timed window / (mobile grains * NRUN), and on stderr a
 // diagnostic line ending in digest=<FNV-1a of the final state's bits>.

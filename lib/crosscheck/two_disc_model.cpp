@@ -201,7 +201,7 @@ double TwoDiscModel::normal_force_rate(const PairKinematics& k) const {
   // the normal law's stiffness, c' its dashpot's slope and
   // v_n' = (a_1 - a_0) . n + dv . n' = f_n / m_eff + (dv . t)^2 / distance,
   // f_n' = -k v_n + c' v_n^2 - c v_n'.
-  const dem::ContactParams& p = setup_.contact;
+  const dem::ContactCoefficients& p = setup_.contact;
   const double r0 = setup_.radius[0], r1 = setup_.radius[1];
   const double vn_rate = k.fn_raw / m_eff_ + k.vt_centres * k.vt_centres / k.distance;
   const double stiffness = dem::normal_stiffness(p, k.delta, r0, r1);
@@ -215,7 +215,7 @@ void TwoDiscModel::events(Mode m, const double* y, double* g) const {
   g[0] = k.delta;
   if (m.regime == Regime::apart) return;
   g[1] = k.fn_raw;
-  const dem::ContactParams& p = setup_.contact;
+  const dem::ContactCoefficients& p = setup_.contact;
   if (m.regime == Regime::stick) {
     const double cap = p.mu * (1.0 + kCapHysteresis) * k.fn_raw;
     g[2] = cap - p.k_t * y[kXi];
@@ -249,7 +249,7 @@ Mode TwoDiscModel::enter_contact(double* y) const {
 
 Mode TwoDiscModel::enter_stick(double xi, double* y) const {
   y[kXi] = xi;
-  const dem::ContactParams& p = setup_.contact;
+  const dem::ContactCoefficients& p = setup_.contact;
   const PairKinematics k = kinematics(y);
   const double cap = p.mu * k.fn_raw;
   for (int s : {+1, -1}) {
@@ -262,7 +262,7 @@ Mode TwoDiscModel::enter_stick(double xi, double* y) const {
 }
 
 Mode TwoDiscModel::transition(Mode m, const int* fired, double* y) const {
-  const dem::ContactParams& p = setup_.contact;
+  const dem::ContactCoefficients& p = setup_.contact;
   // Contact opening or closing first: it decides whether the other events mean anything.
   if (fired[0]) {
     if (m.regime == Regime::apart) return enter_contact(y);

@@ -29,7 +29,7 @@ struct DiscState {
 // Initial condition at t = 0 and the law. Disc 0 plays the engine's i, disc 1 its j
 // (the normal points from 0 to 1). A contact present at t = 0 starts with xi = 0.
 struct TwoDiscSetup {
-  dem::ContactParams contact;
+  dem::ContactCoefficients contact;
   double density = 1.0;  // 2D: m = density pi R^2, I = m R^2 / 2 (as dem/state.cpp)
   std::array<double, 2> radius{};
   std::array<DiscState, 2> disc{};

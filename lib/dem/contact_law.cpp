@@ -39,7 +39,7 @@
 //   from centre j; a = R - delta/2 (default: the arms sum to |x_j - x_i|, so each contact
 //   conserves angular momentum to round-off) or a = R (LAMMPS).
 //
-// The spring integration (ContactParams::tangential_spring), with v_t(t+h) the velocity of
+// The spring integration (ContactCoefficients::tangential_spring), with v_t(t+h) the velocity of
 // this force evaluation (the predicted one for Gear, see integrator.cpp):
 //   rectangle (default): s(t+h) = s(t) + h v_t(t+h), first order in h;
 //   trapezoid:           s(t+h) = s(t) + h (v_t(t) + v_t(t+h)) / 2, second order, with
@@ -156,11 +156,11 @@ inline LawResult<V> contact_law(const LawConstants& p, V nx, V ny, V delta, V r_
   return contact_law_tangential<V, Law>(p, nx, ny, h);
 }
 
-LawConstants law_constants(const ContactParams& p) { return {p.k_n, p.k_t, p.mu}; }
+LawConstants law_constants(const ContactCoefficients& p) { return {p.k_n, p.k_t, p.mu}; }
 
 }  // namespace
 
-void ContactParams::validate() const {
+void ContactCoefficients::validate() const {
   auto bad = [](const std::string& key, double v, const std::string& expected) {
     throw Error::input("invalid contact parameter",
                        {"", "contact." + key, std::to_string(v), expected});
@@ -184,9 +184,9 @@ void ContactParams::validate() const {
                             std::to_string(NormalLaws::size)});
 }
 
-ContactParams ContactParams::lammps_hooke_history(double k_n, double k_t, double mu,
+ContactCoefficients ContactCoefficients::lammps_hooke_history(double k_n, double k_t, double mu,
                                                   double m_eff_min) {
-  ContactParams p;
+  ContactCoefficients p;
   p.k_n = k_n;
   p.k_t = k_t;
   p.mu = mu;
@@ -204,41 +204,41 @@ double effective_mass(double m_i, bool fixed_i, double m_j, bool fixed_j) {
   return m_i * m_j / (m_i + m_j);
 }
 
-double damping_coefficient(const ContactParams& p, double m_eff) {
+double damping_coefficient(const ContactCoefficients& p, double m_eff) {
   if (p.damping == DampingModel::lammps_single) return m_eff * p.gamma_n;
   return 2.0 * p.zeta * std::sqrt(p.k_n * m_eff);
 }
 
-double damping_ratio(const ContactParams& p, double m_eff) {
+double damping_ratio(const ContactCoefficients& p, double m_eff) {
   return damping_coefficient(p, m_eff) / (2.0 * std::sqrt(p.k_n * m_eff));
 }
 
-double elastic_normal_force(const ContactParams& p, double delta, double r_i, double r_j) {
+double elastic_normal_force(const ContactCoefficients& p, double delta, double r_i, double r_j) {
   return with_normal_law(p.normal_law, [&]<class Law>() { return Law::force(p.k_n, delta, r_i, r_j); });
 }
 
-double normal_stiffness(const ContactParams& p, double delta, double r_i, double r_j) {
+double normal_stiffness(const ContactCoefficients& p, double delta, double r_i, double r_j) {
   return with_normal_law(p.normal_law, [&]<class Law>() { return Law::stiffness(p.k_n, delta, r_i, r_j); });
 }
 
-double elastic_energy(const ContactParams& p, double delta, double r_i, double r_j) {
+double elastic_energy(const ContactCoefficients& p, double delta, double r_i, double r_j) {
   return with_normal_law(p.normal_law, [&]<class Law>() { return Law::energy(p.k_n, delta, r_i, r_j); });
 }
 
-double normal_dashpot(const ContactParams& p, double c, double delta, double r_i, double r_j) {
+double normal_dashpot(const ContactCoefficients& p, double c, double delta, double r_i, double r_j) {
   return with_normal_law(p.normal_law, [&]<class Law>() { return Law::dashpot(c, delta, r_i, r_j); });
 }
 
-double tangential_stiffness(const ContactParams& p, double delta, double r_i, double r_j) {
+double tangential_stiffness(const ContactCoefficients& p, double delta, double r_i, double r_j) {
   return with_tangential_law(p.tangential_law, [&]<class Law>() { return Law::stiffness(p.k_t, delta, r_i, r_j); });
 }
 
-double tangential_stiffness_slope(const ContactParams& p, double delta, double r_i, double r_j) {
+double tangential_stiffness_slope(const ContactCoefficients& p, double delta, double r_i, double r_j) {
   return with_tangential_law(p.tangential_law,
                              [&]<class Law>() { return Law::stiffness_slope(p.k_t, delta, r_i, r_j); });
 }
 
-double normal_dashpot_slope(const ContactParams& p, double c, double delta, double r_i, double r_j) {
+double normal_dashpot_slope(const ContactCoefficients& p, double c, double delta, double r_i, double r_j) {
   return with_normal_law(p.normal_law, [&]<class Law>() { return Law::dashpot_slope(c, delta, r_i, r_j); });
 }
 
@@ -262,7 +262,7 @@ decltype(auto) with_flags(F&& f, bool first, Flags... rest) {
 // the CVODE models (crosscheck/packing_model.cpp, two_disc_model.cpp) integrate
 // d xi/dt = v_t exactly, the continuous-time law both rules approximate.
 template <class F>
-decltype(auto) with_law_switches(const ContactParams& p, F&& f) {
+decltype(auto) with_law_switches(const ContactCoefficients& p, F&& f) {
   return with_law(NormalLaws{}, p.normal_law, [&]<class Normal>() {
     return with_law(TangentialLaws{}, p.tangential_law, [&]<class Spring>() {
       return with_law(TangentialRules{}, static_cast<std::uint8_t>(p.tangential_spring), [&]<class Rule>() {
@@ -279,12 +279,12 @@ decltype(auto) with_law_switches(const ContactParams& p, F&& f) {
 }
 
 template <class Law>
-void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const ContactArrays& a,
+void accumulate(const ContactCoefficients& p, std::vector<ContactRecord>& pairs, const ContactArrays& a,
                 double dt_inc, ContactEvents& ev);
 
 }  // namespace
 
-ContactForce evaluate_contact(const ContactParams& p, double nx, double ny, double delta,
+ContactForce evaluate_contact(const ContactCoefficients& p, double nx, double ny, double delta,
                               double r_i, double r_j, double dvx, double dvy, double w_i,
                               double w_j, double dt_inc, ContactRecord& rec) {
   const double touched = rec.touching ? 1.0 : 0.0;
@@ -300,7 +300,7 @@ ContactForce evaluate_contact(const ContactParams& p, double nx, double ny, doub
   return {r.fx, r.fy, r.torque_i, r.torque_j, r.f_n, r.f_t};
 }
 
-void accumulate_contact_forces(const ContactParams& p, std::vector<ContactRecord>& pairs,
+void accumulate_contact_forces(const ContactCoefficients& p, std::vector<ContactRecord>& pairs,
                                const ContactArrays& a, double dt_inc, ContactEvents& ev) {
   with_law_switches(p, [&]<class Law>() {
     accumulate<Law>(p, pairs, a, dt_inc, ev);
@@ -429,7 +429,7 @@ inline void law_tangential_on_pairs(const LawConstants& law, BlockArrays& b, std
 }
 
 template <class Law>
-void accumulate(const ContactParams& p, std::vector<ContactRecord>& pairs, const ContactArrays& a,
+void accumulate(const ContactCoefficients& p, std::vector<ContactRecord>& pairs, const ContactArrays& a,
                 double dt_inc, ContactEvents& ev) {
   const LawConstants law = law_constants(p);
   std::size_t touching = 0, sliding = 0;

@@ -38,7 +38,7 @@ enum class TangentialSpring {
   trapezoid,  // xi += h (v_t(t) + v_t(t+h)) / 2, v_t(t) kept per contact: second order
 };
 
-struct ContactParams {
+struct ContactCoefficients {
   double k_n = 0.0;  // normal stiffness
   double k_t = 0.0;  // tangential stiffness
   double mu = 0.5;   // Coulomb friction coefficient (static = dynamic)
@@ -80,7 +80,7 @@ struct ContactParams {
 
   // The law of the LAMMPS reference deck (pair gran/hooke/history, bench/lammps/in.rl):
   // gamma_n = 2 sqrt(k_n / m_eff_min), dashpot not clipped, Coulomb on |total|, arm R.
-  static ContactParams lammps_hooke_history(double k_n, double k_t, double mu,
+  static ContactCoefficients lammps_hooke_history(double k_n, double k_t, double mu,
                                             double m_eff_min);
 };
 
@@ -88,22 +88,22 @@ struct ContactParams {
 // grain has the mobile grain's mass (fixed-fixed pairs never interact).
 double effective_mass(double m_i, bool fixed_i, double m_j, bool fixed_j);
 // Normal viscous coefficient c of a pair of reduced mass m_eff.
-double damping_coefficient(const ContactParams& p, double m_eff);
+double damping_coefficient(const ContactCoefficients& p, double m_eff);
 // Damping ratio c / (2 sqrt(k_n m_eff)) of that pair.
-double damping_ratio(const ContactParams& p, double m_eff);
+double damping_ratio(const ContactCoefficients& p, double m_eff);
 
 // The elastic normal force, its stiffness d/d delta, its energy and its dashpot by the law
 // p.normal_law, for the evaluators that choose the law at run time (the contact loop
 // chooses it at compile time).
-double elastic_normal_force(const ContactParams& p, double delta, double r_i, double r_j);
-double normal_stiffness(const ContactParams& p, double delta, double r_i, double r_j);
-double elastic_energy(const ContactParams& p, double delta, double r_i, double r_j);
+double elastic_normal_force(const ContactCoefficients& p, double delta, double r_i, double r_j);
+double normal_stiffness(const ContactCoefficients& p, double delta, double r_i, double r_j);
+double elastic_energy(const ContactCoefficients& p, double delta, double r_i, double r_j);
 // The dashpot coefficient at overlap delta of a pair of coefficient c, and its slope.
-double normal_dashpot(const ContactParams& p, double c, double delta, double r_i, double r_j);
-double normal_dashpot_slope(const ContactParams& p, double c, double delta, double r_i, double r_j);
+double normal_dashpot(const ContactCoefficients& p, double c, double delta, double r_i, double r_j);
+double normal_dashpot_slope(const ContactCoefficients& p, double c, double delta, double r_i, double r_j);
 // The tangential spring's stiffness k_t(delta) by the law p.tangential_law, and its slope.
-double tangential_stiffness(const ContactParams& p, double delta, double r_i, double r_j);
-double tangential_stiffness_slope(const ContactParams& p, double delta, double r_i, double r_j);
+double tangential_stiffness(const ContactCoefficients& p, double delta, double r_i, double r_j);
+double tangential_stiffness_slope(const ContactCoefficients& p, double delta, double r_i, double r_j);
 
 // One candidate pair of the neighbour list with its contact history. Ordered by (i, j),
 // i < j. The history (tangential spring, sliding flag) lives as long as the discs touch.
@@ -141,7 +141,7 @@ struct ContactForce {
 // (dvx, dvy) = v_j - v_i, w = angular velocities, dt_inc = time over which the spring is
 // advanced. Updates rec.xi and rec.sliding (and rec.vt_previous for the trapezoid law, which
 // reads rec.touching: 0 marks the contact's first evaluation). rec.touching is left as it is.
-ContactForce evaluate_contact(const ContactParams& p, double nx, double ny, double delta,
+ContactForce evaluate_contact(const ContactCoefficients& p, double nx, double ny, double delta,
                               double r_i, double r_j, double dvx, double dvy, double w_i,
                               double w_j, double dt_inc, ContactRecord& rec);
 
@@ -166,7 +166,7 @@ struct ContactEvents {
 // Applies the law to every candidate pair in ascending (i, j) order, accumulating forces
 // and torques; opens and closes contacts (history reset on opening). Throws
 // gsr::Error::internal if two centres coincide.
-void accumulate_contact_forces(const ContactParams& p, std::vector<ContactRecord>& pairs,
+void accumulate_contact_forces(const ContactCoefficients& p, std::vector<ContactRecord>& pairs,
                                const ContactArrays& a, double dt_inc, ContactEvents& ev);
 
 }  // namespace gsr::dem

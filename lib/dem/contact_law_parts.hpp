@@ -63,7 +63,7 @@ inline PairGeometry<V> pair_geometry(V dx, V dy, V r_i, V r_j) {
   return g;
 }
 
-// The lever arm from a centre to the contact point, as a part of a law (ContactParams::
+// The lever arm from a centre to the contact point, as a part of a law (ContactCoefficients::
 // lever, in the enum's order): R - delta/2 (the arms sum to |x_j - x_i|) or R.
 struct MidpointArm {
   static constexpr double slope = -0.5;  // d arm / d delta, for the static Jacobian
@@ -86,7 +86,7 @@ inline double lever_arm(bool midpoint, double radius, double delta) {
 inline double lever_arm_slope(bool midpoint) { return midpoint ? MidpointArm::slope : RadiusArm::slope; }
 
 // The update of the tangential spring over a step h from the tangential velocity v_t of
-// this evaluation (ContactParams::tangential_spring, in the enum's order); contact_law.cpp
+// this evaluation (ContactCoefficients::tangential_spring, in the enum's order); contact_law.cpp
 // states both rules. keeps_velocity: the rule reads v_t(t), which the record then keeps.
 struct RectangleRule {
   static constexpr std::string_view name = "rectangle";
@@ -227,17 +227,17 @@ struct LawList {
   static constexpr std::size_t size = sizeof...(Laws);
 };
 
-// The laws by index: ContactParams::normal_law is the position in this list (0, the
+// The laws by index: ContactCoefficients::normal_law is the position in this list (0, the
 // default, is kept out of artifacts, so the first entry stays the linear spring).
 using NormalLaws = LawList<LinearSpring, HertzSpring>;
 using LeverArms = LawList<MidpointArm, RadiusArm>;
 using TangentialRules = LawList<RectangleRule, TrapezoidRule>;
-// ContactParams::tangential_law is the position in this list (0, the default, is kept out
+// ContactCoefficients::tangential_law is the position in this list (0, the default, is kept out
 // of artifacts).
 using TangentialLaws = LawList<LinearTangential, MindlinTangential>;
 
 // f.template operator()<Part>() for the part at `index` of a LawList. An index past the
-// list calls nothing (and returns a value-initialised result): ContactParams::validate
+// list calls nothing (and returns a value-initialised result): ContactCoefficients::validate
 // and the model's reader refuse such an index before any force is computed.
 template <class F, class... Laws>
 decltype(auto) with_law(LawList<Laws...>, std::uint8_t index, F&& f) {

@@ -24,7 +24,7 @@
 namespace gsr::dem {
 
 struct EngineParams {
-  ContactParams contact;
+  ContactCoefficients contact;
   double density = 1.0;  // 2D density: m = density * pi * R^2
   double gravity = 1.0;  // g along -y, on mobile discs only
   double dt = 0.0;       // time step (see timestep.hpp: dt = t_c / n)
@@ -39,7 +39,7 @@ struct EngineParams {
   // Throws gsr::Error::input naming the key.
   void validate() const;
 
-  // The model's parameters by name (ContactParams::visit has the protocol); the blow-up
+  // The model's parameters by name (ContactCoefficients::visit has the protocol); the blow-up
   // guard is not part of the model.
   template <class V>
   void visit(V& v) {

@@ -46,7 +46,7 @@ bool NeighborList::needs_rebuild(const ParticleState& s) const {
   return false;
 }
 
-void NeighborList::rebuild(ParticleState& s, const Box& box, const ContactParams& p) {
+void NeighborList::rebuild(ParticleState& s, const Box& box, const ContactCoefficients& p) {
   const std::size_t n = s.size();
   ++rebuilds_;
   double* x = s.x[0].data();

@@ -23,7 +23,7 @@ class NeighborList {
   bool needs_rebuild(const ParticleState& s) const;
   // Wraps x into [0, W) (positions q[0] only), rebuilds the candidate pairs and merges the
   // contact history of pairs present before. New pairs get their damping coefficient from p.
-  void rebuild(ParticleState& s, const Box& box, const ContactParams& p);
+  void rebuild(ParticleState& s, const Box& box, const ContactCoefficients& p);
 
   std::vector<ContactRecord>& pairs() { return pairs_; }
   const std::vector<ContactRecord>& pairs() const { return pairs_; }

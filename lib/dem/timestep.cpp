@@ -173,7 +173,7 @@ double stability_limit(Scheme scheme, VerletVelocity vv, double zeta) {
   return limit;
 }
 
-StabilityMargin stability_margin(const ContactParams& p, Scheme scheme, VerletVelocity vv,
+StabilityMargin stability_margin(const ContactCoefficients& p, Scheme scheme, VerletVelocity vv,
                                  double m_min, double m_max, double dt) {
   // Normal modes: the damping ratio depends on m_eff only for lammps_single, so sample
   // the range of pair masses there; otherwise the lightest pair binds.
@@ -211,7 +211,7 @@ StabilityMargin stability_margin(const ContactParams& p, Scheme scheme, VerletVe
   return worst;
 }
 
-void check_time_step(const ContactParams& p, Scheme scheme, VerletVelocity vv, double m_min,
+void check_time_step(const ContactCoefficients& p, Scheme scheme, VerletVelocity vv, double m_min,
                      double m_max, double dt) {
   const StabilityMargin s = stability_margin(p, scheme, vv, m_min, m_max, dt);
   if (s.omega_h > s.limit) {

@@ -55,10 +55,10 @@ struct StabilityMargin {
   bool tangential = false;
   double dt_max = 0.0;   // the largest dt this mode allows
 };
-StabilityMargin stability_margin(const ContactParams& p, Scheme scheme, VerletVelocity vv,
+StabilityMargin stability_margin(const ContactCoefficients& p, Scheme scheme, VerletVelocity vv,
                                  double m_min, double m_max, double dt);
 // Throws gsr::Error::input (key "dt") if dt is above the limit of the binding mode.
-void check_time_step(const ContactParams& p, Scheme scheme, VerletVelocity vv, double m_min,
+void check_time_step(const ContactCoefficients& p, Scheme scheme, VerletVelocity vv, double m_min,
                      double m_max, double dt);
 
 }  // namespace gsr::dem

@@ -202,7 +202,7 @@ DeckParams lammps_deck_params(const Packing& p, double gravity, double kappa, do
   d.gamma_n = 2.0 * std::sqrt(d.k_n / d.m_eff_min);
   d.t_c = pi * std::sqrt(d.m_eff_min / d.k_n);
   d.dt = d.t_c / steps_per_tc;
-  d.contact = ContactParams::lammps_hooke_history(d.k_n, d.k_t, mu, d.m_eff_min);
+  d.contact = ContactCoefficients::lammps_hooke_history(d.k_n, d.k_t, mu, d.m_eff_min);
   return d;
 }
 

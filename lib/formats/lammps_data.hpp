@@ -34,7 +34,7 @@ LammpsData read_lammps_data(const std::string& path);
 // with m_eff_min = pi R_min^2 / 2, t_c = pi sqrt(m_eff_min / k_n), dt = t_c / steps_per_tc.
 struct DeckParams {
   double pressure = 0, k_n = 0, k_t = 0, gamma_n = 0, m_eff_min = 0, t_c = 0, dt = 0;
-  ContactParams contact;  // ContactParams::lammps_hooke_history
+  ContactCoefficients contact;  // ContactCoefficients::lammps_hooke_history
 };
 DeckParams lammps_deck_params(const Packing& p, double gravity = 1.0, double kappa = 1000.0,
                               double kt_ratio = 0.5, double mu = 0.5, double r_min = 0.5,

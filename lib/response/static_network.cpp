@@ -30,7 +30,7 @@ struct ContactGeometry {
 };
 
 ContactGeometry geometry(const StaticNetwork::Contact& c, const StaticState& s, std::size_t k,
-                         const std::vector<double>& radius, const dem::ContactParams& p) {
+                         const std::vector<double>& radius, const dem::ContactCoefficients& p) {
   ContactGeometry g;
   const double r_i = radius[c.i], r_j = radius[c.j];
   const dem::PairGeometry<double> pg = dem::pair_geometry(s.x[c.j] - s.x[c.i] + c.shift, s.y[c.j] - s.y[c.i], r_i, r_j);

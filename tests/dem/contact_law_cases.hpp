@@ -58,7 +58,7 @@ struct CaseExpected {
 
 struct LawCase {
   std::string name, why;
-  ContactParams params;  // switches and constants; the damping choice below
+  ContactCoefficients params;  // switches and constants; the damping choice below
   double density = 1.0;
   std::string damping_kind;  // "c", "zeta" or "gamma_n"
   double damping_value = 0.0;

@@ -19,8 +19,8 @@ namespace {
 
 // Dyadic numbers so that sticking loads are exact: each evaluation adds
 // k_t * v_t * dt = 512 * 1 * 2^-10 = 0.5 to |f_t|; f_n = 1024 * 2^-6 = 16, mu f_n = 8.
-ContactParams coulomb_params() {
-  ContactParams p;
+ContactCoefficients coulomb_params() {
+  ContactCoefficients p;
   p.k_n = 1024.0;
   p.k_t = 512.0;
   p.mu = 0.5;
@@ -51,7 +51,7 @@ TEST_CASE("Coulomb: sticks below mu f_n, slides at exactly mu f_n, spring trunca
       {"reversal unloads elastically", 40, 1, 7.5, false, 7.5 / 512.0},
       {"reversal to the opposite cap", 40, 33, 8.0, true, 8.0 / 512.0},
   };
-  const ContactParams p = coulomb_params();
+  const ContactCoefficients p = coulomb_params();
   for (const LoadCase& c : cases) {
     CAPTURE(c.name);
     ContactRecord rec;
@@ -75,12 +75,12 @@ TEST_CASE("Coulomb: sticks below mu f_n, slides at exactly mu f_n, spring trunca
 }
 
 TEST_CASE("Trapezoid spring: h (v_t(t) + v_t(t+h)) / 2, the rectangle rule at the first evaluation") {
-  ContactParams p = coulomb_params();
+  ContactCoefficients p = coulomb_params();
   p.mu = 100.0;  // no slip
   p.tangential_spring = TangentialSpring::trapezoid;
   const double dt = 0x1.0p-10, delta = 0x1.0p-6;
   ContactRecord rec, rect;  // rect: the same velocities under the rectangle law
-  ContactParams r = p;
+  ContactCoefficients r = p;
   r.tangential_spring = TangentialSpring::rectangle;
   // j above i (n = +y), t = (-1, 0): v_t = -dvx. Dyadic velocities: every sum is exact.
   double expected = 0.0, expected_rect = 0.0, v_before = 0.0;
@@ -108,7 +108,7 @@ TEST_CASE("Trapezoid spring: h (v_t(t) + v_t(t+h)) / 2, the rectangle rule at th
 }
 
 TEST_CASE("Trapezoid spring: after a slip the next step starts from the capped spring and the slipping v_t") {
-  ContactParams p = coulomb_params();  // cap mu f_n = 8, |xi| <= 1/64
+  ContactCoefficients p = coulomb_params();  // cap mu f_n = 8, |xi| <= 1/64
   p.tangential_spring = TangentialSpring::trapezoid;
   const double dt = 0x1.0p-10, delta = 0x1.0p-6;
   ContactRecord rec;
@@ -132,7 +132,7 @@ TEST_CASE("Trapezoid spring: after a slip the next step starts from the capped s
 }
 
 TEST_CASE("Coulomb cap uses the total normal force by default, k_n delta on request") {
-  ContactParams p = coulomb_params();
+  ContactCoefficients p = coulomb_params();
   p.zeta = 0.5;  // dashpot on
   const double delta = 0x1.0p-6, vn = -0.1;  // closing: dashpot adds to the repulsion
   ContactRecord a, b;
@@ -148,7 +148,7 @@ TEST_CASE("Coulomb cap uses the total normal force by default, k_n delta on requ
 }
 
 TEST_CASE("Normal force: clipped at zero by default, attractive dashpot when unclipped") {
-  ContactParams p = coulomb_params();
+  ContactCoefficients p = coulomb_params();
   p.zeta = 1.0;
   ContactRecord r;
   r.damping = damping_coefficient(p, 1.0);  // 2 sqrt(1024) = 64
@@ -165,12 +165,12 @@ TEST_CASE("Effective mass and damping coefficients") {
   CHECK(effective_mass(2.0, false, 2.0, false) == 1.0);
   CHECK(effective_mass(2.0, true, 3.0, false) == 3.0);  // fixed grain: the mobile one's mass
   CHECK(effective_mass(2.0, false, 3.0, true) == 2.0);
-  ContactParams p;
+  ContactCoefficients p;
   p.k_n = 100.0;
   p.zeta = 0.5;
   CHECK(damping_coefficient(p, 4.0) == doctest::Approx(2.0 * 0.5 * 20.0));
   CHECK(damping_ratio(p, 4.0) == doctest::Approx(0.5));
-  const ContactParams l = ContactParams::lammps_hooke_history(100.0, 50.0, 0.5, 1.0);
+  const ContactCoefficients l = ContactCoefficients::lammps_hooke_history(100.0, 50.0, 0.5, 1.0);
   CHECK(l.gamma_n == doctest::Approx(20.0));
   CHECK(damping_ratio(l, 1.0) == doctest::Approx(1.0));  // critical for the smallest pair
   CHECK(damping_ratio(l, 4.0) == doctest::Approx(2.0));  // overdamped for heavier pairs
@@ -179,7 +179,7 @@ TEST_CASE("Effective mass and damping coefficients") {
 TEST_CASE("Newton's third law and angular momentum balance per contact") {
   std::mt19937_64 g(42);
   auto u = [&] { return test::uniform(g); };
-  ContactParams p;
+  ContactCoefficients p;
   p.k_n = 1000.0;
   p.k_t = 700.0;
   p.mu = 0.5;
@@ -250,7 +250,7 @@ namespace {
 // time (lib/dem/contact_law.cpp at ce9381f, scalar, pair after pair), frozen here as the
 // reference, with the trapezoid spring written out in the same scalar style: the engine's
 // loop must reproduce them bit for bit.
-ContactForce frozen_law(const ContactParams& p, double nx, double ny, double delta, double r_i,
+ContactForce frozen_law(const ContactCoefficients& p, double nx, double ny, double delta, double r_i,
                         double r_j, double dvx, double dvy, double w_i, double w_j,
                         double dt_inc, bool first, ContactRecord& c) {
   const bool mid = p.lever == LeverArm::overlap_midpoint;
@@ -297,7 +297,7 @@ ContactForce frozen_law(const ContactParams& p, double nx, double ny, double del
 // A pair-by-pair loop with the engine's order of sums, the law of one pair given: `law`
 // (nx, ny, delta, r_i, r_j, dvx, dvy, w_i, w_j, dt_inc, first, record) -> ContactForce.
 template <class Law>
-void pair_by_pair_loop(const ContactParams& p, std::vector<ContactRecord>& pairs, const ContactArrays& a,
+void pair_by_pair_loop(const ContactCoefficients& p, std::vector<ContactRecord>& pairs, const ContactArrays& a,
                        double dt_inc, ContactEvents& ev, const Law& law) {
   std::uint32_t cur = ~0u;
   double fxi = 0.0, fyi = 0.0, tqi = 0.0;
@@ -347,7 +347,7 @@ void pair_by_pair_loop(const ContactParams& p, std::vector<ContactRecord>& pairs
   flush();
 }
 
-void frozen_loop(const ContactParams& p, std::vector<ContactRecord>& pairs, const ContactArrays& a,
+void frozen_loop(const ContactCoefficients& p, std::vector<ContactRecord>& pairs, const ContactArrays& a,
                  double dt_inc, ContactEvents& ev) {
   pair_by_pair_loop(p, pairs, a, dt_inc, ev,
                     [&](double nx, double ny, double delta, double r_i, double r_j, double dvx, double dvy,
@@ -357,7 +357,7 @@ void frozen_loop(const ContactParams& p, std::vector<ContactRecord>& pairs, cons
 }
 
 // The same loop on evaluate_contact, the one-pair entry point, for any law of the lists.
-void one_pair_loop(const ContactParams& p, std::vector<ContactRecord>& pairs, const ContactArrays& a,
+void one_pair_loop(const ContactCoefficients& p, std::vector<ContactRecord>& pairs, const ContactArrays& a,
                    double dt_inc, ContactEvents& ev) {
   pair_by_pair_loop(p, pairs, a, dt_inc, ev,
                     [&](double nx, double ny, double delta, double r_i, double r_j, double dvx, double dvy,
@@ -435,9 +435,9 @@ struct LoopRun {
   ContactEvents ev, rev;
   int differ = 0;
 };
-using ReferenceLoop = void (*)(const ContactParams&, std::vector<ContactRecord>&, const ContactArrays&, double,
+using ReferenceLoop = void (*)(const ContactCoefficients&, std::vector<ContactRecord>&, const ContactArrays&, double,
                                ContactEvents&);
-LoopRun run_against(const ContactParams& p, const PairScene& scene, ReferenceLoop reference) {
+LoopRun run_against(const ContactCoefficients& p, const PairScene& scene, ReferenceLoop reference) {
   const std::size_t n = scene.x.size();
   LoopRun r{scene.pairs, scene.pairs, {}, {}, 0};
   std::vector<double> fx(n, 0.25), fy(n, -0.5), tq(n, 0.0);
@@ -465,7 +465,7 @@ TEST_CASE("The contact loop (two pairs at a time) reproduces the frozen scalar l
   for (std::size_t npairs : {1u, 2u, 3u, 127u, 128u, 129u, 600u}) {
     const PairScene scene = pair_scene(npairs, g);
     for (int variant = 0; variant < 16; ++variant) {
-      ContactParams p;
+      ContactCoefficients p;
       p.k_n = 1000.0;
       p.k_t = 500.0;
       p.mu = 0.3;
@@ -507,7 +507,7 @@ TEST_CASE("The contact loop reproduces evaluate_contact pair after pair for ever
     for (std::uint8_t normal = 0; normal < NormalLaws::size; ++normal)
       for (std::uint8_t tangential = 0; tangential < TangentialLaws::size; ++tangential)
         for (int variant = 0; variant < 4; ++variant) {
-          ContactParams p;
+          ContactCoefficients p;
           p.k_n = 1000.0;
           p.k_t = 500.0;
           p.mu = 0.3;
@@ -537,7 +537,7 @@ TEST_CASE("Coincident disc centres in the contact loop are a blow-up error") {
   pairs[0].j = 1;
   pairs[1].i = 1;
   pairs[1].j = 2;  // same centre as disc 1
-  ContactParams p;
+  ContactCoefficients p;
   p.k_n = 1000.0;
   p.k_t = 500.0;
   const ContactArrays a{x.data(), y.data(), v.data(), v.data(), v.data(),

@@ -54,7 +54,7 @@ struct PairList {
     pairs.push_back(record_of(c, static_cast<std::uint32_t>(x.size())));
     add_discs(c);
   }
-  ContactEvents run(const ContactParams& p, double dt_inc) {
+  ContactEvents run(const ContactCoefficients& p, double dt_inc) {
     fx.assign(x.size(), 0.0);
     fy.assign(x.size(), 0.0);
     tq.assign(x.size(), 0.0);
@@ -112,7 +112,7 @@ void check_events(const ContactEvents& got, const ContactEvents& want) {
 std::vector<std::vector<const LawCase*>> groups() {
   std::vector<std::vector<const LawCase*>> g;
   auto same_law = [](const LawCase& a, const LawCase& b) {
-    const ContactParams &p = a.params, &q = b.params;
+    const ContactCoefficients &p = a.params, &q = b.params;
     return p.k_n == q.k_n && p.k_t == q.k_t && p.mu == q.mu && p.clip_normal == q.clip_normal &&
            p.coulomb == q.coulomb && p.lever == q.lever && p.tangential_spring == q.tangential_spring &&
            p.normal_law == q.normal_law && p.tangential_law == q.tangential_law &&

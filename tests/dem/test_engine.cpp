@@ -309,7 +309,7 @@ TEST_CASE("The skin test sees a disc that moved, in a block of 256 discs or in t
     s.y[0][i] = 1.1 * double(i / 100);
   }
   const Box box{200.0};
-  ContactParams c;
+  ContactCoefficients c;
   c.k_n = 1000.0;
   NeighborList nl(0.2);
   nl.rebuild(s, box, c);

@@ -63,7 +63,7 @@ void check_law() {
   // The run-time dispatch reaches this law.
   const auto index = normal_law_index(Law::name);
   REQUIRE(index.has_value());
-  ContactParams p;
+  ContactCoefficients p;
   p.k_n = k_n;
   p.normal_law = *index;
   CHECK(elastic_normal_force(p, 3e-3, 0.5, 0.7) == Law::force(k_n, 3e-3, 0.5, 0.7));
@@ -92,7 +92,7 @@ TEST_CASE("the normal laws: the linear spring first, names unique, an index past
   CHECK(names.size() == NormalLaws::size);
   CHECK(normal_law_name(NormalLaws::size).empty());
   CHECK(!normal_law_index("hookean").has_value());
-  ContactParams p;
+  ContactCoefficients p;
   p.k_n = 1.0;
   p.normal_law = NormalLaws::size;
   try {
@@ -132,7 +132,7 @@ void check_tangential_law() {
     }
   const auto index = part_index(TangentialLaws{}, Law::name);
   REQUIRE(index.has_value());
-  ContactParams p;
+  ContactCoefficients p;
   p.k_t = k_t;
   p.tangential_law = *index;
   CHECK(tangential_stiffness(p, 3e-3, 0.5, 0.7) == Law::stiffness(k_t, 3e-3, 0.5, 0.7));
