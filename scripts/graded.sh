@@ -65,9 +65,9 @@ main=$(tag_of "${settings%% *}")
       / the stack of the bands. means over / { split($0, w, ","); prep = w[1]; top = "" }
       /^\| [0-9]+ \| [0-9.]+-1\.00 \|/ { top = trim($4) }
       /^\| all \|/ { all = trim($4) " | " trim($5) " | " trim($6) " | " trim($7) }
-      /^\| graded, mean bands - homogeneous, height average \|/ { average = trim($3) }
+      /^\| graded, mean bands - homogeneous, height average \|/ { average = trim($3) " (" trim($4) ")" }
       /^\| graded, mean bands - homogeneous, fitted \|/ {
-        printf "| %s | %s | %s | %s | %s | %s |\n", tag, prep, top, all, average, trim($3) }
+        printf "| %s | %s | %s | %s | %s | %s (%s) |\n", tag, prep, top, all, average, trim($3), trim($4) }
     ' FS='|' "$out/$tag.md"
   done
 } > "$out/graded.md.tmp"

@@ -120,6 +120,19 @@ std::string number(double v) {
   return s;
 }
 
+// A difference of chi2 per point judged as docs/error-calibration.md judges a comparison:
+// beyond 2 errors from 0 it is decided (the distance rounded to 0.1, as printed).
+std::string judged(double difference, double se) {
+  const double errors = std::nearbyint(difference / se * 10.0) / 10.0;
+  const char* word = !(std::isfinite(errors)) ? "undecided (no error)"
+                     : errors < -2.0          ? "graded lower"
+                     : errors > 2.0           ? "graded higher"
+                                              : "undecided";
+  char s[96];
+  std::snprintf(s, sizeof s, "%+.1f errors: %s", errors, word);
+  return s;
+}
+
 std::string with_error(double v, double se) {
   char s[64];
   std::snprintf(s, sizeof s, "%.2f +- %.2f", v, se);
@@ -211,11 +224,13 @@ std::string graded_table(const std::map<std::string, GradedInput>& by_preparatio
     out << "| all | " << full.all[0].points;
     for (int m = 0; m < kMedia; ++m)
       out << " | " << (m == 3 && !each ? "-" : with_error(per_point(full.all[m]), jackknife(m)));
-    out << " |\n\n| " << prep << ": difference of chi2 per point | value +- jackknife error |\n|---|---|\n"
-        << "| graded, mean bands - homogeneous, height average | "
-        << with_error(per_point(full.all[2]) - per_point(full.all[1]), jackknife(kMedia)) << " |\n"
-        << "| graded, mean bands - homogeneous, fitted | "
-        << with_error(per_point(full.all[2]) - per_point(full.all[0]), jackknife(kMedia + 1)) << " |\n";
+    const double to_average = per_point(full.all[2]) - per_point(full.all[1]);
+    const double to_fitted = per_point(full.all[2]) - per_point(full.all[0]);
+    out << " |\n\n| " << prep << ": difference of chi2 per point | value +- jackknife error | verdict |\n|---|---|---|\n"
+        << "| graded, mean bands - homogeneous, height average | " << with_error(to_average, jackknife(kMedia)) << " | "
+        << judged(to_average, jackknife(kMedia)) << " |\n"
+        << "| graded, mean bands - homogeneous, fitted | " << with_error(to_fitted, jackknife(kMedia + 1)) << " | "
+        << judged(to_fitted, jackknife(kMedia + 1)) << " |\n";
   }
   return out.str();
 }

@@ -45,8 +45,9 @@ SampleBands mean_bands(const std::vector<SampleBands>& samples);
 // their differences come with the delete-one-sample jackknife error (a sample's bands and
 // profile rows left out together, the error bars those of the remaining samples, the fit
 // redone), times the Student factor of a mean over samples (the jackknife of a mean is
-// s / sqrt(n); docs/error-calibration.md); the stiffness profiles' samples must be the
-// profiles' samples.
+// s / sqrt(n); docs/error-calibration.md), and each difference with its verdict: beyond 2
+// errors from 0 "graded lower" or "graded higher", else "undecided". The stiffness
+// profiles' samples must be the profiles' samples.
 std::string graded_table(const std::map<std::string, GradedInput>& by_preparation);
 
 }  // namespace gsr::report

@@ -105,7 +105,21 @@ TEST_CASE("Graded table: the known stack predicts its own profiles, a homogeneou
   CHECK(std::stod(all[3]) > 100.0);  // the height-averaged homogeneous layer: far off
   CHECK(std::stod(all[2]) < std::stod(all[3]));  // a fit does better than the average
   CHECK(table.find("graded, each sample (3 of 4)") != std::string::npos);
-  CHECK(std::stod(all[5]) > 1.0);  // the two good samples' own stack is another medium
+  CHECK(std::stod(all[5]) > 1.0);  // the three good samples' own stack is another medium
+  // The broken sample moves the mean bands: the jackknife leaves the difference undecided.
+  CHECK(table.find("errors: undecided |") != std::string::npos);
+}
+
+TEST_CASE("Graded table: four samples of one stack decide against the homogeneous layer") {
+  GradedInput input;
+  for (std::int64_t n = 1; n <= 4; ++n) input.samples.push_back(known_bands(n));
+  input.profiles = profiles_of(gsr::report::stack_of(known_bands(1), 2.0));
+  const std::string table = gsr::report::graded_table({{"grain-by-grain", input}});
+  INFO(table);
+  // Leaving a sample out keeps the stack (every sample has it): graded stays at 0 while the
+  // height average stays far off, so the difference is decided.
+  CHECK(table.find("| graded, mean bands - homogeneous, height average | -") != std::string::npos);
+  CHECK(table.find("errors: graded lower |") != std::string::npos);
 }
 
 TEST_CASE("Graded table: stiffness profiles of other samples than the profiles' are refused") {
