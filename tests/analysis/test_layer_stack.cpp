@@ -11,6 +11,7 @@
 
 #include "analysis/orthotropic_layer.hpp"
 #include "core/error.hpp"
+#include "stress_difference.hpp"
 
 using namespace gsr::analysis;
 
@@ -25,13 +26,6 @@ std::vector<double> grid() {
   std::vector<double> x;
   for (int k = -40; k <= 40; ++k) x.push_back(0.05 * k);
   return x;
-}
-
-double max_diff(const std::vector<BottomStress>& a, const std::vector<BottomStress>& b) {
-  double d = 0;
-  for (std::size_t k = 0; k < a.size(); ++k)
-    d = std::max({d, std::fabs(a[k].sigma_zz - b[k].sigma_zz), std::fabs(a[k].sigma_xz - b[k].sigma_xz)});
-  return d;
 }
 
 }  // namespace

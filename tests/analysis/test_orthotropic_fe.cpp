@@ -28,6 +28,7 @@
 
 #include "analysis/elastic_layer.hpp"
 #include "analysis/orthotropic_layer.hpp"
+#include "stress_difference.hpp"
 
 using namespace gsr::analysis;
 
@@ -188,13 +189,6 @@ std::vector<double> centres() {
   std::vector<double> x;
   for (int k = -20; k <= 20; ++k) x.push_back(0.1 * k);
   return x;
-}
-
-double max_diff(const std::vector<BottomStress>& a, const std::vector<BottomStress>& b) {
-  double d = 0;
-  for (std::size_t k = 0; k < a.size(); ++k)
-    d = std::max({d, std::fabs(a[k].sigma_zz - b[k].sigma_zz), std::fabs(a[k].sigma_xz - b[k].sigma_xz)});
-  return d;
 }
 
 // The FE window means of both load angles on one mesh, and the total bottom force.
