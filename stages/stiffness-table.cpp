@@ -4,7 +4,8 @@
 // table per packing and, per preparation, the ratios C11/C33, C13/C33, C55/C33 (mean +-
 // standard error over samples) that orthotropic elasticity takes (docs/elastic-theory.md,
 // section 11), and the chi2 per point of the profiles it predicts with them. --bands: the
-// stiffness profile of network-stiffness --bands artifacts instead.
+// stiffness profile of network-stiffness --bands artifacts instead, and with profiles
+// graded elasticity against them (report/graded_table.hpp).
 #include <iostream>
 
 #include "report/stiffness_table.hpp"
@@ -20,7 +21,7 @@ int main(int argc, char** argv) {
                               .needs_output = false,
                               .add_options = [&](auto& o) {
                                 o.add_options()("bands", gsr::stage::po::bool_switch(&bands),
-                                                "the stiffness profile (inputs: network-stiffness --bands artifacts)");
+                                                "the stiffness profile (inputs: network-stiffness --bands artifacts; with profiles: graded elasticity)");
                               },
                               .example = "stiffness-table --in runs/paper/*/s0*/stiffness.h5"};
   return gsr::stage::run(argc, argv, spec, [&](gsr::stage::Context& ctx) {
