@@ -62,7 +62,15 @@ void OrthotropicProfiles::evaluate(std::size_t k, const LayerStack& stack, std::
     throw Error::input("graded elasticity: the layers add up to " + std::to_string(h) + ", the profile's h is " +
                        std::to_string(p.h));
   const std::size_t nmax = fourier::mode_count(p.period, decay_length(stack));
-  synthesize(k, stack_kernels(stack, p.period, nmax), zz, xz);
+  // As for one layer: the profiles of one preparation share the stack's kernels.
+  const auto same_layer = [](const OrthotropicLayer& a, const OrthotropicLayer& b) {
+    return a.h == b.h && a.c.c11 == b.c.c11 && a.c.c13 == b.c.c13 && a.c.c33 == b.c.c33 && a.c.c55 == b.c.c55;
+  };
+  StackKernels& cache = stack_cache_;
+  if (!(cache.period == p.period && cache.kernels.size() == nmax &&
+        std::equal(stack.begin(), stack.end(), cache.stack.begin(), cache.stack.end(), same_layer)))
+    cache = {p.period, stack, stack_kernels(stack, p.period, nmax)};
+  synthesize(k, cache.kernels, zz, xz);
 }
 
 void OrthotropicProfiles::synthesize(std::size_t k, const std::vector<BottomKernels>& kernels, std::vector<double>& zz,

@@ -36,9 +36,15 @@ class OrthotropicProfiles {
     OrthotropicConstants c{};
     std::vector<BottomKernels> kernels;
   };
+  struct StackKernels {
+    double period = 0.0;
+    LayerStack stack;
+    std::vector<BottomKernels> kernels;
+  };
   const std::vector<MeasuredProfile>& data_;
   std::vector<fourier::PeriodicGrid> grids_;  // one per profile
-  Kernels cache_;  // of the last medium evaluated
+  Kernels cache_;             // of the last medium evaluated
+  StackKernels stack_cache_;  // of the last stack evaluated
 };
 
 struct OrthotropicFit {

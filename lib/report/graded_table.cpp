@@ -173,7 +173,8 @@ std::string graded_table(const std::map<std::string, GradedInput>& by_preparatio
       if (rest.empty() || bands.empty()) continue;
       const MediaChi m = media_chi(rest, bands);
       std::array<double, kMedia + 2> v{};
-      for (int k = 0; k < kMedia; ++k) v[k] = m.own == 0 && k == 3 ? 0.0 : per_point(m.all[k]);
+      // Without a positive definite sample the last medium has no total: no error either.
+      for (int k = 0; k < kMedia; ++k) v[k] = m.own == 0 && k == 3 ? std::nan("") : per_point(m.all[k]);
       v[kMedia] = v[2] - v[1];
       v[kMedia + 1] = v[2] - v[0];
       left_out.push_back(v);
