@@ -4,8 +4,7 @@
 # gg-ratio-surface-contact, then RUNS/gg-ratio.md with their numbers side by side and each
 # report's verdicts on the paper's "typically 10 % larger" (agrees / undecided / disagrees).
 # The two workflows share their rain-like keys, so the second takes the first's rain-like
-# packings (copied when its parameter files for them are the same bytes) instead of
-# recomputing them.
+# packings (scripts/share-packings.sh) instead of recomputing them.
 # usage: scripts/gg-ratio.sh RUNS BUILD   (from Makefile.pipeline: make gg-ratio)
 set -euo pipefail
 [ $# = 2 ] || { echo "usage: $0 RUNS BUILD" >&2; exit 2; }
@@ -20,26 +19,7 @@ pipeline() { make -f Makefile.pipeline --no-print-directory RUNS="$runs" BUILD="
 
 pipeline report WORKFLOW=$a
 pipeline plan WORKFLOW=$b > /dev/null
-same=1
-for f in prepare-rain-like.yaml equilibrate.yaml; do
-  cmp -s "$runs/$a/params/$f" "$runs/$b/params/$f" || same=0
-done
-if [ $same = 1 ]; then
-  # The samples the second plan lists, copied with their modification times (cp -p): to
-  # make a copy is then as old as the file the first workflow's make wrote, so it is out
-  # of date exactly when that one was, and what was made from an older copy is not redone.
-  samples=$(sed -n 's/^PLAN_SAMPLES := //p' "$runs/$b/plan.mk")
-  for s in $samples; do
-    for kind in deposit packing; do
-      src="$runs/$a/rain-like/$s/$kind.h5" dst="$runs/$b/rain-like/$s/$kind.h5"
-      [ -f "$dst" ] && cmp -s "$src" "$dst" && [ ! "$src" -nt "$dst" ] && continue
-      mkdir -p "$(dirname "$dst")"
-      cp -p "$src" "$dst.tmp" && mv "$dst.tmp" "$dst"
-    done
-  done
-else
-  echo "gg-ratio: the rain-like parameters of $a and $b differ; $b computes its own rain-like packings"
-fi
+scripts/share-packings.sh "$runs/$a" "$runs/$b" rain-like
 pipeline report WORKFLOW=$b
 
 rows() {  # quantity|preparation|measured of the "Paper vs measured" table

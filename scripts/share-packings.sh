@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Copies the packings one run has made into another run whose plan asks for the same ones:
+# for each PREPARATION whose parameter files (params/prepare-P.yaml and params/equilibrate.yaml)
+# are the same bytes in both runs, the samples TO's plan lists that FROM has. Both runs must
+# be planned (make plan WORKFLOW=...). Samples are derived from the seed and the sample's
+# number alone, so the copy is the packing TO would compute (its golden lists check that).
+# usage: scripts/share-packings.sh FROM_RUNDIR TO_RUNDIR PREPARATION...
+set -euo pipefail
+[ $# -ge 3 ] || { echo "usage: $0 FROM_RUNDIR TO_RUNDIR PREPARATION..." >&2; exit 2; }
+from=$1 to=$2; shift 2
+for f in "$from/plan.mk" "$to/plan.mk"; do
+  [ -f "$f" ] || { echo "share-packings: $f: no such file (plan the workflow first)" >&2; exit 2; }
+done
+samples=$(sed -n 's/^PLAN_SAMPLES := //p' "$to/plan.mk")
+for prep in "$@"; do
+  same=1
+  for f in prepare-$prep.yaml equilibrate.yaml; do
+    cmp -s "$from/params/$f" "$to/params/$f" || same=0
+  done
+  if [ $same = 0 ]; then
+    echo "share-packings: the $prep parameters of $from and $to differ; $to computes its own $prep packings"
+    continue
+  fi
+  copied=0
+  for s in $samples; do
+    for kind in deposit packing; do
+      src="$from/$prep/$s/$kind.h5" dst="$to/$prep/$s/$kind.h5"
+      [ -f "$src" ] || continue
+      # cp -p keeps the modification time: the copy is then as old as the file FROM's make
+      # wrote, so it is out of date exactly when that one is, and what was made from an
+      # older copy is not redone.
+      [ -f "$dst" ] && cmp -s "$src" "$dst" && [ ! "$src" -nt "$dst" ] && continue
+      mkdir -p "$(dirname "$dst")"
+      cp -p "$src" "$dst.tmp" && mv "$dst.tmp" "$dst"
+      copied=$((copied + 1))
+    done
+  done
+  echo "share-packings: $prep: $copied files copied from $from to $to"
+done
