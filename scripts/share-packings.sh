@@ -26,12 +26,15 @@ for prep in "$@"; do
     for kind in deposit packing; do
       src="$from/$prep/$s/$kind.h5" dst="$to/$prep/$s/$kind.h5"
       [ -f "$src" ] || continue
-      # cp -p keeps the modification time: the copy is then as old as the file FROM's make
-      # wrote, so it is out of date exactly when that one is, and what was made from an
-      # older copy is not redone.
       [ -f "$dst" ] && cmp -s "$src" "$dst" && [ ! "$src" -nt "$dst" ] && continue
       mkdir -p "$(dirname "$dst")"
       cp -p "$src" "$dst.tmp" && mv "$dst.tmp" "$dst"
+      # The copy keeps FROM's modification time (cp -p), so it is out of date when FROM's
+      # file is (a newer program), but no older than TO's parameter files, which are the
+      # same bytes and may have just been written by TO's plan.
+      for f in "$to/params/prepare-$prep.yaml" "$to/params/equilibrate.yaml"; do
+        [ "$f" -nt "$dst" ] && touch -r "$f" "$dst"
+      done
       copied=$((copied + 1))
     done
   done
