@@ -4,7 +4,7 @@
 # each) and -hertz (the Hertz-Mindlin law), then RUNS/contact-law.md with their packings, elastic constants and GG / RL
 # ratios side by side, every number and verdict as its own report or stiffness table
 # states it. contact-law-base takes the packings of gg-ratio-drop and gg-held-no-release
-# that it shares with them, where those runs exist (scripts/share-packings.sh).
+# that it shares with them, where those runs exist (scripts/share-artifacts.sh).
 # usage: scripts/contact-law.sh RUNS BUILD   (from Makefile.pipeline: make contact-law)
 set -euo pipefail
 [ $# = 2 ] || { echo "usage: $0 RUNS BUILD" >&2; exit 2; }
@@ -20,7 +20,7 @@ for w in $workflows; do
   pipeline plan WORKFLOW=$w > /dev/null
   if [ $w = contact-law-base ]; then
     for from in gg-ratio-drop gg-held-no-release; do
-      [ -f "$runs/$from/plan.mk" ] && scripts/share-packings.sh "$runs/$from" "$runs/$w" rain-like grain-by-grain
+      [ -f "$runs/$from/plan.mk" ] && scripts/share-artifacts.sh "$runs/$from" "$runs/$w" rain-like grain-by-grain
     done
   fi
   pipeline study WORKFLOW=$w

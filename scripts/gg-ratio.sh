@@ -4,7 +4,7 @@
 # gg-ratio-surface-contact, then RUNS/gg-ratio.md with their numbers side by side and each
 # report's verdicts on the paper's "typically 10 % larger" (agrees / undecided / disagrees).
 # The two workflows share their rain-like keys, so the second takes the first's rain-like
-# packings (scripts/share-packings.sh) instead of recomputing them.
+# packings (scripts/share-artifacts.sh) instead of recomputing them.
 # usage: scripts/gg-ratio.sh RUNS BUILD   (from Makefile.pipeline: make gg-ratio)
 set -euo pipefail
 [ $# = 2 ] || { echo "usage: $0 RUNS BUILD" >&2; exit 2; }
@@ -19,7 +19,7 @@ pipeline() { make -f Makefile.pipeline --no-print-directory RUNS="$runs" BUILD="
 
 pipeline report WORKFLOW=$a
 pipeline plan WORKFLOW=$b > /dev/null
-scripts/share-packings.sh "$runs/$a" "$runs/$b" rain-like
+scripts/share-artifacts.sh "$runs/$a" "$runs/$b" rain-like
 pipeline report WORKFLOW=$b
 
 rows() {  # quantity|preparation|measured of the "Paper vs measured" table

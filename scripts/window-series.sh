@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# The coarse-graining window's effect on what a workflow's report concludes: the workflow's
+# report again at each window width ell / d (coarse_grain.window_over_mean_diameter), from
+# the run's own packings and responses (scripts/share-artifacts.sh; only coarse-grain,
+# elastic-fit and report run), then OUT/window-series.md with the GG / RL ratios, their
+# verdicts and the fits' chi2 against ell / d (docs/results-response.md).
+# usage: scripts/window-series.sh RUNS BUILD WORKFLOW OUT "WINDOWS"
+#   (from Makefile.pipeline: make window-series WORKFLOW=W WINDOWS="3.75 7.5 15")
+set -euo pipefail
+[ $# = 5 ] || { echo "usage: $0 RUNS BUILD WORKFLOW OUT \"WINDOWS\"" >&2; exit 2; }
+runs=$1 build=$2 w=$3 out=$4 windows=$5
+case " ${MAKEFLAGS-} " in
+  " "n*|*" -n "*|*" --just-print "*|*" --dry-run "*)
+    echo "window-series: would make the report of $w at ell / d = $windows in $out"; exit 0;;
+esac
+[ -f "$runs/$w/report.md" ] || { echo "window-series: no $runs/$w/report.md; make it first: make -f Makefile.pipeline report WORKFLOW=$w" >&2; exit 2; }
+for l in $windows; do
+  awk -v l="$l" 'BEGIN { exit !(l ~ /^[0-9]+([.][0-9]+)?$/ && l > 0) }' ||
+    { echo "window-series: WINDOWS: '$l' is not a window width ell / d (a number > 0)" >&2; exit 2; }
+done
+pipeline() { make -f Makefile.pipeline --no-print-directory BUILD="$build" SKIP_BUILD=1 WORKFLOW="$w" "$@"; }
+preps=$(sed -n 's/^PLAN_PREPARATIONS := //p' "$runs/$w/plan.mk")
+for l in $windows; do
+  r="$out/ell-$l"
+  pipeline plan RUNS="$r" SET="coarse_grain.window_over_mean_diameter=$l" > /dev/null
+  scripts/share-artifacts.sh "$runs/$w" "$r/$w" $preps
+  pipeline report RUNS="$r" SET="coarse_grain.window_over_mean_diameter=$l"
+done
+
+# From a report: the GG / RL claim rows (direction, estimator, ratio, first word of the verdict).
+ratio() {
+  awk -F' [|] ' -v d="$2" -v e="$3" '/^## The paper.s GG \/ RL claim/ {on = 1; next} /^## / {on = 0}
+    on && substr($1, 3) == d && $2 ~ "^" e { split($5, v, " "); x = v[1]; if (x == "not") x = "fit rejected"; print $3 " (" x ")"; exit }' "$1"
+}
+# The chi2/dof of a preparation's orthotropic fit over all directions.
+chi2() {
+  awk -F' [|] ' -v p="$2" '/^## Paper vs measured/ {on = 1; next} /^## / {on = 0}
+    on && substr($1, 3) == "orthotropic C55 / C33, all directions" && $2 == p { match($4, /chi2\/dof [0-9.]+/); print substr($4, RSTART + 9, RLENGTH - 9) }' "$1"
+}
+{
+  echo "# The coarse-graining window: workflow \`$w\`"
+  echo
+  echo "The report of \`$w\` at each window width ell / d (its packings and responses; calibrated errors and verdicts"
+  echo "as the reports state them: agrees = 1.1 and not 1, undecided = both, disagrees = not 1.1; fit rejected = GG's"
+  echo "orthotropic fit is rejected, not judged)."
+  echo
+  echo "| ell / d | 0 deg, raw maximum | 0 deg, orthotropic curve | 45 deg, raw maximum | 45 deg, orthotropic curve | orthotropic chi2/dof, GG | orthotropic chi2/dof, RL |"
+  echo "|---|---|---|---|---|---|---|"
+  for l in $windows; do
+    f="$out/ell-$l/$w/report.md"
+    echo "| $l | $(ratio "$f" "0 deg" raw) | $(ratio "$f" "0 deg" maximum) | $(ratio "$f" "45 deg" raw) | $(ratio "$f" "45 deg" maximum) | $(chi2 "$f" grain-by-grain) | $(chi2 "$f" rain-like) |"
+  done
+} > "$out/window-series.md.tmp" && mv "$out/window-series.md.tmp" "$out/window-series.md"
+cat "$out/window-series.md"
