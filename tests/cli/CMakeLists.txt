@@ -138,6 +138,7 @@ add_test(NAME cli.make.clean-asks
 add_test(NAME cli.make.help COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/make_help.sh ${CMAKE_SOURCE_DIR})
 # make status: done, stale and missing per stage kind as make sees them; runs nothing.
 add_test(NAME cli.make.status COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/make_status.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+add_test(NAME cli.make.window-series COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window_series.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 # SAMPLES=, PREPARATIONS=, DIRECTIONS=, SET= through the plan: what make reruns, and back.
 add_test(NAME cli.make.subsets-overrides
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/make_subsets_overrides.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
@@ -270,7 +271,7 @@ add_test(NAME fixture.ci-study
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ci_study_fixture.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
                  ${CMAKE_BINARY_DIR}/test-fixtures)
 set_tests_properties(fixture.ci-study PROPERTIES FIXTURES_SETUP ci_study TIMEOUT 300)
-gsr_uses_ci_study(golden.detects-changes cli.make.status cli.make.subsets-overrides cli.artifact.flip-sweep cli.artifact.resealed-values cli.artifact.schema-sweep
+gsr_uses_ci_study(golden.detects-changes cli.make.status cli.make.window-series cli.make.subsets-overrides cli.artifact.flip-sweep cli.artifact.resealed-values cli.artifact.schema-sweep
                   cli.stage.outputs-never-inputs cli.pipeline.disk-full cli.report.bad-input cli.sweep.bad-input)
 gsr_label_tests()
 add_test(NAME cli.stage-run.eta COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stage_run_eta.sh ${CMAKE_SOURCE_DIR})
