@@ -9,10 +9,9 @@
 set -euo pipefail
 [ $# = 2 ] || { echo "usage: $0 RUNS BUILD" >&2; exit 2; }
 workflows="contact-law-base contact-law-mu0.3 contact-law-mu1 contact-law-kt0.7 contact-law-hertz"
-case " ${MAKEFLAGS-} " in
-  " "n*|*" -n "*|*" --just-print "*|*" --dry-run "*)
-    echo "contact-law: would make the studies of $workflows and $1/contact-law.md"; exit 0;;
-esac
+if scripts/is-dry-run.sh; then
+  echo "contact-law: would make the studies of $workflows and $1/contact-law.md"; exit 0
+fi
 runs=$1 build=$2
 pipeline() { make -f Makefile.pipeline --no-print-directory RUNS="$runs" BUILD="$build" SKIP_BUILD=1 "$@"; }
 
@@ -20,7 +19,7 @@ for w in $workflows; do
   pipeline plan WORKFLOW=$w > /dev/null
   if [ $w = contact-law-base ]; then
     for from in gg-ratio-drop gg-held-no-release; do
-      [ -f "$runs/$from/plan.mk" ] && scripts/share-artifacts.sh "$runs/$from" "$runs/$w" rain-like grain-by-grain
+      [ -f "$runs/$from/plan.mk" ] && scripts/share-artifacts.sh "$runs/$from" "$runs/$w" "$build/bin" rain-like grain-by-grain
     done
   fi
   pipeline study WORKFLOW=$w
@@ -30,7 +29,13 @@ done
 # without the bootstrap's bias (stated in the report).
 measured() {
   awk -F' [|] ' -v q="$2" -v p="$3" '/^## Paper vs measured/ {on = 1; next} /^## / {on = 0}
-    on && substr($1, 3) == q && $2 == p { v = $4; sub(/ \(bias [^)]*\)/, "", v); sub(/ \([0-9]+ samples\)/, "", v); print v }' "$1"
+    on && substr($1, 3) == q && $2 == p { v = $4; sub(/ \(bias [^)]*\)/, "", v); sub(/ \([0-9]+ samples\)/, "", v)
+      sub(/, chi2\/dof [0-9.]+/, "", v); print v }' "$1"
+}
+# The chi2/dof of a preparation's orthotropic fit over all directions.
+chi2() {
+  awk -F' [|] ' -v p="$2" '/^## Paper vs measured/ {on = 1; next} /^## / {on = 0}
+    on && substr($1, 3) == "orthotropic C55 / C33, all directions" && $2 == p { match($4, /chi2\/dof [0-9.]+/); print substr($4, RSTART + 9, RLENGTH - 9) }' "$1"
 }
 # One column of the network-stiffness summary (preparation, column number: 3 = C11/C33).
 network() {
@@ -45,7 +50,9 @@ ratio() {
 # "a +- ea (...)" minus "b +- eb (...)": the difference, its error, and whether it is
 # within 2 errors of 0 (agrees) or not (disagrees).
 difference() {
-  awk -v x="$1" -v y="$2" 'BEGIN { split(x, a, " "); split(y, b, " "); d = a[1] - b[1]; e = sqrt(a[3]^2 + b[3]^2)
+  awk -v x="$1" -v y="$2" 'BEGIN { split(x, a, " "); split(y, b, " ")
+    if (a[2] != "+-" || b[2] != "+-") { printf "-"; exit }  # a ratio without an error (or none)
+    d = a[1] - b[1]; e = sqrt(a[3]^2 + b[3]^2)
     v = (d < 2 * e && -d < 2 * e) ? "agrees" : "disagrees"
     if (x y ~ /rejected/) v = v ", on a rejected fit"
     printf "%+.3f +- %.3f (%s)", d, e, v }'
@@ -64,19 +71,19 @@ out="$runs/contact-law.md"
   echo "Network constants: the static stiffness of each packing's contact network (stiffness.md);"
   echo "fitted constants: the orthotropic fit of the response profiles (report.md)."
   echo
-  echo "| workflow | law | preparation | phi (bulk) | Z | a4 | network C11/C33 | network C13/C33 | network C55/C33 | fitted C11/C33 | fitted C55/C33 |"
-  echo "|---|---|---|---|---|---|---|---|---|---|---|"
+  echo "| workflow | law | preparation | phi (bulk) | Z | a4 | network C11/C33 | network C13/C33 | network C55/C33 | fitted C11/C33 | fitted C55/C33 | fit chi2/dof |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
   for w in $workflows; do
     r="$runs/$w/report.md" s="$runs/$w/stiffness.md"
     for p in rain-like grain-by-grain; do
       echo "| \`$w\` | $(law_of $w) | $p | $(measured "$r" "solid fraction (bulk)" $p) | $(measured "$r" "contacts per grain Z" $p)" \
         "| $(measured "$r" "contact anisotropy a4" $p) | $(network "$s" $p 3) | $(network "$s" $p 4) | $(network "$s" $p 6)" \
-        "| $(measured "$r" "orthotropic C11 / C33, all directions" $p) | $(measured "$r" "orthotropic C55 / C33, all directions" $p) |"
+        "| $(measured "$r" "orthotropic C11 / C33, all directions" $p) | $(measured "$r" "orthotropic C55 / C33, all directions" $p) | $(chi2 "$r" $p) |"
     done
   done
   echo
   echo "GG / RL of the shear maximum |h sigma_xz / F0|, each with its report's verdict on the paper's 1.1 against 1"
-  echo "(agrees: 1.1 and not 1; undecided: both; disagrees: not 1.1; fit rejected: GG's orthotropic fit is rejected, not judged):"
+  echo "(agrees: 1.1 and not 1; undecided: both; disagrees: not 1.1; fit rejected: an orthotropic fit the ratio rests on is rejected, not judged):"
   echo
   echo "| workflow | law | 0 deg, raw maximum | 0 deg, orthotropic curve | 45 deg, raw maximum | 45 deg, orthotropic curve |"
   echo "|---|---|---|---|---|---|"

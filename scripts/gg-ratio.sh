@@ -9,17 +9,16 @@
 set -euo pipefail
 [ $# = 2 ] || { echo "usage: $0 RUNS BUILD" >&2; exit 2; }
 # make -n runs this recipe too (it is a recursive make): print what it would do, change nothing.
-case " ${MAKEFLAGS-} " in
-  " "n*|*" -n "*|*" --just-print "*|*" --dry-run "*)
-    echo "gg-ratio: would make the reports of gg-ratio-drop and gg-ratio-surface-contact and $1/gg-ratio.md"; exit 0;;
-esac
+if scripts/is-dry-run.sh; then
+  echo "gg-ratio: would make the reports of gg-ratio-drop and gg-ratio-surface-contact and $1/gg-ratio.md"; exit 0
+fi
 runs=$1 build=$2
 a=gg-ratio-drop b=gg-ratio-surface-contact
 pipeline() { make -f Makefile.pipeline --no-print-directory RUNS="$runs" BUILD="$build" SKIP_BUILD=1 "$@"; }
 
 pipeline report WORKFLOW=$a
 pipeline plan WORKFLOW=$b > /dev/null
-scripts/share-artifacts.sh "$runs/$a" "$runs/$b" rain-like
+scripts/share-artifacts.sh "$runs/$a" "$runs/$b" "$build/bin" rain-like
 pipeline report WORKFLOW=$b
 
 rows() {  # quantity|preparation|measured of the "Paper vs measured" table

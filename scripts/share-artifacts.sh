@@ -6,45 +6,73 @@
 # is the same bytes too. Both runs must be planned (make plan WORKFLOW=...). Samples are
 # derived from the seed and the sample's number alone, so a copy is the artifact TO would
 # compute (its golden lists check that).
-# usage: scripts/share-artifacts.sh FROM_RUNDIR TO_RUNDIR PREPARATION...
+# Only what is up to date in FROM is copied (no input of the stage that made it, its
+# program in BIN included, is newer), and a file TO has with other bytes is left alone.
+# usage: scripts/share-artifacts.sh FROM_RUNDIR TO_RUNDIR BIN PREPARATION...
 set -euo pipefail
-[ $# -ge 3 ] || { echo "usage: $0 FROM_RUNDIR TO_RUNDIR PREPARATION..." >&2; exit 2; }
-from=$1 to=$2; shift 2
+[ $# -ge 4 ] || { echo "usage: $0 FROM_RUNDIR TO_RUNDIR BIN PREPARATION..." >&2; exit 2; }
+from=$1 to=$2 bin=$3; shift 3
 for f in "$from/plan.mk" "$to/plan.mk"; do
   [ -f "$f" ] || { echo "share-artifacts: $f: no such file (plan the workflow first)" >&2; exit 2; }
 done
 samples=$(sed -n 's/^PLAN_SAMPLES := //p' "$to/plan.mk")
+
+# The inputs of the stage that makes KIND (deposit, packing, response-D) of sample S of
+# preparation P in run R: the prerequisites of its rule in Makefile.pipeline.
+inputs() {
+  local r=$1 p=$2 s=$3 kind=$4
+  case $kind in
+    deposit) echo "$r/params/prepare-$p.yaml $bin/prepare";;
+    packing) echo "$r/$p/$s/deposit.h5 $r/params/equilibrate.yaml $bin/equilibrate";;
+    response-*) echo "$r/$p/$s/packing.h5 $r/params/overload-${kind#response-}.yaml $bin/overload";;
+  esac
+}
+up_to_date() {  # up_to_date FILE INPUT...: FILE exists and no input is newer
+  local file=$1 input; shift
+  [ -f "$file" ] || return 1
+  for input in "$@"; do [ "$input" -nt "$file" ] && return 1; done
+  return 0
+}
+
 for prep in "$@"; do
   same=1
-  for f in prepare-$prep.yaml equilibrate.yaml; do
-    cmp -s "$from/params/$f" "$to/params/$f" || same=0
+  for param in prepare-$prep.yaml equilibrate.yaml; do
+    cmp -s "$from/params/$param" "$to/params/$param" || same=0
   done
   if [ $same = 0 ]; then
-    echo "share-artifacts: the $prep parameters of $from and $to differ; $to computes its own $prep packings"
+    echo "share-artifacts: the $prep parameters of $from and $to differ (or one does not plan $prep); $to computes its own $prep packings"
     continue
   fi
   kinds="deposit packing"
-  for f in "$to"/params/overload-*.yaml; do
-    [ -f "$f" ] && cmp -s "$f" "$from/params/${f##*/}" || continue
-    d=${f##*/overload-}; kinds="$kinds response-${d%.yaml}"
+  for param in "$to"/params/overload-*.yaml; do
+    [ -f "$param" ] && cmp -s "$param" "$from/params/${param##*/}" || continue
+    d=${param##*/overload-}; kinds="$kinds response-${d%.yaml}"
   done
-  copied=0
+  copied=0 stale=0 kept=0
   for s in $samples; do
+    # deposit, then packing, then the responses, each made from the packing: once the deposit
+    # or the packing is missing, out of date or kept, nothing after it is shared.
     for kind in $kinds; do
       src="$from/$prep/$s/$kind.h5" dst="$to/$prep/$s/$kind.h5"
-      [ -f "$src" ] || continue
-      [ -f "$dst" ] && cmp -s "$src" "$dst" && [ ! "$src" -nt "$dst" ] && continue
+      next=continue; case $kind in deposit|packing) next=break;; esac
+      [ -f "$src" ] || $next
+      # shellcheck disable=SC2046  # the inputs are paths without spaces (run folders, BIN)
+      up_to_date "$src" $(inputs "$from" "$prep" "$s" "$kind") || { stale=$((stale + 1)); $next; }
+      if [ -f "$dst" ]; then
+        cmp -s "$src" "$dst" || { kept=$((kept + 1)); $next; }
+        [ "$src" -nt "$dst" ] || continue
+      fi
       mkdir -p "$(dirname "$dst")"
       cp -p "$src" "$dst.tmp" && mv "$dst.tmp" "$dst"
-      # The copy keeps FROM's modification time (cp -p), so it is out of date when FROM's
-      # file is (a newer program), but no older than TO's parameter files, which are the
-      # same bytes and may have just been written by TO's plan.
-      for f in "$to/params/prepare-$prep.yaml" "$to/params/equilibrate.yaml" "$to/params/overload-${kind#response-}.yaml"; do
-        [ -f "$f" ] || continue
-        [ "$f" -nt "$dst" ] && touch -r "$f" "$dst"
+      # The copy is up to date in TO as it is in FROM: no older than its inputs there (TO's
+      # parameter files are the same bytes, but its plan may have just written them).
+      # shellcheck disable=SC2046
+      for input in $(inputs "$to" "$prep" "$s" "$kind"); do
+        [ "$input" -nt "$dst" ] && touch -r "$input" "$dst"
       done
       copied=$((copied + 1))
     done
   done
-  echo "share-artifacts: $prep: $copied files copied from $from to $to"
+  echo "share-artifacts: $prep: $copied files copied from $from to $to" \
+    "($stale out of date there and $kept with other bytes here left alone)"
 done
