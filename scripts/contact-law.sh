@@ -13,6 +13,7 @@ if scripts/is-dry-run.sh; then
   echo "contact-law: would make the studies of $workflows and $1/contact-law.md"; exit 0
 fi
 runs=$1 build=$2
+source scripts/report-cells.sh
 pipeline() { make -f Makefile.pipeline --no-print-directory RUNS="$runs" BUILD="$build" SKIP_BUILD=1 "$@"; }
 
 for w in $workflows; do
@@ -32,20 +33,10 @@ measured() {
     on && substr($1, 3) == q && $2 == p { v = $4; sub(/ \(bias [^)]*\)/, "", v); sub(/ \([0-9]+ samples\)/, "", v)
       sub(/, chi2\/dof [0-9.]+/, "", v); print v }' "$1"
 }
-# The chi2/dof of a preparation's orthotropic fit over all directions.
-chi2() {
-  awk -F' [|] ' -v p="$2" '/^## Paper vs measured/ {on = 1; next} /^## / {on = 0}
-    on && substr($1, 3) == "orthotropic C55 / C33, all directions" && $2 == p { match($4, /chi2\/dof [0-9.]+/); print substr($4, RSTART + 9, RLENGTH - 9) }' "$1"
-}
 # One column of the network-stiffness summary (preparation, column number: 3 = C11/C33).
 network() {
   awk -F' [|] ' -v p="$2" -v c="$3" '/^\| preparation \| samples \| C11\/C33/ {on = 1; next} on && !/^\|/ {on = 0}
     on && substr($1, 3) == p { v = $c; sub(/ *[|]$/, "", v); print v }' "$1"
-}
-# The GG / RL ratio and the first word of its verdict, from the report's claim table.
-ratio() {
-  awk -F' [|] ' -v d="$2" -v e="$3" '/^## The paper.s GG \/ RL claim/ {on = 1; next} /^## / {on = 0}
-    on && substr($1, 3) == d && $2 ~ "^" e { split($5, w, " "); v = w[1]; if (v == "not") v = "fit rejected"; print $3 " (" v ")"; exit }' "$1"
 }
 # "a +- ea (...)" minus "b +- eb (...)": the difference, its error, and whether it is
 # within 2 errors of 0 (agrees) or not (disagrees).
@@ -78,7 +69,7 @@ out="$runs/contact-law.md"
     for p in rain-like grain-by-grain; do
       echo "| \`$w\` | $(law_of $w) | $p | $(measured "$r" "solid fraction (bulk)" $p) | $(measured "$r" "contacts per grain Z" $p)" \
         "| $(measured "$r" "contact anisotropy a4" $p) | $(network "$s" $p 3) | $(network "$s" $p 4) | $(network "$s" $p 6)" \
-        "| $(measured "$r" "orthotropic C11 / C33, all directions" $p) | $(measured "$r" "orthotropic C55 / C33, all directions" $p) | $(chi2 "$r" $p) |"
+        "| $(measured "$r" "orthotropic C11 / C33, all directions" $p) | $(measured "$r" "orthotropic C55 / C33, all directions" $p) | $(report_chi2 "$r" $p) |"
     done
   done
   echo
@@ -89,7 +80,7 @@ out="$runs/contact-law.md"
   echo "|---|---|---|---|---|---|"
   for w in $workflows; do
     r="$runs/$w/report.md"
-    echo "| \`$w\` | $(law_of $w) | $(ratio "$r" "0 deg" raw) | $(ratio "$r" "0 deg" maximum) | $(ratio "$r" "45 deg" raw) | $(ratio "$r" "45 deg" maximum) |"
+    echo "| \`$w\` | $(law_of $w) | $(report_ratio "$r" "0 deg" raw) | $(report_ratio "$r" "0 deg" maximum) | $(report_ratio "$r" "45 deg" raw) | $(report_ratio "$r" "45 deg" maximum) |"
   done
   echo
   echo "Each law's ratio minus the base law's (\`contact-law-base\`), the error the two errors added in quadrature"
@@ -101,7 +92,7 @@ out="$runs/contact-law.md"
   for w in ${workflows#contact-law-base }; do
     r="$runs/$w/report.md" row="| \`$w\`"
     for d in "0 deg|raw" "0 deg|maximum" "45 deg|raw" "45 deg|maximum"; do
-      row="$row | $(difference "$(ratio "$r" "${d%|*}" "${d#*|}")" "$(ratio "$base" "${d%|*}" "${d#*|}")")"
+      row="$row | $(difference "$(report_ratio "$r" "${d%|*}" "${d#*|}")" "$(report_ratio "$base" "${d%|*}" "${d#*|}")")"
     done
     echo "$row |"
   done

@@ -22,6 +22,7 @@ for l in $windows; do
 done
 # The run's own plan options (SAMPLES=, SET=, ... of this make, passed on through MAKEFLAGS)
 # with the window added to its SET.
+source scripts/report-cells.sh
 pipeline() { make -f Makefile.pipeline --no-print-directory BUILD="$build" SKIP_BUILD=1 WORKFLOW="$w" "$@"; }
 preps=$(sed -n 's/^PLAN_PREPARATIONS := //p' "$runs/$w/plan.mk")
 for l in $windows; do
@@ -39,16 +40,6 @@ for l in $windows; do
   pipeline report RUNS="$r" SET="$set"
 done
 
-# From a report: the GG / RL claim rows (direction, estimator, ratio, first word of the verdict).
-ratio() {
-  awk -F' [|] ' -v d="$2" -v e="$3" '/^## The paper.s GG \/ RL claim/ {on = 1; next} /^## / {on = 0}
-    on && substr($1, 3) == d && $2 ~ "^" e { split($5, v, " "); x = v[1]; if (x == "not") x = "fit rejected"; print $3 " (" x ")"; exit }' "$1"
-}
-# The chi2/dof of a preparation's orthotropic fit over all directions.
-chi2() {
-  awk -F' [|] ' -v p="$2" '/^## Paper vs measured/ {on = 1; next} /^## / {on = 0}
-    on && substr($1, 3) == "orthotropic C55 / C33, all directions" && $2 == p { match($4, /chi2\/dof [0-9.]+/); print substr($4, RSTART + 9, RLENGTH - 9) }' "$1"
-}
 {
   echo "# The coarse-graining window: workflow \`$w\`"
   echo
@@ -60,7 +51,7 @@ chi2() {
   echo "|---|---|---|---|---|---|---|"
   for l in $windows; do
     f="$out/ell-$l/$w/report.md"
-    echo "| $l | $(ratio "$f" "0 deg" raw) | $(ratio "$f" "0 deg" maximum) | $(ratio "$f" "45 deg" raw) | $(ratio "$f" "45 deg" maximum) | $(chi2 "$f" grain-by-grain) | $(chi2 "$f" rain-like) |"
+    echo "| $l | $(report_ratio "$f" "0 deg" raw) | $(report_ratio "$f" "0 deg" maximum) | $(report_ratio "$f" "45 deg" raw) | $(report_ratio "$f" "45 deg" maximum) | $(report_chi2 "$f" grain-by-grain) | $(report_chi2 "$f" rain-like) |"
   done
 } > "$out/window-series.md.tmp" && mv "$out/window-series.md.tmp" "$out/window-series.md"
 cat "$out/window-series.md"
