@@ -33,7 +33,7 @@ ContactGeometry geometry(const StaticNetwork::Contact& c, const StaticState& s, 
                          const std::vector<double>& radius, const dem::ContactCoefficients& p) {
   ContactGeometry g;
   const double r_i = radius[c.i], r_j = radius[c.j];
-  const dem::PairGeometry<double> pg = dem::pair_geometry(s.x[c.j] - s.x[c.i] + c.shift, s.y[c.j] - s.y[c.i], r_i, r_j);
+  const dem::PairGeometry<double> pg = dem::pair_geometry(s.x[c.j] - s.x[c.i] + c.shift, s.y[c.j] - s.y[c.i] + c.shift_y, r_i, r_j);
   g.length = pg.distance;
   g.nx = pg.nx;
   g.ny = pg.ny;
@@ -68,7 +68,13 @@ using Matrix = Eigen::SparseMatrix<double>;
 }  // namespace
 
 StaticNetwork::StaticNetwork(const dem::EngineSnapshot& snapshot, const dem::EngineParams& params)
-    : params_(params), base_(snapshot) {
+    : StaticNetwork(snapshot, params, {}) {}
+
+StaticNetwork::StaticNetwork(const dem::EngineSnapshot& snapshot, const dem::EngineParams& params,
+                             const std::vector<double>& shift_y)
+    : params_(params), base_(snapshot), pair_shift_y_(shift_y) {
+  if (!shift_y.empty() && shift_y.size() != snapshot.pairs.size())
+    throw Error::internal("a y shift for every pair of the snapshot, or none");
   pin_eigen_blocking();  // before SparseLU's first dense product (core/eigen_blocking.hpp)
   const std::size_t n = snapshot.radius.size();
   dof_of_.assign(n, -1);
@@ -83,7 +89,7 @@ StaticNetwork::StaticNetwork(const dem::EngineSnapshot& snapshot, const dem::Eng
   for (std::size_t k = 0; k < snapshot.pairs.size(); ++k) {
     const dem::ContactRecord& r = snapshot.pairs[k];
     if (r.touching && !(snapshot.fixed[r.i] && snapshot.fixed[r.j]))
-      contacts_.push_back({r.i, r.j, r.shift, k});
+      contacts_.push_back({r.i, r.j, r.shift, shift_y.empty() ? 0.0 : shift_y[k], k});
   }
 }
 
@@ -346,9 +352,11 @@ PolishResult StaticNetwork::polish(StaticState& s, const std::vector<double>& ex
     if (!(f.overlap[k] > 0.0)) ++result.opened;
     if (!(std::fabs(f.f_t[k]) < params_.contact.mu * f.f_n[k])) ++result.at_coulomb;
   }
-  for (const dem::ContactRecord& r : base_.pairs) {
+  for (std::size_t k = 0; k < base_.pairs.size(); ++k) {
+    const dem::ContactRecord& r = base_.pairs[k];
     if (r.touching || (base_.fixed[r.i] && base_.fixed[r.j])) continue;
-    const double dx = s.x[r.j] - s.x[r.i] + r.shift, dy = s.y[r.j] - s.y[r.i];
+    const double dx = s.x[r.j] - s.x[r.i] + r.shift;
+    const double dy = s.y[r.j] - s.y[r.i] + (pair_shift_y_.empty() ? 0.0 : pair_shift_y_[k]);
     const double reach = base_.radius[r.i] + base_.radius[r.j];
     if (dx * dx + dy * dy < reach * reach) ++result.new_overlaps;
   }

@@ -58,7 +58,8 @@ class StaticNetwork {
  public:
   struct Contact {
     std::uint32_t i, j;
-    double shift;            // separation x_j - x_i + shift
+    double shift;            // separation (x_j - x_i + shift, y_j - y_i + shift_y)
+    double shift_y;          // 0 but in a cell periodic in y (response/periodic_cell.hpp)
     std::size_t pair_index;  // index into the snapshot's pairs
   };
 
@@ -66,6 +67,11 @@ class StaticNetwork {
   // from it. Every normal law and lever arm of the engine's law (at rest the Coulomb cap
   // on the total and on the elastic normal force are the same).
   StaticNetwork(const dem::EngineSnapshot& snapshot, const dem::EngineParams& params);
+  // The same in a cell periodic in y as well: pair k's y separation is y_j - y_i + shift_y[k]
+  // (one entry per snapshot pair). With nothing fixed the cell's rigid translations are
+  // the only free motions, which the Jacobian's small diagonal stiffness takes up.
+  StaticNetwork(const dem::EngineSnapshot& snapshot, const dem::EngineParams& params,
+                const std::vector<double>& shift_y);
 
   const std::vector<Contact>& contacts() const { return contacts_; }
   std::size_t mobile_dofs() const { return 3 * mobile_.size(); }
@@ -120,6 +126,7 @@ class StaticNetwork {
   dem::EngineParams params_;
   dem::EngineSnapshot base_;             // radii, fixed flags, candidate pairs
   std::vector<Contact> contacts_;
+  std::vector<double> pair_shift_y_;     // per snapshot pair; empty: not periodic in y
   std::vector<std::int64_t> dof_of_;     // disc -> first mobile DOF, -1 for fixed
   std::vector<std::uint32_t> mobile_;    // mobile discs
   std::vector<double> mass_;

@@ -3,7 +3,8 @@
 # what was expected, nothing written): angle-table given a packing or two fits of one
 # preparation; network-stiffness given a response, two packings or a file that is not an
 # artifact; stiffness-table given a packing, whole-layer and band artifacts together, or
-# (--bands) profiles without a band artifact.
+# (--bands) profiles without a band artifact; periodic-cell given a response or a layer too
+# thin for its clamps (the ci packings).
 # usage: sweep_bad_input.sh SOURCE_DIR BUILD_DIR
 set -eu
 source "$(dirname "$0")/ci_run_setup.sh" "$1" "$2"
@@ -35,4 +36,7 @@ expect 2 "packing.h5.*not an input of stiffness-table --bands.*gsr.stiffness or 
   "$T" --bands --in "$bands/bands.h5" "$R/rain-like/s01/packing.h5"
 expect 2 "profile-0deg.h5.*no stiffness artifact.*network-stiffness --bands" -- "$T" --bands --in $P
 rm -rf "$bands"
+C="$build/bin/periodic-cell"
+expect 2 "response-0deg.h5.*format.*gsr.packing" -- "$C" --in "$R/rain-like/s01/packing.h5" "$R/rain-like/s01/response-0deg.h5"
+expect 2 "s02/packing.h5.*layer too thin.*mean diameters" -- "$C" --jobs 2 --in "$R/rain-like/s02/packing.h5"
 echo ok

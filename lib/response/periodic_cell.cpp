@@ -1,0 +1,442 @@
+#include "response/periodic_cell.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include "core/error.hpp"
+#include "core/rng.hpp"
+#include "dem/contact_law.hpp"
+#include "dem/contact_law_parts.hpp"
+#include "response/static_network.hpp"
+
+namespace gsr::response {
+
+namespace {
+
+// A pair of discs closer than the sum of their radii plus a reach, with the periodic shifts
+// of the nearest image: separation (x_j - x_i + sx, y_j - y_i + sy).
+struct NearPair {
+  std::uint32_t i, j;
+  double sx, sy;
+};
+
+double nearest_image(double d, double period) { return d > 0.5 * period ? -period : (d < -0.5 * period ? period : 0.0); }
+
+// Every pair within `reach` of touching, in (i, j) order, i < j; positions in the cell.
+// Cells of a grid at least one reach plus a largest diameter wide, searched 3 x 3.
+std::vector<NearPair> near_pairs(const PeriodicCell& c, double reach) {
+  const std::size_t n = c.radius.size();
+  const double r_max = *std::max_element(c.radius.begin(), c.radius.end());
+  const double size = 2.0 * r_max + reach;
+  const auto nx = static_cast<long>(std::floor(c.width / size)), ny = static_cast<long>(std::floor(c.height / size));
+  if (nx < 3 || ny < 3) throw Error::input("cell too small for its discs", {.key = "cell", .expected = "at least 3 largest diameters wide"});
+  std::vector<std::vector<std::uint32_t>> grid(static_cast<std::size_t>(nx * ny));
+  const auto column = [&](double x) { return std::min(nx - 1, static_cast<long>(std::floor(x / c.width * nx))); };
+  const auto row = [&](double y) { return std::min(ny - 1, static_cast<long>(std::floor(y / c.height * ny))); };
+  for (std::size_t i = 0; i < n; ++i) grid[row(c.y[i]) * nx + column(c.x[i])].push_back(static_cast<std::uint32_t>(i));
+  std::vector<NearPair> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const long cx = column(c.x[i]), cy = row(c.y[i]);
+    for (long oy = -1; oy <= 1; ++oy)
+      for (long ox = -1; ox <= 1; ++ox)
+        for (std::uint32_t j : grid[((cy + oy + ny) % ny) * nx + (cx + ox + nx) % nx]) {
+          if (j <= i) continue;
+          const double dx0 = c.x[j] - c.x[i], dy0 = c.y[j] - c.y[i];
+          const double sx = nearest_image(dx0, c.width), sy = nearest_image(dy0, c.height);
+          const double dx = dx0 + sx, dy = dy0 + sy, touch = c.radius[i] + c.radius[j] + reach;
+          if (dx * dx + dy * dy < touch * touch) out.push_back({static_cast<std::uint32_t>(i), j, sx, sy});
+        }
+  }
+  std::sort(out.begin(), out.end(), [](const NearPair& a, const NearPair& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
+  return out;
+}
+
+// The elastic normal forces of the law on every disc (no friction, no dashpot).
+void normal_forces(const PeriodicCell& c, const std::vector<NearPair>& pairs, const dem::ContactCoefficients& law,
+                   std::vector<double>& fx, std::vector<double>& fy) {
+  std::fill(fx.begin(), fx.end(), 0.0);
+  std::fill(fy.begin(), fy.end(), 0.0);
+  for (const NearPair& p : pairs) {
+    const dem::PairGeometry<double> g =
+        dem::pair_geometry(c.x[p.j] - c.x[p.i] + p.sx, c.y[p.j] - c.y[p.i] + p.sy, c.radius[p.i], c.radius[p.j]);
+    if (!(g.delta > 0.0)) continue;
+    const double f = dem::elastic_normal_force(law, g.delta, c.radius[p.i], c.radius[p.j]);
+    fx[p.j] += f * g.nx;
+    fy[p.j] += f * g.ny;
+    fx[p.i] -= f * g.nx;
+    fy[p.i] -= f * g.ny;
+  }
+}
+
+double wrap(double v, double period) {
+  const double w = v - period * std::floor(v / period);
+  return w < period ? w : 0.0;  // floor's round-off can leave exactly one period
+}
+
+// The elastic energy of the cell at fixed size minimised by FIRE (unit masses): until no
+// disc has a force above force_tolerance. The neighbour list is rebuilt when a disc has
+// moved half its skin. Returns the steps taken (at most max_steps).
+std::size_t minimise(PeriodicCell& c, const dem::ContactCoefficients& law, double force_tolerance,
+                     std::size_t max_steps) {
+  const std::size_t n = c.radius.size();
+  const double r_min = *std::min_element(c.radius.begin(), c.radius.end());
+  const double skin = 0.4 * r_min;
+  const double dt_max = 0.3 / std::sqrt(law.k_n);  // omega_max about sqrt(12 k_n): stable below 2 / omega
+  double dt = 0.1 * dt_max, alpha = 0.1;
+  std::size_t since_negative = 0, steps = 0;
+  std::vector<double> vx(n, 0.0), vy(n, 0.0), fx(n), fy(n), x_ref = c.x, y_ref = c.y;
+  std::vector<NearPair> pairs = near_pairs(c, skin);
+  for (; steps < max_steps; ++steps) {
+    normal_forces(c, pairs, law, fx, fy);
+    double largest = 0.0, power = 0.0, v2 = 0.0, f2 = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      largest = std::max(largest, std::max(std::fabs(fx[i]), std::fabs(fy[i])));
+      power += fx[i] * vx[i] + fy[i] * vy[i];
+      v2 += vx[i] * vx[i] + vy[i] * vy[i];
+      f2 += fx[i] * fx[i] + fy[i] * fy[i];
+    }
+    if (largest <= force_tolerance) break;
+    if (power > 0.0) {
+      const double mix = f2 > 0.0 ? alpha * std::sqrt(v2 / f2) : 0.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        vx[i] = (1.0 - alpha) * vx[i] + mix * fx[i];
+        vy[i] = (1.0 - alpha) * vy[i] + mix * fy[i];
+      }
+      if (++since_negative > 5) {
+        dt = std::min(1.1 * dt, dt_max);
+        alpha *= 0.99;
+      }
+    } else {
+      std::fill(vx.begin(), vx.end(), 0.0);
+      std::fill(vy.begin(), vy.end(), 0.0);
+      dt *= 0.5;
+      alpha = 0.1;
+      since_negative = 0;
+    }
+    double moved = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      vx[i] += dt * fx[i];
+      vy[i] += dt * fy[i];
+      c.x[i] += dt * vx[i];
+      c.y[i] += dt * vy[i];
+      const double ddx = c.x[i] - x_ref[i], ddy = c.y[i] - y_ref[i];
+      moved = std::max(moved, ddx * ddx + ddy * ddy);
+    }
+    if (moved > 0.25 * skin * skin) {
+      for (std::size_t i = 0; i < n; ++i) {
+        c.x[i] = wrap(c.x[i], c.width);
+        c.y[i] = wrap(c.y[i], c.height);
+      }
+      x_ref = c.x;
+      y_ref = c.y;
+      pairs = near_pairs(c, skin);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    c.x[i] = wrap(c.x[i], c.width);
+    c.y[i] = wrap(c.y[i], c.height);
+  }
+  return steps;
+}
+
+// The cell resized (and its discs with it) to solid fraction phi.
+void resize(PeriodicCell& c, double disc_area, double phi) {
+  const double side = std::sqrt(disc_area / phi), scale = side / c.width;
+  for (std::size_t i = 0; i < c.x.size(); ++i) {
+    c.x[i] = wrap(c.x[i] * scale, side);
+    c.y[i] = wrap(c.y[i] * scale, side);
+  }
+  c.width = c.height = side;
+}
+
+// A snapshot of the cell (all discs mobile, at rest, springs at zero), its candidate pairs
+// those within a fifth of the smallest radius of touching; shift_y: each pair's y shift.
+dem::EngineSnapshot snapshot_of(const PeriodicCell& c, std::vector<double>& shift_y) {
+  const std::size_t n = c.radius.size();
+  dem::EngineSnapshot s;
+  s.width = c.width;
+  s.radius = c.radius;
+  s.fixed.assign(n, 0);
+  for (int k = 0; k < 4; ++k) {
+    s.x[k].assign(n, 0.0);
+    s.y[k].assign(n, 0.0);
+    s.theta[k].assign(n, 0.0);
+  }
+  s.x[0] = c.x;
+  s.y[0] = c.y;
+  s.fx.assign(n, 0.0);
+  s.fy.assign(n, 0.0);
+  s.torque.assign(n, 0.0);
+  s.external_fx.assign(n, 0.0);
+  s.external_fy.assign(n, 0.0);
+  s.x_ref = c.x;
+  s.y_ref = c.y;
+  const double r_min = *std::min_element(c.radius.begin(), c.radius.end());
+  shift_y.clear();
+  for (const NearPair& p : near_pairs(c, 0.2 * r_min)) {
+    dem::ContactRecord r;
+    r.i = p.i;
+    r.j = p.j;
+    r.shift = p.sx;
+    const dem::PairGeometry<double> g =
+        dem::pair_geometry(c.x[p.j] - c.x[p.i] + p.sx, c.y[p.j] - c.y[p.i] + p.sy, c.radius[p.i], c.radius[p.j]);
+    r.touching = g.delta > 0.0 ? 1 : 0;
+    s.touching += r.touching;
+    s.pairs.push_back(r);
+    shift_y.push_back(p.sy);
+  }
+  return s;
+}
+
+struct Stress {
+  double xx = 0, yy = 0, xy = 0;  // tension positive, xy symmetrised
+};
+
+// The network of the snapshot relaxed to static equilibrium with nothing applied; the
+// Love-Weber stress of the whole cell (area given) at that state. s takes the relaxed state.
+Stress relaxed_stress(dem::EngineSnapshot& s, const std::vector<double>& shift_y, const dem::EngineParams& model,
+                      double area, double tolerance, CellStiffness& record) {
+  const StaticNetwork net(s, model, shift_y);
+  StaticState st = net.state();
+  const std::vector<double> none(s.radius.size(), 0.0);
+  const PolishResult p = net.polish(st, none, none, tolerance, 30);
+  record.max_iterations = std::max(record.max_iterations, p.iterations);
+  record.converged = record.converged && p.converged;
+  record.max_at_coulomb = std::max(record.max_at_coulomb, p.at_coulomb);
+  record.max_opened = std::max(record.max_opened, p.opened);
+  const StaticForces f = net.forces(st, none, none);
+  Stress sigma;
+  for (std::size_t k = 0; k < net.contacts().size(); ++k) {
+    const StaticNetwork::Contact& c = net.contacts()[k];
+    const double lx = st.x[c.j] - st.x[c.i] + c.shift, ly = st.y[c.j] - st.y[c.i] + c.shift_y;
+    const double len = std::sqrt(lx * lx + ly * ly), nx = lx / len, ny = ly / len;
+    const double fx = f.f_n[k] * nx - f.f_t[k] * ny, fy = f.f_n[k] * ny + f.f_t[k] * nx;  // on disc j
+    sigma.xx -= fx * lx / area;
+    sigma.yy -= fy * ly / area;
+    sigma.xy -= 0.5 * (fx * ly + fy * lx) / area;
+  }
+  net.write_back(st, none, none, s);
+  return sigma;
+}
+
+struct Strain {
+  double xx = 0, yy = 0, shear = 0;  // shear: engineering, u_x = shear (y - y_mid)
+};
+
+// The reference deformed homogeneously by e about the cell's middle: positions, periods,
+// the pairs' shifts (an image one period up moves by shear x height along x) and the
+// tangential springs of the touching pairs (the affine change of their tangential separation).
+dem::EngineSnapshot strained(const dem::EngineSnapshot& ref, const std::vector<double>& ref_shift_y, double height,
+                             const Strain& e, std::vector<double>& shift_y) {
+  dem::EngineSnapshot s = ref;
+  const double x_mid = 0.5 * ref.width, y_mid = 0.5 * height;
+  for (std::size_t i = 0; i < s.radius.size(); ++i) {
+    const double x0 = ref.x[0][i] - x_mid, y0 = ref.y[0][i] - y_mid;
+    s.x[0][i] = ref.x[0][i] + e.xx * x0 + e.shear * y0;
+    s.y[0][i] = ref.y[0][i] + e.yy * y0;
+  }
+  s.width = ref.width * (1.0 + e.xx);
+  shift_y.resize(ref_shift_y.size());
+  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
+    dem::ContactRecord& p = s.pairs[k];
+    const double dx = ref.x[0][p.j] - ref.x[0][p.i] + p.shift, dy = ref.y[0][p.j] - ref.y[0][p.i] + ref_shift_y[k];
+    if (p.touching) {
+      const dem::PairGeometry<double> g = dem::pair_geometry(dx, dy, ref.radius[p.i], ref.radius[p.j]);
+      p.xi += (e.xx * dx + e.shear * dy) * -g.ny + e.yy * dy * g.nx;  // t = (-n_y, n_x)
+    }
+    p.shift = (1.0 + e.xx) * p.shift + e.shear * ref_shift_y[k];
+    shift_y[k] = (1.0 + e.yy) * ref_shift_y[k];
+  }
+  return s;
+}
+
+}  // namespace
+
+double cell_pressure(const PeriodicCell& c, const dem::ContactCoefficients& law) {
+  const double r_min = *std::min_element(c.radius.begin(), c.radius.end());
+  double virial = 0.0;  // sum of f l over contacts, compressive
+  for (const NearPair& p : near_pairs(c, 0.2 * r_min)) {
+    const dem::PairGeometry<double> g =
+        dem::pair_geometry(c.x[p.j] - c.x[p.i] + p.sx, c.y[p.j] - c.y[p.i] + p.sy, c.radius[p.i], c.radius[p.j]);
+    if (g.delta > 0.0) virial += dem::elastic_normal_force(law, g.delta, c.radius[p.i], c.radius[p.j]) * g.distance;
+  }
+  return virial / (2.0 * c.width * c.height);
+}
+
+PeriodicCell compress_cell(const std::vector<double>& radius, const dem::ContactCoefficients& law,
+                           const CompressionOptions& o, std::uint64_t seed) {
+  if (radius.size() < 16) throw Error::input("too few discs for a periodic cell", {.key = "radius", .value = std::to_string(radius.size()), .expected = "at least 16"});
+  if (law.normal_law != 0)
+    throw Error::input("the periodic cell is compressed with the linear normal law only",
+                       {.key = "model.normal_law", .value = std::to_string(law.normal_law), .expected = "the linear law"});
+  if (!(o.pressure > 0.0 && law.k_n > 0.0))
+    throw Error::input("a periodic cell needs a positive pressure and stiffness", {.key = "pressure", .value = std::to_string(o.pressure), .expected = "> 0"});
+  PeriodicCell c;
+  c.radius = radius;
+  double disc_area = 0.0, d_sum = 0.0;
+  for (double r : radius) disc_area += dem::pi * r * r, d_sum += 2.0 * r;
+  const double d_mean = d_sum / double(radius.size());
+  const double tolerance = o.force_tolerance * o.pressure * d_mean;
+  c.width = c.height = std::sqrt(disc_area / o.initial_solid_fraction);
+  RandomStream rng(seed);
+  for (std::size_t i = 0; i < radius.size(); ++i) {
+    c.x.push_back(rng.uniform(0.0, c.width));
+    c.y.push_back(rng.uniform(0.0, c.height));
+  }
+  std::size_t budget = o.max_steps;
+  const auto pressure_at = [&](double phi) {
+    resize(c, disc_area, phi);
+    const std::size_t used = minimise(c, law, tolerance, budget);
+    if (used >= budget) throw Error::internal("periodic cell: the compression did not converge within its step budget");
+    budget -= used;
+    return cell_pressure(c, law);
+  };
+  // Bracket the target in solid fraction, then regula falsi (Illinois) on the pressure.
+  double phi = o.initial_solid_fraction, p = pressure_at(phi);
+  double lo = phi, p_lo = p, hi = phi, p_hi = p;
+  while (p < o.pressure) {
+    lo = phi, p_lo = p;
+    phi += 0.005;
+    if (phi > 0.95) throw Error::internal("periodic cell: no solid fraction below 0.95 reaches the pressure");
+    p = pressure_at(phi);
+    hi = phi, p_hi = p;
+  }
+  while (p_lo > o.pressure) {
+    hi = lo, p_hi = p_lo;
+    lo -= 0.005;
+    p_lo = pressure_at(lo);
+    phi = lo, p = p_lo;
+  }
+  int side = 0;  // the end kept last time (Illinois: halve its residual if kept twice)
+  for (int iteration = 0; std::fabs(p / o.pressure - 1.0) > o.pressure_tolerance; ++iteration) {
+    if (iteration == 200) throw Error::internal("periodic cell: the pressure did not converge in 200 resizes");
+    const double r_lo = p_lo - o.pressure, r_hi = p_hi - o.pressure;
+    phi = (lo * r_hi - hi * r_lo) / (r_hi - r_lo);
+    p = pressure_at(phi);
+    if (p < o.pressure) {
+      lo = phi, p_lo = p;
+      if (side == -1) p_hi = o.pressure + 0.5 * (p_hi - o.pressure);
+      side = -1;
+    } else {
+      hi = phi, p_hi = p;
+      if (side == 1) p_lo = o.pressure + 0.5 * (p_lo - o.pressure);
+      side = 1;
+    }
+  }
+  return c;
+}
+
+CellStiffness periodic_cell_stiffness(const PeriodicCell& cell, const dem::EngineParams& model_in, double strain,
+                                      double polish_tolerance) {
+  dem::EngineParams model = model_in;
+  model.gravity = 0.0;
+  CellStiffness out;
+  std::vector<double> shift_y;
+  dem::EngineSnapshot ref = snapshot_of(cell, shift_y);
+  const std::size_t n = cell.radius.size();
+  const double area = cell.width * cell.height;
+  const Stress s0 = relaxed_stress(ref, shift_y, model, area, polish_tolerance, out);
+  out.pressure = -0.5 * (s0.xx + s0.yy);
+  std::vector<std::uint8_t> touched(n, 0);
+  for (const dem::ContactRecord& p : ref.pairs)
+    if (p.touching) ++out.contacts, touched[p.i] = touched[p.j] = 1;
+  out.z = 2.0 * double(out.contacts) / double(n);
+  out.rattlers = n - static_cast<std::size_t>(std::count(touched.begin(), touched.end(), 1));
+  const auto stress = [&](const Strain& e) {
+    std::vector<double> sy;
+    dem::EngineSnapshot s = strained(ref, shift_y, cell.height, e, sy);
+    return relaxed_stress(s, sy, model, area * (1.0 + e.xx) * (1.0 + e.yy), polish_tolerance, out);
+  };
+  const auto derivative = [&](const Strain& plus) {
+    const Stress a = stress(plus), b = stress({-plus.xx, -plus.yy, -plus.shear});
+    return Stress{(a.xx - b.xx) / (2 * strain), (a.yy - b.yy) / (2 * strain), (a.xy - b.xy) / (2 * strain)};
+  };
+  const Stress by_xx = derivative({strain, 0, 0}), by_yy = derivative({0, strain, 0}),
+               by_shear = derivative({0, 0, strain});
+  out.c11 = by_xx.xx;
+  out.c31 = by_xx.yy;
+  out.c13 = by_yy.xx;
+  out.c33 = by_yy.yy;
+  out.c55 = by_shear.xy;
+  return out;
+}
+
+dem::EngineSnapshot clamped_slab_of(const PeriodicCell& cell) {
+  std::vector<double> shift_y;
+  const dem::EngineSnapshot all = snapshot_of(cell, shift_y);
+  dem::EngineSnapshot slab = all;
+  slab.pairs.clear();
+  slab.touching = 0;
+  for (std::size_t k = 0; k < all.pairs.size(); ++k)
+    if (shift_y[k] == 0.0) {
+      slab.pairs.push_back(all.pairs[k]);
+      slab.touching += all.pairs[k].touching;
+    }
+  const double d_max = 2.0 * *std::max_element(cell.radius.begin(), cell.radius.end());
+  for (std::size_t i = 0; i < cell.radius.size(); ++i)
+    slab.fixed[i] = cell.y[i] < d_max || cell.y[i] >= cell.height - d_max;
+  return slab;
+}
+
+ClampTest clamp_test(const dem::EngineSnapshot& packing, const dem::EngineParams& model, std::uint64_t seed) {
+  ClampTest t;
+  std::vector<double> radius;
+  double weight = 0.0, disc_area = 0.0;
+  for (std::size_t i = 0; i < packing.radius.size(); ++i)
+    if (!packing.fixed[i]) {
+      radius.push_back(packing.radius[i]);
+      weight += model.density * dem::pi * packing.radius[i] * packing.radius[i] * model.gravity;
+      disc_area += dem::pi * packing.radius[i] * packing.radius[i];
+    }
+  t.unit = weight / packing.width;
+  t.layer = network_stiffness(packing, model);
+  t.layer_band = network_stiffness_profile(packing, model, 1).bands.at(0);
+  dem::EngineParams weightless = model;
+  weightless.gravity = 0.0;
+  const PeriodicCell cell = compress_cell(radius, model.contact, {.pressure = 0.5 * t.unit}, seed);
+  t.cell_solid_fraction = disc_area / (cell.width * cell.height);
+  t.cell = periodic_cell_stiffness(cell, weightless);
+  const dem::EngineSnapshot slab = clamped_slab_of(cell);
+  t.cell_slab = network_stiffness(slab, weightless);
+  t.cell_slab_band = network_stiffness_profile(slab, weightless, 1).bands.at(0);
+  return t;
+}
+
+std::vector<ClampTest> clamp_tests(const std::vector<ClampTestInput>& inputs, unsigned threads) {
+  std::vector<ClampTest> results(inputs.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex lock;
+  std::exception_ptr failure;
+  const auto worker = [&] {
+    for (std::size_t k; (k = next.fetch_add(1)) < inputs.size();) {
+      try {
+        try {
+          results[k] = clamp_test(inputs[k].packing, inputs[k].model, inputs[k].seed);
+        } catch (const Error& e) {
+          if (e.exit_code() != 2 || !e.context().file.empty()) throw;
+          ErrorContext where = e.context();
+          where.file = inputs[k].file;
+          throw Error::input(e.message(), where);
+        }
+      } catch (...) {
+        const std::lock_guard<std::mutex> g(lock);
+        if (!failure) failure = std::current_exception();
+        return;
+      }
+    }
+  };
+  const unsigned n = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(inputs.size())));
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < n; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return results;
+}
+
+}  // namespace gsr::response
