@@ -340,6 +340,13 @@ CellStiffness periodic_cell_stiffness(const PeriodicCell& cell, const dem::Engin
   dem::EngineSnapshot ref = snapshot_of(cell, shift_y);
   const std::size_t n = cell.radius.size();
   const double area = cell.width * cell.height;
+  // One disc held (the first with the most contacts): it fixes the rigid translations of
+  // the network, which would leave the Jacobian singular to round-off. The forces on it
+  // are balanced at the solution (they sum to zero over the cell); only its torque is not.
+  std::vector<std::size_t> degree(n, 0);
+  for (const dem::ContactRecord& p : ref.pairs)
+    if (p.touching) ++degree[p.i], ++degree[p.j];
+  ref.fixed[static_cast<std::size_t>(std::max_element(degree.begin(), degree.end()) - degree.begin())] = 1;
   const Stress s0 = relaxed_stress(ref, shift_y, model, area, polish_tolerance, out);
   out.pressure = -0.5 * (s0.xx + s0.yy);
   std::vector<std::uint8_t> touched(n, 0);

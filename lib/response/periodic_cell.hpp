@@ -58,7 +58,9 @@ struct CellStiffness {
 // (gravity ignored), every tangential spring starting at zero: each homogeneous strain
 // (xx, yy, shear with the images of the y period displaced along x) is applied to the cell
 // and every disc with both signs, the network relaxes to static equilibrium, and the
-// central difference of the Love-Weber stress of the whole cell gives the constants.
+// central difference of the Love-Weber stress of the whole cell gives the constants. One
+// disc is held in place to fix the cell's rigid translations; its torque is the one
+// equation left out (an error of order 1 / N).
 CellStiffness periodic_cell_stiffness(const PeriodicCell& cell, const dem::EngineParams& model, double strain = 1e-8,
                                       double polish_tolerance = 0.0);
 
