@@ -52,7 +52,7 @@ std::string asymmetry_verdict(const std::vector<double>& v) {
 std::string periodic_cell_table(const std::vector<ClampTestRow>& rows) {
   std::ostringstream out;
   out << "The layer and a gravity-free cell periodic in x and y made of its mobile grains (compressed without "
-         "friction to P / 2, P the layer's weight per unit width; the layer's contact law), each measured with "
+         "friction to P / 2, P the layer's weight per unit width, its rattlers removed; the layer's contact law), each measured with "
          "clamps 3 mean diameters thick and the stress 2 mean diameters inside them (response/periodic_cell.hpp). "
          "\"Imposed strain\": the stress of the measured slab against the strain imposed; \"own strain\": against "
          "the affine fit of its grains' displacements; \"periodic\": the whole cell deformed homogeneously, no "
@@ -75,15 +75,16 @@ std::string periodic_cell_table(const std::vector<ClampTestRow>& rows) {
       for (std::size_t k = 0; k < v.size(); ++k) col[k].push_back(v[k]);
     }
   }
-  out << "\nThe periodic cells (the polish counts are the largest over the cell's measurements).\n\n"
-         "| sample | solid fraction | Z | rattlers | pressure / P | polish iterations | at Coulomb | opened |\n"
-         "|---|---|---|---|---|---|---|---|\n";
+  out << "\nThe periodic cells without their rattlers (discs with fewer than 3 contacts, removed; the polish "
+         "counts are the largest over the periodic measurements).\n\n"
+         "| sample | discs | rattlers removed | solid fraction | Z | pressure / P | polish iterations | at Coulomb | opened |\n"
+         "|---|---|---|---|---|---|---|---|---|\n";
   for (const ClampTestRow& r : rows) {
     const response::CellStiffness& c = r.test.cell;
     char line[240];
-    std::snprintf(line, sizeof line, "| %s %s | %.4f | %.3f | %zu | %.4f | %d | %zu | %zu |\n", r.preparation.c_str(),
-                  r.sample.c_str(), r.test.cell_solid_fraction, c.z, c.rattlers, c.pressure / r.test.unit,
-                  c.max_iterations, c.max_at_coulomb, c.max_opened);
+    std::snprintf(line, sizeof line, "| %s %s | %zu | %zu | %.4f | %.3f | %.4f | %d | %zu | %zu |\n", r.preparation.c_str(),
+                  r.sample.c_str(), r.test.cell_discs, r.test.cell_rattlers_removed, r.test.cell_solid_fraction, c.z,
+                  c.pressure / r.test.unit, c.max_iterations, c.max_at_coulomb, c.max_opened);
     out << line;
   }
   out << "\nPer preparation and measurement, mean +- calibrated standard error over samples "

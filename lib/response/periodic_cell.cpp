@@ -144,6 +144,32 @@ std::size_t minimise(PeriodicCell& c, const dem::ContactCoefficients& law, doubl
   return steps;
 }
 
+// Removes the discs with fewer than 3 contacts, until none is left: a frictionless packing
+// loads no such disc, whose contacts then carry forces of the order of the minimisation's
+// tolerance, so weak that the measuring strain would open them. Returns how many went.
+std::size_t remove_rattlers(PeriodicCell& c) {
+  std::size_t removed = 0;
+  for (;;) {
+    std::vector<std::size_t> contacts(c.radius.size(), 0);
+    for (const NearPair& p : near_pairs(c, 0.0)) {
+      const double dx = c.x[p.j] - c.x[p.i] + p.sx, dy = c.y[p.j] - c.y[p.i] + p.sy, reach = c.radius[p.i] + c.radius[p.j];
+      if (dx * dx + dy * dy < reach * reach) ++contacts[p.i], ++contacts[p.j];
+    }
+    PeriodicCell kept;
+    kept.width = c.width;
+    kept.height = c.height;
+    for (std::size_t i = 0; i < c.radius.size(); ++i)
+      if (contacts[i] >= 3) {
+        kept.x.push_back(c.x[i]);
+        kept.y.push_back(c.y[i]);
+        kept.radius.push_back(c.radius[i]);
+      }
+    if (kept.radius.size() == c.radius.size()) return removed;
+    removed += c.radius.size() - kept.radius.size();
+    c = std::move(kept);
+  }
+}
+
 // The cell resized (and its discs with it) to solid fraction phi.
 void resize(PeriodicCell& c, double disc_area, double phi) {
   const double side = std::sqrt(disc_area / phi), scale = side / c.width;
@@ -328,6 +354,10 @@ PeriodicCell compress_cell(const std::vector<double>& radius, const dem::Contact
       side = 1;
     }
   }
+  // Without its rattlers, relaxed again: they carried nothing but the tolerance's forces.
+  c.rattlers_removed = remove_rattlers(c);
+  const std::size_t used = minimise(c, law, tolerance, budget);
+  if (used >= budget) throw Error::internal("periodic cell: the compression did not converge within its step budget");
   return c;
 }
 
@@ -393,12 +423,11 @@ dem::EngineSnapshot clamped_slab_of(const PeriodicCell& cell) {
 ClampTest clamp_test(const dem::EngineSnapshot& packing, const dem::EngineParams& model, std::uint64_t seed) {
   ClampTest t;
   std::vector<double> radius;
-  double weight = 0.0, disc_area = 0.0;
+  double weight = 0.0;
   for (std::size_t i = 0; i < packing.radius.size(); ++i)
     if (!packing.fixed[i]) {
       radius.push_back(packing.radius[i]);
       weight += model.density * dem::pi * packing.radius[i] * packing.radius[i] * model.gravity;
-      disc_area += dem::pi * packing.radius[i] * packing.radius[i];
     }
   t.unit = weight / packing.width;
   t.layer = network_stiffness(packing, model);
@@ -406,7 +435,11 @@ ClampTest clamp_test(const dem::EngineSnapshot& packing, const dem::EngineParams
   dem::EngineParams weightless = model;
   weightless.gravity = 0.0;
   const PeriodicCell cell = compress_cell(radius, model.contact, {.pressure = 0.5 * t.unit}, seed);
-  t.cell_solid_fraction = disc_area / (cell.width * cell.height);
+  double cell_area = 0.0;
+  for (double r : cell.radius) cell_area += dem::pi * r * r;
+  t.cell_solid_fraction = cell_area / (cell.width * cell.height);
+  t.cell_discs = cell.radius.size();
+  t.cell_rattlers_removed = cell.rattlers_removed;
   t.cell = periodic_cell_stiffness(cell, weightless);
   const dem::EngineSnapshot slab = clamped_slab_of(cell);
   t.cell_slab = network_stiffness(slab, weightless);

@@ -23,6 +23,7 @@ namespace gsr::response {
 struct PeriodicCell {
   double width = 0, height = 0;  // the periods along x and y
   std::vector<double> x, y, radius;
+  std::size_t rattlers_removed = 0;  // by compress_cell: discs with fewer than 3 contacts
 };
 
 struct CompressionOptions {
@@ -37,7 +38,9 @@ struct CompressionOptions {
 // and compressed without friction to the target pressure: at each cell size the elastic
 // energy of the law's normal springs (the linear law only) is minimised (FIRE, Bitzek et
 // al. 2006), and the size is bracketed and then found by regula falsi in solid fraction
-// until the pressure is within tolerance. The positions lie in [0, width) x [0, height).
+// until the pressure is within tolerance. Then the discs with fewer than 3 contacts (which
+// a frictionless packing does not load) are removed, repeatedly, and the rest relaxed
+// again. The positions lie in [0, width) x [0, height).
 PeriodicCell compress_cell(const std::vector<double>& radius, const dem::ContactCoefficients& law,
                            const CompressionOptions& options, std::uint64_t seed);
 
@@ -74,14 +77,15 @@ dem::EngineSnapshot clamped_slab_of(const PeriodicCell& cell);
 // One packing's C13 / C31 question, each measurement with the default clamps and margins:
 // the layer through its clamps (the imposed strains; and one band's own stress against its
 // own strain), and a periodic cell of the layer's mobile grains compressed to P / 2 (the
-// vertical stress at mid-depth, P the layer's weight per unit width) under the same law,
-// measured periodic and as a slab through clamps in the same two ways.
+// vertical stress at mid-depth, P the layer's weight per unit width; its rattlers removed)
+// under the same law, measured periodic and as a slab through clamps in the same two ways.
 struct ClampTest {
   double unit = 0;  // P
   NetworkStiffness layer, cell_slab;   // imposed strains through the clamps
   BandStiffness layer_band, cell_slab_band;  // one band, its own strain
   CellStiffness cell;                  // periodic, no clamps
-  double cell_solid_fraction = 0;
+  double cell_solid_fraction = 0;  // of the cell without its rattlers
+  std::size_t cell_discs = 0, cell_rattlers_removed = 0;
 };
 ClampTest clamp_test(const dem::EngineSnapshot& packing, const dem::EngineParams& model, std::uint64_t seed);
 

@@ -72,7 +72,9 @@ TEST_CASE("periodic cell: the compression reaches the pressure, in equilibrium, 
   const double p = 0.5;  // overlaps of about p / k_n = 5e-4 of a diameter
   const response::PeriodicCell a = response::compress_cell(r, m.contact, {.pressure = p}, 7);
   CHECK(response::cell_pressure(a, m.contact) == doctest::Approx(p).epsilon(2e-3));
-  for (std::size_t i = 0; i < r.size(); ++i) {
+  CHECK(a.radius.size() + a.rattlers_removed == r.size());
+  CHECK(a.rattlers_removed < r.size() / 10);
+  for (std::size_t i = 0; i < a.radius.size(); ++i) {
     CHECK(a.x[i] >= 0.0);
     CHECK(a.x[i] < a.width);
     CHECK(a.y[i] >= 0.0);
@@ -90,7 +92,8 @@ TEST_CASE("periodic cell: the compression reaches the pressure, in equilibrium, 
     CHECK(c.pressure == doctest::Approx(p).epsilon(2e-3));
     MESSAGE("C11 " << c.c11 << " C33 " << c.c33 << " C13 " << c.c13 << " C31 " << c.c31 << " C55 " << c.c55
                    << " Z " << c.z << " rattlers " << c.rattlers);
-    CHECK(c.z > 3.0);
+    CHECK(c.z > 4.0);  // no rattler: every disc has 3 contacts or more
+    CHECK(c.rattlers == 0);
     // The Cauchy stress of a prestressed network is not symmetric in (13, 31) by terms of
     // the order of the pressure: a few p here, against a C33 of several hundred p.
     CHECK(std::fabs(c.c13 - c.c31) < 5.0 * p);
@@ -101,13 +104,13 @@ TEST_CASE("periodic cell: the compression reaches the pressure, in equilibrium, 
     const dem::EngineSnapshot slab = response::clamped_slab_of(a);
     const response::StaticNetwork net(slab, m);
     const response::StaticState s = net.state();
-    const std::vector<double> none(r.size(), 0.0);
+    const std::vector<double> none(a.radius.size(), 0.0);
     const response::StaticForces f = net.forces(s, none, none);
     double largest = 0.0;
     std::size_t mobile = 0;
-    for (std::size_t i = 0; i < r.size(); ++i)
+    for (std::size_t i = 0; i < a.radius.size(); ++i)
       if (!slab.fixed[i]) largest = std::max({largest, std::fabs(f.fx[i]), std::fabs(f.fy[i])}), ++mobile;
-    CHECK(mobile > r.size() / 2);
+    CHECK(mobile > a.radius.size() / 2);
     CHECK(largest < 1e-6 * p);
   }
 }
