@@ -27,12 +27,13 @@ std::vector<std::pair<const char*, Constants>> measurements(const response::Clam
           {"cell slab, own strain", band(t.cell_slab_band)}};
 }
 
-std::string mean_se(const std::vector<double>& v, const char* format) {
+// "mean +- error", the mean in `format` and the error in `error_format` (default: the same).
+std::string mean_se(const std::vector<double>& v, const char* format, const char* error_format = nullptr) {
   const MeanError m = mean_error(v);
   char a[32], b[32];
   std::snprintf(a, sizeof a, format, m.mean);
   if (v.size() < 4 || !std::isfinite(m.error)) return a;
-  std::snprintf(b, sizeof b, format, m.error);
+  std::snprintf(b, sizeof b, error_format ? error_format : format, m.error);
   return std::string(a) + " +- " + b;
 }
 
@@ -67,7 +68,7 @@ std::string periodic_cell_table(const std::vector<ClampTestRow>& rows) {
       const std::vector<double> v{c.c33 / r.test.unit, c.c11 / c.c33, c.c13 / c.c33, c.c31 / c.c33,
                                   (c.c31 - c.c13) / c.c33, c.c55 / c.c33};
       char line[320];
-      std::snprintf(line, sizeof line, "| %s %s | %s | %.1f | %.3f | %.3f | %.3f | %+.4f | %.3f |\n",
+      std::snprintf(line, sizeof line, "| %s %s | %s | %.1f | %.3f | %.3f | %.3f | %+.5f | %.3f |\n",
                     r.preparation.c_str(), r.sample.c_str(), name, v[0], v[1], v[2], v[3], v[4], v[5]);
       out << line;
       auto& col = columns[r.preparation][name];
@@ -98,7 +99,7 @@ std::string periodic_cell_table(const std::vector<ClampTestRow>& rows) {
       const auto& col = by_name.at(name);
       out << "| " << prep << " | " << name << " | " << col[0].size() << " | " << mean_se(col[0], "%.1f") << " | "
           << mean_se(col[1], "%.3f") << " | " << mean_se(col[2], "%.3f") << " | " << mean_se(col[3], "%.3f") << " | "
-          << mean_se(col[4], "%+.4f") << " | " << asymmetry_verdict(col[4]) << " |\n";
+          << mean_se(col[4], "%+.5f", "%.5f") << " | " << asymmetry_verdict(col[4]) << " |\n";
     }
   return out.str();
 }
