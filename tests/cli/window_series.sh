@@ -3,7 +3,8 @@
 # own packings and responses (scripts/share-artifacts.sh): no prepare, equilibrate or
 # overload runs, and a second make runs nothing; at the workflow's own window it remakes the
 # run's report byte for byte; another window changes the profiles; an out-of-date run, a
-# bad or empty WINDOWS and a missing run exit 2.
+# bad or empty WINDOWS and a missing run exit 2; so does make size-series given one layer
+# thickness or a window without its report.
 # usage: window_series.sh SOURCE_DIR BUILD_DIR
 set -u
 source "$(dirname "$0")/ci_run_setup.sh" "$1" "$2"
@@ -37,6 +38,14 @@ touch "$run/rain-like/s01/packing.h5"
 out=$(mk window-series WINDOWS="15" 2>&1); code=$?
 [ $code = 2 ] && grep -q "would compute packings or responses" <<<"$out" || fail "stale run: exit $code: $out"
 [ ! -f "$series/ell-15/ci/report.md" ] || fail "stale run: a report was made"
+
+# make size-series reads these reports: one layer thickness, or a window without its
+# report, is refused (exit 2) and leaves no file.
+out=$(mk size-series SIZE_SERIES="ci:3.75 ci:$own" 2>&1); code=$?
+[ $code = 2 ] && grep -q "has 1 layer thickness, a line needs at least 2" <<<"$out" || fail "one size: exit $code: $out"
+out=$(mk size-series SIZE_SERIES="ci:30" 2>&1); code=$?
+[ $code = 2 ] && grep -q "ell-30/ci/report.md is missing" <<<"$out" || fail "no window report: exit $code: $out"
+[ -z "$(ls "$dir/runs" | grep size-series)" ] || fail "size-series left a file"
 
 # Bad input: a window that is not a number, no window, a workflow without a run.
 out=$(mk window-series WINDOWS="3.75 wide" 2>&1); code=$?
