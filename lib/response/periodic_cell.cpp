@@ -89,7 +89,8 @@ std::size_t minimise(PeriodicCell& c, const dem::ContactCoefficients& law, doubl
   const double dt_max = 0.3 / std::sqrt(law.k_n);  // omega_max about sqrt(12 k_n): stable below 2 / omega
   double dt = 0.1 * dt_max, alpha = 0.1;
   std::size_t since_negative = 0, steps = 0;
-  std::vector<double> vx(n, 0.0), vy(n, 0.0), fx(n), fy(n), x_ref = c.x, y_ref = c.y;
+  std::vector<double> vx(n, 0.0), vy(n, 0.0), fx(n, 0.0), fy(n, 0.0);
+  std::vector<double> x_ref(c.x), y_ref(c.y);  // positions at the last neighbour-list build
   std::vector<NearPair> pairs = near_pairs(c, skin);
   for (; steps < max_steps; ++steps) {
     normal_forces(c, pairs, law, fx, fy);
@@ -132,8 +133,8 @@ std::size_t minimise(PeriodicCell& c, const dem::ContactCoefficients& law, doubl
         c.x[i] = wrap(c.x[i], c.width);
         c.y[i] = wrap(c.y[i], c.height);
       }
-      x_ref = c.x;
-      y_ref = c.y;
+      std::copy(c.x.begin(), c.x.end(), x_ref.begin());
+      std::copy(c.y.begin(), c.y.end(), y_ref.begin());
       pairs = near_pairs(c, skin);
     }
   }
