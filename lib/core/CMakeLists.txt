@@ -5,6 +5,7 @@ add_library(gsr_core STATIC
   params.cpp
   workflow.cpp
   files.cpp
-  eigen_blocking.cpp)
+  eigen_blocking.cpp
+  parallel.cpp)
 target_include_directories(gsr_core PUBLIC ${CMAKE_SOURCE_DIR}/lib)
 target_link_libraries(gsr_core PUBLIC yaml-cpp OpenSSL::Crypto PkgConfig::SLEEF Eigen3::Eigen)

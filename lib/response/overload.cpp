@@ -2,14 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <atomic>
-#include <exception>
 #include <mutex>
 #include <set>
-#include <thread>
 
 #include "core/det_math.hpp"
 #include "core/error.hpp"
+#include "core/parallel.hpp"
 #include "equilibrium/criteria.hpp"
 
 namespace gsr::response {
@@ -223,33 +221,12 @@ namespace gsr::response {
 std::vector<OverloadResult> run_overloads(const Reference& ref, const std::vector<OverloadTask>& tasks,
                                           unsigned threads, const std::function<void(std::size_t)>& done) {
   std::vector<OverloadResult> results(tasks.size());
-  std::atomic<std::size_t> next{0};
-  std::mutex lock;
-  std::exception_ptr failure;
-  auto worker = [&] {
-    for (;;) {
-      const std::size_t k = next.fetch_add(1);
-      if (k >= tasks.size()) return;
-      {
-        std::lock_guard<std::mutex> g(lock);
-        if (failure) return;
-      }
-      try {
-        results[k] = run_overload(ref, tasks[k].point, tasks[k].spec);
-        std::lock_guard<std::mutex> g(lock);
-        if (done) done(k);
-      } catch (...) {
-        std::lock_guard<std::mutex> g(lock);
-        if (!failure) failure = std::current_exception();
-      }
-    }
-  };
-  const unsigned n = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(tasks.size())));
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < n; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  std::mutex lock;  // done() is called one at a time
+  parallel_for(tasks.size(), threads, [&](std::size_t k) {
+    results[k] = run_overload(ref, tasks[k].point, tasks[k].spec);
+    const std::lock_guard<std::mutex> g(lock);
+    if (done) done(k);
+  });
   return results;
 }
 

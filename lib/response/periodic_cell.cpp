@@ -1,14 +1,11 @@
 #include "response/periodic_cell.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <limits>
-#include <mutex>
-#include <thread>
 
 #include "core/error.hpp"
+#include "core/parallel.hpp"
 #include "core/rng.hpp"
 #include "dem/contact_law.hpp"
 #include "dem/contact_law_parts.hpp"
@@ -450,33 +447,16 @@ ClampTest clamp_test(const dem::EngineSnapshot& packing, const dem::EngineParams
 
 std::vector<ClampTest> clamp_tests(const std::vector<ClampTestInput>& inputs, unsigned threads) {
   std::vector<ClampTest> results(inputs.size());
-  std::atomic<std::size_t> next{0};
-  std::mutex lock;
-  std::exception_ptr failure;
-  const auto worker = [&] {
-    for (std::size_t k; (k = next.fetch_add(1)) < inputs.size();) {
-      try {
-        try {
-          results[k] = clamp_test(inputs[k].packing, inputs[k].model, inputs[k].seed);
-        } catch (const Error& e) {
-          if (e.exit_code() != 2 || !e.context().file.empty()) throw;
-          ErrorContext where = e.context();
-          where.file = inputs[k].file;
-          throw Error::input(e.message(), where);
-        }
-      } catch (...) {
-        const std::lock_guard<std::mutex> g(lock);
-        if (!failure) failure = std::current_exception();
-        return;
-      }
+  parallel_for(inputs.size(), threads, [&](std::size_t k) {
+    try {
+      results[k] = clamp_test(inputs[k].packing, inputs[k].model, inputs[k].seed);
+    } catch (const Error& e) {
+      if (e.exit_code() != 2 || !e.context().file.empty()) throw;
+      ErrorContext where = e.context();
+      where.file = inputs[k].file;
+      throw Error::input(e.message(), where);
     }
-  };
-  const unsigned n = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(inputs.size())));
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < n; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  });
   return results;
 }
 
