@@ -52,8 +52,10 @@ std::string asymmetry_verdict(const std::vector<double>& v) {
 
 std::string periodic_cell_table(const std::vector<ClampTestRow>& rows) {
   std::ostringstream out;
-  out << "The layer and a gravity-free cell periodic in x and y made of its mobile grains (compressed without "
-         "friction to P / 2, P the layer's weight per unit width, its rattlers removed; the layer's contact law), each measured with "
+  const bool frictional = !rows.empty() && rows.front().test.frictional_cell;
+  out << "The layer and a gravity-free cell periodic in x and y made of its mobile grains (compressed "
+      << (frictional ? "with the layer's friction" : "without friction")
+      << " to P / 2, P the layer's weight per unit width, its rattlers removed; the layer's contact law), each measured with "
          "clamps 3 mean diameters thick and the stress 2 mean diameters inside them (response/periodic_cell.hpp). "
          "\"Imposed strain\": the stress of the measured slab against the strain imposed; \"own strain\": against "
          "the affine fit of its grains' displacements; \"periodic\": the whole cell deformed homogeneously, no "
@@ -76,7 +78,8 @@ std::string periodic_cell_table(const std::vector<ClampTestRow>& rows) {
       for (std::size_t k = 0; k < v.size(); ++k) col[k].push_back(v[k]);
     }
   }
-  out << "\nThe periodic cells without their rattlers (discs with fewer than 3 contacts, removed; the polish "
+  out << "\nThe periodic cells without their rattlers (discs with fewer than " << (frictional ? 2 : 3)
+      << " contacts, removed; the polish "
          "counts are the largest over the periodic measurements).\n\n"
          "| sample | discs | rattlers removed | solid fraction | Z | pressure / P | polish iterations | at Coulomb | opened |\n"
          "|---|---|---|---|---|---|---|---|---|\n";

@@ -7,44 +7,13 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "response/affine_strain.hpp"
 #include "response/overload.hpp"
 #include "response/static_network.hpp"
 
 namespace gsr::response {
 
 namespace {
-
-struct Strain {
-  double xx = 0, zz = 0, shear = 0;  // shear: engineering, u_x = shear (y - y_mid)
-};
-
-struct Stress {
-  double xx = 0, zz = 0, xz = 0;  // tension positive, xz symmetrised
-};
-
-// The reference with the clamped layers fixed, strained affinely: positions, periodic
-// images, and the tangential springs of the touching pairs.
-dem::EngineSnapshot strained(const dem::EngineSnapshot& ref, const std::vector<std::uint8_t>& clamped, double y_mid,
-                             const Strain& e) {
-  dem::EngineSnapshot s = ref;
-  for (std::size_t i = 0; i < s.radius.size(); ++i) {
-    s.fixed[i] = clamped[i];
-    const double x0 = ref.x[0][i], y0 = ref.y[0][i] - y_mid;
-    s.x[0][i] = x0 + e.xx * x0 + e.shear * y0;
-    s.y[0][i] = ref.y[0][i] + e.zz * y0;
-  }
-  s.width = ref.width * (1.0 + e.xx);
-  for (dem::ContactRecord& p : s.pairs) {
-    const double dx = ref.x[0][p.j] - ref.x[0][p.i] + p.shift, dy = ref.y[0][p.j] - ref.y[0][p.i];
-    if (p.touching) {
-      const dem::PairGeometry<double> g = dem::pair_geometry(dx, dy, ref.radius[p.i], ref.radius[p.j]);
-      const double tx = -g.ny, ty = g.nx;
-      p.xi += (e.xx * dx + e.shear * dy) * tx + e.zz * dy * ty;  // the spring follows u_j - u_i
-    }
-    p.shift *= 1.0 + e.xx;
-  }
-  return s;
-}
 
 // x of the 3 x 3 system a x = b (Cramer's rule: the systems here are small and well posed).
 std::array<double, 3> solve3(const std::array<std::array<double, 3>, 3>& a, const std::array<double, 3>& b) {
@@ -97,40 +66,17 @@ ClampedSlab clamped_slab(const dem::EngineSnapshot& r, double clamp_over_d) {
   return slab;
 }
 
-// What the polishes of one measurement did, worst over them.
-struct PolishRecord {
-  int max_iterations = 0;
-  bool converged = true;
-  std::size_t max_at_coulomb = 0, max_opened = 0;
-};
-
-// One contact of the strained, relaxed network: the force on its disc j and the branch
-// vector from i to j, the two factors of its Love-Weber stress.
-struct ContactArm {
-  double fx, fy, lx, ly;
-};
-
 // The reference strained by e through the clamps and relaxed to static equilibrium on its
 // network; visit(pair index in the reference, arm) for every network contact. Returns the
 // relaxed state (positions of every disc).
 StaticState relax_strained(const Reference& ref, const ClampedSlab& slab, const Strain& e, const StiffnessOptions& o,
-                       PolishRecord& record, const std::function<void(std::size_t, const ContactArm&)>& visit) {
-  const dem::EngineSnapshot s = strained(ref.snapshot, slab.clamped, slab.y_mid, e);
+                           PolishRecord& record, const std::function<void(std::size_t, const ContactArm&)>& visit) {
+  std::vector<double> no_shift_y;
+  dem::EngineSnapshot s = affinely_strained(ref.snapshot, {}, 0.0, slab.y_mid, e, no_shift_y);
+  for (std::size_t i = 0; i < s.radius.size(); ++i) s.fixed[i] = slab.clamped[i];
   const StaticNetwork net(s, ref.model);
-  StaticState st = net.state();
-  const PolishResult p = net.polish(st, s.external_fx, s.external_fy, o.polish_tolerance_over_weight * ref.mean_weight, 30);
-  record.max_iterations = std::max(record.max_iterations, p.iterations);
-  record.converged = record.converged && p.converged;
-  record.max_at_coulomb = std::max(record.max_at_coulomb, p.at_coulomb);
-  record.max_opened = std::max(record.max_opened, p.opened);
-  const StaticForces f = net.forces(st, s.external_fx, s.external_fy);
-  for (std::size_t k = 0; k < net.contacts().size(); ++k) {
-    const StaticNetwork::Contact& c = net.contacts()[k];
-    const double lx = st.x[c.j] - st.x[c.i] + c.shift, ly = st.y[c.j] - st.y[c.i];
-    const double len = std::sqrt(lx * lx + ly * ly), nx = lx / len, ny = ly / len;
-    visit(c.pair_index, {f.f_n[k] * nx - f.f_t[k] * ny, f.f_n[k] * ny + f.f_t[k] * nx, lx, ly});
-  }
-  return st;
+  return relax_network(net, s.external_fx, s.external_fy, o.polish_tolerance_over_weight * ref.mean_weight, record,
+                       visit);
 }
 
 }  // namespace
@@ -173,18 +119,12 @@ NetworkStiffness network_stiffness(const dem::EngineSnapshot& packing, const dem
     out.measured_area = area;
     return sigma;
   };
-  const double e = o.strain;
-  const auto derivative = [&](Strain plus) {
-    Strain minus{-plus.xx, -plus.zz, -plus.shear};
-    const Stress a = stress(plus), b = stress(minus);
-    return Stress{(a.xx - b.xx) / (2 * e), (a.zz - b.zz) / (2 * e), (a.xz - b.xz) / (2 * e)};
-  };
-  const Stress by_xx = derivative({e, 0, 0}), by_zz = derivative({0, e, 0}), by_shear = derivative({0, 0, e});
-  out.c11 = by_xx.xx;
-  out.c31 = by_xx.zz;
-  out.c13 = by_zz.xx;
-  out.c33 = by_zz.zz;
-  out.c55 = by_shear.xz;
+  const CentralConstants c = central_constants(stress, o.strain);
+  out.c11 = c.c11;
+  out.c31 = c.c31;
+  out.c13 = c.c13;
+  out.c33 = c.c33;
+  out.c55 = c.c55;
   out.max_iterations = record.max_iterations;
   out.converged = record.converged;
   out.max_at_coulomb = record.max_at_coulomb;

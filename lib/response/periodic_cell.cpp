@@ -9,49 +9,14 @@
 #include "core/rng.hpp"
 #include "dem/contact_law.hpp"
 #include "dem/contact_law_parts.hpp"
+#include "response/affine_strain.hpp"
+#include "response/cell_pairs.hpp"
+#include "response/frictional_cell.hpp"
 #include "response/static_network.hpp"
 
 namespace gsr::response {
 
 namespace {
-
-// A pair of discs closer than the sum of their radii plus a reach, with the periodic shifts
-// of the nearest image: separation (x_j - x_i + sx, y_j - y_i + sy).
-struct NearPair {
-  std::uint32_t i, j;
-  double sx, sy;
-};
-
-double nearest_image(double d, double period) { return d > 0.5 * period ? -period : (d < -0.5 * period ? period : 0.0); }
-
-// Every pair within `reach` of touching, in (i, j) order, i < j; positions in the cell.
-// Cells of a grid at least one reach plus a largest diameter wide, searched 3 x 3.
-std::vector<NearPair> near_pairs(const PeriodicCell& c, double reach) {
-  const std::size_t n = c.radius.size();
-  const double r_max = *std::max_element(c.radius.begin(), c.radius.end());
-  const double size = 2.0 * r_max + reach;
-  const auto nx = static_cast<long>(std::floor(c.width / size)), ny = static_cast<long>(std::floor(c.height / size));
-  if (nx < 3 || ny < 3) throw Error::input("cell too small for its discs", {.key = "cell", .expected = "at least 3 largest diameters wide"});
-  std::vector<std::vector<std::uint32_t>> grid(static_cast<std::size_t>(nx * ny));
-  const auto column = [&](double x) { return std::min(nx - 1, static_cast<long>(std::floor(x / c.width * nx))); };
-  const auto row = [&](double y) { return std::min(ny - 1, static_cast<long>(std::floor(y / c.height * ny))); };
-  for (std::size_t i = 0; i < n; ++i) grid[row(c.y[i]) * nx + column(c.x[i])].push_back(static_cast<std::uint32_t>(i));
-  std::vector<NearPair> out;
-  for (std::size_t i = 0; i < n; ++i) {
-    const long cx = column(c.x[i]), cy = row(c.y[i]);
-    for (long oy = -1; oy <= 1; ++oy)
-      for (long ox = -1; ox <= 1; ++ox)
-        for (std::uint32_t j : grid[((cy + oy + ny) % ny) * nx + (cx + ox + nx) % nx]) {
-          if (j <= i) continue;
-          const double dx0 = c.x[j] - c.x[i], dy0 = c.y[j] - c.y[i];
-          const double sx = nearest_image(dx0, c.width), sy = nearest_image(dy0, c.height);
-          const double dx = dx0 + sx, dy = dy0 + sy, touch = c.radius[i] + c.radius[j] + reach;
-          if (dx * dx + dy * dy < touch * touch) out.push_back({static_cast<std::uint32_t>(i), j, sx, sy});
-        }
-  }
-  std::sort(out.begin(), out.end(), [](const NearPair& a, const NearPair& b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
-  return out;
-}
 
 // The elastic normal forces of the law on every disc (no friction, no dashpot).
 void normal_forces(const PeriodicCell& c, const std::vector<NearPair>& pairs, const dem::ContactCoefficients& law,
@@ -68,11 +33,6 @@ void normal_forces(const PeriodicCell& c, const std::vector<NearPair>& pairs, co
     fx[p.i] -= f * g.nx;
     fy[p.i] -= f * g.ny;
   }
-}
-
-double wrap(double v, double period) {
-  const double w = v - period * std::floor(v / period);
-  return w < period ? w : 0.0;  // floor's round-off can leave exactly one period
 }
 
 // The elastic energy of the cell at fixed size minimised by FIRE (unit masses): until no
@@ -142,43 +102,7 @@ std::size_t minimise(PeriodicCell& c, const dem::ContactCoefficients& law, doubl
   return steps;
 }
 
-// Removes the discs with fewer than 3 contacts, until none is left: a frictionless packing
-// loads no such disc, whose contacts then carry forces of the order of the minimisation's
-// tolerance, so weak that the measuring strain would open them. Returns how many went.
-std::size_t remove_rattlers(PeriodicCell& c) {
-  std::size_t removed = 0;
-  for (;;) {
-    std::vector<std::size_t> contacts(c.radius.size(), 0);
-    for (const NearPair& p : near_pairs(c, 0.0)) {
-      const double dx = c.x[p.j] - c.x[p.i] + p.sx, dy = c.y[p.j] - c.y[p.i] + p.sy, reach = c.radius[p.i] + c.radius[p.j];
-      if (dx * dx + dy * dy < reach * reach) ++contacts[p.i], ++contacts[p.j];
-    }
-    PeriodicCell kept;
-    kept.width = c.width;
-    kept.height = c.height;
-    for (std::size_t i = 0; i < c.radius.size(); ++i)
-      if (contacts[i] >= 3) {
-        kept.x.push_back(c.x[i]);
-        kept.y.push_back(c.y[i]);
-        kept.radius.push_back(c.radius[i]);
-      }
-    if (kept.radius.size() == c.radius.size()) return removed;
-    removed += c.radius.size() - kept.radius.size();
-    c = std::move(kept);
-  }
-}
-
-// The cell resized (and its discs with it) to solid fraction phi.
-void resize(PeriodicCell& c, double disc_area, double phi) {
-  const double side = std::sqrt(disc_area / phi), scale = side / c.width;
-  for (std::size_t i = 0; i < c.x.size(); ++i) {
-    c.x[i] = wrap(c.x[i] * scale, side);
-    c.y[i] = wrap(c.y[i] * scale, side);
-  }
-  c.width = c.height = side;
-}
-
-// A snapshot of the cell (all discs mobile, at rest, springs at zero), its candidate pairs
+// A snapshot of the cell (all discs mobile, at rest, with the cell's springs), its candidate pairs
 // those within a fifth of the smallest radius of touching; shift_y: each pair's y shift.
 dem::EngineSnapshot snapshot_of(const PeriodicCell& c, std::vector<double>& shift_y) {
   const std::size_t n = c.radius.size();
@@ -202,6 +126,7 @@ dem::EngineSnapshot snapshot_of(const PeriodicCell& c, std::vector<double>& shif
   s.y_ref = c.y;
   const double r_min = *std::min_element(c.radius.begin(), c.radius.end());
   shift_y.clear();
+  auto spring = c.springs.begin();  // both lists in (i, j) order
   for (const NearPair& p : near_pairs(c, 0.2 * r_min)) {
     dem::ContactRecord r;
     r.i = p.i;
@@ -210,6 +135,11 @@ dem::EngineSnapshot snapshot_of(const PeriodicCell& c, std::vector<double>& shif
     const dem::PairGeometry<double> g =
         dem::pair_geometry(c.x[p.j] - c.x[p.i] + p.sx, c.y[p.j] - c.y[p.i] + p.sy, c.radius[p.i], c.radius[p.j]);
     r.touching = g.delta > 0.0 ? 1 : 0;
+    while (spring != c.springs.end() && (spring->i < p.i || (spring->i == p.i && spring->j < p.j))) ++spring;
+    if (r.touching && spring != c.springs.end() && spring->i == p.i && spring->j == p.j) {
+      r.xi = spring->xi;
+      r.sliding = spring->sliding;
+    }
     s.touching += r.touching;
     s.pairs.push_back(r);
     shift_y.push_back(p.sy);
@@ -217,66 +147,20 @@ dem::EngineSnapshot snapshot_of(const PeriodicCell& c, std::vector<double>& shif
   return s;
 }
 
-struct Stress {
-  double xx = 0, yy = 0, xy = 0;  // tension positive, xy symmetrised
-};
-
 // The network of the snapshot relaxed to static equilibrium with nothing applied; the
 // Love-Weber stress of the whole cell (area given) at that state. s takes the relaxed state.
 Stress relaxed_stress(dem::EngineSnapshot& s, const std::vector<double>& shift_y, const dem::EngineParams& model,
-                      double area, double tolerance, CellStiffness& record) {
+                      double area, double tolerance, PolishRecord& record) {
   const StaticNetwork net(s, model, shift_y);
-  StaticState st = net.state();
   const std::vector<double> none(s.radius.size(), 0.0);
-  const PolishResult p = net.polish(st, none, none, tolerance, 30);
-  record.max_iterations = std::max(record.max_iterations, p.iterations);
-  record.converged = record.converged && p.converged;
-  record.max_at_coulomb = std::max(record.max_at_coulomb, p.at_coulomb);
-  record.max_opened = std::max(record.max_opened, p.opened);
-  const StaticForces f = net.forces(st, none, none);
   Stress sigma;
-  for (std::size_t k = 0; k < net.contacts().size(); ++k) {
-    const StaticNetwork::Contact& c = net.contacts()[k];
-    const double lx = st.x[c.j] - st.x[c.i] + c.shift, ly = st.y[c.j] - st.y[c.i] + c.shift_y;
-    const double len = std::sqrt(lx * lx + ly * ly), nx = lx / len, ny = ly / len;
-    const double fx = f.f_n[k] * nx - f.f_t[k] * ny, fy = f.f_n[k] * ny + f.f_t[k] * nx;  // on disc j
-    sigma.xx -= fx * lx / area;
-    sigma.yy -= fy * ly / area;
-    sigma.xy -= 0.5 * (fx * ly + fy * lx) / area;
-  }
+  const StaticState st = relax_network(net, none, none, tolerance, record, [&](std::size_t, const ContactArm& a) {
+    sigma.xx -= a.fx * a.lx / area;
+    sigma.zz -= a.fy * a.ly / area;
+    sigma.xz -= 0.5 * (a.fx * a.ly + a.fy * a.lx) / area;
+  });
   net.write_back(st, none, none, s);
   return sigma;
-}
-
-struct Strain {
-  double xx = 0, yy = 0, shear = 0;  // shear: engineering, u_x = shear (y - y_mid)
-};
-
-// The reference deformed homogeneously by e about the cell's middle: positions, periods,
-// the pairs' shifts (an image one period up moves by shear x height along x) and the
-// tangential springs of the touching pairs (the affine change of their tangential separation).
-dem::EngineSnapshot strained(const dem::EngineSnapshot& ref, const std::vector<double>& ref_shift_y, double height,
-                             const Strain& e, std::vector<double>& shift_y) {
-  dem::EngineSnapshot s = ref;
-  const double x_mid = 0.5 * ref.width, y_mid = 0.5 * height;
-  for (std::size_t i = 0; i < s.radius.size(); ++i) {
-    const double x0 = ref.x[0][i] - x_mid, y0 = ref.y[0][i] - y_mid;
-    s.x[0][i] = ref.x[0][i] + e.xx * x0 + e.shear * y0;
-    s.y[0][i] = ref.y[0][i] + e.yy * y0;
-  }
-  s.width = ref.width * (1.0 + e.xx);
-  shift_y.resize(ref_shift_y.size());
-  for (std::size_t k = 0; k < s.pairs.size(); ++k) {
-    dem::ContactRecord& p = s.pairs[k];
-    const double dx = ref.x[0][p.j] - ref.x[0][p.i] + p.shift, dy = ref.y[0][p.j] - ref.y[0][p.i] + ref_shift_y[k];
-    if (p.touching) {
-      const dem::PairGeometry<double> g = dem::pair_geometry(dx, dy, ref.radius[p.i], ref.radius[p.j]);
-      p.xi += (e.xx * dx + e.shear * dy) * -g.ny + e.yy * dy * g.nx;  // t = (-n_y, n_x)
-    }
-    p.shift = (1.0 + e.xx) * p.shift + e.shear * ref_shift_y[k];
-    shift_y[k] = (1.0 + e.yy) * ref_shift_y[k];
-  }
-  return s;
 }
 
 }  // namespace
@@ -353,7 +237,9 @@ PeriodicCell compress_cell(const std::vector<double>& radius, const dem::Contact
     }
   }
   // Without its rattlers, relaxed again: they carried nothing but the tolerance's forces.
-  c.rattlers_removed = remove_rattlers(c);
+  // (A frictionless packing loads no disc with fewer than 3 contacts: such a disc's contacts
+  // carry forces of the order of the tolerance, which the measuring strain would open.)
+  c.rattlers_removed = remove_rattlers(c, 3);
   const std::size_t used = minimise(c, law, tolerance, budget);
   if (used >= budget) throw Error::internal("periodic cell: the compression did not converge within its step budget");
   return c;
@@ -375,8 +261,9 @@ CellStiffness periodic_cell_stiffness(const PeriodicCell& cell, const dem::Engin
   for (const dem::ContactRecord& p : ref.pairs)
     if (p.touching) ++degree[p.i], ++degree[p.j];
   ref.fixed[static_cast<std::size_t>(std::max_element(degree.begin(), degree.end()) - degree.begin())] = 1;
-  const Stress s0 = relaxed_stress(ref, shift_y, model, area, polish_tolerance, out);
-  out.pressure = -0.5 * (s0.xx + s0.yy);
+  PolishRecord record;
+  const Stress s0 = relaxed_stress(ref, shift_y, model, area, polish_tolerance, record);
+  out.pressure = -0.5 * (s0.xx + s0.zz);
   std::vector<std::uint8_t> touched(n, 0);
   for (const dem::ContactRecord& p : ref.pairs)
     if (p.touching) ++out.contacts, touched[p.i] = touched[p.j] = 1;
@@ -384,20 +271,19 @@ CellStiffness periodic_cell_stiffness(const PeriodicCell& cell, const dem::Engin
   out.rattlers = n - static_cast<std::size_t>(std::count(touched.begin(), touched.end(), 1));
   const auto stress = [&](const Strain& e) {
     std::vector<double> sy;
-    dem::EngineSnapshot s = strained(ref, shift_y, cell.height, e, sy);
-    return relaxed_stress(s, sy, model, area * (1.0 + e.xx) * (1.0 + e.yy), polish_tolerance, out);
+    dem::EngineSnapshot s = affinely_strained(ref, shift_y, 0.5 * cell.width, 0.5 * cell.height, e, sy);
+    return relaxed_stress(s, sy, model, area * (1.0 + e.xx) * (1.0 + e.zz), polish_tolerance, record);
   };
-  const auto derivative = [&](const Strain& plus) {
-    const Stress a = stress(plus), b = stress({-plus.xx, -plus.yy, -plus.shear});
-    return Stress{(a.xx - b.xx) / (2 * strain), (a.yy - b.yy) / (2 * strain), (a.xy - b.xy) / (2 * strain)};
-  };
-  const Stress by_xx = derivative({strain, 0, 0}), by_yy = derivative({0, strain, 0}),
-               by_shear = derivative({0, 0, strain});
-  out.c11 = by_xx.xx;
-  out.c31 = by_xx.yy;
-  out.c13 = by_yy.xx;
-  out.c33 = by_yy.yy;
-  out.c55 = by_shear.xy;
+  const CentralConstants c = central_constants(stress, strain);
+  out.c11 = c.c11;
+  out.c31 = c.c31;
+  out.c13 = c.c13;
+  out.c33 = c.c33;
+  out.c55 = c.c55;
+  out.max_iterations = record.max_iterations;
+  out.converged = record.converged;
+  out.max_at_coulomb = record.max_at_coulomb;
+  out.max_opened = record.max_opened;
   return out;
 }
 
@@ -418,7 +304,8 @@ dem::EngineSnapshot clamped_slab_of(const PeriodicCell& cell) {
   return slab;
 }
 
-ClampTest clamp_test(const dem::EngineSnapshot& packing, const dem::EngineParams& model, std::uint64_t seed) {
+ClampTest clamp_test(const dem::EngineSnapshot& packing, const dem::EngineParams& model, std::uint64_t seed,
+                     bool frictional_cell) {
   ClampTest t;
   std::vector<double> radius;
   double weight = 0.0;
@@ -432,7 +319,10 @@ ClampTest clamp_test(const dem::EngineSnapshot& packing, const dem::EngineParams
   t.layer_band = network_stiffness_profile(packing, model, 1).bands.at(0);
   dem::EngineParams weightless = model;
   weightless.gravity = 0.0;
-  const PeriodicCell cell = compress_cell(radius, model.contact, {.pressure = 0.5 * t.unit}, seed);
+  t.frictional_cell = frictional_cell;
+  const PeriodicCell cell = frictional_cell
+                                ? compress_frictional_cell(radius, model.contact, {.pressure = 0.5 * t.unit}, seed)
+                                : compress_cell(radius, model.contact, {.pressure = 0.5 * t.unit}, seed);
   double cell_area = 0.0;
   for (double r : cell.radius) cell_area += dem::pi * r * r;
   t.cell_solid_fraction = cell_area / (cell.width * cell.height);
@@ -449,7 +339,7 @@ std::vector<ClampTest> clamp_tests(const std::vector<ClampTestInput>& inputs, un
   std::vector<ClampTest> results(inputs.size());
   parallel_for(inputs.size(), threads, [&](std::size_t k) {
     try {
-      results[k] = clamp_test(inputs[k].packing, inputs[k].model, inputs[k].seed);
+      results[k] = clamp_test(inputs[k].packing, inputs[k].model, inputs[k].seed, inputs[k].frictional_cell);
     } catch (const Error& e) {
       if (e.exit_code() != 2 || !e.context().file.empty()) throw;
       ErrorContext where = e.context();

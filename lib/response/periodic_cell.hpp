@@ -20,10 +20,18 @@
 
 namespace gsr::response {
 
+// The tangential spring of a touching pair i < j (contact_law.hpp's xi and sliding flag).
+struct CellSpring {
+  std::uint32_t i, j;
+  double xi;
+  std::uint8_t sliding;
+};
+
 struct PeriodicCell {
   double width = 0, height = 0;  // the periods along x and y
   std::vector<double> x, y, radius;
-  std::size_t rattlers_removed = 0;  // by compress_cell: discs with fewer than 3 contacts
+  std::vector<CellSpring> springs;   // in (i, j) order; empty: every spring at zero
+  std::size_t rattlers_removed = 0;  // by the compression: discs with too few contacts
 };
 
 struct CompressionOptions {
@@ -58,7 +66,7 @@ struct CellStiffness {
 };
 
 // The plane-strain stiffness of the cell's contact network under the model's contact law
-// (gravity ignored), every tangential spring starting at zero: each homogeneous strain
+// (gravity ignored), each tangential spring starting from the cell's: each homogeneous strain
 // (xx, yy, shear with the images of the y period displaced along x) is applied to the cell
 // and every disc with both signs, the network relaxes to static equilibrium, and the
 // central difference of the Love-Weber stress of the whole cell gives the constants. One
@@ -69,7 +77,7 @@ CellStiffness periodic_cell_stiffness(const PeriodicCell& cell, const dem::Engin
 
 // The cell as a layer periodic in x only: cut at y = 0, the discs within the largest
 // diameter of the cut fixed (they carry every contact across it, so each mobile disc keeps
-// all its contacts and its equilibrium), no gravity, springs at zero. network_stiffness()
+// all its contacts and its equilibrium), no gravity, the cell's springs. network_stiffness()
 // and network_stiffness_profile() then measure it through their clamps as they measure a
 // deposited layer.
 dem::EngineSnapshot clamped_slab_of(const PeriodicCell& cell);
@@ -78,7 +86,9 @@ dem::EngineSnapshot clamped_slab_of(const PeriodicCell& cell);
 // the layer through its clamps (the imposed strains; and one band's own stress against its
 // own strain), and a periodic cell of the layer's mobile grains compressed to P / 2 (the
 // vertical stress at mid-depth, P the layer's weight per unit width; its rattlers removed)
-// under the same law, measured periodic and as a slab through clamps in the same two ways.
+// under the same law, without friction (compress_cell) or with the law's friction
+// (compress_frictional_cell), measured periodic and as a slab through clamps in the same
+// two ways.
 struct ClampTest {
   double unit = 0;  // P
   NetworkStiffness layer, cell_slab;   // imposed strains through the clamps
@@ -86,8 +96,10 @@ struct ClampTest {
   CellStiffness cell;                  // periodic, no clamps
   double cell_solid_fraction = 0;  // of the cell without its rattlers
   std::size_t cell_discs = 0, cell_rattlers_removed = 0;
+  bool frictional_cell = false;  // the cell compressed with friction
 };
-ClampTest clamp_test(const dem::EngineSnapshot& packing, const dem::EngineParams& model, std::uint64_t seed);
+ClampTest clamp_test(const dem::EngineSnapshot& packing, const dem::EngineParams& model, std::uint64_t seed,
+                     bool frictional_cell = false);
 
 // clamp_test() of every input, `threads` packings at a time; the results in the inputs'
 // order, the same bits for any thread count (each packing's work is its own). A bad-input
@@ -97,6 +109,7 @@ struct ClampTestInput {
   dem::EngineSnapshot packing;
   dem::EngineParams model;
   std::uint64_t seed = 0;
+  bool frictional_cell = false;
 };
 std::vector<ClampTest> clamp_tests(const std::vector<ClampTestInput>& inputs, unsigned threads);
 

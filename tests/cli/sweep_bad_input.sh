@@ -39,4 +39,5 @@ rm -rf "$bands"
 C="$build/bin/periodic-cell"
 expect 2 "response-0deg.h5.*format.*gsr.packing" -- "$C" --in "$R/rain-like/s01/packing.h5" "$R/rain-like/s01/response-0deg.h5"
 expect 2 "s02/packing.h5.*layer too thin.*mean diameters" -- "$C" --jobs 2 --in "$R/rain-like/s02/packing.h5"
+expect 2 "--cell.*granular.*frictionless or frictional" -- "$C" --cell granular --in "$R/rain-like/s01/packing.h5"
 echo ok

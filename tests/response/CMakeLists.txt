@@ -1,5 +1,5 @@
 gsr_add_doctest(response_tests SOURCES test_static_network.cpp test_overload.cpp test_network_stiffness.cpp
-                test_contact_law_cases_static.cpp test_static_finish.cpp test_periodic_cell.cpp
+                test_contact_law_cases_static.cpp test_static_finish.cpp test_periodic_cell.cpp test_frictional_cell.cpp
                 LIBS gsr_response NO_FMA_TOO)
 target_include_directories(response_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/dem)
 

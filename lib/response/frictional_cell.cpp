@@ -1,0 +1,238 @@
+#include "response/frictional_cell.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/rng.hpp"
+#include "dem/contact_law_parts.hpp"
+#include "response/cell_pairs.hpp"
+
+namespace gsr::response {
+
+namespace {
+
+// The contact records of the pairs, each with the history of the same pair (i, j) in
+// `history` (both lists in (i, j) order), none for a pair not in it.
+template <class History, class Copy>
+std::vector<dem::ContactRecord> records_of(const std::vector<NearPair>& pairs, const History& history, Copy copy) {
+  std::vector<dem::ContactRecord> out(pairs.size());
+  auto h = history.begin();
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    out[k].i = pairs[k].i;
+    out[k].j = pairs[k].j;
+    while (h != history.end() && (h->i < pairs[k].i || (h->i == pairs[k].i && h->j < pairs[k].j))) ++h;
+    if (h != history.end() && h->i == pairs[k].i && h->j == pairs[k].j) copy(*h, out[k]);
+  }
+  return out;
+}
+
+std::vector<dem::ContactRecord> records_from_springs(const std::vector<NearPair>& pairs,
+                                                     const std::vector<CellSpring>& springs) {
+  return records_of(pairs, springs, [](const CellSpring& s, dem::ContactRecord& r) {
+    r.touching = 1;
+    r.xi = s.xi;
+    r.sliding = s.sliding;
+  });
+}
+
+// The law's forces and torques on every disc, each touching pair's spring advanced by the
+// relative motion of its contact points at velocities (v, w) over dt (no dashpot: the
+// records' damping is 0). A pair that opens loses its history.
+struct Motion {
+  std::vector<double> vx, vy, w;
+};
+void frictional_forces(const PeriodicCell& c, const std::vector<NearPair>& pairs, std::vector<dem::ContactRecord>& rec,
+                       const dem::ContactCoefficients& law, const Motion& m, double dt, std::vector<double>& fx,
+                       std::vector<double>& fy, std::vector<double>& tq) {
+  std::fill(fx.begin(), fx.end(), 0.0);
+  std::fill(fy.begin(), fy.end(), 0.0);
+  std::fill(tq.begin(), tq.end(), 0.0);
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const NearPair& p = pairs[k];
+    const dem::PairGeometry<double> g =
+        dem::pair_geometry(c.x[p.j] - c.x[p.i] + p.sx, c.y[p.j] - c.y[p.i] + p.sy, c.radius[p.i], c.radius[p.j]);
+    dem::ContactRecord& r = rec[k];
+    if (!(g.delta > 0.0)) {
+      r.touching = 0, r.xi = 0.0, r.sliding = 0, r.vt_previous = 0.0;
+      continue;
+    }
+    const dem::ContactForce f = dem::evaluate_contact(law, g.nx, g.ny, g.delta, c.radius[p.i], c.radius[p.j],
+                                                      m.vx[p.j] - m.vx[p.i], m.vy[p.j] - m.vy[p.i], m.w[p.i],
+                                                      m.w[p.j], dt, r);
+    r.touching = 1;
+    fx[p.j] += f.fx;
+    fy[p.j] += f.fy;
+    fx[p.i] -= f.fx;
+    fy[p.i] -= f.fy;
+    tq[p.i] += f.torque_i;
+    tq[p.j] += f.torque_j;
+  }
+}
+
+// The cell relaxed at fixed size to rest with its springs: FIRE (Bitzek et al. 2006) on
+// positions and rotations, unit masses and I = R^2 / 2, in mass-weighted coordinates; the
+// springs advance with each step's displacement. Until no disc has a force, or a torque /
+// radius, above force_tolerance. Returns the steps taken (at most max_steps).
+std::size_t minimise_frictional(PeriodicCell& c, const dem::ContactCoefficients& law, double force_tolerance,
+                                std::size_t max_steps) {
+  const std::size_t n = c.radius.size();
+  const double r_min = *std::min_element(c.radius.begin(), c.radius.end());
+  const double skin = 0.4 * r_min;
+  const double dt_max = 0.3 / std::sqrt(law.k_n);  // as the frictionless minimisation: k_t <= k_n here
+  double dt = 0.1 * dt_max, alpha = 0.1, dt_moved = 0.0;  // dt_moved: the last step's, 0 before any
+  std::size_t since_negative = 0, steps = 0;
+  Motion m{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
+  std::vector<double> fx(n), fy(n), tq(n), inertia(n);
+  for (std::size_t i = 0; i < n; ++i) inertia[i] = 0.5 * c.radius[i] * c.radius[i];
+  std::vector<double> x_ref(c.x), y_ref(c.y);
+  std::vector<NearPair> pairs = near_pairs(c, skin);
+  std::vector<dem::ContactRecord> rec = records_from_springs(pairs, c.springs);
+  for (; steps < max_steps; ++steps) {
+    frictional_forces(c, pairs, rec, law, m, dt_moved, fx, fy, tq);
+    double largest = 0.0, power = 0.0, v2 = 0.0, f2 = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      largest = std::max({largest, std::fabs(fx[i]), std::fabs(fy[i]), std::fabs(tq[i]) / c.radius[i]});
+      power += fx[i] * m.vx[i] + fy[i] * m.vy[i] + tq[i] * m.w[i];
+      v2 += m.vx[i] * m.vx[i] + m.vy[i] * m.vy[i] + inertia[i] * m.w[i] * m.w[i];
+      f2 += fx[i] * fx[i] + fy[i] * fy[i] + tq[i] * tq[i] / inertia[i];
+    }
+    if (largest <= force_tolerance) break;
+    if (power > 0.0) {
+      const double mix = f2 > 0.0 ? alpha * std::sqrt(v2 / f2) : 0.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        m.vx[i] = (1.0 - alpha) * m.vx[i] + mix * fx[i];
+        m.vy[i] = (1.0 - alpha) * m.vy[i] + mix * fy[i];
+        m.w[i] = (1.0 - alpha) * m.w[i] + mix * tq[i] / inertia[i];
+      }
+      if (++since_negative > 5) {
+        dt = std::min(1.1 * dt, dt_max);
+        alpha *= 0.99;
+      }
+    } else {
+      std::fill(m.vx.begin(), m.vx.end(), 0.0);
+      std::fill(m.vy.begin(), m.vy.end(), 0.0);
+      std::fill(m.w.begin(), m.w.end(), 0.0);
+      dt *= 0.5;
+      alpha = 0.1;
+      since_negative = 0;
+    }
+    double moved = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      m.vx[i] += dt * fx[i];
+      m.vy[i] += dt * fy[i];
+      m.w[i] += dt * tq[i] / inertia[i];
+      c.x[i] += dt * m.vx[i];
+      c.y[i] += dt * m.vy[i];
+      const double ddx = c.x[i] - x_ref[i], ddy = c.y[i] - y_ref[i];
+      moved = std::max(moved, ddx * ddx + ddy * ddy);
+    }
+    dt_moved = dt;
+    if (moved > 0.25 * skin * skin) {
+      for (std::size_t i = 0; i < n; ++i) {
+        c.x[i] = wrap(c.x[i], c.width);
+        c.y[i] = wrap(c.y[i], c.height);
+      }
+      std::copy(c.x.begin(), c.x.end(), x_ref.begin());
+      std::copy(c.y.begin(), c.y.end(), y_ref.begin());
+      std::vector<NearPair> rebuilt = near_pairs(c, skin);
+      rec = records_of(rebuilt, rec, [](const dem::ContactRecord& old, dem::ContactRecord& r) { r = old; });
+      pairs = std::move(rebuilt);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    c.x[i] = wrap(c.x[i], c.width);
+    c.y[i] = wrap(c.y[i], c.height);
+  }
+  // The springs of the pairs touching now (the last evaluation's state).
+  c.springs.clear();
+  for (const dem::ContactRecord& r : rec)
+    if (r.touching) c.springs.push_back({r.i, r.j, r.xi, r.sliding});
+  return steps;
+}
+
+}  // namespace
+
+PeriodicCell compress_frictional_cell(const std::vector<double>& radius, const dem::ContactCoefficients& law,
+                                      const FrictionalCompressionOptions& o, std::uint64_t seed) {
+  if (radius.size() < 16) throw Error::input("too few discs for a periodic cell", {.key = "radius", .value = std::to_string(radius.size()), .expected = "at least 16"});
+  if (law.normal_law != 0)
+    throw Error::input("the periodic cell is compressed with the linear normal law only",
+                       {.key = "model.normal_law", .value = std::to_string(law.normal_law), .expected = "the linear law"});
+  if (!(o.pressure > 0.0 && law.k_n > 0.0 && law.k_t <= law.k_n))
+    throw Error::input("a frictional periodic cell needs a positive pressure and k_t <= k_n",
+                       {.key = "pressure", .value = std::to_string(o.pressure), .expected = "> 0"});
+  PeriodicCell c;
+  c.radius = radius;
+  double disc_area = 0.0, d_sum = 0.0;
+  for (double r : radius) disc_area += dem::pi * r * r, d_sum += 2.0 * r;
+  const double tolerance = o.force_tolerance * o.pressure * d_sum / double(radius.size());
+  c.width = c.height = std::sqrt(disc_area / o.initial_solid_fraction);
+  RandomStream rng(seed);
+  for (std::size_t i = 0; i < radius.size(); ++i) {
+    c.x.push_back(rng.uniform(0.0, c.width));
+    c.y.push_back(rng.uniform(0.0, c.height));
+  }
+  std::size_t budget = o.max_steps;
+  const auto relax = [&] {
+    const std::size_t used = minimise_frictional(c, law, tolerance, budget);
+    if (used >= budget) throw Error::internal("frictional periodic cell: the compression did not converge within its step budget");
+    budget -= used;
+  };
+  const auto pressure_at = [&](double phi) {
+    resize(c, disc_area, phi);
+    relax();
+    return cell_pressure(c, law);
+  };
+  // Shrink while the cell carries nothing; then secant steps on the pressure, no longer
+  // than jamming_step, from the last two sizes (from the last size that carried nothing,
+  // taken as the jamming point, while only one carried a pressure). First to the pressure
+  // plus the unloading margin, then back down to it: on unloading the contacts stick, so
+  // the compression's sliding contacts leave their Coulomb cones and the cell ends elastic.
+  double phi = o.initial_solid_fraction, p = pressure_at(phi);
+  double phi_before = phi, p_before = p;
+  int iteration = 0;
+  for (const double target : {o.pressure * (1.0 + o.unloading), o.pressure})
+    for (; std::fabs(p / target - 1.0) > o.pressure_tolerance; ++iteration) {
+      if (iteration == 400) throw Error::internal("frictional periodic cell: the pressure did not converge in 400 resizes");
+      double next = phi + o.jamming_step;
+      if (p > 0.0) {
+        const double slope = p_before > 0.0 && p != p_before ? (p - p_before) / (phi - phi_before) : p / (phi - phi_before);
+        const double move = std::clamp((target - p) / slope, -o.jamming_step, o.jamming_step);
+        next = phi + (std::fabs(move) > 1e-9 ? move : std::copysign(1e-9, target - p));
+      }
+      phi_before = phi, p_before = p;
+      phi = next;
+      if (phi > 0.95) throw Error::internal("frictional periodic cell: no solid fraction below 0.95 reaches the pressure");
+      p = pressure_at(phi);
+    }
+  c.rattlers_removed = remove_rattlers(c, 2);
+  relax();
+  return c;
+}
+
+CellBalance cell_balance(const PeriodicCell& cell, const dem::ContactCoefficients& law) {
+  const std::size_t n = cell.radius.size();
+  const double r_min = *std::min_element(cell.radius.begin(), cell.radius.end());
+  const std::vector<NearPair> pairs = near_pairs(cell, 0.2 * r_min);
+  std::vector<dem::ContactRecord> rec = records_from_springs(pairs, cell.springs);
+  CellBalance b;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    if (!rec[k].touching) continue;
+    const NearPair& p = pairs[k];
+    const dem::PairGeometry<double> g = dem::pair_geometry(cell.x[p.j] - cell.x[p.i] + p.sx,
+                                                           cell.y[p.j] - cell.y[p.i] + p.sy, cell.radius[p.i], cell.radius[p.j]);
+    if (!(g.delta > 0.0)) continue;
+    const double f_n = dem::elastic_normal_force(law, g.delta, cell.radius[p.i], cell.radius[p.j]);
+    const double f_t = dem::tangential_stiffness(law, g.delta, cell.radius[p.i], cell.radius[p.j]) * std::fabs(rec[k].xi);
+    if (law.mu > 0.0) b.max_coulomb_ratio = std::max(b.max_coulomb_ratio, f_t / (law.mu * f_n));
+  }
+  const Motion still{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
+  std::vector<double> fx(n), fy(n), tq(n);
+  frictional_forces(cell, pairs, rec, law, still, 0.0, fx, fy, tq);
+  for (std::size_t i = 0; i < n; ++i)
+    b.max_force = std::max({b.max_force, std::fabs(fx[i]), std::fabs(fy[i]), std::fabs(tq[i]) / cell.radius[i]});
+  return b;
+}
+
+}  // namespace gsr::response
