@@ -25,8 +25,8 @@ struct Stress {
 // ref deformed homogeneously by e about (x_mid, y_mid): the positions, the period, the
 // pairs' x shifts (an image ref_shift_y[k] up moves by shear ref_shift_y[k] along x) and the
 // tangential springs of the touching pairs (the affine change of their tangential
-// separation). ref_shift_y is empty when no pair crosses a y period; shift_y receives the
-// strained y shifts (one per pair, or none).
+// separation). ref_shift_y holds one y shift per pair in a cell periodic in y, and is
+// empty for a layer (no y period); shift_y receives the strained y shifts (as many).
 dem::EngineSnapshot affinely_strained(const dem::EngineSnapshot& ref, const std::vector<double>& ref_shift_y,
                                       double x_mid, double y_mid, const Strain& e, std::vector<double>& shift_y);
 
@@ -57,5 +57,20 @@ struct CentralConstants {
   double c11 = 0, c31 = 0, c13 = 0, c33 = 0, c55 = 0;
 };
 CentralConstants central_constants(const std::function<Stress(const Strain&)>& stress, double e);
+
+// The constants and the worst polish into a measurement's result (NetworkStiffness,
+// CellStiffness: the same field names).
+template <class Result>
+void store_measurement(Result& out, const CentralConstants& c, const PolishRecord& record) {
+  out.c11 = c.c11;
+  out.c31 = c.c31;
+  out.c13 = c.c13;
+  out.c33 = c.c33;
+  out.c55 = c.c55;
+  out.max_iterations = record.max_iterations;
+  out.converged = record.converged;
+  out.max_at_coulomb = record.max_at_coulomb;
+  out.max_opened = record.max_opened;
+}
 
 }  // namespace gsr::response

@@ -7,6 +7,7 @@
 #include "core/rng.hpp"
 #include "dem/contact_law_parts.hpp"
 #include "response/cell_pairs.hpp"
+#include "response/fire.hpp"
 
 namespace gsr::response {
 
@@ -79,9 +80,12 @@ std::size_t minimise_frictional(PeriodicCell& c, const dem::ContactCoefficients&
   const std::size_t n = c.radius.size();
   const double r_min = *std::min_element(c.radius.begin(), c.radius.end());
   const double skin = 0.4 * r_min;
-  const double dt_max = 0.3 / std::sqrt(law.k_n);  // as the frictionless minimisation: k_t <= k_n here
-  double dt = 0.1 * dt_max, alpha = 0.1, dt_moved = 0.0;  // dt_moved: the last step's, 0 before any
-  std::size_t since_negative = 0, steps = 0;
+  // As the frictionless minimisation's; a uniform spin against z springs k_t <= k_n has
+  // omega^2 = 4 z k_t (I = R^2 / 2), about 24 k_n at most, so omega dt_max <= 1.5 < 2.
+  const double dt_max = 0.3 / std::sqrt(law.k_n);
+  FireControl fire{dt_max};
+  double dt_moved = 0.0;  // the last step's, 0 before any
+  std::size_t steps = 0;
   Motion m{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
   std::vector<double> fx(n), fy(n), tq(n), inertia(n);
   for (std::size_t i = 0; i < n; ++i) inertia[i] = 0.5 * c.radius[i] * c.radius[i];
@@ -99,35 +103,30 @@ std::size_t minimise_frictional(PeriodicCell& c, const dem::ContactCoefficients&
     }
     if (largest <= force_tolerance) break;
     if (power > 0.0) {
-      const double mix = f2 > 0.0 ? alpha * std::sqrt(v2 / f2) : 0.0;
+      const double alpha = fire.alpha, mix = f2 > 0.0 ? alpha * std::sqrt(v2 / f2) : 0.0;
       for (std::size_t i = 0; i < n; ++i) {
         m.vx[i] = (1.0 - alpha) * m.vx[i] + mix * fx[i];
         m.vy[i] = (1.0 - alpha) * m.vy[i] + mix * fy[i];
         m.w[i] = (1.0 - alpha) * m.w[i] + mix * tq[i] / inertia[i];
       }
-      if (++since_negative > 5) {
-        dt = std::min(1.1 * dt, dt_max);
-        alpha *= 0.99;
-      }
+      fire.after_downhill();
     } else {
       std::fill(m.vx.begin(), m.vx.end(), 0.0);
       std::fill(m.vy.begin(), m.vy.end(), 0.0);
       std::fill(m.w.begin(), m.w.end(), 0.0);
-      dt *= 0.5;
-      alpha = 0.1;
-      since_negative = 0;
+      fire.after_uphill();
     }
     double moved = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      m.vx[i] += dt * fx[i];
-      m.vy[i] += dt * fy[i];
-      m.w[i] += dt * tq[i] / inertia[i];
-      c.x[i] += dt * m.vx[i];
-      c.y[i] += dt * m.vy[i];
+      m.vx[i] += fire.dt * fx[i];
+      m.vy[i] += fire.dt * fy[i];
+      m.w[i] += fire.dt * tq[i] / inertia[i];
+      c.x[i] += fire.dt * m.vx[i];
+      c.y[i] += fire.dt * m.vy[i];
       const double ddx = c.x[i] - x_ref[i], ddy = c.y[i] - y_ref[i];
       moved = std::max(moved, ddx * ddx + ddy * ddy);
     }
-    dt_moved = dt;
+    dt_moved = fire.dt;
     if (moved > 0.25 * skin * skin) {
       for (std::size_t i = 0; i < n; ++i) {
         c.x[i] = wrap(c.x[i], c.width);
@@ -159,9 +158,16 @@ PeriodicCell compress_frictional_cell(const std::vector<double>& radius, const d
   if (law.normal_law != 0)
     throw Error::input("the periodic cell is compressed with the linear normal law only",
                        {.key = "model.normal_law", .value = std::to_string(law.normal_law), .expected = "the linear law"});
-  if (!(o.pressure > 0.0 && law.k_n > 0.0 && law.k_t <= law.k_n))
-    throw Error::input("a frictional periodic cell needs a positive pressure and k_t <= k_n",
-                       {.key = "pressure", .value = std::to_string(o.pressure), .expected = "> 0"});
+  if (!(o.pressure > 0.0 && law.k_n > 0.0))
+    throw Error::input("a periodic cell needs a positive pressure and stiffness", {.key = "pressure", .value = std::to_string(o.pressure), .expected = "> 0"});
+  if (!(law.k_t <= law.k_n))
+    throw Error::input("the frictional periodic cell's time step assumes k_t <= k_n",
+                       {.key = "contact.kt_over_kn", .value = std::to_string(law.k_t / law.k_n), .expected = "<= 1"});
+  // The FIRE step moves the discs by dt v: the rectangle rule's spring advance, dt v_t, is
+  // that displacement; the trapezoid's, which keeps v_t of the step before, is not.
+  if (law.tangential_spring != dem::TangentialSpring::rectangle)
+    throw Error::input("the frictional periodic cell advances its springs by the rectangle rule only",
+                       {.key = "contact.tangential_spring", .expected = "rectangle"});
   PeriodicCell c;
   c.radius = radius;
   double disc_area = 0.0, d_sum = 0.0;
@@ -184,22 +190,28 @@ PeriodicCell compress_frictional_cell(const std::vector<double>& radius, const d
     relax();
     return cell_pressure(c, law);
   };
-  // Shrink while the cell carries nothing; then secant steps on the pressure, no longer
-  // than jamming_step, from the last two sizes (from the last size that carried nothing,
-  // taken as the jamming point, while only one carried a pressure). First to the pressure
-  // plus the unloading margin, then back down to it: on unloading the contacts stick, so
-  // the compression's sliding contacts leave their Coulomb cones and the cell ends elastic.
+  // Shrink while the cell carries nothing (a pressure below a thousandth of the target);
+  // then secant steps on the pressure, no longer than jamming_step, from the last two sizes
+  // (from the last size that carried nothing, taken as the jamming point, when the secant
+  // is not positive: friction makes the pressure depend on the path). First to the
+  // pressure plus the unloading margin, then back down to it: on unloading the contacts
+  // stick, so those that slid during the compression move inside their Coulomb cones.
   double phi = o.initial_solid_fraction, p = pressure_at(phi);
-  double phi_before = phi, p_before = p;
+  double phi_before = phi, p_before = p, phi_unjammed = phi;
+  const double carries = 1e-3 * o.pressure;
   int iteration = 0;
   for (const double target : {o.pressure * (1.0 + o.unloading), o.pressure})
     for (; std::fabs(p / target - 1.0) > o.pressure_tolerance; ++iteration) {
       if (iteration == 400) throw Error::internal("frictional periodic cell: the pressure did not converge in 400 resizes");
       double next = phi + o.jamming_step;
-      if (p > 0.0) {
-        const double slope = p_before > 0.0 && p != p_before ? (p - p_before) / (phi - phi_before) : p / (phi - phi_before);
-        const double move = std::clamp((target - p) / slope, -o.jamming_step, o.jamming_step);
+      if (p > carries) {
+        double slope = (p - p_before) / (phi - phi_before);
+        if (!(slope > 0.0 && std::isfinite(slope))) slope = phi > phi_unjammed ? p / (phi - phi_unjammed) : 0.0;
+        const double move = slope > 0.0 ? std::clamp((target - p) / slope, -o.jamming_step, o.jamming_step)
+                                        : std::copysign(0.1 * o.jamming_step, target - p);
         next = phi + (std::fabs(move) > 1e-9 ? move : std::copysign(1e-9, target - p));
+      } else {
+        phi_unjammed = phi;
       }
       phi_before = phi, p_before = p;
       phi = next;

@@ -21,19 +21,20 @@ struct FrictionalCompressionOptions {
   double pressure_tolerance = 1e-2;  // relative: each resize is a new loading history
   double unloading = 0.2;            // compressed to pressure (1 + unloading) first, then unloaded
   double initial_solid_fraction = 0.60;
-  double jamming_step = 0.005;       // solid-fraction step while the cell carries nothing
+  double jamming_step = 0.005;       // solid-fraction step while the cell carries (almost) nothing
   double force_tolerance = 1e-9;     // of the minimisation, per disc (force and torque / radius), in units of pressure x mean diameter
   std::size_t max_steps = 40'000'000;  // FIRE steps over the whole compression
 };
 
 // Discs with these radii placed uniformly at random in a square cell and compressed with
 // the law's normal springs, its tangential springs and Coulomb cap (no dashpot), the linear
-// normal law only: at each cell size the discs and their rotations relax to rest (FIRE with
+// normal law, k_t <= k_n and the rectangle spring rule only: at each cell size the discs and their rotations relax to rest (FIRE with
 // the springs advanced by the contact points' relative motion, as the engine advances
 // them), the cell shrinks in steps of jamming_step until it carries a pressure, and then
 // moves by secant steps, shrinking or growing, until the pressure is within tolerance of
 // pressure (1 + unloading); then it is unloaded the same way to the pressure, so that the
-// contacts that slid during the compression stick (an elastic state, as a layer's).
+// contacts that slid during the compression stick and move inside their Coulomb cones
+// (the layers' contacts are inside theirs; cell_balance tells how far).
 // Last, the discs with fewer than 2 contacts (they carry nothing) are removed, repeatedly,
 // and the rest relaxed again. Positions in [0, width) x [0, height); the touching pairs'
 // springs in cell.springs.

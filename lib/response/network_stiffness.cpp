@@ -119,16 +119,7 @@ NetworkStiffness network_stiffness(const dem::EngineSnapshot& packing, const dem
     out.measured_area = area;
     return sigma;
   };
-  const CentralConstants c = central_constants(stress, o.strain);
-  out.c11 = c.c11;
-  out.c31 = c.c31;
-  out.c13 = c.c13;
-  out.c33 = c.c33;
-  out.c55 = c.c55;
-  out.max_iterations = record.max_iterations;
-  out.converged = record.converged;
-  out.max_at_coulomb = record.max_at_coulomb;
-  out.max_opened = record.max_opened;
+  store_measurement(out, central_constants(stress, o.strain), record);
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include "dem/contact_law_parts.hpp"
 #include "response/affine_strain.hpp"
 #include "response/cell_pairs.hpp"
+#include "response/fire.hpp"
 #include "response/frictional_cell.hpp"
 #include "response/static_network.hpp"
 
@@ -44,9 +45,9 @@ std::size_t minimise(PeriodicCell& c, const dem::ContactCoefficients& law, doubl
   const double r_min = *std::min_element(c.radius.begin(), c.radius.end());
   const double skin = 0.4 * r_min;
   const double dt_max = 0.3 / std::sqrt(law.k_n);  // omega_max about sqrt(12 k_n): stable below 2 / omega
-  double dt = 0.1 * dt_max, alpha = 0.1;
-  std::size_t since_negative = 0, steps = 0;
-  std::vector<double> vx(n, 0.0), vy(n, 0.0), fx(n, 0.0), fy(n, 0.0);
+  FireControl fire{dt_max};
+  std::size_t steps = 0;
+  std::vector<double> vx(n), vy(n), fx(n), fy(n);  // zeros
   std::vector<double> x_ref(c.x), y_ref(c.y);  // positions at the last neighbour-list build
   std::vector<NearPair> pairs = near_pairs(c, skin);
   for (; steps < max_steps; ++steps) {
@@ -60,28 +61,23 @@ std::size_t minimise(PeriodicCell& c, const dem::ContactCoefficients& law, doubl
     }
     if (largest <= force_tolerance) break;
     if (power > 0.0) {
-      const double mix = f2 > 0.0 ? alpha * std::sqrt(v2 / f2) : 0.0;
+      const double alpha = fire.alpha, mix = f2 > 0.0 ? alpha * std::sqrt(v2 / f2) : 0.0;
       for (std::size_t i = 0; i < n; ++i) {
         vx[i] = (1.0 - alpha) * vx[i] + mix * fx[i];
         vy[i] = (1.0 - alpha) * vy[i] + mix * fy[i];
       }
-      if (++since_negative > 5) {
-        dt = std::min(1.1 * dt, dt_max);
-        alpha *= 0.99;
-      }
+      fire.after_downhill();
     } else {
       std::fill(vx.begin(), vx.end(), 0.0);
       std::fill(vy.begin(), vy.end(), 0.0);
-      dt *= 0.5;
-      alpha = 0.1;
-      since_negative = 0;
+      fire.after_uphill();
     }
     double moved = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-      vx[i] += dt * fx[i];
-      vy[i] += dt * fy[i];
-      c.x[i] += dt * vx[i];
-      c.y[i] += dt * vy[i];
+      vx[i] += fire.dt * fx[i];
+      vy[i] += fire.dt * fy[i];
+      c.x[i] += fire.dt * vx[i];
+      c.y[i] += fire.dt * vy[i];
       const double ddx = c.x[i] - x_ref[i], ddy = c.y[i] - y_ref[i];
       moved = std::max(moved, ddx * ddx + ddy * ddy);
     }
@@ -256,7 +252,8 @@ CellStiffness periodic_cell_stiffness(const PeriodicCell& cell, const dem::Engin
   const double area = cell.width * cell.height;
   // One disc held (the first with the most contacts): it fixes the rigid translations of
   // the network, which would leave the Jacobian singular to round-off. The forces on it
-  // are balanced at the solution (they sum to zero over the cell); only its torque is not.
+  // are balanced at the solution (they sum to zero over the cell); its rotation is held
+  // too, so its torque is not (with friction its springs then carry an error of order 1 / N).
   std::vector<std::size_t> degree(n, 0);
   for (const dem::ContactRecord& p : ref.pairs)
     if (p.touching) ++degree[p.i], ++degree[p.j];
@@ -274,16 +271,7 @@ CellStiffness periodic_cell_stiffness(const PeriodicCell& cell, const dem::Engin
     dem::EngineSnapshot s = affinely_strained(ref, shift_y, 0.5 * cell.width, 0.5 * cell.height, e, sy);
     return relaxed_stress(s, sy, model, area * (1.0 + e.xx) * (1.0 + e.zz), polish_tolerance, record);
   };
-  const CentralConstants c = central_constants(stress, strain);
-  out.c11 = c.c11;
-  out.c31 = c.c31;
-  out.c13 = c.c13;
-  out.c33 = c.c33;
-  out.c55 = c.c55;
-  out.max_iterations = record.max_iterations;
-  out.converged = record.converged;
-  out.max_at_coulomb = record.max_at_coulomb;
-  out.max_opened = record.max_opened;
+  store_measurement(out, central_constants(stress, strain), record);
   return out;
 }
 

@@ -1,9 +1,13 @@
 // The periodic cell compressed with friction: it reaches its pressure in a static state
-// (forces, torques and every spring inside its Coulomb cone), jams less coordinated than
-// the same discs without friction, and its network is measured with the springs it made.
+// (forces and torques within the tolerance, every spring inside its Coulomb cone after the
+// unloading), jams less coordinated than the same discs without friction, and its network
+// is measured with the springs it made.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
+
+#include "core/error.hpp"
 
 #include "core/rng.hpp"
 #include "response/frictional_cell.hpp"
@@ -43,10 +47,16 @@ TEST_CASE("frictional cell: the pressure is reached in a static state inside the
   // Removing the discs with fewer than 2 contacts unloads their neighbours a little.
   CHECK(response::cell_pressure(a, m.contact) == doctest::Approx(p).epsilon(3e-2));
   CHECK(a.radius.size() + a.rattlers_removed == r.size());
+  double d_mean = 0.0;
+  for (double ri : a.radius) d_mean += 2.0 * ri / double(a.radius.size());
   const response::CellBalance b = response::cell_balance(a, m.contact);
-  CHECK(b.max_force <= o.force_tolerance * p * 1.5 * 1.0001);  // the tolerance, in units of p <d> (<d> = 1.5)
-  CHECK(b.max_coulomb_ratio <= 1.0 + 1e-12);
-  CHECK(b.max_coulomb_ratio > 0.0);  // the springs were loaded
+  CHECK(b.max_force <= o.force_tolerance * p * d_mean * (1.0 + 1e-9));  // FIRE's tolerance
+  // Unloaded from 1.2 p: no spring is left at its Coulomb cap.
+  CHECK(b.max_coulomb_ratio < 1.0);
+  // The springs carry load: without them the cell is far from balance.
+  response::PeriodicCell bare = a;
+  bare.springs.clear();
+  CHECK(response::cell_balance(bare, m.contact).max_force > 1e3 * o.force_tolerance * p * d_mean);
   const response::PeriodicCell again = response::compress_frictional_cell(r, m.contact, o, 3);
   CHECK(again.x == a.x);
   CHECK(again.y == a.y);
@@ -82,4 +92,27 @@ TEST_CASE("frictional cell: its stiffness is measured with its springs, in equil
   CHECK(s.c33 > 0.0);
   CHECK(s.c55 > 0.0);
   CHECK(s.c11 * s.c33 > s.c13 * s.c31);
+  // The slab's snapshot carries the cell's springs on its touching pairs.
+  const dem::EngineSnapshot slab = response::clamped_slab_of(c);
+  std::size_t loaded = 0;
+  for (const dem::ContactRecord& r : slab.pairs) {
+    if (!r.touching) continue;
+    const auto spring = std::find_if(c.springs.begin(), c.springs.end(),
+                                     [&](const response::CellSpring& k) { return k.i == r.i && k.j == r.j; });
+    REQUIRE(spring != c.springs.end());
+    CHECK(r.xi == spring->xi);
+    loaded += r.xi != 0.0;
+  }
+  CHECK(loaded > slab.touching / 2);
+}
+
+TEST_CASE("frictional cell: a law it cannot follow is refused") {
+  dem::EngineParams m = frictional_model(0.5);
+  m.contact.tangential_spring = dem::TangentialSpring::trapezoid;
+  CHECK_THROWS_WITH_AS(response::compress_frictional_cell(radii(100, 1), m.contact, {.pressure = 0.5}, 1),
+                       doctest::Contains("rectangle"), Error);
+  m = frictional_model(0.5);
+  m.contact.k_t = 2.0 * m.contact.k_n;
+  CHECK_THROWS_WITH_AS(response::compress_frictional_cell(radii(100, 1), m.contact, {.pressure = 0.5}, 1),
+                       doctest::Contains("k_t <= k_n"), Error);
 }

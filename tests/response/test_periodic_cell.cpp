@@ -10,6 +10,7 @@
 #include "response/network_stiffness.hpp"
 #include "response/periodic_cell.hpp"
 #include "response/static_network.hpp"
+#include "triangular_lattice.hpp"
 
 using namespace gsr;
 
@@ -53,17 +54,17 @@ std::vector<double> radii(std::size_t n, std::uint64_t seed) {
 TEST_CASE("periodic cell: a triangular lattice has the analytic constants, C13 = C31") {
   const dem::EngineParams m = linear_model();
   const response::CellStiffness c = response::periodic_cell_stiffness(triangular_cell(12, 14), m);
-  const double scale = 2.0 / std::sqrt(3.0), kn = m.contact.k_n, kt = m.contact.k_t;
+  const auto [c11, c13, c55] = test::triangular_lattice_constants(m.contact.k_n, m.contact.k_t);
   CHECK(c.converged);
   CHECK(c.max_opened == 0);
   CHECK(c.rattlers == 0);
   CHECK(c.z == doctest::Approx(6.0));
   // The prestress (overlap 1e-4 of a diameter) moves the constants by about 1e-4.
-  CHECK(c.c11 == doctest::Approx(scale * (9.0 / 8.0 * kn + 3.0 / 8.0 * kt)).epsilon(1e-3));
-  CHECK(c.c33 == doctest::Approx(scale * (9.0 / 8.0 * kn + 3.0 / 8.0 * kt)).epsilon(1e-3));
-  CHECK(c.c13 == doctest::Approx(scale * 3.0 / 8.0 * (kn - kt)).epsilon(1e-3));
-  CHECK(c.c31 == doctest::Approx(scale * 3.0 / 8.0 * (kn - kt)).epsilon(1e-3));
-  CHECK(c.c55 == doctest::Approx(scale * 3.0 / 8.0 * (kn + kt)).epsilon(1e-3));
+  CHECK(c.c11 == doctest::Approx(c11).epsilon(1e-3));
+  CHECK(c.c33 == doctest::Approx(c11).epsilon(1e-3));
+  CHECK(c.c13 == doctest::Approx(c13).epsilon(1e-3));
+  CHECK(c.c31 == doctest::Approx(c13).epsilon(1e-3));
+  CHECK(c.c55 == doctest::Approx(c55).epsilon(1e-3));
 }
 
 TEST_CASE("periodic cell: the compression reaches the pressure, in equilibrium, the same bits again") {
@@ -118,13 +119,9 @@ TEST_CASE("periodic cell: the compression reaches the pressure, in equilibrium, 
 TEST_CASE("clamp tests: a lattice layer and its cell, the same numbers with 1 and 2 threads") {
   // A triangular lattice layer of equal discs under gravity, periodic in x, its first and
   // last rows fixed; its cell is compressed from random positions.
-  const int columns = 10, rows = 60;
   // Precompressed (overlaps 2e-3 of a diameter) so that no contact opens under the weight.
-  const double r = 0.5, a = 2.0 * r * (1.0 - 2e-3), row_height = a * std::sqrt(3.0) / 2.0;
-  dem::Packing packing;
-  packing.width = columns * a;
-  for (int j = 0; j < rows; ++j)
-    for (int i = 0; i < columns; ++i) packing.add(r, (i + 0.5 * (j % 2)) * a, j * row_height, j == 0 || j == rows - 1);
+  const double r = 0.5;
+  const dem::Packing packing = test::triangular_layer(10, 60, 2e-3);
   dem::EngineParams m = linear_model();
   m.gravity = 0.02;  // P about k_n / 1000, as in the layers
   m.contact.zeta = 1.0;
@@ -143,8 +140,7 @@ TEST_CASE("clamp tests: a lattice layer and its cell, the same numbers with 1 an
   CHECK(one[0].cell.c11 != one[1].cell.c11);  // two seeds, two cells
   // The lattice layer itself, homogeneous: C13 = C31 through the clamps, both the analytic
   // constant up to the precompression's geometric terms (f_n / L = 2e-3 k_n: a few %).
-  const double scale = 2.0 / std::sqrt(3.0), kn = m.contact.k_n, kt = m.contact.k_t;
   CHECK(one[0].layer.c31 == doctest::Approx(one[0].layer.c13).epsilon(1e-3));
-  CHECK(one[0].layer.c13 == doctest::Approx(scale * 3.0 / 8.0 * (kn - kt)).epsilon(0.05));
+  CHECK(one[0].layer.c13 == doctest::Approx(test::triangular_lattice_constants(m.contact.k_n, m.contact.k_t).c13).epsilon(0.05));
   CHECK(one[0].cell.pressure == doctest::Approx(0.5 * one[0].unit).epsilon(3e-3));
 }
