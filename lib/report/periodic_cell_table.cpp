@@ -91,6 +91,15 @@ std::string periodic_cell_table(const std::vector<ClampTestRow>& rows) {
                   c.pressure / r.test.unit, c.max_iterations, c.max_at_coulomb, c.max_opened);
     out << line;
   }
+  if (frictional) {
+    std::string redrawn;
+    for (const ClampTestRow& r : rows)
+      if (r.test.cell_redraws > 0)
+        redrawn += (redrawn.empty() ? "" : ", ") + r.preparation + " " + r.sample + " (" + std::to_string(r.test.cell_redraws) + ")";
+    out << "\nCells drawn again from another random start because their static network was singular under a "
+           "measuring strain (a disc or a group left free): "
+        << (redrawn.empty() ? "none" : redrawn) << ".\n";
+  }
   out << "\nPer preparation and measurement, mean +- calibrated standard error over samples "
          "(s / sqrt(n) times sqrt((n - 1) / (n - 3)), docs/error-calibration.md); (C31 - C13) / C33 is told "
          "apart from 0 beyond 2 errors.\n\n"

@@ -36,7 +36,7 @@ struct FrictionalCompressionOptions {
 // contacts that slid during the compression stick and move inside their Coulomb cones
 // (the layers' contacts are inside theirs; cell_balance tells how far).
 // Last, the discs with fewer than 2 contacts (they carry nothing) are removed, repeatedly,
-// and the rest relaxed again. Positions in [0, width) x [0, height); the touching pairs'
+// and the rest relaxed again. (A disc on 2 contacts carries load here; it is kept.) Positions in [0, width) x [0, height); the touching pairs'
 // springs in cell.springs.
 PeriodicCell compress_frictional_cell(const std::vector<double>& radius, const dem::ContactCoefficients& law,
                                       const FrictionalCompressionOptions& options, std::uint64_t seed);

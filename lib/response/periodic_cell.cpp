@@ -308,18 +308,31 @@ ClampTest clamp_test(const dem::EngineSnapshot& packing, const dem::EngineParams
   dem::EngineParams weightless = model;
   weightless.gravity = 0.0;
   t.frictional_cell = frictional_cell;
-  const PeriodicCell cell = frictional_cell
-                                ? compress_frictional_cell(radius, model.contact, {.pressure = 0.5 * t.unit}, seed)
-                                : compress_cell(radius, model.contact, {.pressure = 0.5 * t.unit}, seed);
-  double cell_area = 0.0;
-  for (double r : cell.radius) cell_area += dem::pi * r * r;
-  t.cell_solid_fraction = cell_area / (cell.width * cell.height);
-  t.cell_discs = cell.radius.size();
-  t.cell_rattlers_removed = cell.rattlers_removed;
-  t.cell = periodic_cell_stiffness(cell, weightless);
-  const dem::EngineSnapshot slab = clamped_slab_of(cell);
-  t.cell_slab = network_stiffness(slab, weightless);
-  t.cell_slab_band = network_stiffness_profile(slab, weightless, 1).bands.at(0);
+  // A frictional cell keeps discs on 2 contacts, and its static network can be singular
+  // under a measuring strain (a disc or a group left free, for instance by contacts that
+  // slide). Such a cell is drawn again (another random start), at most twice, and the
+  // redraws are counted.
+  for (;; ++t.cell_redraws) {
+    const std::uint64_t cell_seed = seed + 0x9E3779B97F4A7C15ull * t.cell_redraws;
+    const PeriodicCell cell = frictional_cell
+                                  ? compress_frictional_cell(radius, model.contact, {.pressure = 0.5 * t.unit}, cell_seed)
+                                  : compress_cell(radius, model.contact, {.pressure = 0.5 * t.unit}, cell_seed);
+    double cell_area = 0.0;
+    for (double r : cell.radius) cell_area += dem::pi * r * r;
+    t.cell_solid_fraction = cell_area / (cell.width * cell.height);
+    t.cell_discs = cell.radius.size();
+    t.cell_rattlers_removed = cell.rattlers_removed;
+    try {
+      t.cell = periodic_cell_stiffness(cell, weightless);
+      const dem::EngineSnapshot slab = clamped_slab_of(cell);
+      t.cell_slab = network_stiffness(slab, weightless);
+      t.cell_slab_band = network_stiffness_profile(slab, weightless, 1).bands.at(0);
+      break;
+    } catch (const Error& e) {
+      const bool singular = e.kind() == ErrorKind::internal && e.message().find("singular") != std::string::npos;
+      if (!frictional_cell || !singular || t.cell_redraws == 2) throw;
+    }
+  }
   return t;
 }
 
@@ -329,6 +342,8 @@ std::vector<ClampTest> clamp_tests(const std::vector<ClampTestInput>& inputs, un
     try {
       results[k] = clamp_test(inputs[k].packing, inputs[k].model, inputs[k].seed, inputs[k].frictional_cell);
     } catch (const Error& e) {
+      if (e.exit_code() != 2 && e.context().file.empty())  // which packing failed
+        throw Error::internal(inputs[k].file + ": " + e.message());
       if (e.exit_code() != 2 || !e.context().file.empty()) throw;
       ErrorContext where = e.context();
       where.file = inputs[k].file;

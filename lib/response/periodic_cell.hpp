@@ -97,6 +97,7 @@ struct ClampTest {
   double cell_solid_fraction = 0;  // of the cell without its rattlers
   std::size_t cell_discs = 0, cell_rattlers_removed = 0;
   bool frictional_cell = false;  // the cell compressed with friction
+  int cell_redraws = 0;          // frictional cells drawn again: a singular static network
 };
 ClampTest clamp_test(const dem::EngineSnapshot& packing, const dem::EngineParams& model, std::uint64_t seed,
                      bool frictional_cell = false);
