@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/rng.hpp"
 
 namespace gsr::response {
 
@@ -53,6 +54,28 @@ void resize(PeriodicCell& c, double disc_area, double phi) {
     c.y[i] = wrap(c.y[i] * scale, side);
   }
   c.width = c.height = side;
+}
+
+void check_cell_inputs(const std::vector<double>& radius, const dem::ContactCoefficients& law, double pressure) {
+  if (radius.size() < 16) throw Error::input("too few discs for a periodic cell", {.key = "radius", .value = std::to_string(radius.size()), .expected = "at least 16"});
+  if (law.normal_law != 0)
+    throw Error::input("the periodic cell is compressed with the linear normal law only",
+                       {.key = "model.normal_law", .value = std::to_string(law.normal_law), .expected = "the linear law"});
+  if (!(pressure > 0.0 && law.k_n > 0.0))
+    throw Error::input("a periodic cell needs a positive pressure and stiffness", {.key = "pressure", .value = std::to_string(pressure), .expected = "> 0"});
+}
+
+double random_cell(PeriodicCell& c, const std::vector<double>& radius, double phi, std::uint64_t seed) {
+  c.radius = radius;
+  double disc_area = 0.0;
+  for (double r : radius) disc_area += dem::pi * r * r;
+  c.width = c.height = std::sqrt(disc_area / phi);
+  RandomStream rng(seed);
+  for (std::size_t i = 0; i < radius.size(); ++i) {
+    c.x.push_back(rng.uniform(0.0, c.width));
+    c.y.push_back(rng.uniform(0.0, c.height));
+  }
+  return disc_area;
 }
 
 std::size_t remove_rattlers(PeriodicCell& c, std::size_t min_contacts) {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "dem/contact_law.hpp"
 #include "response/periodic_cell.hpp"
 
 namespace gsr::response {
@@ -26,6 +27,12 @@ double wrap(double v, double period);
 // The cell resized (and its discs with it) to solid fraction phi; the springs are kept
 // (an isotropic rescaling moves no contact point along its tangent).
 void resize(PeriodicCell& c, double disc_area, double phi);
+
+// The checks both compressions make of their inputs (bad input: exit 2), and their
+// start: the discs at uniform random positions (x then y per disc) in a square cell of
+// solid fraction phi. Returns the discs' total area.
+void check_cell_inputs(const std::vector<double>& radius, const dem::ContactCoefficients& law, double pressure);
+double random_cell(PeriodicCell& c, const std::vector<double>& radius, double phi, std::uint64_t seed);
 
 // Removes the discs with fewer than min_contacts contacts, until none is left, renumbering
 // the springs of the discs kept. Returns how many went.

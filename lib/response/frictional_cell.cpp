@@ -154,12 +154,7 @@ std::size_t minimise_frictional(PeriodicCell& c, const dem::ContactCoefficients&
 
 PeriodicCell compress_frictional_cell(const std::vector<double>& radius, const dem::ContactCoefficients& law,
                                       const FrictionalCompressionOptions& o, std::uint64_t seed) {
-  if (radius.size() < 16) throw Error::input("too few discs for a periodic cell", {.key = "radius", .value = std::to_string(radius.size()), .expected = "at least 16"});
-  if (law.normal_law != 0)
-    throw Error::input("the periodic cell is compressed with the linear normal law only",
-                       {.key = "model.normal_law", .value = std::to_string(law.normal_law), .expected = "the linear law"});
-  if (!(o.pressure > 0.0 && law.k_n > 0.0))
-    throw Error::input("a periodic cell needs a positive pressure and stiffness", {.key = "pressure", .value = std::to_string(o.pressure), .expected = "> 0"});
+  check_cell_inputs(radius, law, o.pressure);
   if (!(law.k_t <= law.k_n))
     throw Error::input("the frictional periodic cell's time step assumes k_t <= k_n",
                        {.key = "contact.kt_over_kn", .value = std::to_string(law.k_t / law.k_n), .expected = "<= 1"});
@@ -169,16 +164,10 @@ PeriodicCell compress_frictional_cell(const std::vector<double>& radius, const d
     throw Error::input("the frictional periodic cell advances its springs by the rectangle rule only",
                        {.key = "contact.tangential_spring", .expected = "rectangle"});
   PeriodicCell c;
-  c.radius = radius;
-  double disc_area = 0.0, d_sum = 0.0;
-  for (double r : radius) disc_area += dem::pi * r * r, d_sum += 2.0 * r;
+  const double disc_area = random_cell(c, radius, o.initial_solid_fraction, seed);
+  double d_sum = 0.0;
+  for (double r : radius) d_sum += 2.0 * r;
   const double tolerance = o.force_tolerance * o.pressure * d_sum / double(radius.size());
-  c.width = c.height = std::sqrt(disc_area / o.initial_solid_fraction);
-  RandomStream rng(seed);
-  for (std::size_t i = 0; i < radius.size(); ++i) {
-    c.x.push_back(rng.uniform(0.0, c.width));
-    c.y.push_back(rng.uniform(0.0, c.height));
-  }
   std::size_t budget = o.max_steps;
   const auto relax = [&] {
     const std::size_t used = minimise_frictional(c, law, tolerance, budget);

@@ -174,24 +174,13 @@ double cell_pressure(const PeriodicCell& c, const dem::ContactCoefficients& law)
 
 PeriodicCell compress_cell(const std::vector<double>& radius, const dem::ContactCoefficients& law,
                            const CompressionOptions& o, std::uint64_t seed) {
-  if (radius.size() < 16) throw Error::input("too few discs for a periodic cell", {.key = "radius", .value = std::to_string(radius.size()), .expected = "at least 16"});
-  if (law.normal_law != 0)
-    throw Error::input("the periodic cell is compressed with the linear normal law only",
-                       {.key = "model.normal_law", .value = std::to_string(law.normal_law), .expected = "the linear law"});
-  if (!(o.pressure > 0.0 && law.k_n > 0.0))
-    throw Error::input("a periodic cell needs a positive pressure and stiffness", {.key = "pressure", .value = std::to_string(o.pressure), .expected = "> 0"});
+  check_cell_inputs(radius, law, o.pressure);
   PeriodicCell c;
-  c.radius = radius;
-  double disc_area = 0.0, d_sum = 0.0;
-  for (double r : radius) disc_area += dem::pi * r * r, d_sum += 2.0 * r;
+  const double disc_area = random_cell(c, radius, o.initial_solid_fraction, seed);
+  double d_sum = 0.0;
+  for (double r : radius) d_sum += 2.0 * r;
   const double d_mean = d_sum / double(radius.size());
   const double tolerance = o.force_tolerance * o.pressure * d_mean;
-  c.width = c.height = std::sqrt(disc_area / o.initial_solid_fraction);
-  RandomStream rng(seed);
-  for (std::size_t i = 0; i < radius.size(); ++i) {
-    c.x.push_back(rng.uniform(0.0, c.width));
-    c.y.push_back(rng.uniform(0.0, c.height));
-  }
   std::size_t budget = o.max_steps;
   const auto pressure_at = [&](double phi) {
     resize(c, disc_area, phi);
