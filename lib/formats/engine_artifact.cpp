@@ -160,7 +160,8 @@ EngineSnapshot read_snapshot(const artifact::ArtifactReader& in, const std::stri
 namespace {
 
 // The model's numbers, one dataset each under "<group>/<name>", its switches, one byte
-// each in visiting order in "<group>/switches" (their descriptions joined), and the parts
+// each in "<group>/switches", named in order by the dataset's description (their entries
+// joined, each beginning with the switch's name), and the parts
 // of its law other than the default, each the root text attribute "<group>.<name>" holding
 // the part's name.
 struct ModelWriter {
@@ -172,9 +173,13 @@ struct ModelWriter {
     out.write<double>(group + "/" + name, std::vector<double>{v}, units, description);
   }
   template <class T>
-  void option(const char*, T v, int, const char* description) {
+  void option(const char* name, T v, int, const char* description) {
+    // The reader finds a switch by the first word of its entry (switch_names below).
+    const std::string entry = description;
+    if (entry.rfind(name, 0) != 0 || (entry.size() > std::strlen(name) && entry[std::strlen(name)] != ' '))
+      throw Error::internal("the description of switch '" + std::string(name) + "' does not begin with its name");
     switches.push_back(static_cast<std::uint8_t>(v));
-    switch_descriptions += (switch_descriptions.empty() ? "" : ", ") + std::string(description);
+    switch_descriptions += (switch_descriptions.empty() ? "" : ", ") + entry;
   }
   template <class T, class List>
   void part(const char* name, T v, List list, const char*) {
@@ -183,12 +188,41 @@ struct ModelWriter {
   }
 };
 
+// The switches' names in "<group>/switches": its description is the switches' entries
+// joined by ", ", each entry the switch's name, then optionally a note in parentheses
+// (which may hold commas).
+std::vector<std::string> switch_names(const std::string& description) {
+  std::vector<std::string> names;
+  std::string entry;
+  int depth = 0;
+  const auto finish = [&] {
+    names.push_back(entry.substr(0, entry.find(' ')));
+    entry.clear();
+  };
+  for (std::size_t k = 0; k < description.size(); ++k) {
+    const char c = description[k];
+    if (c == '(') ++depth;
+    if (c == ')') --depth;
+    if (depth == 0 && c == ',' && k + 1 < description.size() && description[k + 1] == ' ') {
+      finish();
+      ++k;
+      continue;
+    }
+    entry += c;
+  }
+  if (!entry.empty()) finish();
+  return names;
+}
+
+// Reads each switch by its name in the dataset's description, wherever it stands; a
+// switch the file does not name keeps its default (the model's as EngineParams{} has it),
+// so that a model written before a switch existed reads as it was.
 struct ModelReader {
   const artifact::ArtifactReader& in;
   std::string group;
   std::vector<std::uint8_t> switches;
-  std::size_t next_switch = 0;
-  bool switches_ok = true;
+  std::vector<std::string> names;
+  std::vector<bool> used = std::vector<bool>(names.size(), false);
   void value(const char* name, double& v, const char*, const char*) {
     const std::string dataset = group + "/" + name;
     const auto values = in.doubles(dataset);
@@ -197,14 +231,32 @@ struct ModelReader {
     v = values[0];
   }
   template <class T>
-  void option(const char*, T& v, int choices, const char*) {
-    const std::size_t k = next_switch++;
-    if (k >= switches.size() || switches[k] >= choices) {
-      switches_ok = false;
-      return;
-    }
+  void option(const char* name, T& v, int choices, const char*) {
+    const std::string dataset = group + "/switches";
+    std::size_t k = names.size();
+    for (std::size_t m = 0; m < names.size(); ++m)
+      if (names[m] == name) {
+        if (k != names.size())
+          throw Error::input("switch named twice", {.file = in.path().string(), .key = "dataset '" + dataset + "'",
+                                                    .value = name});
+        k = m;
+      }
+    if (k == names.size()) return;
+    used[k] = true;
+    if (switches[k] >= choices)
+      throw Error::input("switch out of range",
+                         {.file = in.path().string(), .key = "dataset '" + dataset + "', switch " + name,
+                          .value = std::to_string(switches[k]),
+                          .expected = "0 to " + std::to_string(choices - 1)});
     if constexpr (std::is_same_v<T, bool>) v = switches[k] != 0;
     else v = static_cast<T>(switches[k]);
+  }
+  // Every switch of the file is one of the model's.
+  void check_all_known() const {
+    for (std::size_t m = 0; m < names.size(); ++m)
+      if (!used[m])
+        throw Error::input("unknown switch", {.file = in.path().string(), .key = "dataset '" + group + "/switches'",
+                                              .value = names[m], .expected = "a switch of the model"});
   }
   // Absent: the list's first part; present: the name of one of the list's parts.
   template <class T, class List>
@@ -235,10 +287,16 @@ void write_engine_params(artifact::ArtifactWriter& out, const EngineParams& e, c
 
 EngineParams read_engine_params(const artifact::ArtifactReader& in, const std::string& g) {
   EngineParams e;
-  ModelReader r{in, g, in.uint8s(g + "/switches")};
+  const std::string dataset = g + "/switches";
+  ModelReader r{in, g, in.uint8s(dataset), switch_names(in.info(dataset).description)};
+  if (r.names.size() != r.switches.size())
+    throw Error::input("switches and their names of different counts",
+                       {.file = in.path().string(), .key = "dataset '" + dataset + "'",
+                        .value = std::to_string(r.switches.size()) + " switches, " + std::to_string(r.names.size()) +
+                                 " names in the description",
+                        .expected = "one name per switch"});
   e.visit(r);
-  if (!r.switches_ok || r.next_switch != r.switches.size())
-    throw Error::input("malformed model switches", {.file = in.path().string(), .key = "dataset '" + g + "/switches'"});
+  r.check_all_known();
   try {
     e.validate();
   } catch (const Error& err) {

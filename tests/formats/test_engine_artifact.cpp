@@ -166,3 +166,90 @@ TEST_CASE("a part of the law stored by name; an unknown name is refused with the
     fs::remove(path);
   }
 }
+
+namespace {
+// A model whose switches are the given bytes, named by `description`; its numbers those
+// of `params` (written first under "draft/", then copied).
+fs::path model_with_switches(const char* name, const EngineParams& params, const std::vector<std::uint8_t>& bytes,
+                             const std::string& description) {
+  const fs::path draft = temp_file("draft.h5");
+  {
+    gsr::artifact::ArtifactWriter out(draft, kCheckpoint, {.stage = "test"});
+    write_engine_params(out, params, "draft");
+    out.commit();
+  }
+  const auto in = gsr::artifact::ArtifactReader::open(draft, kCheckpoint);
+  const fs::path path = temp_file(name);
+  gsr::artifact::ArtifactWriter out(path, kCheckpoint, {.stage = "test"});
+  for (const std::string& d : in.dataset_names())
+    if (d.rfind("draft/", 0) == 0 && d != "draft/switches")
+      out.write<double>("model/" + d.substr(6), in.doubles(d), in.info(d).units, in.info(d).description);
+  out.write<std::uint8_t>("model/switches", bytes, "1", description);
+  out.commit();
+  fs::remove(draft);
+  return path;
+}
+}  // namespace
+
+TEST_CASE("the model's switches are read by their names, wherever they stand") {
+  const Packing p = test::grid_packing(30, 10.0, 2.02, 2.1, 0.5, 3);
+  const EngineParams defaults = test::paper_params(p);
+  const auto read = [](const fs::path& path) {
+    return read_engine_params(gsr::artifact::ArtifactReader::open(path, kCheckpoint));
+  };
+
+  // As written: the names in the description, in visiting order.
+  EngineParams e = defaults;
+  e.contact.lever = LeverArm::radius;
+  e.contact.clip_normal = false;
+  {
+    const fs::path path = temp_file("switches.h5");
+    save_model(path, e, Engine(p, e).snapshot());
+    const EngineParams back = read(path);
+    CHECK(back.contact.lever == LeverArm::radius);
+    CHECK(!back.contact.clip_normal);
+    CHECK(back.contact.coulomb == defaults.contact.coulomb);
+    fs::remove(path);
+  }
+  // The same switches in another order, one without a note: the same model.
+  {
+    const fs::path path = model_with_switches("shuffled.h5", defaults, {1, 0, 1, 0, 0, 0},
+                                              "lever_arm (0 R - delta/2, 1 R), verlet_velocity, scheme (0 Gear, 1 "
+                                              "velocity Verlet), clip_normal, coulomb_normal, damping_model");
+    const EngineParams back = read(path);
+    CHECK(back.contact.lever == LeverArm::radius);
+    CHECK(back.verlet_velocity == VerletVelocity::extrapolated);
+    CHECK(back.scheme == Scheme::velocity_verlet);
+    CHECK(!back.contact.clip_normal);
+    CHECK(back.contact.coulomb == CoulombNormal::total);
+    CHECK(back.contact.damping == DampingModel::pair_ratio);
+    fs::remove(path);
+  }
+  // A switch the file does not name keeps its default (a model from before the switch).
+  {
+    const fs::path path = model_with_switches("older.h5", defaults, {0, 1}, "damping_model, lever_arm");
+    const EngineParams back = read(path);
+    CHECK(back.contact.lever == LeverArm::radius);
+    CHECK(back.contact.clip_normal == defaults.contact.clip_normal);
+    CHECK(back.scheme == defaults.scheme);
+    fs::remove(path);
+  }
+  // Refused, each with the dataset and the offending name or value.
+  const std::vector<std::pair<std::vector<std::uint8_t>, std::string>> bad = {
+      {{0, 0}, "damping_model, rolling_friction"},   // a switch the model does not have
+      {{0, 0}, "clip_normal, clip_normal"},          // named twice
+      {{0, 7}, "damping_model, lever_arm (0, 1)"},   // a value past the switch's choices
+      {{0, 0, 0}, "damping_model, lever_arm (0, 1)"},  // more bytes than names
+  };
+  for (const auto& [bytes, description] : bad) {
+    CAPTURE(description);
+    const fs::path path = model_with_switches("bad-switches.h5", defaults, bytes, description);
+    CHECK_THROWS_WITH(read(path), doctest::Contains("model/switches"));
+    try {
+      read(path);
+    } catch (const gsr::Error& err) {
+      CHECK(err.kind() == gsr::ErrorKind::bad_input);
+    }
+    fs::remove(path);
+  }
+}
