@@ -36,6 +36,13 @@ rain_like:
 
 grain_by_grain:
   steps_between_grains: 100
+  integrator:                  # the deposition's own step (2 t_c between grains), as paper's
+    scheme: gear4
+    steps_per_contact_time: 35
+    steps_between_grains: 70
+  hold:                        # buried grains held at rest, set free when their load changes, as paper's
+    depth_over_d_max: 4.0
+    release_force_change: 1.0
 
 equilibrium:
   check_every_steps: 100
