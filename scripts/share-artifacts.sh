@@ -18,14 +18,18 @@ done
 samples=$(sed -n 's/^PLAN_SAMPLES := //p' "$to/plan.mk")
 
 # The inputs of the stage that makes KIND (deposit, packing, response-D) of sample S of
-# preparation P in run R: the prerequisites of its rule in Makefile.pipeline.
+# preparation P in run R: the prerequisites of its rule, as Makefile.pipeline states them.
+repo=$(cd "$(dirname "$0")/.." && pwd)
+patterns=$(env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL make -s -C "$repo" -f "$repo/Makefile.pipeline" stage-inputs BIN=@B@)
+for kind in deposit packing response; do
+  grep -q "^$kind " <<<"$patterns" || { echo "share-artifacts: make stage-inputs states no inputs of $kind" >&2; exit 2; }
+done
 inputs() {
-  local r=$1 p=$2 s=$3 kind=$4
-  case $kind in
-    deposit) echo "$r/params/prepare-$p.yaml $bin/prepare";;
-    packing) echo "$r/$p/$s/deposit.h5 $r/params/equilibrate.yaml $bin/equilibrate";;
-    response-*) echo "$r/$p/$s/packing.h5 $r/params/overload-${kind#response-}.yaml $bin/overload";;
-  esac
+  local r=$1 p=$2 s=$3 kind=$4 d= line
+  case $kind in response-*) d=${kind#response-}; kind=response;; esac
+  line=$(sed -n "s/^$kind //p" <<<"$patterns")
+  line=${line//@R@/$r}; line=${line//@P@/$p}; line=${line//@S@/$s}; line=${line//@D@/$d}
+  echo "${line//@B@/$bin}"
 }
 up_to_date() {  # up_to_date FILE INPUT...: FILE exists and no input is newer
   local file=$1 input; shift
