@@ -9,9 +9,9 @@
 
 #include "core/error.hpp"
 
-#include "core/rng.hpp"
 #include "response/frictional_cell.hpp"
 #include "response/periodic_cell.hpp"
+#include "cell_radii.hpp"
 
 using namespace gsr;
 
@@ -27,20 +27,13 @@ dem::EngineParams frictional_model(double mu) {
   return m;
 }
 
-std::vector<double> radii(std::size_t n, std::uint64_t seed) {
-  RandomStream rng(seed);
-  std::vector<double> r;
-  for (std::size_t i = 0; i < n; ++i) r.push_back(rng.uniform(0.5, 1.0));
-  return r;
-}
-
 double contacts_per_disc(const response::PeriodicCell& c) { return 2.0 * double(c.springs.size()) / double(c.radius.size()); }
 
 }  // namespace
 
 TEST_CASE("frictional cell: the pressure is reached in a static state inside the Coulomb cones, the same bits again") {
   const dem::EngineParams m = frictional_model(0.5);
-  const std::vector<double> r = radii(300, 5);
+  const std::vector<double> r = test::cell_radii(300, 5);
   const double p = 0.5;  // overlaps of about p / k_n = 5e-4 of a diameter
   const response::FrictionalCompressionOptions o{.pressure = p};
   const response::PeriodicCell a = response::compress_frictional_cell(r, m.contact, o, 3);
@@ -65,7 +58,7 @@ TEST_CASE("frictional cell: the pressure is reached in a static state inside the
 }
 
 TEST_CASE("frictional cell: friction jams the discs less coordinated; without friction, as the frictionless cell") {
-  const std::vector<double> r = radii(300, 9);
+  const std::vector<double> r = test::cell_radii(300, 9);
   const double p = 0.5;
   const response::PeriodicCell frictionless = response::compress_cell(r, frictional_model(0.5).contact, {.pressure = p}, 4);
   const response::PeriodicCell mu0 = response::compress_frictional_cell(r, frictional_model(0.0).contact, {.pressure = p}, 4);
@@ -83,7 +76,7 @@ TEST_CASE("frictional cell: friction jams the discs less coordinated; without fr
 
 TEST_CASE("frictional cell: its stiffness is measured with its springs, in equilibrium") {
   const dem::EngineParams m = frictional_model(0.5);
-  const response::PeriodicCell c = response::compress_frictional_cell(radii(300, 13), m.contact, {.pressure = 0.5}, 8);
+  const response::PeriodicCell c = response::compress_frictional_cell(test::cell_radii(300, 13), m.contact, {.pressure = 0.5}, 8);
   const response::CellStiffness s = response::periodic_cell_stiffness(c, m);
   CHECK(s.converged);
   CHECK(s.max_opened == 0);
@@ -109,10 +102,10 @@ TEST_CASE("frictional cell: its stiffness is measured with its springs, in equil
 TEST_CASE("frictional cell: a law it cannot follow is refused") {
   dem::EngineParams m = frictional_model(0.5);
   m.contact.tangential_spring = dem::TangentialSpring::trapezoid;
-  CHECK_THROWS_WITH_AS(response::compress_frictional_cell(radii(100, 1), m.contact, {.pressure = 0.5}, 1),
+  CHECK_THROWS_WITH_AS(response::compress_frictional_cell(test::cell_radii(100, 1), m.contact, {.pressure = 0.5}, 1),
                        doctest::Contains("rectangle"), Error);
   m = frictional_model(0.5);
   m.contact.k_t = 2.0 * m.contact.k_n;
-  CHECK_THROWS_WITH_AS(response::compress_frictional_cell(radii(100, 1), m.contact, {.pressure = 0.5}, 1),
+  CHECK_THROWS_WITH_AS(response::compress_frictional_cell(test::cell_radii(100, 1), m.contact, {.pressure = 0.5}, 1),
                        doctest::Contains("k_t <= k_n"), Error);
 }

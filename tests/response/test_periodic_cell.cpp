@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/rng.hpp"
 #include "response/network_stiffness.hpp"
 #include "response/periodic_cell.hpp"
+#include "cell_radii.hpp"
 #include "response/static_network.hpp"
 #include "triangular_lattice.hpp"
 
@@ -42,13 +42,6 @@ response::PeriodicCell triangular_cell(int columns, int rows) {
   return c;
 }
 
-std::vector<double> radii(std::size_t n, std::uint64_t seed) {
-  RandomStream rng(seed);
-  std::vector<double> r;
-  for (std::size_t i = 0; i < n; ++i) r.push_back(rng.uniform(0.5, 1.0));
-  return r;
-}
-
 }  // namespace
 
 TEST_CASE("periodic cell: a triangular lattice has the analytic constants, C13 = C31") {
@@ -69,7 +62,7 @@ TEST_CASE("periodic cell: a triangular lattice has the analytic constants, C13 =
 
 TEST_CASE("periodic cell: the compression reaches the pressure, in equilibrium, the same bits again") {
   const dem::EngineParams m = linear_model();
-  const std::vector<double> r = radii(400, 11);
+  const std::vector<double> r = test::cell_radii(400, 11);
   const double p = 0.5;  // overlaps of about p / k_n = 5e-4 of a diameter
   const response::PeriodicCell a = response::compress_cell(r, m.contact, {.pressure = p}, 7);
   CHECK(response::cell_pressure(a, m.contact) == doctest::Approx(p).epsilon(2e-3));
