@@ -13,6 +13,7 @@
 #include "response/cell_pairs.hpp"
 #include "response/fire.hpp"
 #include "response/frictional_cell.hpp"
+#include "response/sparse_lu.hpp"
 #include "response/static_network.hpp"
 
 namespace gsr::response {
@@ -317,9 +318,8 @@ ClampTest clamp_test(const dem::EngineSnapshot& packing, const dem::EngineParams
       t.cell_slab = network_stiffness(slab, weightless);
       t.cell_slab_band = network_stiffness_profile(slab, weightless, 1).bands.at(0);
       break;
-    } catch (const Error& e) {
-      const bool singular = e.kind() == ErrorKind::internal && e.message().find("singular") != std::string::npos;
-      if (!frictional_cell || !singular || t.cell_redraws == 2) throw;
+    } catch (const SingularNetwork&) {
+      if (!frictional_cell || t.cell_redraws == 2) throw;
     }
   }
   return t;

@@ -44,7 +44,7 @@ SparseLu::SparseLu(std::int64_t n, const int* starts, const int* rows, const dou
   const Eigen::Map<const Eigen::SparseMatrix<double>> a(n, n, starts[n], starts, rows, values);
   impl_->lu.compute(a);
   if (impl_->lu.info() != Eigen::Success)
-    throw Error::internal("the stiffness matrix of the contact network is singular (" + impl_->lu.lastErrorMessage() +
+    throw SingularNetwork("the stiffness matrix of the contact network is singular (" + impl_->lu.lastErrorMessage() +
                           "): a grain or a group of grains is not held by its contacts");
 }
 

@@ -11,15 +11,27 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
+#include "core/error.hpp"
+
 namespace gsr::response {
+
+// The factorization found the matrix singular: a grain or a group of grains that the
+// network does not hold. An internal error, of its own type so that a caller that can
+// try another network (the frictional periodic cell) tells it from every other failure.
+class SingularNetwork : public Error {
+ public:
+  explicit SingularNetwork(std::string message) : Error(ErrorKind::internal, std::move(message)) {}
+};
 
 class SparseLu {
  public:
   // Factorizes the n x n matrix stored by columns (Eigen's compressed storage): column c
-  // holds rows[starts[c] .. starts[c + 1]) with those values. A singular matrix is an
-  // internal gsr::Error with SparseLU's message.
+  // holds rows[starts[c] .. starts[c + 1]) with those values. A singular matrix throws
+  // SingularNetwork with SparseLU's message.
   SparseLu(std::int64_t n, const int* starts, const int* rows, const double* values);
   ~SparseLu();
   SparseLu(const SparseLu&) = delete;

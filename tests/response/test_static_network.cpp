@@ -9,6 +9,7 @@
 #include <string>
 
 #include "helpers.hpp"
+#include "response/sparse_lu.hpp"
 #include "response/static_network.hpp"
 
 using namespace gsr;
@@ -187,4 +188,22 @@ TEST_CASE("A disc on two supports: each carries half the vertical load, exactly"
   CHECK(f.fx[0] == doctest::Approx(-f.fx[1]).epsilon(1e-13));
   CHECK(std::fabs(s.x[2] - 2.0) < 1e-14);  // symmetric: no sideways motion, no rotation
   CHECK(std::fabs(s.theta[2]) < 1e-14);
+}
+
+TEST_CASE("A singular stiffness matrix is its own kind of internal error") {
+  // [[1, 1], [1, 1]] by columns: rank 1.
+  const int starts[] = {0, 2, 4}, rows[] = {0, 1, 0, 1};
+  const double singular[] = {1.0, 1.0, 1.0, 1.0}, regular[] = {2.0, 1.0, 1.0, 2.0};
+  CHECK_THROWS_AS(gsr::response::SparseLu(2, starts, rows, singular), gsr::response::SingularNetwork);
+  try {
+    gsr::response::SparseLu(2, starts, rows, singular);
+  } catch (const gsr::Error& e) {
+    CHECK(e.kind() == gsr::ErrorKind::internal);
+    CHECK(std::string(e.what()).find("singular") != std::string::npos);
+  }
+  gsr::response::SparseLu lu(2, starts, rows, regular);
+  std::vector<double> rhs = {3.0, 3.0};
+  lu.solve(rhs);
+  CHECK(rhs[0] == doctest::Approx(1.0));
+  CHECK(rhs[1] == doctest::Approx(1.0));
 }
