@@ -1,10 +1,10 @@
 # The size series (docs/results-response.md, "Size"): gg-held-no-release at N = 14400 (the
 # layer twice as thick and twice as wide, h / d about 60 against 30; the same aspect ratio
-# and coarse-graining window in mean diameters), with 5 samples per preparation.
+# and coarse-graining window in mean diameters), with 8 samples per preparation.
 # Every key is documented in docs/parameters.md; keys left out take the paper's values.
 name: gg-held-no-release-14400
 seed: 2005
-samples: 5
+samples: 8
 preparations: [rain-like, grain-by-grain]
 load_directions_deg: [0, 45]
 sweep_directions_deg: [0, 45]
