@@ -241,7 +241,9 @@ TEST_CASE("the model's switches are read by their names, wherever they stand") {
       {{0, 7}, "damping_model, lever_arm (0, 1)"},   // a value past the switch's choices
       {{0, 0, 0}, "damping_model, lever_arm (0, 1)"},  // more bytes than names
   };
-  for (const auto& [bytes, description] : bad) {
+  for (const auto& item : bad) {
+    const std::vector<std::uint8_t>& bytes = item.first;
+    const std::string& description = item.second;
     CAPTURE(description);
     const fs::path path = model_with_switches("bad-switches.h5", defaults, bytes, description);
     CHECK_THROWS_WITH(read(path), doctest::Contains("model/switches"));
