@@ -1,5 +1,6 @@
 #include "formats/engine_artifact.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <type_traits>
 
@@ -221,8 +222,8 @@ struct ModelReader {
   const artifact::ArtifactReader& in;
   std::string group;
   std::vector<std::uint8_t> switches;
-  std::vector<std::string> names;
-  std::vector<bool> used = std::vector<bool>(names.size(), false);
+  std::vector<std::string> names;  // distinct (read_engine_params checks)
+  std::vector<bool> used;          // per name: a switch of the model
   void value(const char* name, double& v, const char*, const char*) {
     const std::string dataset = group + "/" + name;
     const auto values = in.doubles(dataset);
@@ -233,14 +234,7 @@ struct ModelReader {
   template <class T>
   void option(const char* name, T& v, int choices, const char*) {
     const std::string dataset = group + "/switches";
-    std::size_t k = names.size();
-    for (std::size_t m = 0; m < names.size(); ++m)
-      if (names[m] == name) {
-        if (k != names.size())
-          throw Error::input("switch named twice", {.file = in.path().string(), .key = "dataset '" + dataset + "'",
-                                                    .value = name});
-        k = m;
-      }
+    const std::size_t k = static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
     if (k == names.size()) return;
     used[k] = true;
     if (switches[k] >= choices)
@@ -288,7 +282,12 @@ void write_engine_params(artifact::ArtifactWriter& out, const EngineParams& e, c
 EngineParams read_engine_params(const artifact::ArtifactReader& in, const std::string& g) {
   EngineParams e;
   const std::string dataset = g + "/switches";
-  ModelReader r{in, g, in.uint8s(dataset), switch_names(in.info(dataset).description)};
+  ModelReader r{in, g, in.uint8s(dataset), switch_names(in.info(dataset).description), {}};
+  r.used.assign(r.names.size(), false);
+  for (std::size_t m = 0; m < r.names.size(); ++m)
+    if (std::find(r.names.begin(), r.names.begin() + m, r.names[m]) != r.names.begin() + m)
+      throw Error::input("switch named twice", {.file = in.path().string(), .key = "dataset '" + dataset + "'",
+                                                .value = r.names[m]});
   if (r.names.size() != r.switches.size())
     throw Error::input("switches and their names of different counts",
                        {.file = in.path().string(), .key = "dataset '" + dataset + "'",
