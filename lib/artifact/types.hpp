@@ -12,5 +12,6 @@ inline const ArtifactType kResponseType{"gsr.response", 1};  // overload: one di
 inline const ArtifactType kProfileType{"gsr.profile", 1};    // coarse-grain: the mean bottom stresses
 inline const ArtifactType kFitType{"gsr.fit", 1};            // elastic-fit: the elasticity fits
 inline const ArtifactType kStiffnessType{"gsr.stiffness", 1};  // network-stiffness: a packing's measured stiffness
+inline const ArtifactType kDepositionCheckpointType{"gsr.deposition-checkpoint", 1};  // prepare: a deposition to go on from
 
 }  // namespace gsr::artifact

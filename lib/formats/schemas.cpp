@@ -36,9 +36,9 @@ const std::vector<AttributeRule> kProvenance = {
     {"content_sha256", AttributeType::text},
 };
 
-// The engine state and model of deposits and packings (formats/engine_artifact.cpp):
+// The engine state of deposits, packings and checkpoints (formats/engine_artifact.cpp):
 // `grains` discs, `pairs` candidate pairs, `history` Gear derivatives per coordinate.
-const std::vector<DatasetRule> kEngine = {
+const std::vector<DatasetRule> kEngineState = {
     {"engine/counters", E::u64, {fixed(6)}, Bound::any},
     {"engine/scalars", E::f64, {fixed(3)}, Bound::positive},  // dt, periodic width, blow-up energy reference
     {"engine/scheme", E::u8, {fixed(1)}, Bound::flag},
@@ -51,12 +51,16 @@ const std::vector<DatasetRule> kEngine = {
     {"engine/pairs/damping", E::f64, {sized("pairs")}, Bound::nonnegative},
     {"engine/pairs/vt_previous", E::f64, {sized("pairs")}, Bound::finite, false, false},
     {"engine/pairs/{touching|sliding}", E::u8, {sized("pairs")}, Bound::flag},
+};
+
+// The model beside the state in deposits and packings.
+const std::vector<DatasetRule> kEngine = joined(kEngineState, {
     // The ranges EngineParams::validate() and the plan enforce, so that the refusal names the dataset.
     {"model/{density|dt|k_n|skin}", E::f64, {fixed(1)}, Bound::positive},
     {"model/{gamma_n|gravity|k_t|mu}", E::f64, {fixed(1)}, Bound::nonnegative},
     {"model/damping_ratio", E::f64, {fixed(1)}, Bound::damping_ratio},
     {"model/switches", E::u8, {sized("model_switches")}, Bound::any},
-};
+});
 
 // What dem::Engine refuses when it restores a state, said here with the file and datasets:
 // the model's time step is the state's, and the periodic width holds two of the largest
@@ -117,6 +121,34 @@ const Schema kPacking{
                              {"steps_to_equilibrium", AttributeType::u64, Bound::any, false, false},
                          }),
     .relations = engine_relations,
+};
+
+// A grain-by-grain deposition's checkpoint (formats/deposition_checkpoint.hpp): the pile's
+// state; with held grains (grain_by_grain.hold) their flags and loads.
+const Schema kDepositionCheckpoint{
+    .format = "gsr.deposition-checkpoint",
+    .datasets = joined(kEngineState,
+                       {
+                           {"deposition/positions", E::u64, {fixed(4)}, Bound::any},
+                           {"held/flags", E::u8, {sized("grains")}, Bound::flag, false, false},
+                           {"held/{force_x|force_y|torque_over_radius}", E::f64, {sized("grains")}, Bound::finite, false,
+                            false},
+                       }),
+    .attributes = joined(joined(kProvenance, kSampleAttributes),
+                         {
+                             {"placed", AttributeType::i64, Bound::count},
+                             {"disc_steps", AttributeType::u64, Bound::any},
+                             {"releases", AttributeType::u64, Bound::any},
+                             {"wakes", AttributeType::u64, Bound::any},
+                         }),
+    .relations = [](const artifact::ArtifactReader& a) {
+      const bool flags = a.has("held/flags");
+      for (const char* name : {"held/force_x", "held/force_y", "held/torque_over_radius"})
+        if (a.has(name) != flags)
+          throw Error::input("held grains' flags and loads that do not come together",
+                             {.file = a.path().string(), .key = std::string("dataset '") + name + "'",
+                              .expected = "present exactly when dataset 'held/flags' is"});
+    },
 };
 
 // The loaded layer that responses and profiles both describe.
@@ -291,7 +323,7 @@ const Schema kStiffness{
 }  // namespace
 
 const artifact::Schema* schema_of(std::string_view format) {
-  for (const Schema* s : {&kDeposit, &kPacking, &kResponse, &kProfile, &kFit, &kStiffness})
+  for (const Schema* s : {&kDeposit, &kPacking, &kResponse, &kProfile, &kFit, &kStiffness, &kDepositionCheckpoint})
     if (s->format == format) return s;
   return nullptr;
 }

@@ -56,7 +56,8 @@ dem::Engine with_disc_added(const dem::Engine& engine, const dem::EngineParams& 
 }
 
 GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t sample,
-                                  const std::function<void(std::int64_t, std::uint64_t)>& progress) {
+                                  const std::function<void(std::int64_t, std::uint64_t)>& progress,
+                                  const DepositionCheckpoints& checkpoints) {
   const GrainsParams& g = params.grains;
   const GrainByGrainParams& gg = params.grain_by_grain.value();
   RandomStream bottom_rng = sample_stream(params, sample, "bottom");
@@ -91,10 +92,25 @@ GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t samp
       return on_surface_grain ? surface_contact_spot(pile, r, g.r_min, position_rng) : drop_spot(pile, r, position_rng);
     };
   };
-  // First grain: on the bottom line; then on the pile.
-  const Spot first = spot_for(radii[0])({start.x, start.y, start.radius, start.width});
-  start.add(radii[0], first.x, first.y, false);
-  dem::Engine engine(start, deposition);
+  const DepositionState* resumed = checkpoints.resume_from;
+  if (resumed && (resumed->placed < 1 || resumed->placed > g.count || resumed->pile.held.empty() != !gg.hold))
+    throw Error::internal("a deposition state of " + std::to_string(resumed->placed) + " grains that these "
+                          "parameters cannot have made");
+  std::uint64_t disc_steps = 0;
+  std::int64_t placed = 1;
+  if (resumed) {
+    position_rng = RandomStream::from_state(resumed->positions);
+    disc_steps = resumed->disc_steps;
+    placed = resumed->placed;
+  } else {  // first grain: on the bottom line; then on the pile
+    const Spot first = spot_for(radii[0])({start.x, start.y, start.radius, start.width});
+    start.add(radii[0], first.x, first.y, false);
+  }
+  // After a grain is placed: the checkpoint, if one is due.
+  const auto checkpoint = [&](std::int64_t now_placed, const auto& pile_state) {
+    if (!checkpoints.due || !checkpoints.due()) return;
+    checkpoints.save({now_placed, disc_steps, position_rng.state(), pile_state()});
+  };
 
   // Every mobile disc of the engine touches something (held discs are fixed in it).
   const auto all_touch = [](const dem::Engine& e) {
@@ -103,7 +119,6 @@ GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t samp
       if (!e.state().fixed[i] && z[i] == 0) return false;
     return true;
   };
-  std::uint64_t disc_steps = 0;
   // engine_for(run): the engine that makes the run-th run of one wait (0, 1, ...).
   const auto settle_onto_pile = [&](const std::function<dem::Engine&(std::uint64_t)>& engine_for, std::int64_t placed) {
     std::uint64_t waited = 0;
@@ -122,17 +137,20 @@ GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t samp
   };
 
   if (gg.hold) {  // buried grains held at rest (held_pile.hpp)
-    HeldPile pile(engine.snapshot(), *gg.hold, deposition, 2.0 * g.r_min * g.r_max_over_r_min);
+    const double d_max = 2.0 * g.r_min * g.r_max_over_r_min;
+    HeldPile pile = resumed ? HeldPile(resumed->pile, *gg.hold, deposition, d_max)
+                            : HeldPile(dem::Engine(start, deposition).snapshot(), *gg.hold, deposition, d_max);
     // With an active region held grains lie at the surface, where an active grain may roll
     // beyond the boundary in a long wait: the boundary follows it when it has moved half its reach.
     const auto held_engine = [&](std::uint64_t run) -> dem::Engine& {
       if (run > 0 && gg.hold->active_region && pile.boundary_outrun()) pile.refresh_boundary();
       return pile.engine();
     };
-    for (std::int64_t k = 1; k < g.count; ++k) {
+    for (std::int64_t k = placed; k < g.count; ++k) {
       settle_onto_pile(held_engine, k);
       if (progress) progress(k, pile.engine().step_count());
       pile.add_disc(radii[static_cast<std::size_t>(k)], spot_for(radii[static_cast<std::size_t>(k)]));
+      checkpoint(k + 1, [&] { return pile.state(); });
     }
     settle_onto_pile(held_engine, g.count);
     if (progress) progress(g.count, pile.engine().step_count());
@@ -143,14 +161,16 @@ GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t samp
     return {handed_on(std::move(all)), model, steps, disc_steps, held, releases, wakes};
   }
 
+  dem::Engine engine = resumed ? dem::Engine(resumed->pile.pile, deposition) : dem::Engine(start, deposition);
   const auto whole_engine = [&](std::uint64_t) -> dem::Engine& { return engine; };
-  for (std::int64_t k = 1; k < g.count; ++k) {
+  for (std::int64_t k = placed; k < g.count; ++k) {
     settle_onto_pile(whole_engine, k);
     if (progress) progress(k, engine.step_count());
     const double r = radii[static_cast<std::size_t>(k)];
     const dem::ParticleState& now = engine.state();
     const Spot spot = spot_for(r)({now.x[0], now.y[0], now.radius, engine.width()});
     engine = with_disc_added(engine, deposition, r, spot.x, spot.y);
+    checkpoint(k + 1, [&] { return HeldPileState{engine.snapshot(), {}, {}, 0, 0}; });
   }
   settle_onto_pile(whole_engine, g.count);
   if (progress) progress(g.count, engine.step_count());

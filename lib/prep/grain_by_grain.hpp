@@ -15,6 +15,7 @@
 #include "core/rng.hpp"
 #include "core/workflow.hpp"
 #include "dem/engine.hpp"
+#include "prep/held_pile.hpp"
 
 namespace gsr::prep {
 
@@ -47,8 +48,28 @@ struct GrainByGrainResult {
   std::uint64_t wakes = 0;        // held grains set free by a grain placed near them (hold.active_region)
 };
 
-// progress(grains placed, steps so far).
+// Where a deposition stands just after a grain was placed: enough to go on from there bit
+// for bit (the radii, the bottom line and the model are drawn again from the parameters).
+struct DepositionState {
+  std::int64_t placed = 0;          // grains placed so far
+  std::uint64_t disc_steps = 0;     // the cost so far (GrainByGrainResult::disc_steps)
+  RandomStream::State positions{};  // the stream that draws the grains' spots
+  HeldPileState pile;               // grain_by_grain.hold: the whole pile; otherwise pile.pile is the engine's
+                                    // state and the rest is empty
+};
+
+// A long deposition's checkpoints: after each grain placed, `due()` says whether to hand
+// the state to `save`; `resume_from` is a saved state of the same parameters and sample.
+struct DepositionCheckpoints {
+  const DepositionState* resume_from = nullptr;
+  std::function<bool()> due;
+  std::function<void(const DepositionState&)> save;
+};
+
+// progress(grains placed, steps so far). A run resumed from a checkpoint ends in the same
+// bits as one never interrupted.
 GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t sample,
-                                  const std::function<void(std::int64_t, std::uint64_t)>& progress = {});
+                                  const std::function<void(std::int64_t, std::uint64_t)>& progress = {},
+                                  const DepositionCheckpoints& checkpoints = {});
 
 }  // namespace gsr::prep

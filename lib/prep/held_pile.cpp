@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/error.hpp"
 #include "prep/grain_by_grain.hpp"
 
 namespace gsr::prep {
@@ -23,6 +24,26 @@ HeldPile::HeldPile(const dem::EngineSnapshot& start, const HoldParams& hold, con
                    double d_max)
     : hold_(hold), model_(model), d_max_(d_max), pile_(start), held_(start.radius.size(), 0) {
   start_engine();
+}
+
+HeldPile::HeldPile(HeldPileState state, const HoldParams& hold, const dem::EngineParams& model, double d_max)
+    : hold_(hold), model_(model), d_max_(d_max), pile_(std::move(state.pile)), held_(std::move(state.held)),
+      held_force_(std::move(state.held_force)), releases_(state.releases), wakes_(state.wakes) {
+  const std::size_t n = pile_.radius.size();
+  if (held_.size() != n) throw Error::internal("a held pile's state with " + std::to_string(held_.size()) +
+                                               " hold flags for " + std::to_string(n) + " discs");
+  for (const auto& f : held_force_)
+    if (f.size() > n) throw Error::internal("a held pile's state with more held loads than discs");
+  start_engine();
+}
+
+HeldPileState HeldPile::state() const {
+  if (engine_->step_count() != pile_.step)
+    throw Error::internal("a held pile's state asked for after its engine ran (take it after add_disc)");
+  HeldPileState s{pile_, held_, held_force_, releases_, wakes_};
+  // The loads of discs never held are zero, as release_reloaded_grains pads them.
+  for (auto& f : s.held_force) f.resize(pile_.radius.size(), 0.0);
+  return s;
 }
 
 double HeldPile::disc_mass(std::size_t g) const {

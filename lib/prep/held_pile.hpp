@@ -19,6 +19,9 @@
 //   pile.add_disc(r, place);      // places the new grain, holds what is at rest outside its reach
 //   pile.engine().run(steps);     // the active part only
 //   EngineSnapshot all = pile.release();
+//
+// Between add_disc and the next run the pile is wholly in state(); HeldPile(state(), ...)
+// goes on from there bit for bit (the checkpoints of a long deposition).
 #pragma once
 
 #include <array>
@@ -33,9 +36,22 @@
 
 namespace gsr::prep {
 
+// What a HeldPile holds between two runs of its engine: the engine is built from it.
+struct HeldPileState {
+  dem::EngineSnapshot pile;                       // every disc, every pair (contact history)
+  std::vector<std::uint8_t> held;                 // per disc
+  std::array<std::vector<double>, 3> held_force;  // per disc: the load it was held under (fx, fy, torque / R)
+  std::uint64_t releases = 0, wakes = 0;
+};
+
 class HeldPile {
  public:
   HeldPile(const dem::EngineSnapshot& start, const HoldParams& hold, const dem::EngineParams& model, double d_max);
+  // Goes on from a state() (the same hold, model and d_max).
+  HeldPile(HeldPileState state, const HoldParams& hold, const dem::EngineParams& model, double d_max);
+
+  // The whole pile as add_disc or refresh_boundary left it; Error::internal once the engine has run since.
+  HeldPileState state() const;
 
   dem::Engine& engine() { return *engine_; }
   const dem::Engine& engine() const { return *engine_; }

@@ -9,7 +9,7 @@ namespace gsr::prep {
 
 namespace {
 
-Deposit rain_like(const PrepareParams& params, std::int64_t sample, const ProgressReport&) {
+Deposit rain_like(const PrepareParams& params, std::int64_t sample, const ProgressReport&, const DepositionCheckpoints&) {
   const dem::Packing start = rain_like_start(params, sample);
   Deposit d;
   d.model = engine_params(params.grains, params.contact, params.integrator, start);
@@ -26,10 +26,14 @@ ProgressReport grain_by_grain_units(const PrepareParams& params) {
           .work_exponent = params.grain_by_grain && params.grain_by_grain->hold ? 1.3 : 2.0};
 }
 
-Deposit grain_by_grain_deposit(const PrepareParams& params, std::int64_t sample, const ProgressReport& progress) {
-  GrainByGrainResult r = grain_by_grain(params, sample, [&](std::int64_t placed, std::uint64_t step) {
-    if (progress.update) progress.update(static_cast<std::uint64_t>(placed), "step " + std::to_string(step));
-  });
+Deposit grain_by_grain_deposit(const PrepareParams& params, std::int64_t sample, const ProgressReport& progress,
+                               const DepositionCheckpoints& checkpoints) {
+  GrainByGrainResult r = grain_by_grain(
+      params, sample,
+      [&](std::int64_t placed, std::uint64_t step) {
+        if (progress.update) progress.update(static_cast<std::uint64_t>(placed), "step " + std::to_string(step));
+      },
+      checkpoints);
   Deposit d{std::move(r.snapshot), r.params, r.steps, {}};
   d.cost_note = "grain-by-grain: " + std::to_string(r.steps) + " steps, " +
                 std::to_string(r.steps ? r.disc_steps / r.steps : 0) + " discs per step on average, " +

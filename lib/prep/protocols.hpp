@@ -11,6 +11,7 @@
 
 #include "core/workflow.hpp"
 #include "dem/engine.hpp"
+#include "prep/grain_by_grain.hpp"
 
 namespace gsr::prep {
 
@@ -37,7 +38,10 @@ struct Protocol {
   std::function<bool(const PrepareParams&)> has_section;
   // The units of progress of this protocol under these parameters (0: no progress line).
   std::function<ProgressReport(const PrepareParams&)> progress_units;
-  std::function<Deposit(const PrepareParams&, std::int64_t sample, const ProgressReport& progress)> run;
+  // The checkpoints are those of a grain-by-grain deposition; rain-like has none.
+  std::function<Deposit(const PrepareParams&, std::int64_t sample, const ProgressReport& progress,
+                        const DepositionCheckpoints& checkpoints)>
+      run;
 };
 
 const std::vector<Protocol>& protocols();

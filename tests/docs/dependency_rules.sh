@@ -17,7 +17,7 @@ declare -A allowed=(
   [prep]="dem core"
   [equilibrium]="dem analysis artifact core"
   [response]="equilibrium dem core"
-  [formats]="response analysis dem artifact core"
+  [formats]="response analysis prep dem artifact core"
   [report]="formats core"
   [crosscheck]="dem core"
 )

@@ -48,7 +48,7 @@ TEST_CASE("protocols: the rain-like protocol hands on the grid start, without st
   p.rain_like = RainLikeParams{};
   const prep::Protocol& rl = prep::protocol_for(p, "params.yaml");
   CHECK(rl.progress_units(p).total == 0);
-  const prep::Deposit d = rl.run(p, 1, {});
+  const prep::Deposit d = rl.run(p, 1, {}, {});
   CHECK(d.steps == 0);
   CHECK(d.cost_note.empty());
   std::size_t mobile = 0;

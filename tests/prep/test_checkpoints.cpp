@@ -1,0 +1,76 @@
+// A grain-by-grain deposition resumed from the state saved after any grain ends in the bits
+// of the run never interrupted: the exact procedure, held grains with the load-following
+// release, and an active region (the held pile's every kind of state).
+#include <doctest/doctest.h>
+
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "helpers.hpp"
+#include "prep/grain_by_grain.hpp"
+
+using namespace gsr;
+
+namespace {
+
+PrepareParams deposition(const std::string& kind) {
+  PrepareParams p;
+  p.seed = 11;
+  p.preparation = "grain-by-grain";
+  p.grains.count = 160;
+  p.grain_by_grain = GrainByGrainParams{};
+  if (kind == "held") p.grain_by_grain->hold = HoldParams{.depth_over_d_max = 2.0, .release_force_change = 1.0};
+  if (kind == "active region")
+    p.grain_by_grain->hold = HoldParams{.depth_over_d_max = 2.0, .release_force_change = 1.0,
+                                        .active_region = ActiveRegionParams{.half_width_over_d_max = 3.0}};
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("grain-by-grain: a deposition resumed from any checkpoint ends in the same bits") {
+  for (const std::string kind : {"exact", "held", "active region"}) {
+    CAPTURE(kind);
+    const PrepareParams params = deposition(kind);
+    // The run never interrupted, saving its state after every 23rd grain.
+    std::vector<prep::DepositionState> saved;
+    std::int64_t asked = 0;
+    const prep::DepositionCheckpoints every_23rd{
+        .due = [&] { return ++asked % 23 == 0; },
+        .save = [&](const prep::DepositionState& s) { saved.push_back(s); }};
+    const prep::GrainByGrainResult straight = prep::grain_by_grain(params, 1, {}, every_23rd);
+    const prep::GrainByGrainResult plain = prep::grain_by_grain(params, 1);
+    REQUIRE(saved.size() == 6);  // after grains 24, 47, ... 139 (the first is on the bottom line)
+    CHECK(saved.front().placed == 24);
+    CHECK(dem::test::same_state(straight.snapshot, plain.snapshot));  // saving changes nothing
+    CHECK(saved.front().pile.held.empty() == (kind == "exact"));
+    for (const prep::DepositionState* from : {&saved.front(), &saved.back()}) {
+      CAPTURE(from->placed);
+      const prep::GrainByGrainResult resumed = prep::grain_by_grain(params, 1, {}, {.resume_from = from});
+      CHECK(dem::test::same_state(resumed.snapshot, straight.snapshot));
+      CHECK(resumed.steps == straight.steps);
+      CHECK(resumed.disc_steps == straight.disc_steps);
+      CHECK(resumed.releases == straight.releases);
+      CHECK(resumed.wakes == straight.wakes);
+      CHECK(resumed.held_at_end == straight.held_at_end);
+    }
+    if (kind == "held") CHECK(straight.releases > 0);
+    if (kind == "active region") CHECK(straight.wakes > 0);
+  }
+}
+
+TEST_CASE("grain-by-grain: a state these parameters cannot have made is refused") {
+  const PrepareParams held = deposition("held");
+  std::vector<prep::DepositionState> saved;
+  prep::grain_by_grain(held, 1, {},
+                       {.due = [] { return true; }, .save = [&](const prep::DepositionState& s) {
+                          if (saved.empty()) saved.push_back(s);
+                        }});
+  REQUIRE(saved.size() == 1);
+  // A held pile's state handed to the exact procedure, and a count of grains past the pile's.
+  CHECK_THROWS_AS(prep::grain_by_grain(deposition("exact"), 1, {}, {.resume_from = &saved[0]}), Error);
+  prep::DepositionState too_many = saved[0];
+  too_many.placed = held.grains.count + 1;
+  CHECK_THROWS_AS(prep::grain_by_grain(held, 1, {}, {.resume_from = &too_many}), Error);
+}
