@@ -148,6 +148,21 @@ const Schema kDepositionCheckpoint{
           throw Error::input("held grains' flags and loads that do not come together",
                              {.file = a.path().string(), .key = std::string("dataset '") + name + "'",
                               .expected = "present exactly when dataset 'held/flags' is"});
+      // Every grain placed is a mobile disc of the pile; the bottom line's are fixed, never held.
+      const std::vector<std::uint8_t> fixed = a.uint8s("engine/fixed");
+      const auto mobile = static_cast<std::int64_t>(std::count(fixed.begin(), fixed.end(), std::uint8_t{0}));
+      if (a.integer("placed") != mobile)
+        throw Error::input("a count of grains placed other than the pile's mobile discs",
+                           {.file = a.path().string(), .key = "attribute 'placed'",
+                            .value = std::to_string(a.integer("placed")),
+                            .expected = std::to_string(mobile) + " (the zeros of dataset 'engine/fixed')"});
+      if (!flags) return;
+      const std::vector<std::uint8_t> held = a.uint8s("held/flags");
+      for (std::size_t g = 0; g < held.size() && g < fixed.size(); ++g)
+        if (held[g] && fixed[g])
+          throw Error::input("a bottom disc held", {.file = a.path().string(),
+                                                    .key = "dataset 'held/flags' element " + std::to_string(g),
+                                                    .value = "1", .expected = "0 (a fixed disc in dataset 'engine/fixed')"});
     },
 };
 

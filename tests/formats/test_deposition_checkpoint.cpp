@@ -1,6 +1,7 @@
 // A deposition's checkpoint file: a run resumed from the file ends in the bits of the run
 // never interrupted; a checkpoint of other parameters or another sample is not used; a file
-// that is not a checkpoint is refused as bad input and left as it is.
+// that is not a checkpoint, or a resealed edit of one that the pile contradicts, is refused
+// as bad input and left as it is.
 #include <doctest/doctest.h>
 
 #include <chrono>
@@ -12,6 +13,7 @@
 #include "core/error.hpp"
 #include "formats/deposition_checkpoint.hpp"
 #include "helpers.hpp"
+#include "support/artifact_copy.hpp"
 
 using namespace gsr;
 namespace fs = std::filesystem;
@@ -80,5 +82,40 @@ TEST_CASE("deposition checkpoint file: a file that is not a checkpoint is bad in
     CHECK(std::string(e.what()).find(path.string()) != std::string::npos);
   }
   CHECK(fs::file_size(path) == 9);
+  fs::remove(path);
+}
+
+TEST_CASE("deposition checkpoint file: resealed edits the pile contradicts are refused, naming what") {
+  const PrepareParams params = held_deposition();
+  const fs::path path = temp_file("edited.h5");
+  fs::remove(path);
+  {
+    prep::DepositionCheckpointFile file(path, params, 1, 99, std::chrono::seconds(0));
+    prep::DepositionCheckpoints hooks = file.checkpoints();
+    std::int64_t asked = 0;
+    hooks.due = [&] { return ++asked == 39; };
+    prep::grain_by_grain(params, 1, {}, hooks);
+  }
+  const test_support::ArtifactCopy saved = test_support::read_copy(path);
+  const auto refused = [&](const test_support::ArtifactCopy& edit, const std::string& named) {
+    test_support::write_copy(edit, path);
+    try {
+      prep::DepositionCheckpointFile file(path, params, 1, 99, std::chrono::hours(1));
+      return false;
+    } catch (const Error& e) {
+      CAPTURE(e.what());
+      return e.kind() == ErrorKind::bad_input && std::string(e.what()).find(named) != std::string::npos;
+    }
+  };
+  test_support::ArtifactCopy more_placed = saved;
+  for (auto& [name, value] : more_placed.attributes)
+    if (name == "placed") value = std::get<std::int64_t>(value) + 1;
+  CHECK(refused(more_placed, "attribute 'placed'"));
+  test_support::ArtifactCopy bottom_held = saved;
+  for (auto& d : bottom_held.datasets)
+    if (d.name == "held/flags") std::get<std::vector<std::uint8_t>>(d.values)[0] = 1;  // disc 0: the bottom line's
+  CHECK(refused(bottom_held, "dataset 'held/flags' element 0"));
+  test_support::write_copy(saved, path);  // the unedited copy is a sound checkpoint
+  CHECK(prep::DepositionCheckpointFile(path, params, 1, 99, std::chrono::hours(1)).resumes());
   fs::remove(path);
 }
