@@ -1,8 +1,12 @@
 // equilibrate: runs a deposit until the five equilibrium tests hold at a check, then
 // writes the static packing -- its full state and its microstructure -- to packing.h5.
 // Reaching equilibrium.max_steps first is a failure: no artifact, and the message says
-// which tests still fail and by how much.
+// which tests still fail and by how much. With --checkpoint, the relaxation saves where it
+// stands every --checkpoint-seconds and an interrupted run goes on from there (the same bits).
+#include <chrono>
 #include <cstdio>
+#include <optional>
+#include <string>
 
 #include "formats/schemas.hpp"
 #include "artifact/types.hpp"
@@ -11,6 +15,7 @@
 #include "equilibrium/microstructure_output.hpp"
 #include "equilibrium/relax.hpp"
 #include "formats/engine_artifact.hpp"
+#include "formats/relaxation_checkpoint.hpp"
 #include "response/static_finish.hpp"
 #include "stage/progress.hpp"
 #include "stage/scaffold.hpp"
@@ -19,19 +24,42 @@
 constexpr double kStaticFinishTolerance = 1e-10;
 
 int main(int argc, char** argv) {
+  std::string checkpoint;
+  double checkpoint_seconds = 600.0;
   const gsr::stage::Spec spec{.name = "equilibrate",
                               .summary = "relax deposit.h5 (--in) to static equilibrium -> packing.h5",
                               .inputs_help = "deposit.h5 written by prepare",
                               .min_inputs = 1,
                               .max_inputs = 1,
+                              .add_options = [&](auto& o) {
+                                o.add_options()("checkpoint", gsr::stage::po::value(&checkpoint),
+                                                "where the relaxation saves its state to go on from after an "
+                                                "interruption (removed when the packing is written)")(
+                                    "checkpoint-seconds",
+                                    gsr::stage::po::value(&checkpoint_seconds)->default_value(600.0),
+                                    "wall-clock seconds between two checkpoints");
+                              },
       .example = "equilibrate --params runs/quick/params/equilibrate.yaml"
                   " --in runs/quick/rain-like/s01/deposit.h5 --out runs/quick/rain-like/s01/packing.h5"};
-  return gsr::stage::run(argc, argv, spec, [](gsr::stage::Context& ctx) {
+  return gsr::stage::run(argc, argv, spec, [&](gsr::stage::Context& ctx) {
     const auto params = ctx.load_params<gsr::EquilibrateParams>().equilibrium;
     const auto deposit = gsr::formats::open(ctx.inputs[0], gsr::artifact::kDepositType);
     const gsr::dem::EngineParams model = gsr::dem::read_engine_params(deposit);
     gsr::dem::Engine engine = gsr::dem::read_engine(deposit);
     const auto thresholds = gsr::equilibrium::thresholds_for(params, engine);
+    const std::string parameters = gsr::params::canonical_text(gsr::EquilibrateParams{params});
+    if (!(checkpoint_seconds >= 0.0 && checkpoint_seconds < 1e9))
+      throw gsr::Error::input("not a number of seconds", {.key = "--checkpoint-seconds",
+                                                          .value = std::to_string(checkpoint_seconds),
+                                                          .expected = "0 or more (0: after every check)"});
+    std::optional<gsr::equilibrium::RelaxationCheckpointFile> checkpoints;
+    if (!checkpoint.empty()) {
+      ctx.check_output_path(checkpoint, "--checkpoint");
+      checkpoints.emplace(checkpoint, parameters, deposit,
+                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                              std::chrono::duration<double>(checkpoint_seconds)));
+      ctx.log.info(checkpoints->note());
+    }
     gsr::equilibrium::Finisher finisher;
     if (params.static_finish) {
       finisher.kinetic_energy_per_grain =
@@ -59,7 +87,8 @@ int main(int argc, char** argv) {
                                                       " steps), " + status
                                                 : std::string());
         },
-        params.static_finish ? &finisher : nullptr);
+        params.static_finish ? &finisher : nullptr,
+        checkpoints ? checkpoints->checkpoints() : gsr::equilibrium::RelaxCheckpoints{});
     progress.finish(gsr::equilibrium::summary(result.last));
     if (!result.reached)
       throw gsr::Error::internal("no equilibrium within equilibrium.max_steps = " + std::to_string(params.max_steps) +
@@ -68,7 +97,7 @@ int main(int argc, char** argv) {
 
     gsr::artifact::ArtifactWriter out(ctx.output, gsr::artifact::kPackingType,
                                       {.stage = "equilibrate",
-                                       .parameters = gsr::params::canonical_text(gsr::EquilibrateParams{params}),
+                                       .parameters = parameters,
                                        .seed = deposit.unsigned_integer("seed"),
                                        .inputs = {ctx.inputs[0]}});
     out.attribute("preparation", deposit.choice("preparation", gsr::kPreparations));
@@ -80,6 +109,7 @@ int main(int argc, char** argv) {
     gsr::dem::write_snapshot(out, engine.snapshot());
     const std::string summary = gsr::equilibrium::write_microstructure(out, engine);
     out.commit();
+    if (checkpoints) checkpoints->remove();
     ctx.log.info("equilibrium after " + std::to_string(result.steps) + " steps: " + summary);
     if (params.static_finish)
       ctx.log.info(std::string(result.finishes_applied ? "ended by the static finish" : "ended by the dynamics") +

@@ -13,5 +13,6 @@ inline const ArtifactType kProfileType{"gsr.profile", 1};    // coarse-grain: th
 inline const ArtifactType kFitType{"gsr.fit", 1};            // elastic-fit: the elasticity fits
 inline const ArtifactType kStiffnessType{"gsr.stiffness", 1};  // network-stiffness: a packing's measured stiffness
 inline const ArtifactType kDepositionCheckpointType{"gsr.deposition-checkpoint", 1};  // prepare: a deposition to go on from
+inline const ArtifactType kRelaxationCheckpointType{"gsr.relaxation-checkpoint", 1};  // equilibrate: a relaxation to go on from
 
 }  // namespace gsr::artifact

@@ -5,9 +5,17 @@ namespace gsr::equilibrium {
 RelaxResult relax(dem::Engine& engine, std::uint64_t check_every, std::uint64_t max_steps,
                   const Thresholds& thresholds,
                   const std::function<void(std::uint64_t, const std::string&)>& progress,
-                  const Finisher* finisher) {
+                  const Finisher* finisher, const RelaxCheckpoints& checkpoints) {
   RelaxResult result;
   std::uint64_t last_attempt = 0;
+  if (const RelaxState* from = checkpoints.resume_from) {
+    engine = dem::Engine(from->engine, engine.params());
+    result.steps = from->steps;
+    result.checks = from->checks;
+    result.finish_attempts = from->finish_attempts;
+    result.trial_steps = from->trial_steps;
+    last_attempt = from->last_attempt;
+  }
   engine.take_contact_changes();  // the first period starts now
   while (result.steps < max_steps) {
     engine.run(static_cast<std::size_t>(check_every));
@@ -45,6 +53,9 @@ RelaxResult relax(dem::Engine& engine, std::uint64_t check_every, std::uint64_t 
       }
     }
     if (progress) progress(result.steps, summary(result.last));
+    if (checkpoints.due && checkpoints.due())
+      checkpoints.save({engine.snapshot(), result.steps, result.checks, result.finish_attempts, last_attempt,
+                        result.trial_steps});
   }
   return result;
 }

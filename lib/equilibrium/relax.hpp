@@ -6,6 +6,7 @@
 #include <functional>
 #include <string>
 
+#include "dem/engine.hpp"
 #include "equilibrium/criteria.hpp"
 
 namespace gsr::equilibrium {
@@ -32,10 +33,28 @@ struct Finisher {
   std::function<bool(dem::Engine&)> attempt;
 };
 
-// progress(steps run so far, summary of the last check).
+// Where a relaxation stands just after a check that did not end it: enough to go on from
+// there bit for bit.
+struct RelaxState {
+  dem::EngineSnapshot engine;
+  std::uint64_t steps = 0, checks = 0;
+  std::uint64_t finish_attempts = 0, last_attempt = 0, trial_steps = 0;  // the static finish's
+};
+
+// A long relaxation's checkpoints: after each check that does not end it, `due()` says
+// whether to hand the state to `save`; `resume_from` is a saved state of the same engine
+// parameters, thresholds and finisher, from which relax goes on (replacing the engine's state).
+struct RelaxCheckpoints {
+  const RelaxState* resume_from = nullptr;
+  std::function<bool()> due;
+  std::function<void(const RelaxState&)> save;
+};
+
+// progress(steps run so far, summary of the last check). A relaxation resumed from a
+// checkpoint ends in the same bits as one never interrupted.
 RelaxResult relax(dem::Engine& engine, std::uint64_t check_every, std::uint64_t max_steps,
                   const Thresholds& thresholds,
                   const std::function<void(std::uint64_t, const std::string&)>& progress = {},
-                  const Finisher* finisher = nullptr);
+                  const Finisher* finisher = nullptr, const RelaxCheckpoints& checkpoints = {});
 
 }  // namespace gsr::equilibrium

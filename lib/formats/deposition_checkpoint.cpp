@@ -1,13 +1,9 @@
 #include "formats/deposition_checkpoint.hpp"
 
-#include <system_error>
-
 #include "artifact/types.hpp"
 #include "core/error.hpp"
 #include "core/params.hpp"
 #include "formats/engine_artifact.hpp"
-#include "formats/schemas.hpp"
-#include "gsr/program_version.hpp"
 
 namespace gsr::prep {
 namespace {
@@ -52,46 +48,22 @@ DepositionState read_deposition_state(const artifact::ArtifactReader& in) {
 DepositionCheckpointFile::DepositionCheckpointFile(std::filesystem::path path, const PrepareParams& params,
                                                    std::int64_t sample, std::uint64_t seed,
                                                    std::chrono::steady_clock::duration interval)
-    : path_(std::move(path)), parameters_(params::canonical_text(params)), preparation_(params.preparation),
-      sample_(sample), seed_(seed), interval_(interval), last_(std::chrono::steady_clock::now()) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path_, ec)) {
-    note_ = "no checkpoint at " + path_.string() + ": the deposition starts from its first grain";
-    return;
-  }
-  const artifact::ArtifactReader in = formats::open(path_, artifact::kDepositionCheckpointType);
-  std::string other;
-  if (in.text("parameters") != parameters_) other = "other parameters";
-  else if (in.integer("sample") != sample_) other = "sample " + std::to_string(in.integer("sample"));
-  else if (in.text("program_version") != GSR_PROGRAM_VERSION) other = "program " + in.text("program_version");
-  if (!other.empty()) {
-    note_ = "the checkpoint " + path_.string() + " is of " + other + ", not used: the deposition starts from its first grain";
-    return;
-  }
-  found_ = read_deposition_state(in);
-  note_ = "resuming from the checkpoint " + path_.string() + ": " + std::to_string(found_->placed) + " grains placed, step " +
-          std::to_string(found_->pile.pile.step);
+    : file_(std::move(path), artifact::kDepositionCheckpointType,
+            {.stage = "prepare", .parameters = params::canonical_text(params), .seed = seed},
+            {{"preparation", params.preparation, ""}, {"sample", sample, ""}}, interval,
+            "the deposition starts from its first grain") {
+  note_ = file_.note();
+  if (!file_.found()) return;
+  found_ = read_deposition_state(*file_.found());
+  note_ += ": " + std::to_string(found_->placed) + " grains placed, step " + std::to_string(found_->pile.pile.step);
 }
 
 DepositionCheckpoints DepositionCheckpointFile::checkpoints() {
   return {.resume_from = found_ ? &*found_ : nullptr,
-          .due = [this] { return std::chrono::steady_clock::now() - last_ >= interval_; },
-          .save = [this](const DepositionState& state) { save(state); }};
-}
-
-void DepositionCheckpointFile::save(const DepositionState& state) {
-  artifact::ArtifactWriter out(path_, artifact::kDepositionCheckpointType,
-                               {.stage = "prepare", .parameters = parameters_, .seed = seed_});
-  out.attribute("preparation", preparation_);
-  out.attribute("sample", sample_);
-  write_deposition_state(out, state);
-  out.commit();
-  last_ = std::chrono::steady_clock::now();
-}
-
-void DepositionCheckpointFile::remove() const {
-  std::error_code ec;
-  std::filesystem::remove(path_, ec);
+          .due = [this] { return file_.due(); },
+          .save = [this](const DepositionState& state) {
+            file_.save([&](artifact::ArtifactWriter& out) { write_deposition_state(out, state); });
+          }};
 }
 
 }  // namespace gsr::prep

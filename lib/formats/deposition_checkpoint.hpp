@@ -13,6 +13,7 @@
 
 #include "artifact/reader.hpp"
 #include "artifact/writer.hpp"
+#include "formats/checkpoint_file.hpp"
 #include "prep/grain_by_grain.hpp"
 
 namespace gsr::prep {
@@ -21,18 +22,13 @@ void write_deposition_state(artifact::ArtifactWriter& out, const DepositionState
 // Reads it back; sizes that disagree with the pile's are a bad-input error naming the dataset.
 DepositionState read_deposition_state(const artifact::ArtifactReader& in);
 
-// The checkpoint file of one prepare run: read when it exists, written again (to a
-// temporary name, then renamed) at the first grain placed after every `interval` of wall
-// time, removed once the deposit is written.
+// The checkpoint file of one prepare run (formats/checkpoint_file.hpp): this run's
+// parameters, sample and program version, or it is not used.
 //
 //   DepositionCheckpointFile file(path, params, sample, seed, std::chrono::seconds(600));
 //   log(file.note());
 //   protocol.run(params, sample, progress, file.checkpoints());
 //   ... write the deposit ...;  file.remove();
-//
-// A checkpoint of other parameters, another sample or another program version is not used
-// (its bits would not be this run's); it is replaced at the first save. A file that is not
-// a sound checkpoint is bad input (exit 2), left as it is.
 class DepositionCheckpointFile {
  public:
   DepositionCheckpointFile(std::filesystem::path path, const PrepareParams& params, std::int64_t sample,
@@ -42,18 +38,10 @@ class DepositionCheckpointFile {
   bool resumes() const { return found_.has_value(); }
   // Valid while this object lives.
   DepositionCheckpoints checkpoints();
-  void remove() const;
+  void remove() const { file_.remove(); }
 
  private:
-  void save(const DepositionState& state);
-
-  std::filesystem::path path_;
-  std::string parameters_;  // canonical text
-  std::string preparation_;
-  std::int64_t sample_;
-  std::uint64_t seed_;
-  std::chrono::steady_clock::duration interval_;
-  std::chrono::steady_clock::time_point last_;
+  formats::CheckpointFile file_;
   std::optional<DepositionState> found_;
   std::string note_;
 };

@@ -166,6 +166,22 @@ const Schema kDepositionCheckpoint{
     },
 };
 
+// A relaxation's checkpoint (formats/relaxation_checkpoint.hpp): the engine state and the
+// relaxation's counters, for the deposit of that content.
+const Schema kRelaxationCheckpoint{
+    .format = "gsr.relaxation-checkpoint",
+    .datasets = kEngineState,
+    .attributes = joined(kProvenance,
+                         {
+                             {"deposit_content_sha256", AttributeType::text},
+                             {"relaxation_steps", AttributeType::u64, Bound::any},
+                             {"checks", AttributeType::u64, Bound::any},
+                             {"finish_attempts", AttributeType::u64, Bound::any},
+                             {"last_finish_attempt", AttributeType::u64, Bound::any},
+                             {"trial_steps", AttributeType::u64, Bound::any},
+                         }),
+};
+
 // The loaded layer that responses and profiles both describe.
 const std::vector<AttributeRule> kLayer = {
     {"preparation", AttributeType::text},
@@ -338,7 +354,8 @@ const Schema kStiffness{
 }  // namespace
 
 const artifact::Schema* schema_of(std::string_view format) {
-  for (const Schema* s : {&kDeposit, &kPacking, &kResponse, &kProfile, &kFit, &kStiffness, &kDepositionCheckpoint})
+  for (const Schema* s : {&kDeposit, &kPacking, &kResponse, &kProfile, &kFit, &kStiffness, &kDepositionCheckpoint,
+                            &kRelaxationCheckpoint})
     if (s->format == format) return s;
   return nullptr;
 }

@@ -1,14 +1,18 @@
 // A grain-by-grain deposition resumed from the state saved after any grain ends in the bits
 // of the run never interrupted: the exact procedure, held grains with the load-following
-// release, and an active region (the held pile's every kind of state).
+// release, and an active region (the held pile's every kind of state). Likewise a
+// relaxation resumed from the state saved after a check.
 #include <doctest/doctest.h>
 
 #include <string>
 #include <vector>
 
 #include "core/error.hpp"
+#include "equilibrium/relax.hpp"
 #include "helpers.hpp"
 #include "prep/grain_by_grain.hpp"
+#include "prep/model.hpp"
+#include "prep/rain_like.hpp"
 
 using namespace gsr;
 
@@ -73,4 +77,39 @@ TEST_CASE("grain-by-grain: a state these parameters cannot have made is refused"
   prep::DepositionState too_many = saved[0];
   too_many.placed = held.grains.count + 1;
   CHECK_THROWS_AS(prep::grain_by_grain(held, 1, {}, {.resume_from = &too_many}), Error);
+}
+
+TEST_CASE("relaxation: resumed from any checkpoint, it ends in the same bits") {
+  PrepareParams params;
+  params.seed = 5;
+  params.preparation = "rain-like";
+  params.grains.count = 60;
+  params.rain_like = RainLikeParams{};
+  const dem::Packing start = prep::rain_like_start(params, 1);
+  const dem::EngineParams model = prep::engine_params(params.grains, params.contact, params.integrator, start);
+  const EquilibriumParams eq;
+  dem::Engine straight_engine(start, model);
+  const auto thresholds = equilibrium::thresholds_for(eq, straight_engine);
+  std::vector<equilibrium::RelaxState> saved;
+  std::uint64_t asked = 0;
+  const equilibrium::RelaxCheckpoints every_50th{.due = [&] { return ++asked % 50 == 0; },
+                                                 .save = [&](const equilibrium::RelaxState& s) { saved.push_back(s); }};
+  const auto straight = equilibrium::relax(straight_engine, 100, 2'000'000, thresholds, {}, nullptr, every_50th);
+  REQUIRE(straight.reached);
+  REQUIRE(saved.size() >= 2);
+  dem::Engine plain_engine(start, model);
+  const auto plain = equilibrium::relax(plain_engine, 100, 2'000'000, thresholds);
+  CHECK(dem::test::same_state(straight_engine.snapshot(), plain_engine.snapshot()));  // saving changes nothing
+  CHECK(plain.steps == straight.steps);
+  for (const equilibrium::RelaxState* from : {&saved.front(), &saved.back()}) {
+    CAPTURE(from->steps);
+    dem::Engine engine(start, model);  // its state is replaced by the checkpoint's
+    const auto resumed = equilibrium::relax(engine, 100, 2'000'000, thresholds, {}, nullptr, {.resume_from = from});
+    CHECK(resumed.reached);
+    CHECK(resumed.steps == straight.steps);
+    CHECK(resumed.checks == straight.checks);
+    CHECK(dem::test::same_state(engine.snapshot(), straight_engine.snapshot()));
+  }
+  MESSAGE("relaxation of " << straight.steps << " steps, states saved after " << saved.front().steps << " to "
+                           << saved.back().steps);
 }
