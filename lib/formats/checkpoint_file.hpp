@@ -59,4 +59,40 @@ class CheckpointFile {
   std::string note_;
 };
 
+// A stage's checkpoints of one kind of state (prep::DepositionState with its
+// DepositionCheckpoints, equilibrium::RelaxState with its RelaxCheckpoints): the file, the
+// state found in it, and the hooks the stage's loop calls.
+template <class State, class Hooks>
+class StateCheckpointFile {
+ public:
+  using Read = State (*)(const artifact::ArtifactReader&);
+  using Write = void (*)(artifact::ArtifactWriter&, const State&);
+  using Describe = std::string (*)(const State&);  // for the note: where the state stands
+
+  StateCheckpointFile(CheckpointFile file, Read read, Write write, Describe describe)
+      : file_(std::move(file)), write_(write), note_(file_.note()) {
+    if (!file_.found()) return;
+    found_ = read(*file_.found());
+    note_ += ": " + describe(*found_);
+  }
+
+  const std::string& note() const { return note_; }  // what was found at the path
+  bool resumes() const { return found_.has_value(); }
+  // Valid while this object lives.
+  Hooks checkpoints() {
+    return {.resume_from = found_ ? &*found_ : nullptr,
+            .due = [this] { return file_.due(); },
+            .save = [this](const State& state) {
+              file_.save([&](artifact::ArtifactWriter& out) { write_(out, state); });
+            }};
+  }
+  void remove() const { file_.remove(); }
+
+ private:
+  CheckpointFile file_;
+  Write write_;
+  std::optional<State> found_;
+  std::string note_;
+};
+
 }  // namespace gsr::formats

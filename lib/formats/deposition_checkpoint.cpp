@@ -45,25 +45,22 @@ DepositionState read_deposition_state(const artifact::ArtifactReader& in) {
   return s;
 }
 
+namespace {
+
+std::string where(const DepositionState& s) {
+  return std::to_string(s.placed) + " grains placed, step " + std::to_string(s.pile.pile.step);
+}
+
+}  // namespace
+
 DepositionCheckpointFile::DepositionCheckpointFile(std::filesystem::path path, const PrepareParams& params,
                                                    std::int64_t sample, std::uint64_t seed,
                                                    std::chrono::steady_clock::duration interval)
-    : file_(std::move(path), artifact::kDepositionCheckpointType,
-            {.stage = "prepare", .parameters = params::canonical_text(params), .seed = seed},
-            {{"preparation", params.preparation, ""}, {"sample", sample, ""}}, interval,
-            "the deposition starts from its first grain") {
-  note_ = file_.note();
-  if (!file_.found()) return;
-  found_ = read_deposition_state(*file_.found());
-  note_ += ": " + std::to_string(found_->placed) + " grains placed, step " + std::to_string(found_->pile.pile.step);
-}
-
-DepositionCheckpoints DepositionCheckpointFile::checkpoints() {
-  return {.resume_from = found_ ? &*found_ : nullptr,
-          .due = [this] { return file_.due(); },
-          .save = [this](const DepositionState& state) {
-            file_.save([&](artifact::ArtifactWriter& out) { write_deposition_state(out, state); });
-          }};
-}
+    : StateCheckpointFile(formats::CheckpointFile(std::move(path), artifact::kDepositionCheckpointType,
+                                                  {.stage = "prepare", .parameters = params::canonical_text(params),
+                                                   .seed = seed},
+                                                  {{"preparation", params.preparation, ""}, {"sample", sample, ""}},
+                                                  interval, "the deposition starts from its first grain"),
+                          read_deposition_state, write_deposition_state, where) {}
 
 }  // namespace gsr::prep

@@ -29,21 +29,10 @@ DepositionState read_deposition_state(const artifact::ArtifactReader& in);
 //   log(file.note());
 //   protocol.run(params, sample, progress, file.checkpoints());
 //   ... write the deposit ...;  file.remove();
-class DepositionCheckpointFile {
+class DepositionCheckpointFile : public formats::StateCheckpointFile<DepositionState, DepositionCheckpoints> {
  public:
   DepositionCheckpointFile(std::filesystem::path path, const PrepareParams& params, std::int64_t sample,
                            std::uint64_t seed, std::chrono::steady_clock::duration interval);
-
-  const std::string& note() const { return note_; }  // what was found at the path
-  bool resumes() const { return found_.has_value(); }
-  // Valid while this object lives.
-  DepositionCheckpoints checkpoints();
-  void remove() const { file_.remove(); }
-
- private:
-  formats::CheckpointFile file_;
-  std::optional<DepositionState> found_;
-  std::string note_;
 };
 
 }  // namespace gsr::prep

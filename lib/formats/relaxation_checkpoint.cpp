@@ -25,25 +25,21 @@ RelaxState read_relax_state(const artifact::ArtifactReader& in) {
   return s;
 }
 
+namespace {
+
+std::string where(const RelaxState& s) { return std::to_string(s.steps) + " steps relaxed"; }
+
+}  // namespace
+
 RelaxationCheckpointFile::RelaxationCheckpointFile(std::filesystem::path path, const std::string& parameters,
                                                    const artifact::ArtifactReader& deposit,
                                                    std::chrono::steady_clock::duration interval)
-    : file_(std::move(path), artifact::kRelaxationCheckpointType,
-            {.stage = "equilibrate", .parameters = parameters, .seed = deposit.unsigned_integer("seed")},
-            {{"deposit_content_sha256", deposit.content_sha256(), "another deposit"}}, interval,
-            "the relaxation starts from the deposit") {
-  note_ = file_.note();
-  if (!file_.found()) return;
-  found_ = read_relax_state(*file_.found());
-  note_ += ": " + std::to_string(found_->steps) + " steps relaxed";
-}
-
-RelaxCheckpoints RelaxationCheckpointFile::checkpoints() {
-  return {.resume_from = found_ ? &*found_ : nullptr,
-          .due = [this] { return file_.due(); },
-          .save = [this](const RelaxState& state) {
-            file_.save([&](artifact::ArtifactWriter& out) { write_relax_state(out, state); });
-          }};
-}
+    : StateCheckpointFile(formats::CheckpointFile(std::move(path), artifact::kRelaxationCheckpointType,
+                                                  {.stage = "equilibrate", .parameters = parameters,
+                                                   .seed = deposit.unsigned_integer("seed")},
+                                                  {{"deposit_content_sha256", deposit.content_sha256(),
+                                                    "another deposit"}},
+                                                  interval, "the relaxation starts from the deposit"),
+                          read_relax_state, write_relax_state, where) {}
 
 }  // namespace gsr::equilibrium

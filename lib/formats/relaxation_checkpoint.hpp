@@ -22,20 +22,10 @@ RelaxState read_relax_state(const artifact::ArtifactReader& in);
 
 // The checkpoint file of one equilibrate run (formats/checkpoint_file.hpp): this run's
 // parameters, deposit (by content) and program version, or it is not used.
-class RelaxationCheckpointFile {
+class RelaxationCheckpointFile : public formats::StateCheckpointFile<RelaxState, RelaxCheckpoints> {
  public:
   RelaxationCheckpointFile(std::filesystem::path path, const std::string& parameters,
                            const artifact::ArtifactReader& deposit, std::chrono::steady_clock::duration interval);
-
-  const std::string& note() const { return note_; }
-  bool resumes() const { return found_.has_value(); }
-  RelaxCheckpoints checkpoints();  // valid while this object lives
-  void remove() const { file_.remove(); }
-
- private:
-  formats::CheckpointFile file_;
-  std::optional<RelaxState> found_;
-  std::string note_;
 };
 
 }  // namespace gsr::equilibrium
