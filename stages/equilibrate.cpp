@@ -78,7 +78,8 @@ int main(int argc, char** argv) {
     // No ETA: the relaxation ends when the five tests hold, which no count of steps
     // foretells (max_steps is only the limit); the line shows which tests still fail.
     gsr::stage::Progress progress("equilibrate " + ctx.inputs[0].parent_path().filename().string() + " steps", 0);
-    const auto result = gsr::equilibrium::relax(
+    const auto result = gsr::stage::naming_checkpoint(checkpoint, checkpoints && checkpoints->resumes(), [&] {
+      return gsr::equilibrium::relax(
         engine, static_cast<std::uint64_t>(params.check_every_steps), static_cast<std::uint64_t>(params.max_steps),
         thresholds, [&](std::uint64_t steps, const std::string& status) {
           char time[32];
@@ -89,6 +90,7 @@ int main(int argc, char** argv) {
         },
         params.static_finish ? &finisher : nullptr,
         checkpoints ? checkpoints->checkpoints() : gsr::equilibrium::RelaxCheckpoints{});
+    });
     progress.finish(gsr::equilibrium::summary(result.last));
     if (!result.reached)
       throw gsr::Error::internal("no equilibrium within equilibrium.max_steps = " + std::to_string(params.max_steps) +

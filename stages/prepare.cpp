@@ -58,8 +58,9 @@ int main(int argc, char** argv) {
       progress.emplace("prepare " + gsr::sample_tag(sample) + " " + protocol.name, units.total, units.work_exponent);
       units.update = [&](std::uint64_t done, const std::string& note) { progress->update(done, note); };
     }
-    const gsr::prep::Deposit deposit =
-        protocol.run(params, sample, units, checkpoints ? checkpoints->checkpoints() : gsr::prep::DepositionCheckpoints{});
+    const gsr::prep::Deposit deposit = gsr::stage::naming_checkpoint(
+        checkpoint, checkpoints && checkpoints->resumes(),
+        [&] { return protocol.run(params, sample, units, checkpoints ? checkpoints->checkpoints() : gsr::prep::DepositionCheckpoints{}); });
     if (progress) progress->finish();
     if (!deposit.cost_note.empty()) ctx.log.info(deposit.cost_note);
 

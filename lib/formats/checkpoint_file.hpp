@@ -65,11 +65,11 @@ class CheckpointFile {
 template <class State, class Hooks>
 class StateCheckpointFile {
  public:
-  using Read = State (*)(const artifact::ArtifactReader&);
+  using Read = std::function<State(const artifact::ArtifactReader&)>;  // reads, and checks against the run
   using Write = void (*)(artifact::ArtifactWriter&, const State&);
   using Describe = std::string (*)(const State&);  // for the note: where the state stands
 
-  StateCheckpointFile(CheckpointFile file, Read read, Write write, Describe describe)
+  StateCheckpointFile(CheckpointFile file, const Read& read, Write write, Describe describe)
       : file_(std::move(file)), write_(write), note_(file_.note()) {
     if (!file_.found()) return;
     found_ = read(*file_.found());

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/params.hpp"
 #include "dem/retime.hpp"
 #include "prep/bottom_line.hpp"
 #include "prep/held_pile.hpp"
@@ -55,6 +56,59 @@ dem::Engine with_disc_added(const dem::Engine& engine, const dem::EngineParams& 
   return dem::Engine(s, params);
 }
 
+namespace {
+
+std::string scheme_name(dem::Scheme s) { return s == dem::Scheme::gear4 ? "gear4" : "velocity-verlet"; }
+
+// A state these parameters can have made: its grains placed, its held flags as the hold
+// says, and the bottom line, period, step and scheme they give; else bad input naming what.
+void check_resumable(const DepositionState& s, const PrepareParams& params, const dem::Packing& bottom,
+                     const dem::EngineParams& deposition) {
+  const auto refuse = [](const std::string& what, const std::string& key, const std::string& value,
+                         const std::string& expected) {
+    throw Error::input("a deposition state these parameters cannot have made: " + what,
+                       {.key = key, .value = value, .expected = expected});
+  };
+  const dem::EngineSnapshot& e = s.pile.pile;
+  if (s.placed < 1 || s.placed > params.grains.count)
+    refuse("grains placed", "attribute 'placed'", std::to_string(s.placed),
+           "1 to grains.count = " + std::to_string(params.grains.count));
+  if (s.pile.held.empty() != !params.grain_by_grain->hold)
+    refuse("held grains", "dataset 'held/flags'", s.pile.held.empty() ? "absent" : "present",
+           params.grain_by_grain->hold ? "present (grain_by_grain.hold)" : "absent (no grain_by_grain.hold)");
+  if (e.width != bottom.width)
+    refuse("the period", "dataset 'engine/scalars' element 1", params::format_number(e.width),
+           params::format_number(bottom.width));
+  if (e.dt != deposition.dt)
+    refuse("the time step", "dataset 'engine/scalars' element 0", params::format_number(e.dt),
+           params::format_number(deposition.dt));
+  if (e.scheme != deposition.scheme)
+    refuse("the integration scheme", "dataset 'engine/scheme'", scheme_name(e.scheme), scheme_name(deposition.scheme));
+  for (std::size_t i = 0; i < e.radius.size(); ++i)  // wrapped at each list build, drifting less than a period
+    if (!(e.x[0][i] >= -e.width && e.x[0][i] < 2.0 * e.width))
+      refuse("a disc outside the period", "dataset 'engine/x' element " + std::to_string(i),
+             params::format_number(e.x[0][i]), "-width <= x < 2 width, width = " + params::format_number(e.width));
+  std::size_t k = 0;  // the bottom line's discs, fixed, in its order, where it put them
+  const std::string line = "the bottom line these parameters draw (" + std::to_string(bottom.size()) + " fixed discs)";
+  for (std::size_t i = 0; i < e.radius.size() && k <= bottom.size(); ++i) {
+    if (!e.fixed[i]) continue;
+    const auto element = [&](const char* dataset, double value) {
+      refuse("the bottom line", std::string("dataset '") + dataset + "' element " + std::to_string(i),
+             params::format_number(value), line);
+    };
+    if (k == bottom.size()) element("engine/fixed", 1.0);
+    if (e.radius[i] != bottom.radius[k]) element("engine/radius", e.radius[i]);
+    if (e.x[0][i] != bottom.x[k]) element("engine/x", e.x[0][i]);
+    if (e.y[0][i] != bottom.y[k]) element("engine/y", e.y[0][i]);
+    ++k;
+  }
+  if (k != bottom.size())
+    refuse("the bottom line", "dataset 'engine/fixed'", std::to_string(k) + " fixed discs",
+           std::to_string(bottom.size()));
+}
+
+}  // namespace
+
 GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t sample,
                                   const std::function<void(std::int64_t, std::uint64_t)>& progress,
                                   const DepositionCheckpoints& checkpoints) {
@@ -93,9 +147,7 @@ GrainByGrainResult grain_by_grain(const PrepareParams& params, std::int64_t samp
     };
   };
   const DepositionState* resumed = checkpoints.resume_from;
-  if (resumed && (resumed->placed < 1 || resumed->placed > g.count || resumed->pile.held.empty() != !gg.hold))
-    throw Error::internal("a deposition state of " + std::to_string(resumed->placed) + " grains that these "
-                          "parameters cannot have made");
+  if (resumed) check_resumable(*resumed, params, start, deposition);
   std::uint64_t disc_steps = 0;
   std::int64_t placed = 1;
   if (resumed) {

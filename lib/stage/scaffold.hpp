@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "core/params.hpp"
 #include "stage/log.hpp"
 
@@ -68,5 +69,20 @@ struct Context {
 
 // Parses the command line, runs `body`, returns the process exit code.
 int run(int argc, char** argv, const Spec& spec, const std::function<void(Context&)>& body);
+
+// Runs `work`; while `resuming` from the checkpoint file `checkpoint`, a bad-input error
+// that names no file is the checkpoint's (its state is what the run goes on from), and is
+// rethrown naming it.
+template <class Work>
+auto naming_checkpoint(const std::string& checkpoint, bool resuming, Work&& work) {
+  try {
+    return work();
+  } catch (const Error& e) {
+    if (!resuming || e.kind() != ErrorKind::bad_input || !e.context().file.empty()) throw;
+    ErrorContext c = e.context();
+    c.file = checkpoint;
+    throw Error::input(e.message(), c);
+  }
+}
 
 }  // namespace gsr::stage

@@ -257,7 +257,8 @@ add_test(NAME cli.prepare.fast-deposition-reproducible
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fast_deposition_reproducible.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(cli.prepare.fast-deposition-reproducible PROPERTIES TIMEOUT 300)
 add_test(NAME cli.checkpoint-resume
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_resume.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_resume.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+                 $<TARGET_FILE:reseal_artifact>)
 set_tests_properties(cli.checkpoint-resume PROPERTIES TIMEOUT 120)
 add_test(NAME cli.pipeline.one-preparation
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/one_preparation.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})

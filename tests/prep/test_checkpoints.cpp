@@ -77,6 +77,27 @@ TEST_CASE("grain-by-grain: a state these parameters cannot have made is refused"
   prep::DepositionState too_many = saved[0];
   too_many.placed = held.grains.count + 1;
   CHECK_THROWS_AS(prep::grain_by_grain(held, 1, {}, {.resume_from = &too_many}), Error);
+  // A period, a step or a bottom line other than these parameters give: bad input (it comes
+  // from a file), refused before any bin or force is built from it.
+  const auto refused_as_input = [&](const prep::DepositionState& s) {
+    try {
+      prep::grain_by_grain(held, 1, {}, {.resume_from = &s});
+    } catch (const Error& e) {
+      return e.kind() == ErrorKind::bad_input;
+    }
+    return false;
+  };
+  prep::DepositionState wide = saved[0];
+  wide.pile.pile.width = 1e300;
+  CHECK(refused_as_input(wide));
+  prep::DepositionState other_step = saved[0];
+  other_step.pile.pile.dt *= 2.0;
+  CHECK(refused_as_input(other_step));
+  prep::DepositionState moved = saved[0];
+  moved.pile.pile.y[0][0] += 0.25;  // disc 0 is the bottom line's first, fixed
+  REQUIRE(moved.pile.pile.fixed[0]);
+  CHECK(refused_as_input(moved));
+  CHECK_FALSE(refused_as_input(saved[0]));
 }
 
 TEST_CASE("relaxation: resumed from any checkpoint, it ends in the same bits") {
