@@ -26,13 +26,17 @@ set style line 1 lc rgb "black" lw 2
 set style line 2 lc rgb "#d95f02" lw 2 dt (8, 4)
 set style line 3 lc rgb "#4060c0" lw 1 dt 2
 set trange [0:360]
+preps = ""  # the preparations there are tables of: a workflow may plan one
+do for [prep in "rain-like grain-by-grain"] {
+  if (file_exists(dir."/".prep."-angles.dat")) { preps = preps.(preps eq "" ? "" : " ").prep }
+}
 do for [fmt in "svg png"] {
-  if (fmt eq "svg") { set terminal svg size 1000,520 font "Helvetica,14" background rgb "white" }
-  else { set terminal pngcairo size 1000,520 font "Helvetica,12" }
+  if (fmt eq "svg") { set terminal svg size 500 * words(preps),520 font "Helvetica,14" background rgb "white" }
+  else { set terminal pngcairo size 500 * words(preps),520 font "Helvetica,12" }
   set output out.".".fmt
-  set multiplot layout 1,2
+  set multiplot layout 1,words(preps)
   set label 1 "radius: probability density per radian; grid circles at 0.2, 0.4, 0.6" at screen 0.5, screen 0.03 center font ",11"
-  do for [prep in "rain-like grain-by-grain"] {
+  do for [prep in preps] {
     f = dir."/".prep."-angles.dat"
     set title sprintf("%s (%s packings)", prep, header_count(f, "samples"))
     plot f u 1:2 w l ls 1 t "contact angle", \

@@ -29,29 +29,54 @@ do for [fmt in "svg png"] {
   else { set terminal pngcairo size panels_width,420 font "Helvetica,12" }
   set output out.".".fmt
   set multiplot layout 1,panels
-  set label 1 "error bars: standard error of the mean over samples" at screen 0.5, screen 0.03 center font ",11"
+  bars = "error bars: standard error of the mean over samples"
+  do for [d in dirs] {  # a table of one sample has no error over samples (nan)
+    do for [f in dir."/rain-like-".d.".dat ".dir."/grain-by-grain-".d.".dat"] {
+      if (file_exists(f)) { if (header_count(f, "samples") + 0 < 2) {
+        bars = "one sample: no error bars (the packing is the independent unit)"
+        set bars 0  # no caps where there is no bar
+      } }
+    }
+  }
+  set label 1 bars at screen 0.5, screen 0.03 center font ",11"
   do for [d in dirs] {
     set title direction_title(d)
     rl = dir."/rain-like-".d.".dat"
     gg = dir."/grain-by-grain-".d.".dat"
-    rl_title = sprintf("rain-like (%s samples, %s overloads)", header_count(rl, "samples"), header_count(rl, "overloads"))
-    gg_title = sprintf("grain-by-grain (%s, %s)", header_count(gg, "samples"), header_count(gg, "overloads"))
+    # A workflow of one preparation draws that one alone.
+    has_rl = file_exists(rl)
+    has_gg = file_exists(gg)
+    rl_title = has_rl ? sprintf("rain-like (%s samples, %s overloads)", header_count(rl, "samples"), header_count(rl, "overloads")) : ""
+    gg_format = has_rl ? "grain-by-grain (%s, %s)" : "grain-by-grain (%s samples, %s overloads)"
+    gg_title = has_gg ? sprintf(gg_format, header_count(gg, "samples"), header_count(gg, "overloads")) : ""
     if (exists("fits")) {
       # The fit tables: x/h, joint-fit zz, xz, vertical-fit zz, xz, nu joint, vertical.
       rl_fit = fits."/rain-like-fit-".d.".dat"
       gg_fit = fits."/grain-by-grain-fit-".d.".dat"
       fit_col = (col == 2) ? 2 : 3
-      stats rl_fit using 6 nooutput
-      rl_nu = STATS_min
-      stats gg_fit using 6 nooutput
-      gg_nu = STATS_min
-      plot rl using 1:col:col+1 with yerrorbars ls 1 title rl_title, \
-           gg using 1:col:col+1 with yerrorbars ls 2 title gg_title, \
-           rl_fit using 1:fit_col with lines ls 1 lw 1.2 title sprintf("isotropic elasticity, {/Symbol n} = %.3f", rl_nu), \
-           gg_fit using 1:fit_col with lines ls 2 lw 1.2 title sprintf("isotropic elasticity, {/Symbol n} = %.3f", gg_nu)
+      if (has_rl) { stats rl_fit using 6 nooutput; rl_nu = STATS_min }
+      if (has_gg) { stats gg_fit using 6 nooutput; gg_nu = STATS_min }
+      if (has_rl && has_gg) {
+        plot rl using 1:col:col+1 with yerrorbars ls 1 title rl_title, \
+             gg using 1:col:col+1 with yerrorbars ls 2 title gg_title, \
+             rl_fit using 1:fit_col with lines ls 1 lw 1.2 title sprintf("isotropic elasticity, {/Symbol n} = %.3f", rl_nu), \
+             gg_fit using 1:fit_col with lines ls 2 lw 1.2 title sprintf("isotropic elasticity, {/Symbol n} = %.3f", gg_nu)
+      } else { if (has_rl) {
+        plot rl using 1:col:col+1 with yerrorbars ls 1 title rl_title, \
+             rl_fit using 1:fit_col with lines ls 1 lw 1.2 title sprintf("isotropic elasticity, {/Symbol n} = %.3f", rl_nu)
+      } else {
+        plot gg using 1:col:col+1 with yerrorbars ls 2 title gg_title, \
+             gg_fit using 1:fit_col with lines ls 2 lw 1.2 title sprintf("isotropic elasticity, {/Symbol n} = %.3f", gg_nu)
+      } }
     } else {
-      plot rl using 1:col:col+1 with yerrorlines ls 1 title rl_title, \
-           gg using 1:col:col+1 with yerrorlines ls 2 title gg_title
+      if (has_rl && has_gg) {
+        plot rl using 1:col:col+1 with yerrorlines ls 1 title rl_title, \
+             gg using 1:col:col+1 with yerrorlines ls 2 title gg_title
+      } else { if (has_rl) {
+        plot rl using 1:col:col+1 with yerrorlines ls 1 title rl_title
+      } else {
+        plot gg using 1:col:col+1 with yerrorlines ls 2 title gg_title
+      } }
     }
     unset label 1
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -97,9 +98,14 @@ ProfileTables profile_tables(const std::vector<std::filesystem::path>& inputs) {
                   dir.c_str(), (unsigned long long)in.unsigned_integer("samples"),
                   (unsigned long long)in.unsigned_integer("overloads"),
                   (unsigned long long)in.unsigned_integer("overloads_excluded"), in.number("window"));
-    std::string table = std::string(line) + " x/h  h*sigma_zz/F0  se  h*sigma_xz/F0  se (standard error over samples)\n";
+    // One sample gives no error over samples (the artifact's 0): nan, which gnuplot draws as no bar.
+    const bool one_sample = in.unsigned_integer("samples") < 2;
+    std::string table = std::string(line) + " x/h  h*sigma_zz/F0  se  h*sigma_xz/F0  se (standard error over samples" +
+                        (one_sample ? "; nan: one sample gives none" : "") + ")\n";
     for (std::size_t k = 0; k < x.size(); ++k) {
-      std::snprintf(line, sizeof line, "%.6g %.6g %.6g %.6g %.6g\n", x[k], zz[k], ezz[k], xz[k], exz[k]);
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      std::snprintf(line, sizeof line, "%.6g %.6g %.6g %.6g %.6g\n", x[k], zz[k], one_sample ? nan : ezz[k], xz[k],
+                    one_sample ? nan : exz[k]);
       table += line;
     }
     tables[prep + "-" + dir + ".dat"] = table;
