@@ -22,7 +22,9 @@ do for [fmt in "svg png"] {
   else { set terminal pngcairo size panels_width,480 font "Helvetica,12" }
   set output out.".".fmt
   first = dir."/".prep."-".word(dirs, 1).".dat"
-  set multiplot layout 1,panels title sprintf("%s: error bars are the standard error over %s samples", prep, header_count(first, "samples"))
+  caption = sprintf("%s: error bars are the standard error over %s samples", prep, header_count(first, "samples"))
+  if (one_sample(first)) { caption = prep.": one sample, no error bars (the packing is the independent unit)"; set bars 0 }
+  set multiplot layout 1,panels title caption
   do for [d in dirs] {
     data = dir."/".prep."-".d.".dat"
     set title sprintf("%s (%s overloads)", direction_title(d), header_count(data, "overloads"))

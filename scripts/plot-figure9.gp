@@ -29,15 +29,17 @@ do for [fmt in "svg png"] {
   else { set terminal pngcairo size panels_width,420 font "Helvetica,12" }
   set output out.".".fmt
   set multiplot layout 1,panels
-  bars = "error bars: standard error of the mean over samples"
-  do for [d in dirs] {  # a table of one sample has no error over samples (nan)
+  tables = 0
+  ones = 0  # tables of one sample: no error over samples (nan), no bar drawn
+  do for [d in dirs] {
     do for [f in dir."/rain-like-".d.".dat ".dir."/grain-by-grain-".d.".dat"] {
-      if (file_exists(f)) { if (header_count(f, "samples") + 0 < 2) {
-        bars = "one sample: no error bars (the packing is the independent unit)"
-        set bars 0  # no caps where there is no bar
-      } }
+      if (file_exists(f)) { tables = tables + 1; if (one_sample(f)) { ones = ones + 1 } }
     }
   }
+  bars = "error bars: standard error of the mean over samples"
+  if (ones > 0) { set bars 0 }  # no caps where there is no bar
+  if (ones > 0 && ones < tables) { bars = bars." (none for a preparation of one sample)" }
+  if (ones > 0 && ones == tables) { bars = "one sample: no error bars (the packing is the independent unit)" }
   set label 1 bars at screen 0.5, screen 0.03 center font ",11"
   do for [d in dirs] {
     set title direction_title(d)
