@@ -19,7 +19,7 @@
 # (N = 57600: some 2 h of deposition and 1 h of relaxation on one core, docs/measurements.md).
 # usage: bench/large_n.sh [N]   (default 14400; env RUNS (default runs), BUILD (default build),
 #        SKIP_BUILD, TARGET (default packings), MODELS (default "paper-exact paper"),
-#        PARALLEL=1 to make the scenes at once, one core each)
+#        PARALLEL=1 to make the scenes at once, JOBS stages at once in each, default 1)
 set -euo pipefail
 repo=$(cd "$(dirname "$0")/.." && pwd)
 n=${1:-14400}
@@ -42,7 +42,7 @@ for model in "${models[@]}"; do
   else mv "$(scene_file "$model").new" "$(scene_file "$model")"; fi
 done
 make_scene() {
-  make -f Makefile.pipeline --no-print-directory "$TARGET" -j1 WORKFLOW="$1-$n" WORKFLOW_FILE="$(scene_file "$1")" \
+  make -f Makefile.pipeline --no-print-directory "$TARGET" -j"${JOBS:-1}" WORKFLOW="$1-$n" WORKFLOW_FILE="$(scene_file "$1")" \
     RUNS="$RUNS" BUILD="$BUILD" ${SKIP_BUILD:+SKIP_BUILD=1} > "$RUNS/large-n/$1-$n.make.log" 2>&1 ||
     { tail -n 20 "$RUNS/large-n/$1-$n.make.log"; echo "large_n.sh: make $TARGET of $1-$n failed" >&2; exit 1; }
 }
