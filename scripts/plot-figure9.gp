@@ -1,7 +1,8 @@
 # Figures 8 and 9 of Atman et al. 2005: the bottom stress response h sigma/F0 against x/h,
 # rain-like (blue circles, solid) and grain-by-grain (orange squares, dashed) on the same
 # axes, one panel per load direction (the paper's: vertical on the left, 45 degrees on the
-# right), error bars = standard error over samples; the legend gives the samples and the
+# right), error bars = standard error over samples (none for a preparation of one sample);
+# the legend gives the samples and the
 # overloads used (the table headers of profile-table). col = 2 for sigma_zz (figure 8), 4 for sigma_xz (figure 9); dirs = the
 # workflow's direction tags (runs/W/plan.mk's PLAN_DIRECTIONS). With fits = the folder of
 # profile-table's fit tables (runs/W/fits), each preparation's isotropic elasticity at its
