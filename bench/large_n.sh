@@ -18,7 +18,8 @@
 # from its checkpoint when the script is run again. MODELS="paper" makes the fast model's only
 # (N = 57600: some 2 h of deposition and 1 h of relaxation on one core, docs/measurements.md).
 # usage: bench/large_n.sh [N]   (default 14400; env RUNS (default runs), BUILD (default build),
-#        SKIP_BUILD, TARGET (default packings), MODELS (default "paper-exact paper"),
+#        SKIP_BUILD, TARGET (default packings), MODELS (default "paper-exact paper"), LOAD_POINTS
+#        (load points per response in every scene; default 32 for paper, the workflow's for the rest),
 #        PARALLEL=1 to make the scenes at once, JOBS stages at once in each, default 1)
 set -euo pipefail
 repo=$(cd "$(dirname "$0")/.." && pwd)
@@ -31,11 +32,13 @@ mkdir -p "$RUNS/large-n"
 scene_file() { echo "$RUNS/large-n/$1-$n.yaml"; }
 for model in "${models[@]}"; do
   [ -f "workflows/$model.yaml" ] || { echo "large_n.sh: MODELS: no workflows/$model.yaml" >&2; exit 2; }
-  # One grain-by-grain packing of N; a fast-model profile of one packing takes 32 load points.
+  # One grain-by-grain packing of N; a fast-model profile of one packing takes 32 load points
+  # (LOAD_POINTS: that many in every scene).
+  points=${LOAD_POINTS:-$([ "$model" = paper ] && echo 32 || echo)}
   sed -e "1i # Written by bench/large_n.sh from workflows/$model.yaml: one grain-by-grain packing of N = $n." \
       -e "s/^name: .*/name: $model-$n/" -e "s/^samples: .*/samples: 1/" \
       -e "s/^preparations: .*/preparations: [grain-by-grain]/" -e "s/^  count: .*/  count: $n/" \
-      -e "$([ "$model" = paper ] && echo 's/^  load_points_per_sample: .*/  load_points_per_sample: 32/' || echo '')" \
+      -e "$([ -n "$points" ] && echo "s/^  load_points_per_sample: .*/  load_points_per_sample: $points/" || echo '')" \
       "workflows/$model.yaml" > "$(scene_file "$model").new"
   # Rewritten only when it changes, so that make sees no newer workflow.
   if cmp -s "$(scene_file "$model").new" "$(scene_file "$model")"; then rm "$(scene_file "$model").new"
