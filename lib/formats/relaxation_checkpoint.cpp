@@ -45,11 +45,8 @@ RelaxState read_for(const artifact::ArtifactReader& in, const artifact::Artifact
   if (e.fixed != d.fixed) refuse("engine/fixed", "other fixed discs");
   if (e.dt != d.dt || e.width != d.width) refuse("engine/scalars", "another time step or period");
   if (e.scheme != d.scheme) refuse("engine/scheme", "another scheme");
-  for (std::size_t i = 0; i < e.radius.size(); ++i) {  // (x may have been wrapped into the period)
+  for (std::size_t i = 0; i < e.radius.size(); ++i)  // (x may have been wrapped into the period)
     if (e.fixed[i] && e.y[0][i] != d.y[0][i]) refuse("engine/y", "a fixed disc moved (disc " + std::to_string(i) + ")");
-    if (!(e.x[0][i] >= -e.width && e.x[0][i] < 2.0 * e.width))  // wrapped at each list build
-      refuse("engine/x", "disc " + std::to_string(i) + " outside the period, more than a width from it");
-  }
   return s;
 }
 

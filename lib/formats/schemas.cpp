@@ -62,10 +62,27 @@ const std::vector<DatasetRule> kEngine = joined(kEngineState, {
     {"model/switches", E::u8, {sized("model_switches")}, Bound::any},
 });
 
+// Every disc lies within a period of the cell: the engine wraps x into [0, width) at each
+// neighbour-list build and a disc drifts less than the skin between two builds. (A disc far
+// outside would be wrapped with its digits lost, onto another.)
+void discs_within_a_period(const artifact::ArtifactReader& a) {
+  const double width = a.doubles("engine/scalars")[1];
+  const std::vector<double> x = a.doubles("engine/x");  // history x grains: row 0 the positions
+  const std::size_t n = a.doubles("engine/radius").size();
+  for (std::size_t i = 0; i < n && i < x.size(); ++i)
+    if (!(x[i] >= -width && x[i] < 2.0 * width))
+      throw Error::input("a disc more than a period outside the cell",
+                         {.file = a.path().string(), .key = "dataset 'engine/x' element " + std::to_string(i),
+                          .value = params::format_number(x[i]),
+                          .expected = "-width <= x < 2 width, width = " + params::format_number(width) +
+                                      " (dataset 'engine/scalars' element 1)"});
+}
+
 // What dem::Engine refuses when it restores a state, said here with the file and datasets:
 // the model's time step is the state's, and the periodic width holds two of the largest
 // discs and the skin (the minimum image is unique).
 void engine_relations(const artifact::ArtifactReader& a) {
+  discs_within_a_period(a);
   const double dt = a.doubles("model/dt")[0], state_dt = a.doubles("engine/scalars")[0];
   if (dt != state_dt)
     throw Error::input("a model time step other than the state's",
@@ -142,6 +159,7 @@ const Schema kDepositionCheckpoint{
                              {"wakes", AttributeType::u64, Bound::any},
                          }),
     .relations = [](const artifact::ArtifactReader& a) {
+      discs_within_a_period(a);
       const bool flags = a.has("held/flags");
       for (const char* name : {"held/force_x", "held/force_y", "held/torque_over_radius"})
         if (a.has(name) != flags)
@@ -180,6 +198,7 @@ const Schema kRelaxationCheckpoint{
                              {"last_finish_attempt", AttributeType::u64, Bound::any},
                              {"trial_steps", AttributeType::u64, Bound::any},
                          }),
+    .relations = discs_within_a_period,
 };
 
 // The loaded layer that responses and profiles both describe.

@@ -84,10 +84,6 @@ void check_resumable(const DepositionState& s, const PrepareParams& params, cons
            params::format_number(deposition.dt));
   if (e.scheme != deposition.scheme)
     refuse("the integration scheme", "dataset 'engine/scheme'", scheme_name(e.scheme), scheme_name(deposition.scheme));
-  for (std::size_t i = 0; i < e.radius.size(); ++i)  // wrapped at each list build, drifting less than a period
-    if (!(e.x[0][i] >= -e.width && e.x[0][i] < 2.0 * e.width))
-      refuse("a disc outside the period", "dataset 'engine/x' element " + std::to_string(i),
-             params::format_number(e.x[0][i]), "-width <= x < 2 width, width = " + params::format_number(e.width));
   std::size_t k = 0;  // the bottom line's discs, fixed, in its order, where it put them
   const std::string line = "the bottom line these parameters draw (" + std::to_string(bottom.size()) + " fixed discs)";
   for (std::size_t i = 0; i < e.radius.size() && k <= bottom.size(); ++i) {
