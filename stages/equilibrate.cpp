@@ -3,7 +3,6 @@
 // Reaching equilibrium.max_steps first is a failure: no artifact, and the message says
 // which tests still fail and by how much. With --checkpoint, the relaxation saves where it
 // stands every --checkpoint-seconds and an interrupted run goes on from there (the same bits).
-#include <chrono>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -17,6 +16,7 @@
 #include "formats/engine_artifact.hpp"
 #include "formats/relaxation_checkpoint.hpp"
 #include "response/static_finish.hpp"
+#include "stage/checkpoint_options.hpp"
 #include "stage/progress.hpp"
 #include "stage/scaffold.hpp"
 
@@ -24,20 +24,17 @@
 constexpr double kStaticFinishTolerance = 1e-10;
 
 int main(int argc, char** argv) {
-  std::string checkpoint;
-  double checkpoint_seconds = 600.0;
+  gsr::stage::CheckpointOptions checkpoint;
   const gsr::stage::Spec spec{.name = "equilibrate",
                               .summary = "relax deposit.h5 (--in) to static equilibrium -> packing.h5",
                               .inputs_help = "deposit.h5 written by prepare",
                               .min_inputs = 1,
                               .max_inputs = 1,
                               .add_options = [&](auto& o) {
-                                o.add_options()("checkpoint", gsr::stage::po::value(&checkpoint),
-                                                "where the relaxation saves its state to go on from after an "
-                                                "interruption (removed when the packing is written)")(
-                                    "checkpoint-seconds",
-                                    gsr::stage::po::value(&checkpoint_seconds)->default_value(600.0),
-                                    "wall-clock seconds between two checkpoints");
+                                checkpoint.add_to(o,
+                                                  "where the relaxation saves its state to go on from after an "
+                                                  "interruption (removed when the packing is written)",
+                                                  "after every check");
                               },
       .example = "equilibrate --params runs/quick/params/equilibrate.yaml"
                   " --in runs/quick/rain-like/s01/deposit.h5 --out runs/quick/rain-like/s01/packing.h5"};
@@ -48,16 +45,11 @@ int main(int argc, char** argv) {
     gsr::dem::Engine engine = gsr::dem::read_engine(deposit);
     const auto thresholds = gsr::equilibrium::thresholds_for(params, engine);
     const std::string parameters = gsr::params::canonical_text(gsr::EquilibrateParams{params});
-    if (!(checkpoint_seconds >= 0.0 && checkpoint_seconds < 1e9))
-      throw gsr::Error::input("not a number of seconds", {.key = "--checkpoint-seconds",
-                                                          .value = std::to_string(checkpoint_seconds),
-                                                          .expected = "0 or more (0: after every check)"});
+    const auto interval = checkpoint.interval();
     std::optional<gsr::equilibrium::RelaxationCheckpointFile> checkpoints;
-    if (!checkpoint.empty()) {
-      ctx.check_output_path(checkpoint, "--checkpoint");
-      checkpoints.emplace(checkpoint, parameters, deposit,
-                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                              std::chrono::duration<double>(checkpoint_seconds)));
+    if (!checkpoint.file.empty()) {
+      ctx.check_output_path(checkpoint.file, "--checkpoint");
+      checkpoints.emplace(checkpoint.file, parameters, deposit, interval);
       ctx.log.info(checkpoints->note());
     }
     gsr::equilibrium::Finisher finisher;
@@ -78,7 +70,7 @@ int main(int argc, char** argv) {
     // No ETA: the relaxation ends when the five tests hold, which no count of steps
     // foretells (max_steps is only the limit); the line shows which tests still fail.
     gsr::stage::Progress progress("equilibrate " + ctx.inputs[0].parent_path().filename().string() + " steps", 0);
-    const auto result = gsr::stage::naming_checkpoint(checkpoint, checkpoints && checkpoints->resumes(), [&] {
+    const auto result = gsr::stage::naming_checkpoint(checkpoint.file, checkpoints && checkpoints->resumes(), [&] {
       return gsr::equilibrium::relax(
         engine, static_cast<std::uint64_t>(params.check_every_steps), static_cast<std::uint64_t>(params.max_steps),
         thresholds, [&](std::uint64_t steps, const std::string& status) {

@@ -2,7 +2,6 @@
 // (prep/protocols.hpp: rain-like, grain-by-grain) and writes it, with the model, to
 // deposit.h5. With --checkpoint, a grain-by-grain deposition saves where it stands every
 // --checkpoint-seconds and an interrupted run goes on from there (the same bits).
-#include <chrono>
 #include <optional>
 #include <string>
 
@@ -12,24 +11,23 @@
 #include "formats/deposition_checkpoint.hpp"
 #include "formats/engine_artifact.hpp"
 #include "prep/protocols.hpp"
+#include "stage/checkpoint_options.hpp"
 #include "stage/progress.hpp"
 #include "stage/scaffold.hpp"
 
 int main(int argc, char** argv) {
   std::int64_t sample = 0;
-  std::string checkpoint;
-  double checkpoint_seconds = 600.0;
+  gsr::stage::CheckpointOptions checkpoint;
   const gsr::stage::Spec spec{
       .name = "prepare",
       .summary = "initial state of one sample (rain-like or grain-by-grain) -> deposit.h5",
       .max_inputs = 0,
       .add_options = [&](auto& o) {
-        o.add_options()("sample", gsr::stage::po::value(&sample)->required(), "sample number (1, 2, ...)")(
-            "checkpoint", gsr::stage::po::value(&checkpoint),
-            "grain-by-grain: where the deposition saves its state to go on from after an interruption "
-            "(removed when the deposit is written)")(
-            "checkpoint-seconds", gsr::stage::po::value(&checkpoint_seconds)->default_value(600.0),
-            "wall-clock seconds between two checkpoints");
+        o.add_options()("sample", gsr::stage::po::value(&sample)->required(), "sample number (1, 2, ...)");
+        checkpoint.add_to(o,
+                          "grain-by-grain: where the deposition saves its state to go on from after an "
+                          "interruption (removed when the deposit is written)",
+                          "after every grain");
       },
       .example = "prepare --params runs/quick/params/prepare-grain-by-grain.yaml --sample 1"
                   " --out runs/quick/grain-by-grain/s01/deposit.h5"};
@@ -37,18 +35,13 @@ int main(int argc, char** argv) {
     const auto params = ctx.load_params<gsr::PrepareParams>();
     if (sample < 1) throw gsr::Error::input("sample numbers start at 1", {.key = "--sample", .value = std::to_string(sample)});
     const gsr::prep::Protocol& protocol = gsr::prep::protocol_for(params, ctx.params_file.string());
-    if (!(checkpoint_seconds >= 0.0 && checkpoint_seconds < 1e9))
-      throw gsr::Error::input("not a number of seconds", {.key = "--checkpoint-seconds",
-                                                          .value = std::to_string(checkpoint_seconds),
-                                                          .expected = "0 or more (0: after every grain)"});
+    const auto interval = checkpoint.interval();
     const std::uint64_t seed = gsr::derive_seed(static_cast<std::uint64_t>(params.seed),
                                                 {params.preparation, gsr::sample_tag(sample)});
     std::optional<gsr::prep::DepositionCheckpointFile> checkpoints;
-    if (!checkpoint.empty()) {
-      ctx.check_output_path(checkpoint, "--checkpoint");
-      checkpoints.emplace(checkpoint, params, sample, seed,
-                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                              std::chrono::duration<double>(checkpoint_seconds)));
+    if (!checkpoint.file.empty()) {
+      ctx.check_output_path(checkpoint.file, "--checkpoint");
+      checkpoints.emplace(checkpoint.file, params, sample, seed, interval);
       ctx.log.info(checkpoints->note());
     }
 
@@ -59,7 +52,7 @@ int main(int argc, char** argv) {
       units.update = [&](std::uint64_t done, const std::string& note) { progress->update(done, note); };
     }
     const gsr::prep::Deposit deposit = gsr::stage::naming_checkpoint(
-        checkpoint, checkpoints && checkpoints->resumes(),
+        checkpoint.file, checkpoints && checkpoints->resumes(),
         [&] { return protocol.run(params, sample, units, checkpoints ? checkpoints->checkpoints() : gsr::prep::DepositionCheckpoints{}); });
     if (progress) progress->finish();
     if (!deposit.cost_note.empty()) ctx.log.info(deposit.cost_note);
