@@ -100,12 +100,12 @@ ProfileTables profile_tables(const std::vector<std::filesystem::path>& inputs) {
                   (unsigned long long)in.unsigned_integer("overloads_excluded"), in.number("window"));
     // One sample gives no error over samples (the artifact's 0): nan, which gnuplot draws as no bar.
     const bool one_sample = in.unsigned_integer("samples") < 2;
+    const double none = std::numeric_limits<double>::quiet_NaN();
     std::string table = std::string(line) + " x/h  h*sigma_zz/F0  se  h*sigma_xz/F0  se (standard error over samples" +
                         (one_sample ? "; nan: one sample gives none" : "") + ")\n";
     for (std::size_t k = 0; k < x.size(); ++k) {
-      const double nan = std::numeric_limits<double>::quiet_NaN();
-      std::snprintf(line, sizeof line, "%.6g %.6g %.6g %.6g %.6g\n", x[k], zz[k], one_sample ? nan : ezz[k], xz[k],
-                    one_sample ? nan : exz[k]);
+      std::snprintf(line, sizeof line, "%.6g %.6g %.6g %.6g %.6g\n", x[k], zz[k], one_sample ? none : ezz[k], xz[k],
+                    one_sample ? none : exz[k]);
       table += line;
     }
     tables[prep + "-" + dir + ".dat"] = table;
